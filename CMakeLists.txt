@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.20)
+project(slosh VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+
+# CHOLMOD from SuiteSparse (Debian ships headers under include/suitesparse).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
+
+set(slosh_warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# mesh: contours, clipping, CGAL meshing, mesh I/O. The only user of CGAL.
+add_library(slosh_mesh
+  mesh/curve.cpp
+  mesh/monotone_cubic.cpp
+  mesh/contour.cpp
+  mesh/liquid_region.cpp
+  mesh/size_field.cpp
+  mesh/mesher.cpp
+  mesh/quadratic_nodes.cpp
+  mesh/mesh_io.cpp)
+target_include_directories(slosh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slosh_mesh PRIVATE CGAL::CGAL)
+target_compile_options(slosh_mesh PRIVATE ${slosh_warnings})
+
+# fem: elements, assembly, eigen-solution. Sees plain arrays only.
+add_library(slosh_fem
+  fem/quadrature.cpp
+  fem/lagrange_triangle.cpp
+  fem/function_space.cpp
+  fem/assembly.cpp
+  fem/eigen_solver.cpp
+  fem/slosh_problem.cpp)
+target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
+target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
+
+# verify: reference models, case files, the command line.
+add_library(slosh_verify
+  verify/bessel.cpp
+  verify/units.cpp
+  verify/contour_file.cpp
+  verify/case_file.cpp
+  verify/atomic_file.cpp
+  verify/modes_command.cpp
+  verify/bench_command.cpp)
+target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slosh_verify PUBLIC slosh_fem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(slosh_verify PRIVATE ${slosh_warnings})
+
+add_executable(slosh verify/main.cpp)
+target_link_libraries(slosh PRIVATE slosh_verify)
+target_compile_definitions(slosh PRIVATE SLOSH_VERSION="${PROJECT_VERSION}")
+
+enable_testing()
+include(GoogleTest)
+file(GLOB_RECURSE slosh_test_sources CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(slosh_tests ${slosh_test_sources})
+target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main)
+target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SLOSH_BINARY="$<TARGET_FILE:slosh>")
+add_dependencies(slosh_tests slosh)
+gtest_discover_tests(slosh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -1,0 +1,147 @@
+#include "fem/assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "fem/lagrange_triangle.hpp"
+#include "fem/quadrature.hpp"
+
+namespace slosh::fem {
+
+namespace {
+
+// Points of the collapsed rule: polynomial integrands need n = order + 2 (degree 2n - 2 >= the
+// degree 2 order + 1 of r-weighted products); the rational m^2 Psi v / r term needs more near
+// the axis, where 1/r varies on the element's own scale.
+constexpr int axis_points = 10;
+constexpr double near_axis_diameters = 4.0;
+
+const TriangleRule& cached_rule(int n, int apex) {
+    static std::map<std::pair<int, int>, TriangleRule> cache;
+    static const bool filled = [] {
+        for (int k = 1; k <= 16; ++k)
+            for (int a = 0; a < 3; ++a) cache[{k, a}] = collapsed_gauss(k, a);
+        return true;
+    }();
+    (void)filled;
+    return cache.at({n, apex});
+}
+
+} // namespace
+
+std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m) {
+    const auto en = V.element(e);
+    const auto& X = V.nodes();
+    const int p = V.order();
+    const bool curved = V.curved(e);
+    int apex = 0;
+    double rmin = X[en[0]][0];
+    for (int k = 1; k < 3; ++k)
+        if (X[en[k]][0] < rmin) rmin = X[en[k]][0], apex = k;
+    double diam = 0;
+    for (int k = 0; k < 3; ++k)
+        diam = std::max(diam, std::hypot(X[en[k]][0] - X[en[(k + 1) % 3]][0],
+                                         X[en[k]][1] - X[en[(k + 1) % 3]][1]));
+    int n = p + 2 + (curved ? 2 : 0);
+    if (m != 0) n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
+    const TriangleRule& rule = cached_rule(n, apex);
+
+    const LagrangeTriangle& fe = lagrange(p);
+    const LagrangeTriangle& geo = lagrange(curved ? p : 1);
+    const int nn = fe.size();
+    std::vector<ElementPoint> out(rule.w.size());
+    for (std::size_t q = 0; q < rule.w.size(); ++q) {
+        const ShapeValues s = fe.shape(rule.bary[q]);
+        const ShapeValues g = curved ? s : geo.shape(rule.bary[q]);
+        double r = 0, z = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0;
+        for (int a = 0; a < g.n; ++a) {
+            const auto& x = X[en[a]];
+            r += g.N[a] * x[0];
+            z += g.N[a] * x[1];
+            j11 += g.dxi[a] * x[0];
+            j12 += g.deta[a] * x[0];
+            j21 += g.dxi[a] * x[1];
+            j22 += g.deta[a] * x[1];
+        }
+        const double det = j11 * j22 - j12 * j21;
+        if (!(det > 0.0)) throw std::runtime_error("element " + std::to_string(e) + " is inverted");
+        ElementPoint& ep = out[q];
+        ep.r = r;
+        ep.z = z;
+        ep.weight = rule.w[q] * det;
+        ep.n = nn;
+        for (int a = 0; a < nn; ++a) {
+            ep.N[a] = s.N[a];
+            // grad N = J^{-T} (dN/dxi, dN/deta)
+            ep.dNr[a] = (j22 * s.dxi[a] - j21 * s.deta[a]) / det;
+            ep.dNz[a] = (-j12 * s.dxi[a] + j11 * s.deta[a]) / det;
+        }
+    }
+    return out;
+}
+
+SparseMatrix stiffness(const FunctionSpace& V, int m) {
+    if (m < 0) throw std::invalid_argument("azimuthal order m must be >= 0");
+    const double m2 = static_cast<double>(m) * m;
+    std::vector<Eigen::Triplet<double>> trip;
+    const int nn = V.nodes_per_element();
+    trip.reserve(V.element_count() * nn * nn);
+    for (std::size_t e = 0; e < V.element_count(); ++e) {
+        double Ke[max_nodes][max_nodes] = {};
+        for (const auto& ep : element_points(V, e, m)) {
+            const double wr = ep.weight * ep.r;
+            const double wm = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
+            for (int a = 0; a < nn; ++a)
+                for (int b = a; b < nn; ++b)
+                    Ke[a][b] += wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) +
+                                wm * ep.N[a] * ep.N[b];
+        }
+        const auto en = V.element(e);
+        for (int a = 0; a < nn; ++a)
+            for (int b = 0; b < nn; ++b)
+                trip.emplace_back(en[a], en[b], a <= b ? Ke[a][b] : Ke[b][a]);
+    }
+    SparseMatrix K(V.size(), V.size());
+    K.setFromTriplets(trip.begin(), trip.end());
+    return K;
+}
+
+SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {
+    // Along an edge, parameter s in [0, 1]; the edge geometry is the element's trace (curved
+    // wall edges along their isoparametric image). Straight edges: degree 2p + 1 integrands.
+    const int p = V.order();
+    const LineRule g = gauss_legendre(p + 4);
+    const int nn = p + 1;
+    std::vector<Eigen::Triplet<double>> trip;
+    const auto& X = V.nodes();
+    for (const auto& edge : V.boundary()) {
+        if (edge.tag != tag) continue;
+        double Me[max_order + 1][max_order + 1] = {};
+        for (std::size_t q = 0; q < g.x.size(); ++q) {
+            double N[max_order + 1], dN[max_order + 1];
+            lagrange_edge(p, g.x[q], N, dN);
+            double r = 0, dr = 0, dz = 0;
+            for (int a = 0; a < nn; ++a) {
+                r += N[a] * X[edge.dofs[a]][0];
+                dr += dN[a] * X[edge.dofs[a]][0];
+                dz += dN[a] * X[edge.dofs[a]][1];
+            }
+            const double w = g.w[q] * std::hypot(dr, dz) * r;
+            for (int a = 0; a < nn; ++a)
+                for (int b = 0; b < nn; ++b) Me[a][b] += w * N[a] * N[b];
+        }
+        for (int a = 0; a < nn; ++a)
+            for (int b = 0; b < nn; ++b) trip.emplace_back(edge.dofs[a], edge.dofs[b], Me[a][b]);
+    }
+    SparseMatrix M(V.size(), V.size());
+    M.setFromTriplets(trip.begin(), trip.end());
+    return M;
+}
+
+SparseMatrix surface_mass(const FunctionSpace& V) {
+    return boundary_mass(V, mesh::BoundaryTag::free_surface);
+}
+
+} // namespace slosh::fem

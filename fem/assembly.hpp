@@ -1,0 +1,33 @@
+#pragma once
+// The bilinear forms of the axisymmetric free-surface eigenproblem (physics.md section 2):
+//   stiffness:    k(Psi, v) = int ( Psi_r v_r + Psi_z v_z + m^2 Psi v / r^2 ) r dr dz
+//   surface_mass: s(Psi, v) = int_F Psi v r dr
+#include <Eigen/SparseCore>
+
+#include "fem/function_space.hpp"
+#include "fem/lagrange_triangle.hpp"
+
+namespace slosh::fem {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+/// Stiffness of azimuthal order m over all dofs (axis conditions are applied by the solver).
+SparseMatrix stiffness(const FunctionSpace& V, int m);
+
+/// Free-surface mass over all dofs (non-zero only on F).
+SparseMatrix surface_mass(const FunctionSpace& V);
+
+/// Boundary mass of a tag, int_tag Psi v r ds (used by patch tests and post-processing).
+SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag);
+
+/// Geometry of one element at a quadrature point.
+struct ElementPoint {
+    double r, z, weight;          // weight includes |J| (not r)
+    std::array<double, max_nodes> N, dNr, dNz;
+    int n;
+};
+
+/// Evaluates element e at the points of the rule chosen for order m (shared by post-processing).
+std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m);
+
+} // namespace slosh::fem

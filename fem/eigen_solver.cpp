@@ -1,0 +1,194 @@
+#include "fem/eigen_solver.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <Spectra/SymEigsSolver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace slosh::fem {
+
+std::string to_string(EigenStatus s) {
+    switch (s) {
+    case EigenStatus::converged: return "converged";
+    case EigenStatus::not_converged: return "not converged";
+    case EigenStatus::factorization_failed: return "factorization failed";
+    case EigenStatus::too_few_dofs: return "too few free-surface unknowns";
+    }
+    return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// y = B^T [A^-1]_FF B x on the free-surface unknowns, optionally with the constant projected out.
+class SurfaceOperator {
+public:
+    using Scalar = double;
+
+    SurfaceOperator(const Eigen::CholmodSupernodalLLT<SparseMatrix>& A,
+                    const Eigen::SimplicialLLT<SparseMatrix>& Sff, const std::vector<int>& surf,
+                    int n_free, const Eigen::VectorXd* deflate)
+        : m_A(A), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
+
+    Eigen::Index rows() const { return static_cast<Eigen::Index>(m_surf.size()); }
+    Eigen::Index cols() const { return rows(); }
+
+    // B y = P^T L y where Sff = P^T L L^T P.
+    Eigen::VectorXd apply_B(const Eigen::VectorXd& y) const {
+        Eigen::VectorXd ly = m_S.matrixL() * y;
+        return m_S.permutationPinv() * ly;
+    }
+    Eigen::VectorXd apply_Bt(const Eigen::VectorXd& x) const {
+        Eigen::VectorXd px = m_S.permutationP() * x;
+        return m_S.matrixU() * px;
+    }
+    // Full free-dof solution A^-1 pad(B y).
+    Eigen::VectorXd lift(const Eigen::VectorXd& y) const {
+        const Eigen::VectorXd by = apply_B(y);
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m_n);
+        for (std::size_t i = 0; i < m_surf.size(); ++i) rhs[m_surf[i]] = by[i];
+        return m_A.solve(rhs);
+    }
+    void perform_op(const double* x_in, double* y_out) const {
+        Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
+        if (m_deflate) y -= m_deflate->dot(y) * (*m_deflate);
+        const Eigen::VectorXd z = lift(y);
+        Eigen::VectorXd zf(rows());
+        for (std::size_t i = 0; i < m_surf.size(); ++i) zf[i] = z[m_surf[i]];
+        Eigen::VectorXd out = apply_Bt(zf);
+        if (m_deflate) out -= m_deflate->dot(out) * (*m_deflate);
+        Eigen::Map<Eigen::VectorXd>(y_out, rows()) = out;
+    }
+
+private:
+    const Eigen::CholmodSupernodalLLT<SparseMatrix>& m_A;
+    const Eigen::SimplicialLLT<SparseMatrix>& m_S;
+    const std::vector<int>& m_surf;
+    int m_n;
+    const Eigen::VectorXd* m_deflate;
+};
+
+} // namespace
+
+EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std::vector<int>& fixed,
+                         const std::vector<int>& surface, double length_scale, const EigenOptions& o) {
+    EigenResult res;
+    const int n = static_cast<int>(K.rows());
+    // Free dof numbering.
+    std::vector<int> free_of(n, 0);
+    for (int f : fixed) free_of[f] = -1;
+    int n_free = 0;
+    for (int i = 0; i < n; ++i)
+        if (free_of[i] == 0) free_of[i] = n_free++;
+        else free_of[i] = -1;
+    std::vector<int> full_of(n_free);
+    for (int i = 0; i < n; ++i)
+        if (free_of[i] >= 0) full_of[free_of[i]] = i;
+    std::vector<int> surf; // free-dof indices of surface dofs
+    for (int s : surface)
+        if (free_of[s] >= 0) surf.push_back(free_of[s]);
+    const int nf = static_cast<int>(surf.size());
+    const int nev = o.modes;
+    if (nev < 1 || nf < nev + 2 + (o.deflate_constant ? 1 : 0)) {
+        res.status = EigenStatus::too_few_dofs;
+        res.message = "the free surface has " + std::to_string(nf) + " unknowns, fewer than " +
+                      std::to_string(nev) + " modes need; refine the mesh";
+        return res;
+    }
+
+    // Restrictions to the free dofs.
+    auto restrict_free = [&](const SparseMatrix& M) {
+        std::vector<Eigen::Triplet<double>> t;
+        for (int k = 0; k < M.outerSize(); ++k)
+            for (SparseMatrix::InnerIterator it(M, k); it; ++it) {
+                const int i = free_of[it.row()], j = free_of[it.col()];
+                if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
+            }
+        SparseMatrix R(n_free, n_free);
+        R.setFromTriplets(t.begin(), t.end());
+        return R;
+    };
+    const SparseMatrix Kf = restrict_free(K), Sf = restrict_free(S);
+    const double sigma = o.relative_shift / length_scale;
+
+    const auto t0 = Clock::now();
+    SparseMatrix A = Kf - sigma * Sf;
+    Eigen::CholmodSupernodalLLT<SparseMatrix> chol;
+    chol.compute(A);
+    // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
+    SparseMatrix Sff(nf, nf);
+    {
+        std::vector<int> pos(n_free, -1);
+        for (int i = 0; i < nf; ++i) pos[surf[i]] = i;
+        std::vector<Eigen::Triplet<double>> t;
+        for (int k = 0; k < Sf.outerSize(); ++k)
+            for (SparseMatrix::InnerIterator it(Sf, k); it; ++it)
+                if (pos[it.row()] >= 0 && pos[it.col()] >= 0)
+                    t.emplace_back(pos[it.row()], pos[it.col()], it.value());
+        Sff.setFromTriplets(t.begin(), t.end());
+    }
+    Eigen::SimplicialLLT<SparseMatrix> sllt(Sff);
+    res.factor_seconds = seconds_since(t0);
+    if (chol.info() != Eigen::Success || sllt.info() != Eigen::Success) {
+        res.status = EigenStatus::factorization_failed;
+        res.message = chol.info() != Eigen::Success
+                          ? "Cholesky factorization of K - sigma S failed (matrix not positive definite)"
+                          : "Cholesky factorization of the free-surface mass failed";
+        return res;
+    }
+
+    const auto t1 = Clock::now();
+    Eigen::VectorXd constant;
+    if (o.deflate_constant) {
+        Eigen::VectorXd ones = Eigen::VectorXd::Ones(nf);
+        SurfaceOperator tmp(chol, sllt, surf, n_free, nullptr);
+        constant = tmp.apply_Bt(ones);
+        constant.normalize();
+    }
+    SurfaceOperator op(chol, sllt, surf, n_free, o.deflate_constant ? &constant : nullptr);
+    const int ncv = std::min(nf, std::max(2 * nev + 1, nev + 20));
+    Spectra::SymEigsSolver<SurfaceOperator> eigs(op, nev, ncv);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestAlge, o.max_iterations, o.tolerance,
+                 Spectra::SortRule::LargestAlge);
+    res.iterations = static_cast<int>(eigs.num_iterations());
+    res.operations = static_cast<int>(eigs.num_operations());
+    if (eigs.info() != Spectra::CompInfo::Successful) {
+        res.status = EigenStatus::not_converged;
+        res.message = "Lanczos iteration did not converge: " + std::to_string(eigs.num_iterations()) +
+                      " restarts, tolerance " + std::to_string(o.tolerance);
+        res.solve_seconds = seconds_since(t1);
+        return res;
+    }
+    const Eigen::VectorXd nu = eigs.eigenvalues();
+    const Eigen::MatrixXd Y = eigs.eigenvectors();
+    res.vectors.resize(n, nev);
+    for (int k = 0; k < nev; ++k) {
+        const double kappa = sigma + 1.0 / nu[k];
+        Eigen::VectorXd xf = op.lift(Y.col(k));
+        // Normalise s(x, x) = 1; sign: the largest surface value is positive (deterministic).
+        xf /= std::sqrt(xf.dot(Sf * xf));
+        int peak = surf[0];
+        for (int s : surf)
+            if (std::abs(xf[s]) > std::abs(xf[peak])) peak = s;
+        if (xf[peak] < 0) xf = -xf;
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+        for (int i = 0; i < n_free; ++i) x[full_of[i]] = xf[i];
+        res.kappa.push_back(kappa);
+        res.vectors.col(k) = x;
+        const Eigen::VectorXd kx = Kf * xf, sx = Sf * xf;
+        res.residuals.push_back((kx - kappa * sx).norm() / (kx.norm() + std::abs(kappa) * sx.norm()));
+    }
+    res.solve_seconds = seconds_since(t1);
+    res.status = EigenStatus::converged;
+    return res;
+}
+
+} // namespace slosh::fem

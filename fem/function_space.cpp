@@ -1,0 +1,135 @@
+#include "fem/function_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace slosh::fem {
+
+namespace {
+using Key = std::pair<int, int>;
+Key key(int a, int b) { return a < b ? Key{a, b} : Key{b, a}; }
+} // namespace
+
+FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
+    : m_order(order), m_nloc(node_count(order)), m_vertices(static_cast<int>(mesh.vertices.size())) {
+    const LagrangeTriangle& fe = lagrange(order);
+    const int p = order;
+    double rmax = 0, zmin = 1e300, zmax = -1e300;
+    for (const auto& v : mesh.vertices)
+        rmax = std::max(rmax, v[0]), zmin = std::min(zmin, v[1]), zmax = std::max(zmax, v[1]);
+    m_length = std::max(rmax, zmax - zmin);
+    const double straight = 1e-13 * m_length;
+
+    m_nodes = mesh.vertices;
+    // Edge interior nodes, numbered from the lower vertex index to the higher.
+    std::map<Key, int> edge_start;
+    auto edge_nodes = [&](int a, int b) {
+        auto [it, fresh] = edge_start.try_emplace(key(a, b), static_cast<int>(m_nodes.size()));
+        if (fresh) m_nodes.resize(m_nodes.size() + (p - 1));
+        return it->second;
+    };
+    std::map<Key, std::size_t> boundary_of;
+    for (std::size_t i = 0; i < mesh.boundary.size(); ++i) boundary_of[key(mesh.boundary[i].v0, mesh.boundary[i].v1)] = i;
+    auto is_curved = [&](const mesh::BoundaryEdge& b) {
+        const auto& a = mesh.vertices[b.v0];
+        const auto& c = mesh.vertices[b.v1];
+        return std::hypot(b.mid[0] - 0.5 * (a[0] + c[0]), b.mid[1] - 0.5 * (a[1] + c[1])) > straight;
+    };
+
+    const auto& lat = fe.lattice();
+    m_elements.resize(mesh.triangles.size() * m_nloc);
+    m_curved.assign(mesh.triangles.size(), false);
+    for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
+        const auto& t = mesh.triangles[e];
+        std::array<std::array<double, 2>, 3> X;
+        for (int k = 0; k < 3; ++k) X[k] = mesh.vertices[t[k]];
+        // Curved local edges (a -> b) with their curve oriented from a to b.
+        struct Bent {
+            int a, b;
+            const mesh::BoundaryEdge* edge;
+            bool forward;
+        };
+        std::vector<Bent> bent;
+        if (p > 1)
+            for (int k = 0; k < 3; ++k) {
+                const int a = k, b = (k + 1) % 3;
+                auto it = boundary_of.find(key(t[a], t[b]));
+                if (it == boundary_of.end()) continue;
+                const auto& be = mesh.boundary[it->second];
+                if (be.curve && is_curved(be)) bent.push_back({a, b, &be, be.v0 == t[a]});
+            }
+        m_curved[e] = !bent.empty();
+        auto map = [&](const std::array<double, 3>& l) {
+            std::array<double, 2> x{0, 0};
+            for (int k = 0; k < 3; ++k)
+                for (int d = 0; d < 2; ++d) x[d] += l[k] * X[k][d];
+            for (const auto& bnd : bent) {
+                const double w = l[bnd.a] + l[bnd.b];
+                if (w <= 0.0) continue;
+                const double s = l[bnd.b] / w;
+                const double su = bnd.forward ? s : 1.0 - s;
+                const mesh::Point c = bnd.edge->curve->point(bnd.edge->t0 + su * (bnd.edge->t1 - bnd.edge->t0));
+                const double cr[2] = {c.r, c.z};
+                for (int d = 0; d < 2; ++d) x[d] += w * (cr[d] - ((1 - s) * X[bnd.a][d] + s * X[bnd.b][d]));
+            }
+            return x;
+        };
+        for (int a = 0; a < m_nloc; ++a) {
+            const auto& id = lat[a];
+            int g;
+            int zeros = 0, at_vertex = -1;
+            for (int k = 0; k < 3; ++k) {
+                zeros += id[k] == 0;
+                if (id[k] == p) at_vertex = k;
+            }
+            if (at_vertex >= 0) {
+                g = t[at_vertex];
+            } else if (zeros == 1) {
+                // On local edge (ea -> eb); q = p * l_eb.
+                int ea = 0;
+                for (int k = 0; k < 3; ++k)
+                    if (id[k] == 0) ea = (k + 1) % 3;
+                const int eb = (ea + 1) % 3;
+                const int q = id[eb];
+                const int start = edge_nodes(t[ea], t[eb]);
+                const int pos = t[ea] < t[eb] ? q : p - q;
+                g = start + pos - 1;
+            } else {
+                g = static_cast<int>(m_nodes.size());
+                m_nodes.emplace_back();
+            }
+            m_elements[e * m_nloc + a] = g;
+            if (g >= m_vertices) {
+                const std::array<double, 3> l{id[0] / double(p), id[1] / double(p), id[2] / double(p)};
+                m_nodes[g] = map(l);
+            }
+        }
+    }
+
+    std::set<int> axis, surface;
+    for (const auto& b : mesh.boundary) {
+        SurfaceEdge se;
+        se.tag = b.tag;
+        se.dofs[0] = b.v0;
+        se.dofs[1] = b.v1;
+        if (p > 1) {
+            const int start = edge_start.at(key(b.v0, b.v1));
+            for (int q = 1; q < p; ++q) se.dofs[1 + q] = start + (b.v0 < b.v1 ? q : p - q) - 1;
+        }
+        for (int k = 0; k <= p; ++k) {
+            if (b.tag == mesh::BoundaryTag::axis) axis.insert(se.dofs[k]);
+            if (b.tag == mesh::BoundaryTag::free_surface) surface.insert(se.dofs[k]);
+        }
+        m_boundary.push_back(se);
+    }
+    // A vertex touching the axis alone (a cone apex) is on the axis too.
+    for (int i = 0; i < m_vertices; ++i)
+        if (m_nodes[i][0] == 0.0) axis.insert(i);
+    m_axis.assign(axis.begin(), axis.end());
+    m_surface.assign(surface.begin(), surface.end());
+}
+
+} // namespace slosh::fem

@@ -1,0 +1,54 @@
+#pragma once
+// Continuous Lagrange space of order p over a TriMesh: node positions, element nodes, and the
+// element geometry: affine, or isoparametric of order p where an edge follows a curved wall
+// (nodes placed by edge blending, Zlamal 1973, so that interior edges stay straight).
+#include <array>
+#include <span>
+#include <vector>
+
+#include "fem/lagrange_triangle.hpp"
+#include "mesh/tri_mesh.hpp"
+
+namespace slosh::fem {
+
+struct SurfaceEdge {
+    /// The p + 1 nodes: end v0, end v1, then the interior nodes from v0 to v1.
+    std::array<int, max_order + 1> dofs{};
+    mesh::BoundaryTag tag;
+};
+
+class FunctionSpace {
+public:
+    FunctionSpace(const mesh::TriMesh& mesh, int order);
+
+    int order() const { return m_order; }
+    int size() const { return static_cast<int>(m_nodes.size()); }
+    int nodes_per_element() const { return m_nloc; }
+    std::size_t element_count() const { return m_curved.size(); }
+    const std::vector<std::array<double, 2>>& nodes() const { return m_nodes; }
+    std::span<const int> element(std::size_t e) const {
+        return {m_elements.data() + e * m_nloc, static_cast<std::size_t>(m_nloc)};
+    }
+    /// Whether element e needs the isoparametric geometry map (a curved boundary edge).
+    bool curved(std::size_t e) const { return m_curved[e]; }
+    const std::vector<SurfaceEdge>& boundary() const { return m_boundary; }
+    /// Dofs on the axis r = 0, where Psi = 0 for m >= 1.
+    const std::vector<int>& axis_dofs() const { return m_axis; }
+    /// Dofs on the free surface F.
+    const std::vector<int>& surface_dofs() const { return m_surface; }
+    /// Tank size for relative tolerances.
+    double length_scale() const { return m_length; }
+    /// The mesh vertices are nodes 0 .. vertex_count - 1.
+    int vertex_count() const { return m_vertices; }
+
+private:
+    int m_order, m_nloc, m_vertices;
+    std::vector<std::array<double, 2>> m_nodes;
+    std::vector<int> m_elements;
+    std::vector<bool> m_curved;
+    std::vector<SurfaceEdge> m_boundary;
+    std::vector<int> m_axis, m_surface;
+    double m_length = 1;
+};
+
+} // namespace slosh::fem

@@ -1,0 +1,94 @@
+#include "fem/slosh_problem.hpp"
+
+#include <chrono>
+
+#include "mesh/mesher.hpp"
+
+namespace slosh::fem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+} // namespace
+
+SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings)
+    : m_tank(std::move(tank)), m_fill(fill_height), m_settings(std::move(settings)) {
+    if (m_settings.element_order < 1 || m_settings.element_order > max_order)
+        throw std::invalid_argument("element order must be 1.." + std::to_string(max_order));
+    if (m_settings.modes < 1) throw std::invalid_argument("number of modes must be at least 1");
+    for (int m : m_settings.orders)
+        if (m < 0) throw std::invalid_argument("azimuthal orders must be >= 0");
+    m_settings.mesh.element_order = m_settings.element_order;
+}
+
+void SloshProblem::setup() {
+    const auto t0 = Clock::now();
+    m_region = mesh::clip(m_tank, m_fill);
+    m_mesh = mesh::triangulate(m_region, m_settings.mesh);
+    m_timings.meshing = seconds_since(t0);
+    const auto t1 = Clock::now();
+    m_space = std::make_unique<FunctionSpace>(m_mesh, m_settings.element_order);
+    m_S = surface_mass(*m_space);
+    m_timings.assembly += seconds_since(t1);
+}
+
+const SparseMatrix& SloshProblem::stiffness_of(int m) {
+    auto it = m_K.find(m);
+    if (it != m_K.end()) return it->second;
+    const auto t0 = Clock::now();
+    auto& K = m_K[m] = stiffness(*m_space, m);
+    m_timings.assembly += seconds_since(t0);
+    return K;
+}
+
+void SloshProblem::solve() {
+    if (!m_space) setup();
+    m_modes.clear();
+    for (int m : m_settings.orders) {
+        const SparseMatrix& K = stiffness_of(m);
+        EigenOptions eo = m_settings.eigen;
+        eo.modes = m_settings.modes;
+        eo.deflate_constant = m == 0;
+        const std::vector<int> none;
+        const EigenResult r = lowest_modes(K, m_S, m == 0 ? none : m_space->axis_dofs(),
+                                           m_space->surface_dofs(), m_region.surface_radius(), eo);
+        m_timings.factorization += r.factor_seconds;
+        m_timings.eigensolution += r.solve_seconds;
+        if (r.status != EigenStatus::converged)
+            throw NumericalError("m=" + std::to_string(m) + ", fill " + std::to_string(m_fill) +
+                                 ": " + to_string(r.status) + ": " + r.message);
+        for (int k = 0; k < static_cast<int>(r.kappa.size()); ++k)
+            m_modes.push_back({m, k + 1, r.kappa[k], r.residuals[k], r.vectors.col(k)});
+    }
+}
+
+} // namespace slosh::fem
+
+namespace slosh::fem {
+
+ProblemSettings preset(const std::string& name) {
+    ProblemSettings s;
+    // Sizes relative to the free-surface radius. "fine" is what the verification tests use for
+    // 1e-8 relative accuracy of the first five modes of m = 0..3 in the flat-bottom cylinder.
+    if (name == "coarse") {
+        s.element_order = 2;
+        s.mesh.surface_size = 0.1;
+        s.mesh.global_size = 0.25;
+    } else if (name == "medium") {
+        s.element_order = 3;
+        s.mesh.surface_size = 0.06;
+        s.mesh.global_size = 0.2;
+    } else if (name == "fine") {
+        s.element_order = 4;
+        s.mesh.surface_size = 0.04;
+        s.mesh.global_size = 0.15;
+    } else {
+        throw std::invalid_argument("unknown preset '" + name + "' (coarse, medium, fine)");
+    }
+    s.mesh.element_order = s.element_order;
+    return s;
+}
+
+} // namespace slosh::fem

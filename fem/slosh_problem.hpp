@@ -1,0 +1,80 @@
+#pragma once
+// The free-surface slosh problem at one fill level, as a small program: setup (clip and mesh the
+// tank), assemble (stiffness of order m, surface mass), solve (lowest modes of each m).
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "fem/assembly.hpp"
+#include "fem/eigen_solver.hpp"
+#include "fem/function_space.hpp"
+#include "mesh/contour.hpp"
+#include "mesh/liquid_region.hpp"
+#include "mesh/size_field.hpp"
+
+namespace slosh::fem {
+
+/// An eigen-solution that did not succeed (reported, never silent).
+class NumericalError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ProblemSettings {
+    int element_order = 2;
+    mesh::MeshOptions mesh;
+    std::vector<int> orders = {1};
+    int modes = 5;
+    EigenOptions eigen;
+};
+
+struct Mode {
+    int m, n;
+    double kappa;    // 1 / length
+    double residual; // relative residual of K x = kappa S x
+    Eigen::VectorXd psi;
+};
+
+struct Timings {
+    double meshing = 0, assembly = 0, factorization = 0, eigensolution = 0;
+};
+
+class SloshProblem {
+public:
+    SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings);
+
+    void setup();
+    void solve();
+
+    const mesh::LiquidRegion& region() const { return m_region; }
+    const mesh::TriMesh& triangulation() const { return m_mesh; }
+    const FunctionSpace& space() const { return *m_space; }
+    const std::vector<Mode>& modes() const { return m_modes; }
+    const Timings& timings() const { return m_timings; }
+    const ProblemSettings& settings() const { return m_settings; }
+    /// Stiffness of order m (assembled on demand, cached).
+    const SparseMatrix& stiffness_of(int m);
+    const SparseMatrix& surface_mass_matrix() const { return m_S; }
+
+private:
+    mesh::BoundaryLoop m_tank;
+    double m_fill;
+    ProblemSettings m_settings;
+    mesh::LiquidRegion m_region;
+    mesh::TriMesh m_mesh;
+    std::unique_ptr<FunctionSpace> m_space;
+    SparseMatrix m_S;
+    std::map<int, SparseMatrix> m_K;
+    std::vector<Mode> m_modes;
+    Timings m_timings;
+};
+
+} // namespace slosh::fem
+
+namespace slosh::fem {
+
+/// Named discretisation presets ("coarse", "medium", "fine"); throws std::invalid_argument.
+ProblemSettings preset(const std::string& name);
+
+} // namespace slosh::fem

@@ -1,0 +1,158 @@
+#include "mesh/contour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace slosh::mesh {
+
+namespace {
+// Relative to the tank size: two ends closer than this are the same point, a radius below
+// -this is negative (roundoff in user data such as 1e-15 is accepted).
+constexpr double relative_geometry_tolerance = 1e-9;
+
+std::string fmt_point(Point p) {
+    std::ostringstream os;
+    os.precision(10);
+    os << "(r=" << p.r << ", z=" << p.z << ")";
+    return os.str();
+}
+
+double cross(Point a, Point b) { return a.r * b.z - a.z * b.r; }
+
+// Proper or touching intersection of segments p0p1 and q0q1.
+bool segments_intersect(Point p0, Point p1, Point q0, Point q1, double eps) {
+    auto orient = [](Point a, Point b, Point c) { return cross(b - a, c - a); };
+    const double d1 = orient(q0, q1, p0), d2 = orient(q0, q1, p1);
+    const double d3 = orient(p0, p1, q0), d4 = orient(p0, p1, q1);
+    const double s = eps * eps;
+    if (((d1 > s && d2 < -s) || (d1 < -s && d2 > s)) && ((d3 > s && d4 < -s) || (d3 < -s && d4 > s)))
+        return true;
+    return false;
+}
+} // namespace
+
+std::vector<Point> sample(const Curve& c, int pieces) {
+    std::vector<Point> p(static_cast<std::size_t>(pieces) + 1);
+    for (int k = 0; k <= pieces; ++k) p[k] = c.point(static_cast<double>(k) / pieces);
+    return p;
+}
+
+void Contour::add(CurvePtr segment, std::string label) {
+    m_segments.push_back(std::move(segment));
+    m_labels.push_back(std::move(label));
+}
+
+std::string Contour::name(std::size_t i) const {
+    std::string s = "segment " + std::to_string(i + 1) + " (" + m_segments[i]->kind();
+    if (!m_labels[i].empty()) s += ", " + m_labels[i];
+    return s + ")";
+}
+
+BoundaryLoop Contour::close() const {
+    if (m_segments.empty()) throw ContourError("contour has no segments");
+
+    // Scale and point checks on a fine polyline of every segment.
+    std::vector<std::vector<Point>> polylines;
+    double extent = 0.0;
+    for (std::size_t i = 0; i < m_segments.size(); ++i) {
+        auto p = sample(*m_segments[i], std::max(16, m_segments[i]->sampling_hint()));
+        for (const Point& q : p) {
+            if (!std::isfinite(q.r) || !std::isfinite(q.z))
+                throw ContourError(name(i) + ": non-finite coordinate");
+            extent = std::max({extent, std::abs(q.r), std::abs(q.z)});
+        }
+        polylines.push_back(std::move(p));
+    }
+    double zmin = 1e300, zmax = -1e300;
+    for (const auto& p : polylines)
+        for (const Point& q : p) zmin = std::min(zmin, q.z), zmax = std::max(zmax, q.z);
+    double rmax = 0.0;
+    for (const auto& p : polylines)
+        for (const Point& q : p) rmax = std::max(rmax, q.r);
+    const double L = std::max({rmax, zmax - zmin, extent * 1e-6});
+    if (!(L > 0.0)) throw ContourError("contour has zero extent");
+    const double tol = relative_geometry_tolerance * L;
+
+    for (std::size_t i = 0; i < m_segments.size(); ++i) {
+        for (const Point& q : polylines[i])
+            if (q.r < -tol)
+                throw ContourError(name(i) + ": negative radius at " + fmt_point(q));
+        if (m_segments[i]->length() <= tol) throw ContourError(name(i) + ": zero length");
+        if (i + 1 < m_segments.size()) {
+            const Point e = m_segments[i]->end(), s = m_segments[i + 1]->start();
+            if (distance(e, s) > tol)
+                throw ContourError("gap between " + name(i) + " ending at " + fmt_point(e) +
+                                   " and " + name(i + 1) + " starting at " + fmt_point(s));
+        }
+    }
+
+    // Close the chain into a loop.
+    BoundaryLoop loop;
+    const Point first = m_segments.front()->start(), last = m_segments.back()->end();
+    const bool closed = distance(first, last) <= tol;
+    std::vector<std::string> loop_names;
+    auto push = [&](CurvePtr c, BoundaryTag t, std::string n) {
+        loop.curves.push_back({std::move(c), t});
+        loop_names.push_back(std::move(n));
+    };
+    if (closed) {
+        if (m_segments.size() < 2 && m_segments.front()->kind() == "line")
+            throw ContourError("closed contour needs more than one straight segment");
+        for (std::size_t i = 0; i < m_segments.size(); ++i)
+            push(m_segments[i], BoundaryTag::wall, name(i));
+    } else {
+        const Point a0{0.0, first.z}, a1{0.0, last.z};
+        if (first.r > tol) push(std::make_shared<LineSegment>(a0, first), BoundaryTag::wall, "bottom lid");
+        for (std::size_t i = 0; i < m_segments.size(); ++i)
+            push(m_segments[i], BoundaryTag::wall, name(i));
+        if (last.r > tol) push(std::make_shared<LineSegment>(last, a1), BoundaryTag::wall, "top lid");
+        if (std::abs(last.z - first.z) <= tol)
+            throw ContourError("open contour starts and ends at the same height z=" +
+                               std::to_string(first.z) + ": it encloses nothing on the axis");
+        push(std::make_shared<LineSegment>(a1, a0), BoundaryTag::axis, "axis");
+    }
+
+    // Self-crossing: no two non-adjacent polyline edges of the loop may intersect.
+    struct Edge {
+        Point a, b;
+        std::size_t curve;
+    };
+    std::vector<Edge> edges;
+    for (std::size_t i = 0; i < loop.curves.size(); ++i) {
+        const auto p = sample(*loop.curves[i].curve, std::max(16, loop.curves[i].curve->sampling_hint()));
+        for (std::size_t k = 0; k + 1 < p.size(); ++k) edges.push_back({p[k], p[k + 1], i});
+    }
+    const std::size_t ne = edges.size();
+    for (std::size_t i = 0; i < ne; ++i) {
+        const double ri0 = std::min(edges[i].a.r, edges[i].b.r), ri1 = std::max(edges[i].a.r, edges[i].b.r);
+        const double zi0 = std::min(edges[i].a.z, edges[i].b.z), zi1 = std::max(edges[i].a.z, edges[i].b.z);
+        for (std::size_t j = i + 2; j < ne; ++j) {
+            if (i == 0 && j == ne - 1) continue;
+            const auto& e = edges[j];
+            if (std::max(e.a.r, e.b.r) < ri0 || std::min(e.a.r, e.b.r) > ri1 ||
+                std::max(e.a.z, e.b.z) < zi0 || std::min(e.a.z, e.b.z) > zi1)
+                continue;
+            if (segments_intersect(edges[i].a, edges[i].b, e.a, e.b, tol))
+                throw ContourError("contour crosses itself: " + loop_names[edges[i].curve] +
+                                   " and " + loop_names[e.curve] + " intersect near " +
+                                   fmt_point(0.5 * (e.a + e.b)));
+        }
+    }
+
+    // Orientation: the interior must lie to the left (signed area > 0).
+    double area2 = 0.0;
+    for (const auto& e : edges) area2 += cross(e.a, e.b);
+    if (std::abs(area2) <= tol * L) throw ContourError("contour encloses no area");
+    if (area2 < 0.0) {
+        std::reverse(loop.curves.begin(), loop.curves.end());
+        for (auto& c : loop.curves) c.curve = std::make_shared<ReversedCurve>(c.curve);
+    }
+    loop.z_min = zmin;
+    loop.z_max = zmax;
+    loop.r_max = rmax;
+    loop.length_scale = L;
+    return loop;
+}
+
+} // namespace slosh::mesh

@@ -1,0 +1,210 @@
+#include "mesh/mesher.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace slosh::mesh {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+using CPoint = CDT::Point;
+
+// CGAL's size criteria with the uniform bound replaced by the local size field: a triangle is
+// imperatively bad when its longest edge exceeds the size at its centroid.
+class LocalSizeCriteria : public virtual CGAL::Delaunay_mesh_criteria_2<CDT>,
+                          public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
+    using Shape = CGAL::Delaunay_mesh_criteria_2<CDT>;
+    using Sized = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+
+public:
+    using Quality = Sized::Quality;
+
+    LocalSizeCriteria(double shape_bound, const SizeField& size)
+        : Shape(shape_bound), Sized(shape_bound, 0.0), m_size(&size) {}
+
+    class Is_bad : public Sized::Is_bad {
+    public:
+        Is_bad(double shape_bound, const SizeField* size, const Kernel& kernel)
+            : Sized::Is_bad(shape_bound, 0.0, kernel), m_size(size) {}
+
+        CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+            return Sized::Is_bad::operator()(q);
+        }
+
+        CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& fh, Quality& q) const {
+            const CPoint& pa = fh->vertex(0)->point();
+            const CPoint& pb = fh->vertex(1)->point();
+            const CPoint& pc = fh->vertex(2)->point();
+            const double a = CGAL::squared_distance(pb, pc), b = CGAL::squared_distance(pc, pa),
+                         c = CGAL::squared_distance(pa, pb);
+            const double longest = std::max({a, b, c});
+            const double second = a + b + c - longest - std::min({a, b, c});
+            const Point centroid{(pa.x() + pb.x() + pc.x()) / 3.0, (pa.y() + pb.y() + pc.y()) / 3.0};
+            const double h = (*m_size)(centroid);
+            q.second = longest / (h * h);
+            if (q.size() > 1.0) {
+                q.first = 1.0;
+                return CGAL::Mesh_2::IMPERATIVELY_BAD;
+            }
+            const double area2 = 2.0 * CGAL::area(pa, pb, pc);
+            q.first = area2 * area2 / (longest * second);
+            return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+        }
+
+    private:
+        const SizeField* m_size;
+    };
+
+    Is_bad is_bad_object() const { return Is_bad(this->bound(), m_size, this->traits); }
+
+private:
+    const SizeField* m_size;
+};
+
+// Parameters along a piece at which to place boundary vertices, spaced by the size field.
+std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
+    std::vector<double> t = {0.0};
+    double s = 0.0;
+    constexpr int max_stations = 1000000;
+    auto step = [&](double at) {
+        const double tt = std::min(1.0, at);
+        return size(c.point(tt)) / std::max(norm(c.derivative(tt)), 1e-300);
+    };
+    while (static_cast<int>(t.size()) < max_stations) {
+        const double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
+        if (s + dt >= 1.0) break;
+        s += dt;
+        t.push_back(s);
+    }
+    // Merge a short last gap into its neighbour, then end at 1.
+    if (t.size() > 1 && 1.0 - t.back() < 0.5 * (t.back() - t[t.size() - 2])) t.pop_back();
+    t.push_back(1.0);
+    return t;
+}
+
+struct Chord {
+    Point a, b;
+    CurvePtr curve;
+    double ta, tb;
+    BoundaryTag tag;
+};
+
+double projection(Point p, const Chord& c) {
+    const Point d = c.b - c.a;
+    return ((p.r - c.a.r) * d.r + (p.z - c.a.z) * d.z) / (d.r * d.r + d.z * d.z);
+}
+
+} // namespace
+
+TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
+    const SizeField size(region, options);
+    CDT cdt;
+    std::vector<Chord> chords;
+    for (const auto& loop : region.loops) {
+        std::vector<std::pair<Point, std::pair<std::size_t, double>>> pts; // point, (piece, t)
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+            const auto t = boundary_stations(*loop[i].curve, size);
+            for (std::size_t k = 0; k + 1 < t.size(); ++k)
+                pts.push_back({loop[i].curve->point(t[k]), {i, t[k]}});
+        }
+        std::vector<CDT::Vertex_handle> vh;
+        for (const auto& p : pts) vh.push_back(cdt.insert(CPoint(p.first.r, p.first.z)));
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            const std::size_t kn = (k + 1) % pts.size();
+            const std::size_t piece = pts[k].second.first;
+            // The chord ends at the next station, which is t = 1 of this piece when the next
+            // station starts the following piece.
+            const double tb = pts[kn].second.first == piece ? pts[kn].second.second : 1.0;
+            cdt.insert_constraint(vh[k], vh[kn]);
+            chords.push_back({pts[k].first, pts[kn].first, loop[piece].curve, pts[k].second.second,
+                              tb, loop[piece].tag});
+        }
+    }
+
+    CGAL::refine_Delaunay_mesh_2(cdt, LocalSizeCriteria(options.shape_bound, size));
+
+    TriMesh mesh;
+    mesh.fill_height = region.fill_height;
+    mesh.surface_radius = region.surface_radius();
+    std::map<CDT::Vertex_handle, int> index;
+    auto id = [&](CDT::Vertex_handle v) {
+        auto [it, fresh] = index.try_emplace(v, static_cast<int>(mesh.vertices.size()));
+        if (fresh) mesh.vertices.push_back({v->point().x(), v->point().y()});
+        return it->second;
+    };
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        if (!f->is_in_domain()) continue;
+        mesh.triangles.push_back({id(f->vertex(0)), id(f->vertex(1)), id(f->vertex(2))});
+    }
+    if (mesh.triangles.empty()) throw MeshError("meshing produced no triangles");
+
+    // Boundary edges: find the original chord each constrained edge lies on; its parameters give
+    // the true-curve positions of the edge's ends and of its mid-point.
+    const double L = region.length_scale;
+    std::vector<std::pair<bool, Point>> snapped(mesh.vertices.size(), {false, {}});
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        if (!f->is_in_domain()) continue;
+        for (int i = 0; i < 3; ++i) {
+            if (!cdt.is_constrained(CDT::Edge(f, i))) continue;
+            const int v0 = index.at(f->vertex(CDT::ccw(i))), v1 = index.at(f->vertex(CDT::cw(i)));
+            const Point p0{mesh.vertices[v0][0], mesh.vertices[v0][1]};
+            const Point p1{mesh.vertices[v1][0], mesh.vertices[v1][1]};
+            const Point m = 0.5 * (p0 + p1);
+            const Chord* owner = nullptr;
+            double best = 1e300;
+            for (const auto& c : chords) {
+                const double s = projection(m, c);
+                if (s < -1e-9 || s > 1.0 + 1e-9) continue;
+                const double d = distance(m, c.a + s * (c.b - c.a));
+                if (d < best) best = d, owner = &c;
+            }
+            if (owner == nullptr || best > 1e-8 * L)
+                throw MeshError("boundary edge not on any input segment (internal meshing error)");
+            const double s0 = projection(p0, *owner), s1 = projection(p1, *owner);
+            const double t0 = owner->ta + s0 * (owner->tb - owner->ta);
+            const double t1 = owner->ta + s1 * (owner->tb - owner->ta);
+            const Point mid = owner->curve->point(0.5 * (t0 + t1));
+            mesh.boundary.push_back({v0, v1, owner->tag, {mid.r, mid.z}, owner->curve, t0, t1});
+            for (auto [v, t] : {std::pair{v0, t0}, std::pair{v1, t1}})
+                if (!snapped[v].first) snapped[v] = {true, owner->curve->point(t)};
+        }
+    }
+    for (std::size_t v = 0; v < snapped.size(); ++v)
+        if (snapped[v].first) {
+            // The axis is exactly r = 0 and the free surface exactly z = h.
+            mesh.vertices[v] = {snapped[v].second.r, snapped[v].second.z};
+        }
+    for (const auto& e : mesh.boundary) {
+        if (e.tag == BoundaryTag::axis) mesh.vertices[e.v0][0] = mesh.vertices[e.v1][0] = 0.0;
+        if (e.tag == BoundaryTag::free_surface)
+            mesh.vertices[e.v0][1] = mesh.vertices[e.v1][1] = region.fill_height;
+    }
+    for (auto& e : mesh.boundary) {
+        if (e.tag == BoundaryTag::axis) e.mid[0] = 0.0;
+        if (e.tag == BoundaryTag::free_surface) e.mid[1] = region.fill_height;
+    }
+    for (const auto& t : mesh.triangles) {
+        const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+        const double area2 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        if (!(area2 > 0.0))
+            throw MeshError("inverted element near (r=" + std::to_string(a[0]) + ", z=" +
+                            std::to_string(a[1]) + ") after placing vertices on the wall; "
+                            "use a smaller mesh size");
+    }
+    return mesh;
+}
+
+} // namespace slosh::mesh

@@ -1,0 +1,61 @@
+#include "mesh/size_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slosh::mesh {
+
+SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
+    const double a = g.surface_radius();
+    m_h = g.fill_height;
+    m_global = o.global_size * a;
+    m_surface = o.surface_size * a;
+    m_grading = o.grading;
+    m_min = o.min_size * a;
+    m_reach = a;
+    // Contact lines: the free surface's end points that touch a wall (not the axis). Near a corner
+    // of interior angle alpha between a Neumann wall and the free surface the potential behaves
+    // like rho^(pi/alpha); degree-p elements keep their eigenvalue rate 2p when the mesh is graded
+    // as size ~ rho^(1 - mu) with mu = min(1, (pi/alpha)/p) (Babuska-Kellogg-Pitkaranta grading).
+    for (const auto& loop : g.loops) {
+        const std::size_t n = loop.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (loop[i].tag != BoundaryTag::free_surface) continue;
+            const auto& before = loop[(i + n - 1) % n];
+            const auto& after = loop[(i + 1) % n];
+            // At the start of F (outer end): the wall arrives; at its end (inner end): the wall leaves.
+            for (int end = 0; end < 2; ++end) {
+                const auto& wall = end == 0 ? before : after;
+                if (wall.tag != BoundaryTag::wall) continue;
+                const Point p = end == 0 ? loop[i].curve->start() : loop[i].curve->end();
+                const Point fs_dir = end == 0 ? loop[i].curve->derivative(0.0)
+                                              : -1.0 * loop[i].curve->derivative(1.0);
+                const Point w_dir = end == 0 ? -1.0 * wall.curve->derivative(1.0)
+                                             : wall.curve->derivative(0.0);
+                const double cosang = (fs_dir.r * w_dir.r + fs_dir.z * w_dir.z) / (norm(fs_dir) * norm(w_dir));
+                const double alpha = std::acos(std::clamp(cosang, -1.0, 1.0));
+                // An integer exponent (alpha = 90 degrees: pi/alpha = 2) is a smooth corner.
+                const double lambda = pi / alpha;
+                constexpr double integer_exponent = 1e-6;
+                const double mu = std::abs(lambda - std::round(lambda)) < integer_exponent
+                                      ? 1.0
+                                      : std::min(1.0, lambda / std::max(1, o.element_order));
+                m_contacts.push_back({p, alpha, 1.0 - mu});
+            }
+        }
+    }
+}
+
+double SizeField::operator()(Point p) const {
+    const double depth = std::max(0.0, m_h - p.z);
+    double s = std::min(m_global, m_surface * (1.0 + m_grading * depth / m_reach));
+    for (const auto& c : m_contacts) {
+        if (c.exponent <= 1e-12) continue;
+        const double rho = distance(p, c.p);
+        if (rho >= m_reach) continue;
+        s = std::min(s, std::max(m_min, m_surface * std::pow(rho / m_reach, c.exponent)));
+    }
+    return s;
+}
+
+} // namespace slosh::mesh

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages slosh builds against, when any is missing.
+# Idempotent: a machine that already has them is left untouched.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libeigen3-dev libsuitesparse-dev libcgal-dev libspectra-dev
+  libgtest-dev libbenchmark-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,80 @@
+// slosh bench: accuracy and cost of the flat-bottom cylinder over element orders and mesh sizes.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "fem/slosh_problem.hpp"
+#include "verify/bessel.hpp"
+#include "verify/commands.hpp"
+#include "verify/units.hpp"
+
+namespace slosh::verify {
+
+namespace {
+double peak_memory_mib() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+mesh::BoundaryLoop cylinder(double radius, double height) {
+    mesh::Contour c;
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{0, 0}, mesh::Point{radius, 0}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, 0}, mesh::Point{radius, height}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, height}, mesh::Point{0, height}));
+    return c.close();
+}
+} // namespace
+
+int run_bench(const BenchOptions& o, std::ostream& out) {
+    if (!(o.depth_ratio > 0.0)) throw InputError("--depth must be positive");
+    if (o.modes < 1 || o.m < 0 || o.repeats < 1) throw InputError("--modes, --m, --repeats out of range");
+    constexpr double radius = 1.0;
+    const double depth = o.depth_ratio * radius;
+    const auto loop = cylinder(radius, 2.0 * depth);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "slosh bench: flat-bottom cylinder R = %g m, h/R = %g, m = %d, first %d modes, "
+                  "best of %d runs, one thread\n",
+                  radius, o.depth_ratio, o.m, o.modes, o.repeats);
+    out << line;
+    out << "   P  size [a]  triangles  unknowns  mesh [s]  assembly [s]  factor [s]  eigen [s]  total [s]"
+           "  peak mem [MiB]  max rel error [-]\n";
+    for (int p : o.element_orders)
+        for (double hs : o.sizes) {
+            fem::ProblemSettings s;
+            s.element_order = p;
+            s.mesh.surface_size = hs;
+            s.mesh.global_size = 2.5 * hs;
+            s.orders = {o.m};
+            s.modes = o.modes;
+            fem::Timings best{1e300, 1e300, 1e300, 1e300};
+            double best_total = 1e300, err = 0;
+            std::size_t tris = 0;
+            int dofs = 0;
+            for (int k = 0; k < o.repeats; ++k) {
+                fem::SloshProblem problem(loop, depth, s);
+                problem.setup();
+                problem.solve();
+                const auto& t = problem.timings();
+                const double total = t.meshing + t.assembly + t.factorization + t.eigensolution;
+                if (total < best_total) best_total = total, best = t;
+                tris = problem.triangulation().triangles.size();
+                dofs = problem.space().size();
+                err = 0;
+                for (const auto& md : problem.modes())
+                    err = std::max(err, std::abs(md.kappa / cylinder_kappa(md.m, md.n, radius, depth) - 1.0));
+            }
+            std::snprintf(line, sizeof line,
+                          "%4d %9.4f %10zu %9d %9.4f %13.4f %11.4f %10.4f %10.4f %15.1f %18.3e\n", p, hs, tris,
+                          dofs, best.meshing, best.assembly, best.factorization, best.eigensolution, best_total,
+                          peak_memory_mib(), err);
+            out << line << std::flush;
+        }
+    return 0;
+}
+
+} // namespace slosh::verify

@@ -1,0 +1,36 @@
+#pragma once
+// The slosh subcommands, callable in-process; each returns the process exit status and throws
+// InputError / ContourError / MeshError / NumericalError for the caller to report in one line.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace slosh::verify {
+
+struct ModesOptions {
+    std::string case_path, contour_path;
+    std::vector<std::string> fills; // each with its unit, e.g. "1.2 m"
+    std::vector<int> orders = {1};
+    int modes = 5;
+    std::string preset = "medium";
+    int element_order = 0;  // 0: from the preset
+    double mesh_size = 0;   // relative surface size; 0: from the preset
+    std::string acceleration; // overrides the case
+    std::string format = "table";
+    std::string output, vtu, msh;
+};
+
+int run_modes(const ModesOptions& o, std::ostream& out);
+
+struct BenchOptions {
+    double depth_ratio = 1.0; // h / R of the cylinder
+    int m = 1;
+    int modes = 10;
+    std::vector<int> element_orders = {2, 3, 4};
+    std::vector<double> sizes = {0.2, 0.1, 0.05};
+    int repeats = 3;
+};
+
+int run_bench(const BenchOptions& o, std::ostream& out);
+
+} // namespace slosh::verify

@@ -1,0 +1,67 @@
+// slosh: finite-element verification of propellant slosh in axisymmetric tanks.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "fem/slosh_problem.hpp"
+#include "mesh/mesher.hpp"
+#include "verify/commands.hpp"
+#include "verify/units.hpp"
+
+int main(int argc, char** argv) {
+    using namespace slosh;
+    CLI::App app{"slosh: potential-flow slosh modes and mechanical analogs of axisymmetric tanks"};
+    app.set_version_flag("--version", std::string("slosh ") + SLOSH_VERSION);
+    app.require_subcommand(1);
+
+    verify::ModesOptions mo;
+    auto* modes = app.add_subcommand("modes", "slosh frequencies and mode shapes at fill levels");
+    modes->add_option("--case", mo.case_path, "tank case file (TOML)");
+    modes->add_option("--contour", mo.contour_path, "plain contour file ('unit <u>' then 'r z' rows)");
+    modes->add_option("--fill", mo.fills, "fill height with unit, e.g. \"1.2 m\" (repeatable)");
+    modes->add_option("--orders", mo.orders, "azimuthal orders m, e.g. 0,1,2")->delimiter(',');
+    modes->add_option("--modes", mo.modes, "modes per order");
+    modes->add_option("--preset", mo.preset, "discretisation: coarse, medium, fine");
+    modes->add_option("--element-order", mo.element_order, "Lagrange element order 1..4 (overrides preset)");
+    modes->add_option("--mesh-size", mo.mesh_size, "element size at the free surface, relative to its radius");
+    modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
+    modes->add_option("--format", mo.format, "table or json");
+    modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
+    modes->add_option("--vtu", mo.vtu, "write mesh and mode shapes (VTK .vtu)");
+    modes->add_option("--msh", mo.msh, "write the mesh (Gmsh 2.2 .msh)");
+
+    verify::BenchOptions bo;
+    auto* bench = app.add_subcommand("bench", "cost and accuracy on the flat-bottom cylinder");
+    bench->add_option("--depth", bo.depth_ratio, "h/R");
+    bench->add_option("--m", bo.m, "azimuthal order");
+    bench->add_option("--modes", bo.modes, "number of modes");
+    bench->add_option("--element-orders", bo.element_orders, "element orders")->delimiter(',');
+    bench->add_option("--sizes", bo.sizes, "relative surface element sizes")->delimiter(',');
+    bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (*modes) return verify::run_modes(mo, std::cout);
+        if (*bench) return verify::run_bench(bo, std::cout);
+    } catch (const verify::InputError& e) {
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return 2;
+    } catch (const mesh::ContourError& e) {
+        std::cerr << "slosh: error: contour: " << e.what() << "\n";
+        return 2;
+    } catch (const mesh::MeshError& e) {
+        std::cerr << "slosh: error: mesh: " << e.what() << "\n";
+        return 3;
+    } catch (const fem::NumericalError& e) {
+        std::cerr << "slosh: error: numerical failure: " << e.what() << "\n";
+        return 4;
+    } catch (const std::exception& e) {
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

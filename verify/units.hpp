@@ -1,0 +1,26 @@
+#pragma once
+// Quantities with units on input ("1.5 m", "39.37 in", "9.80665 m/s^2"); SI internally.
+#include <stdexcept>
+#include <string>
+
+namespace slosh::verify {
+
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Metres per unit of length ("m", "cm", "mm", "in", "ft"); throws InputError naming `field`.
+double length_unit(const std::string& unit, const std::string& field);
+
+/// Parses "<number> <unit>" (space optional). `field` names the input in error messages.
+double parse_length(const std::string& text, const std::string& field);
+double parse_acceleration(const std::string& text, const std::string& field); // m/s^2
+double parse_density(const std::string& text, const std::string& field);      // kg/m^3
+
+/// Parses a finite number; throws InputError naming `field`.
+double parse_number(const std::string& text, const std::string& field);
+
+inline constexpr double standard_gravity = 9.80665; // m/s^2, = 32.174 ft/s^2 (NSTS 08209 g0)
+
+} // namespace slosh::verify
