@@ -1,6 +1,7 @@
 #include "fem/slosh_problem.hpp"
 
 #include <chrono>
+#include <sstream>
 
 #include "mesh/mesher.hpp"
 
@@ -43,6 +44,13 @@ const SparseMatrix& SloshProblem::stiffness_of(int m) {
     return K;
 }
 
+std::string SloshProblem::fill_text() const {
+    std::ostringstream os;
+    os.precision(10);
+    os << m_fill << " m";
+    return os.str();
+}
+
 void SloshProblem::solve() {
     if (!m_space) setup();
     m_modes.clear();
@@ -57,8 +65,8 @@ void SloshProblem::solve() {
         m_timings.factorization += r.factor_seconds;
         m_timings.eigensolution += r.solve_seconds;
         if (r.status != EigenStatus::converged)
-            throw NumericalError("m=" + std::to_string(m) + ", fill " + std::to_string(m_fill) +
-                                 ": " + to_string(r.status) + ": " + r.message);
+            throw NumericalError("m=" + std::to_string(m) + ", fill " + fill_text() + ": " +
+                                 to_string(r.status) + ": " + r.message);
         for (int k = 0; k < static_cast<int>(r.kappa.size()); ++k)
             m_modes.push_back({m, k + 1, r.kappa[k], r.residuals[k], r.vectors.col(k)});
     }

@@ -58,6 +58,7 @@ public:
     const SparseMatrix& surface_mass_matrix() const { return m_S; }
 
 private:
+    std::string fill_text() const;
     mesh::BoundaryLoop m_tank;
     double m_fill;
     ProblemSettings m_settings;

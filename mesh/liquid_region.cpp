@@ -10,10 +10,11 @@ namespace slosh::mesh {
 
 namespace {
 
+// Heights in messages: the geometry is in metres (SI) inside the tool.
 std::string num(double v) {
     std::ostringstream os;
     os.precision(10);
-    os << v;
+    os << v << " m";
     return os.str();
 }
 

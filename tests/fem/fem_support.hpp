@@ -1,0 +1,50 @@
+#pragma once
+#include <functional>
+
+#include "../support.hpp"
+#include "fem/assembly.hpp"
+#include "fem/function_space.hpp"
+#include "fem/quadrature.hpp"
+#include "mesh/mesher.hpp"
+
+namespace slosh::test {
+
+inline mesh::TriMesh mesh_of(const mesh::BoundaryLoop& loop, double fill, double size, double grading = 0.0) {
+    mesh::MeshOptions o;
+    o.surface_size = size;
+    o.global_size = grading == 0.0 ? size : 4 * size;
+    o.grading = grading;
+    return mesh::triangulate(mesh::clip(loop, fill), o);
+}
+
+/// Nodal interpolant of f.
+inline Eigen::VectorXd interpolate(const fem::FunctionSpace& V, const std::function<double(double, double)>& f) {
+    Eigen::VectorXd u(V.size());
+    for (int i = 0; i < V.size(); ++i) u[i] = f(V.nodes()[i][0], V.nodes()[i][1]);
+    return u;
+}
+
+/// b_i = int_boundary (grad u . n) N_i r ds, on the (straight) boundary edges of the mesh.
+inline Eigen::VectorXd boundary_flux(const fem::FunctionSpace& V,
+                                     const std::function<std::array<double, 2>(double, double)>& grad) {
+    const int p = V.order();
+    const auto g = fem::gauss_legendre(p + 4);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(V.size());
+    for (const auto& e : V.boundary()) {
+        const auto& a = V.nodes()[e.dofs[0]];
+        const auto& c = V.nodes()[e.dofs[1]];
+        const double dr = c[0] - a[0], dz = c[1] - a[1], len = std::hypot(dr, dz);
+        const double nr = dz / len, nz = -dr / len; // outward: the interior is on the left
+        for (std::size_t q = 0; q < g.x.size(); ++q) {
+            double N[fem::max_order + 1], dN[fem::max_order + 1];
+            fem::lagrange_edge(p, g.x[q], N, dN);
+            const double r = a[0] + g.x[q] * dr, z = a[1] + g.x[q] * dz;
+            const auto gu = grad(r, z);
+            const double w = g.w[q] * len * r * (gu[0] * nr + gu[1] * nz);
+            for (int k = 0; k <= p; ++k) b[e.dofs[k]] += w * N[k];
+        }
+    }
+    return b;
+}
+
+} // namespace slosh::test

@@ -1,0 +1,116 @@
+// Property tests of the assembled matrices: symmetry, null space, exact integrals, scaling, and
+// patch tests (harmonic polynomials in the space give K u = boundary flux to roundoff).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fem_support.hpp"
+
+using namespace slosh;
+using namespace slosh::fem;
+
+namespace {
+double asymmetry(const SparseMatrix& A) {
+    const SparseMatrix d = A - SparseMatrix(A.transpose());
+    return d.norm() / A.norm();
+}
+} // namespace
+
+class AssemblyByOrder : public ::testing::TestWithParam<int> {};
+
+TEST_P(AssemblyByOrder, StiffnessIsSymmetricForEveryM) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
+    const FunctionSpace V(mesh, GetParam());
+    for (int m = 0; m <= 3; ++m) EXPECT_LT(asymmetry(stiffness(V, m)), 1e-15) << m;
+    EXPECT_LT(asymmetry(surface_mass(V)), 1e-15);
+}
+
+TEST_P(AssemblyByOrder, ConstantsSpanTheNullSpaceOfM0Stiffness) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
+    const FunctionSpace V(mesh, GetParam());
+    const SparseMatrix K = stiffness(V, 0);
+    const Eigen::VectorXd one = Eigen::VectorXd::Ones(V.size());
+    EXPECT_LT((K * one).norm(), 1e-13 * K.norm());
+    // and nothing else: K is positive on a non-constant vector.
+    const Eigen::VectorXd z = test::interpolate(V, [](double, double zz) { return zz; });
+    EXPECT_GT(z.dot(K * z), 1e-3);
+    // For m >= 1 constants are not in the null space.
+    EXPECT_GT(one.dot(stiffness(V, 1) * one), 1e-3);
+}
+
+// sum_ij S_ij = int_F r dr = a^2 / 2 exactly; with u = r^2: int_F r^3 dr = a^4 / 4.
+TEST_P(AssemblyByOrder, SurfaceMassIntegratesExactly) {
+    const double R = 1.7, h = 0.4;
+    const auto mesh = test::mesh_of(test::sphere_loop(R), h, 0.2);
+    const FunctionSpace V(mesh, GetParam());
+    const double a2 = R * R - h * h;
+    const SparseMatrix S = surface_mass(V);
+    const Eigen::VectorXd one = Eigen::VectorXd::Ones(V.size());
+    EXPECT_NEAR(one.dot(S * one), a2 / 2, 1e-13);
+    if (GetParam() >= 2) {
+        const Eigen::VectorXd r = test::interpolate(V, [](double rr, double) { return rr; });
+        EXPECT_NEAR(r.dot(S * r), a2 * a2 / 4, 1e-13);
+    }
+}
+
+TEST_P(AssemblyByOrder, MatricesScaleWithTheTank) {
+    const int p = GetParam();
+    auto mesh = test::mesh_of(test::cone45_loop(1.0), 0.8, 0.15);
+    const FunctionSpace V(mesh, p);
+    for (double s : {1e-3, 1e3}) {
+        auto scaled = mesh;
+        for (auto& v : scaled.vertices) v = {v[0] * s, v[1] * s};
+        for (auto& e : scaled.boundary) e.mid = {e.mid[0] * s, e.mid[1] * s};
+        const FunctionSpace Vs(scaled, p);
+        for (int m : {0, 1, 2}) {
+            const SparseMatrix K = stiffness(V, m), Ks = stiffness(Vs, m);
+            EXPECT_LT((Ks - s * K).norm(), 1e-13 * s * K.norm()) << "m=" << m << " s=" << s;
+        }
+        const SparseMatrix S = surface_mass(V), Ss = surface_mass(Vs);
+        EXPECT_LT((Ss - s * s * S).norm(), 1e-13 * s * s * S.norm());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, AssemblyByOrder, ::testing::Values(1, 2, 3, 4));
+
+struct Patch {
+    int m, degree;
+    std::function<double(double, double)> u;
+    std::function<std::array<double, 2>(double, double)> grad;
+    const char* name;
+};
+
+// u(r, z) cos(m theta) harmonic in 3-D: k(u, v) = int_boundary r du/dn v ds for every v.
+TEST(PatchTest, HarmonicPolynomialsGiveTheirBoundaryFlux) {
+    const std::vector<Patch> patches = {
+        {0, 1, [](double, double z) { return z; }, [](double, double) { return std::array<double, 2>{0, 1}; }, "z"},
+        {0, 2, [](double r, double z) { return z * z - r * r / 2; },
+         [](double r, double z) { return std::array<double, 2>{-r, 2 * z}; }, "z^2 - r^2/2"},
+        {1, 1, [](double r, double) { return r; }, [](double, double) { return std::array<double, 2>{1, 0}; }, "x"},
+        {1, 2, [](double r, double z) { return r * z; },
+         [](double r, double z) { return std::array<double, 2>{z, r}; }, "x z"},
+        {2, 2, [](double r, double) { return r * r; },
+         [](double r, double) { return std::array<double, 2>{2 * r, 0}; }, "x^2 - y^2"},
+        {1, 3, [](double r, double z) { return r * (4 * z * z - r * r); },
+         [](double r, double z) { return std::array<double, 2>{4 * z * z - 3 * r * r, 8 * r * z}; },
+         "x (4 z^2 - r^2)"},
+    };
+    const std::vector<std::pair<const char*, mesh::TriMesh>> meshes = {
+        {"cylinder", test::mesh_of(test::cylinder_loop(1.0, 2.0), 1.3, 0.15)},
+        {"cone", test::mesh_of(test::cone45_loop(1.0), 0.9, 0.15)}};
+    for (const auto& [name, mesh] : meshes)
+        for (int p = 1; p <= max_order; ++p) {
+            const FunctionSpace V(mesh, p);
+            for (const auto& patch : patches) {
+                if (patch.degree > p) continue;
+                const SparseMatrix K = stiffness(V, patch.m);
+                const Eigen::VectorXd u = test::interpolate(V, patch.u);
+                Eigen::VectorXd d = K * u - test::boundary_flux(V, patch.grad);
+                // Axis dofs carry Psi = 0 for m >= 1: their equations are not part of the problem.
+                if (patch.m > 0)
+                    for (int i : V.axis_dofs()) d[i] = 0;
+                EXPECT_LT(d.lpNorm<Eigen::Infinity>(), 1e-12 * (K * u).lpNorm<Eigen::Infinity>())
+                    << name << " P" << p << " u = " << patch.name;
+            }
+        }
+}

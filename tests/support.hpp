@@ -1,0 +1,40 @@
+#pragma once
+// Tank contours shared by the tests.
+#include <memory>
+
+#include "mesh/contour.hpp"
+
+namespace slosh::test {
+
+inline mesh::BoundaryLoop cylinder_loop(double radius, double height) {
+    mesh::Contour c;
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{0, 0}, mesh::Point{radius, 0}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, 0}, mesh::Point{radius, height}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, height}, mesh::Point{0, height}));
+    return c.close();
+}
+
+/// Cone with its vertex down at the origin, half angle 45 degrees, height `height`.
+inline mesh::BoundaryLoop cone45_loop(double height) {
+    mesh::Contour c;
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{0, 0}, mesh::Point{height, height}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{height, height}, mesh::Point{0, height}));
+    return c.close();
+}
+
+/// Sphere of radius R centred at the origin.
+inline mesh::BoundaryLoop sphere_loop(double radius) {
+    mesh::Contour c;
+    c.add(mesh::EllipticalArc::through({0, 0}, radius, radius, {0, -radius}, {0, radius}, true));
+    return c.close();
+}
+
+/// Torus tube: circle of radius b about (c, 0), c > b.
+inline mesh::BoundaryLoop torus_loop(double c, double b) {
+    mesh::Contour k;
+    k.add(mesh::EllipticalArc::through({c, 0}, b, b, {c, -b}, {c, b}, true));
+    k.add(mesh::EllipticalArc::through({c, 0}, b, b, {c, b}, {c, -b}, true));
+    return k.close();
+}
+
+} // namespace slosh::test
