@@ -54,6 +54,9 @@ add_library(slosh_verify
   verify/bessel.cpp
   verify/units.cpp
   verify/contour_file.cpp
+  verify/csv_table.cpp
+  verify/table_contour.cpp
+  verify/cases_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp

@@ -1,6 +1,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "verify/tank_case.hpp"
 
@@ -126,6 +127,23 @@ TankCase load_case(const std::string& path) {
                     throw InputError(where + ": 'to' is not on the circle through 'from' about 'center'");
                 }
                 curve = mesh::EllipticalArc::through(centre, a, b, from, to, ccw_of(*s, path, what));
+            } else if (type == "table" && s->get("file")) {
+                // Rows of a tanking table (tables/*.csv), checked as they are read.
+                const std::string file = text(*s, "file", where, "");
+                const auto resolved = (std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+                TableColumns cols;
+                cols.z = text(*s, "z_column", where, cols.z);
+                cols.r = text(*s, "r_column", where, cols.r);
+                cols.volume = text(*s, "volume_column", where, cols.volume);
+                cols.length_unit = u;
+                cols.volume_unit = volume_unit(text(*s, "volume_unit", where, "ft^3"), where + ": volume_unit");
+                const std::string fixes = text(*s, "corrections", where, "");
+                if (!fixes.empty())
+                    cols.corrections = (std::filesystem::path(path).parent_path() / fixes).lexically_normal().string();
+                TableContour tc = contour_from_table(read_csv(resolved), cols);
+                curve = tc.wall;
+                c.table_walls.push_back(std::move(tc));
+                c.table_files.push_back(resolved);
             } else if (type == "table") {
                 curve = std::make_shared<mesh::TabulatedCurve>(numbers(*s, "z", path, what, u),
                                                                numbers(*s, "r", path, what, u));

@@ -33,4 +33,11 @@ struct BenchOptions {
 
 int run_bench(const BenchOptions& o, std::ostream& out);
 
+struct CasesOptions {
+    std::string dir = "cases";
+    std::string show; // one case file to describe in detail
+};
+
+int run_cases(const CasesOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
     bench->add_option("--sizes", bo.sizes, "relative surface element sizes")->delimiter(',');
     bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)");
 
+    verify::CasesOptions co;
+    auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
+    cases->add_option("--dir", co.dir, "folder of case files");
+    cases->add_option("--show", co.show, "describe this case file");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
     try {
         if (*modes) return verify::run_modes(mo, std::cout);
         if (*bench) return verify::run_bench(bo, std::cout);
+        if (*cases) return verify::run_cases(co, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

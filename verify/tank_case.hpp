@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mesh/contour.hpp"
+#include "verify/table_contour.hpp"
 #include "verify/units.hpp"
 
 namespace slosh::verify {
@@ -19,6 +20,9 @@ struct TankCase {
     double axial_acceleration = standard_gravity; // m/s^2
     std::vector<double> fills;             // metres
     std::string table;                     // published table to compare with (path), if any
+    /// For a wall read from a tanking table: the rows used and those left out, with reasons.
+    std::vector<TableContour> table_walls;
+    std::vector<std::string> table_files;
 };
 
 /// Reads a TOML case file; throws InputError "path:line: problem".

@@ -58,6 +58,12 @@ double length_unit(const std::string& unit, const std::string& field) {
     return lookup(t, unit, "length", field);
 }
 
+double volume_unit(const std::string& unit, const std::string& field) {
+    static const std::map<std::string, double> t = {
+        {"m^3", 1.0}, {"ft^3", foot * foot * foot}, {"in^3", inch * inch * inch}, {"l", 0.001}};
+    return lookup(t, unit, "volume", field);
+}
+
 double parse_length(const std::string& text, const std::string& field) {
     const auto [v, u] = split(text, field);
     return v * length_unit(u, field);

@@ -16,6 +16,8 @@ double length_unit(const std::string& unit, const std::string& field);
 /// Parses "<number> <unit>" (space optional). `field` names the input in error messages.
 double parse_length(const std::string& text, const std::string& field);
 double parse_acceleration(const std::string& text, const std::string& field); // m/s^2
+/// Cubic metres per unit of volume ("m^3", "ft^3", "in^3", "l").
+double volume_unit(const std::string& unit, const std::string& field);
 double parse_density(const std::string& text, const std::string& field);      // kg/m^3
 
 /// Parses a finite number; throws InputError naming `field`.
