@@ -11,6 +11,29 @@ namespace slosh::fem {
 namespace {
 using Key = std::pair<int, int>;
 Key key(int a, int b) { return a < b ? Key{a, b} : Key{b, a}; }
+// The point of a boundary edge's curve whose projection on the chord v0 -> v1 lies at fraction
+// s. Edge nodes placed this way are evenly spread even where the curve's own parameter is not
+// (a tabulated wall parametrised by z that runs nearly horizontal), which keeps curved elements
+// from folding over. The curve is a graph over its chord (sagitta < 5 % of the chord, see the
+// mesher), so the projection is monotone in t and bisection converges.
+mesh::Point curve_at_chord_fraction(const mesh::BoundaryEdge& e, double s) {
+    const mesh::Point a = e.curve->point(e.t0), b = e.curve->point(e.t1);
+    const mesh::Point d = b - a;
+    const double dd = d.r * d.r + d.z * d.z;
+    auto fraction = [&](double t) {
+        const mesh::Point p = e.curve->point(t) - a;
+        return (p.r * d.r + p.z * d.z) / dd;
+    };
+    double lo = e.t0, hi = e.t1;
+    constexpr int bisections = 60;
+    for (int k = 0; k < bisections; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (fraction(mid) < s) lo = mid;
+        else hi = mid;
+    }
+    return e.curve->point(0.5 * (lo + hi));
+}
+
 } // namespace
 
 FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
@@ -70,8 +93,7 @@ FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
                 const double w = l[bnd.a] + l[bnd.b];
                 if (w <= 0.0) continue;
                 const double s = l[bnd.b] / w;
-                const double su = bnd.forward ? s : 1.0 - s;
-                const mesh::Point c = bnd.edge->curve->point(bnd.edge->t0 + su * (bnd.edge->t1 - bnd.edge->t0));
+                const mesh::Point c = curve_at_chord_fraction(*bnd.edge, bnd.forward ? s : 1.0 - s);
                 const double cr[2] = {c.r, c.z};
                 for (int d = 0; d < 2; ++d) x[d] += w * (cr[d] - ((1 - s) * X[bnd.a][d] + s * X[bnd.b][d]));
             }
@@ -107,6 +129,30 @@ FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
                 m_nodes[g] = map(l);
             }
         }
+    }
+
+    // A curved element must map one to one: check the Jacobian at a fine set of points.
+    const LagrangeTriangle& geo = fe;
+    constexpr int probe = 8;
+    for (std::size_t e = 0; e < m_curved.size(); ++e) {
+        if (!m_curved[e]) continue;
+        for (int i = 0; i <= probe; ++i)
+            for (int j = 0; i + j <= probe; ++j) {
+                const std::array<double, 3> l{1.0 - double(i + j) / probe, double(i) / probe, double(j) / probe};
+                const ShapeValues s = geo.shape(l);
+                double j11 = 0, j12 = 0, j21 = 0, j22 = 0;
+                for (int a = 0; a < s.n; ++a) {
+                    const auto& x = m_nodes[m_elements[e * m_nloc + a]];
+                    j11 += s.dxi[a] * x[0], j12 += s.deta[a] * x[0];
+                    j21 += s.dxi[a] * x[1], j22 += s.deta[a] * x[1];
+                }
+                if (!(j11 * j22 - j12 * j21 > 0.0)) {
+                    const auto& v = m_nodes[m_elements[e * m_nloc]];
+                    throw std::runtime_error("curved element near (r=" + std::to_string(v[0]) + " m, z=" +
+                                             std::to_string(v[1]) + " m) folds over: the wall curves too "
+                                             "sharply for its size; use a smaller mesh size");
+                }
+            }
     }
 
     std::set<int> axis, surface;

@@ -83,8 +83,16 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
         const double tt = std::min(1.0, at);
         return size(c.point(tt)) / std::max(norm(c.derivative(tt)), 1e-300);
     };
+    // A chord must follow its curve: the sagitta stays below this fraction of the chord, so that
+    // the curved (isoparametric) elements along the wall cannot fold over.
+    constexpr double max_sagitta = 0.05;
+    auto sagitta_ok = [&](double a, double b) {
+        const Point p = c.point(a), q = c.point(b), m = c.point(0.5 * (a + b));
+        return distance(m, 0.5 * (p + q)) <= max_sagitta * distance(p, q);
+    };
     while (static_cast<int>(t.size()) < max_stations) {
-        const double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
+        double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
+        while (dt > 1e-9 && !sagitta_ok(s, std::min(1.0, s + dt))) dt *= 0.5;
         if (s + dt >= 1.0) break;
         s += dt;
         t.push_back(s);

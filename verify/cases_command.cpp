@@ -44,7 +44,7 @@ int run_cases(const CasesOptions& o, std::ostream& out) {
     for (const auto& f : files) {
         const TankCase c = load_case(f.string());
         char buf[512];
-        std::snprintf(buf, sizeof buf, "%-24s %s\n", c.name.c_str(), c.description.c_str());
+        std::snprintf(buf, sizeof buf, "%-30s %s\n", c.name.c_str(), c.description.c_str());
         out << buf;
     }
     return 0;
