@@ -10,6 +10,17 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     m_h = g.fill_height;
     m_global = o.global_size * a;
     m_surface = o.surface_size * a;
+    // Thin pools (an annulus between a wall and a convex bulkhead, a nearly empty dome) need a
+    // few elements across each annular free surface and across their depth, whatever a is.
+    constexpr double across_annulus = 8.0, across_depth = 2.0;
+    double zmin = g.fill_height;
+    for (const auto& loop : g.loops)
+        for (const auto& piece : loop)
+            for (int k = 0; k <= 16; ++k) zmin = std::min(zmin, piece.curve->point(k / 16.0).z);
+    for (auto [r0, r1] : g.free_surface)
+        if (r0 > 0.0) m_surface = std::min(m_surface, (r1 - r0) / across_annulus);
+    m_surface = std::min(m_surface, (g.fill_height - zmin) / across_depth);
+    m_global = std::max(m_global, m_surface);
     m_grading = o.grading;
     m_min = o.min_size * a;
     m_reach = a;
