@@ -44,6 +44,7 @@ add_library(slosh_fem
   fem/function_space.cpp
   fem/assembly.cpp
   fem/eigen_solver.cpp
+  fem/analog.cpp
   fem/slosh_problem.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
@@ -52,6 +53,7 @@ target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
 # verify: reference models, case files, the command line.
 add_library(slosh_verify
   verify/bessel.cpp
+  verify/cylinder_analog.cpp
   verify/units.cpp
   verify/contour_file.cpp
   verify/csv_table.cpp

@@ -1,0 +1,163 @@
+#include "fem/analog.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "fem/lagrange_triangle.hpp"
+#include "fem/quadrature.hpp"
+
+namespace slosh::fem {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// Integral along the edges of one tag of f(r, z, dr/dt, dz/dt, value of the nodal vector) dt,
+// on the isoparametric edge geometry. Along the counter-clockwise boundary the outward normal
+// is (dz, -dr)/ds, so n_r ds = dz and n_z ds = -dr.
+template <class F>
+double edge_integral(const FunctionSpace& V, mesh::BoundaryTag tag, const Eigen::VectorXd* u, F f) {
+    const int p = V.order();
+    const LineRule g = gauss_legendre(p + 4);
+    const auto& X = V.nodes();
+    double total = 0;
+    for (const auto& e : V.boundary()) {
+        if (e.tag != tag) continue;
+        for (std::size_t q = 0; q < g.x.size(); ++q) {
+            double N[max_order + 1], dN[max_order + 1];
+            lagrange_edge(p, g.x[q], N, dN);
+            double r = 0, z = 0, dr = 0, dz = 0, val = 0;
+            for (int a = 0; a <= p; ++a) {
+                const auto& x = X[e.dofs[a]];
+                r += N[a] * x[0], z += N[a] * x[1];
+                dr += dN[a] * x[0], dz += dN[a] * x[1];
+                if (u) val += N[a] * (*u)[e.dofs[a]];
+            }
+            total += g.w[q] * f(r, z, dr, dz, val);
+        }
+    }
+    return total;
+}
+
+// Load vector b_i = int_W N_i g(r, z, dr, dz) dt for Neumann data on the wall.
+template <class G> Eigen::VectorXd wall_load(const FunctionSpace& V, G g) {
+    const int p = V.order();
+    const LineRule rule = gauss_legendre(p + 4);
+    const auto& X = V.nodes();
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(V.size());
+    for (const auto& e : V.boundary()) {
+        if (e.tag != mesh::BoundaryTag::wall) continue;
+        for (std::size_t q = 0; q < rule.x.size(); ++q) {
+            double N[max_order + 1], dN[max_order + 1];
+            lagrange_edge(p, rule.x[q], N, dN);
+            double r = 0, z = 0, dr = 0, dz = 0;
+            for (int a = 0; a <= p; ++a) {
+                const auto& x = X[e.dofs[a]];
+                r += N[a] * x[0], z += N[a] * x[1];
+                dr += dN[a] * x[0], dz += dN[a] * x[1];
+            }
+            const double w = rule.w[q] * g(r, z, dr, dz);
+            for (int a = 0; a <= p; ++a) b[e.dofs[a]] += w * N[a];
+        }
+    }
+    return b;
+}
+
+// Solves K u = b with u = 0 on the free surface and the axis (the impulsive problems), on one
+// factorization for several right-hand sides.
+class DirichletSolver {
+public:
+    DirichletSolver(const FunctionSpace& V, const SparseMatrix& K) : m_free(V.size(), 0) {
+        for (int i : V.surface_dofs()) m_free[i] = -1;
+        for (int i : V.axis_dofs()) m_free[i] = -1;
+        int n = 0;
+        for (int& f : m_free) f = f == 0 ? n++ : -1;
+        std::vector<Eigen::Triplet<double>> t;
+        for (int k = 0; k < K.outerSize(); ++k)
+            for (SparseMatrix::InnerIterator it(K, k); it; ++it) {
+                const int i = m_free[it.row()], j = m_free[it.col()];
+                if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
+            }
+        SparseMatrix A(n, n);
+        A.setFromTriplets(t.begin(), t.end());
+        m_chol.compute(A);
+        if (m_chol.info() != Eigen::Success)
+            throw std::runtime_error("impulsive problem: factorization failed");
+        m_n = n;
+    }
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+        Eigen::VectorXd bf(m_n);
+        for (std::size_t i = 0; i < m_free.size(); ++i)
+            if (m_free[i] >= 0) bf[m_free[i]] = b[i];
+        const Eigen::VectorXd uf = m_chol.solve(bf);
+        Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_free.size()));
+        for (std::size_t i = 0; i < m_free.size(); ++i)
+            if (m_free[i] >= 0) u[i] = uf[m_free[i]];
+        return u;
+    }
+
+private:
+    std::vector<int> m_free;
+    int m_n = 0;
+    Eigen::CholmodSupernodalLLT<SparseMatrix> m_chol;
+};
+
+} // namespace
+
+MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K1, const std::vector<double>& kappa,
+                                   const std::vector<const Eigen::VectorXd*>& psi, const AnalogInput& in) {
+    if (kappa.size() != psi.size()) throw std::invalid_argument("mechanical_analog: kappa and modes differ in number");
+    MechanicalAnalog a;
+    const double rho = in.density, h = in.fill_height;
+    a.liquid_mass = rho * in.volume;
+    a.centroid_z = in.centroid_z;
+    double sum_m = 0, sum_mz = 0;
+    for (std::size_t k = 0; k < kappa.size(); ++k) {
+        const Eigen::VectorXd& u = *psi[k];
+        SloshMass s{};
+        s.n = static_cast<int>(k) + 1;
+        s.kappa = kappa[k];
+        s.omega = std::sqrt(kappa[k] * in.axial_acceleration);
+        // X = pi int_F r^2 Psi dr, N = pi int_F r Psi^2 dr (|dr|: F runs toward the axis).
+        s.X = pi * edge_integral(V, mesh::BoundaryTag::free_surface, &u,
+                                 [](double r, double, double dr, double, double v) { return r * r * v * std::abs(dr); });
+        s.N = pi * edge_integral(V, mesh::BoundaryTag::free_surface, &u,
+                                 [](double r, double, double dr, double, double v) { return r * v * v * std::abs(dr); });
+        // B = pi int_W r^2 n_z Psi ds, n_z ds = -dr.
+        s.B = pi * edge_integral(V, mesh::BoundaryTag::wall, &u,
+                                 [](double r, double, double dr, double, double v) { return -r * r * v * dr; });
+        s.mass = rho * s.kappa * s.X * s.X / s.N;
+        s.depth = (2.0 / s.kappa) * (1.0 + s.B / s.X);
+        s.height = h - s.depth;
+        s.spring = s.mass * s.omega * s.omega;
+        s.pendulum_length = 1.0 / s.kappa;
+        s.hinge_depth = s.depth - s.pendulum_length;
+        sum_m += s.mass;
+        sum_mz += s.mass * s.height;
+        a.modes.push_back(s);
+    }
+    a.fixed_mass = a.liquid_mass - sum_m;
+    a.fixed_height = (a.liquid_mass * in.centroid_z - sum_mz) / a.fixed_mass;
+
+    // Impulsive problems: chi (lateral: d chi/dn = n_r on W) and Omega (pitch about z_G:
+    // d Omega/dn = (z - z_G) n_r - r n_z on W), both zero on F and on the axis.
+    const DirichletSolver solver(V, K1);
+    const double zg = in.centroid_z;
+    const Eigen::VectorXd b_lat = wall_load(V, [](double r, double, double, double dz) { return r * dz; });
+    const Eigen::VectorXd b_rot =
+        wall_load(V, [zg](double r, double z, double dr, double dz) { return r * ((z - zg) * dz + r * dr); });
+    const Eigen::VectorXd chi = solver.solve(b_lat), omega = solver.solve(b_rot);
+    a.impulsive_mass = rho * pi * b_lat.dot(chi);
+    // The impulsive moment about z_G under unit lateral acceleration, m_imp (z_imp - z_G), by
+    // reciprocity rho pi b_rot . chi.
+    a.impulsive_height = zg + rho * pi * b_rot.dot(chi) / a.impulsive_mass;
+    a.sum_rule_residual = a.liquid_mass - a.impulsive_mass - sum_m;
+    a.impulsive_pitch_inertia = rho * pi * b_rot.dot(omega);
+    const double arm = a.impulsive_height - zg;
+    a.fixed_inertia = a.impulsive_pitch_inertia - a.impulsive_mass * arm * arm;
+    return a;
+}
+
+} // namespace slosh::fem
