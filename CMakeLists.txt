@@ -59,12 +59,15 @@ add_library(slosh_verify
   verify/csv_table.cpp
   verify/table_contour.cpp
   verify/cases_command.cpp
+  verify/sweep.cpp
+  verify/sweep_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp
   verify/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slosh_verify PUBLIC slosh_fem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(slosh_verify PUBLIC slosh_fem Threads::Threads tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(slosh_verify PRIVATE ${slosh_warnings})
 
 add_executable(slosh verify/main.cpp)

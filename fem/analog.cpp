@@ -101,7 +101,7 @@ public:
 private:
     std::vector<int> m_free;
     int m_n = 0;
-    Eigen::CholmodSupernodalLLT<SparseMatrix> m_chol;
+    Eigen::CholmodSimplicialLLT<SparseMatrix> m_chol;
 };
 
 } // namespace

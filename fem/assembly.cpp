@@ -18,15 +18,28 @@ namespace {
 constexpr int axis_points = 10;
 constexpr double near_axis_diameters = 4.0;
 
-const TriangleRule& cached_rule(int n, int apex) {
-    static std::map<std::pair<int, int>, TriangleRule> cache;
-    static const bool filled = [] {
-        for (int k = 1; k <= 16; ++k)
-            for (int a = 0; a < 3; ++a) cache[{k, a}] = collapsed_gauss(k, a);
-        return true;
+// A quadrature rule with the shape functions of every order evaluated at its points: the same
+// for every element, so computed once.
+struct TabulatedRule {
+    TriangleRule rule;
+    std::vector<ShapeValues> shape[max_order + 1]; // by element order (index 0 unused)
+};
+
+const TabulatedRule& cached_rule(int n, int apex) {
+    constexpr int max_points = 16;
+    static const std::vector<TabulatedRule> cache = [] {
+        std::vector<TabulatedRule> c;
+        for (int k = 1; k <= max_points; ++k)
+            for (int a = 0; a < 3; ++a) {
+                TabulatedRule t{collapsed_gauss(k, a), {}};
+                for (int p = 1; p <= max_order; ++p)
+                    for (const auto& b : t.rule.bary) t.shape[p].push_back(lagrange(p).shape(b));
+                c.push_back(std::move(t));
+            }
+        return c;
     }();
-    (void)filled;
-    return cache.at({n, apex});
+    if (n < 1 || n > max_points) throw std::invalid_argument("quadrature: unsupported number of points");
+    return cache[static_cast<std::size_t>((n - 1) * 3 + apex)];
 }
 
 } // namespace
@@ -46,15 +59,13 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
                                          X[en[k]][1] - X[en[(k + 1) % 3]][1]));
     int n = p + 2 + (curved ? 2 : 0);
     if (m != 0) n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
-    const TriangleRule& rule = cached_rule(n, apex);
-
-    const LagrangeTriangle& fe = lagrange(p);
-    const LagrangeTriangle& geo = lagrange(curved ? p : 1);
-    const int nn = fe.size();
+    const TabulatedRule& tab = cached_rule(n, apex);
+    const TriangleRule& rule = tab.rule;
+    const int nn = node_count(p);
     std::vector<ElementPoint> out(rule.w.size());
     for (std::size_t q = 0; q < rule.w.size(); ++q) {
-        const ShapeValues s = fe.shape(rule.bary[q]);
-        const ShapeValues g = curved ? s : geo.shape(rule.bary[q]);
+        const ShapeValues& s = tab.shape[p][q];
+        const ShapeValues& g = tab.shape[curved ? p : 1][q];
         double r = 0, z = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0;
         for (int a = 0; a < g.n; ++a) {
             const auto& x = X[en[a]];

@@ -32,7 +32,7 @@ class SurfaceOperator {
 public:
     using Scalar = double;
 
-    SurfaceOperator(const Eigen::CholmodSupernodalLLT<SparseMatrix>& A,
+    SurfaceOperator(const Eigen::CholmodSimplicialLLT<SparseMatrix>& A,
                     const Eigen::SimplicialLLT<SparseMatrix>& Sff, const std::vector<int>& surf,
                     int n_free, const Eigen::VectorXd* deflate)
         : m_A(A), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
@@ -68,7 +68,7 @@ public:
     }
 
 private:
-    const Eigen::CholmodSupernodalLLT<SparseMatrix>& m_A;
+    const Eigen::CholmodSimplicialLLT<SparseMatrix>& m_A;
     const Eigen::SimplicialLLT<SparseMatrix>& m_S;
     const std::vector<int>& m_surf;
     int m_n;
@@ -120,7 +120,7 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
 
     const auto t0 = Clock::now();
     SparseMatrix A = Kf - sigma * Sf;
-    Eigen::CholmodSupernodalLLT<SparseMatrix> chol;
+    Eigen::CholmodSimplicialLLT<SparseMatrix> chol;
     chol.compute(A);
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
     SparseMatrix Sff(nf, nf);

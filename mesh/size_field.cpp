@@ -5,6 +5,12 @@
 
 namespace slosh::mesh {
 
+namespace {
+constexpr double far_depth = 3.0;    // in free-surface radii
+constexpr double far_growth = 1.5;   // below 1.84 (see SizeField::operator())
+constexpr double max_exponent = 30.0;
+} // namespace
+
 SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     const double a = g.surface_radius();
     m_h = g.fill_height;
@@ -24,6 +30,8 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     m_grading = o.grading;
     m_min = o.min_size * a;
     m_reach = a;
+    m_scale = o.scale;
+    m_order = std::max(1, o.element_order);
     // Contact lines: the free surface's end points that touch a wall (not the axis). Near a corner
     // of interior angle alpha between a Neumann wall and the free surface the potential behaves
     // like rho^(pi/alpha); degree-p elements keep their eigenvalue rate 2p when the mesh is graded
@@ -59,14 +67,19 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
 
 double SizeField::operator()(Point p) const {
     const double depth = std::max(0.0, m_h - p.z);
-    double s = std::min(m_global, m_surface * (1.0 + m_grading * depth / m_reach));
+    // Far below the surface every mode has decayed (the slowest, m = 1 n = 1, like
+    // exp(-1.84 d/a)); the error there scales like size^(2p) exp(-3.68 d/a), so the cap may grow
+    // like exp(far_growth d/a) with far_growth < 1.84/p without that error growing with depth.
+    const double far = std::max(0.0, depth / m_reach - far_depth);
+    const double cap = m_global * std::exp(std::min(far_growth / m_order * far, max_exponent));
+    double s = std::min(cap, m_surface * (1.0 + m_grading * depth / m_reach));
     for (const auto& c : m_contacts) {
         if (c.exponent <= 1e-12) continue;
         const double rho = distance(p, c.p);
         if (rho >= m_reach) continue;
         s = std::min(s, std::max(m_min, m_surface * std::pow(rho / m_reach, c.exponent)));
     }
-    return s;
+    return m_scale * s;
 }
 
 } // namespace slosh::mesh

@@ -17,6 +17,8 @@ struct MeshOptions {
     int element_order = 2;
     /// Smallest element allowed by contact grading, relative to a.
     double min_size = 1e-4;
+    /// Multiplies the whole field (after every cap): 1.5 gives the error estimate's coarser mesh.
+    double scale = 1.0;
     /// CGAL's bound on squared sine of the smallest angle (0.125: about 20.7 degrees).
     double shape_bound = 0.125;
 };
@@ -34,7 +36,8 @@ public:
     const std::vector<ContactPoint>& contacts() const { return m_contacts; }
 
 private:
-    double m_h, m_global, m_surface, m_grading, m_min, m_reach;
+    double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
+    int m_order;
     std::vector<ContactPoint> m_contacts;
 };
 

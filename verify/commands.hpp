@@ -40,4 +40,22 @@ struct CasesOptions {
 
 int run_cases(const CasesOptions& o, std::ostream& out);
 
+struct SweepOptions {
+    std::string case_path;
+    std::string fills;      // "10 in,20 in"
+    std::string range;      // "10 in:500 in:10 in"
+    bool table_rows = false;
+    std::vector<int> orders = {1};
+    int modes = 5;
+    std::string preset = "medium";
+    int element_order = 0;
+    int jobs = 0;           // 0: every core
+    bool quiet = false;
+    std::string format = "csv";
+    std::string columns;    // comma-separated subset, in order
+    std::string output;
+};
+
+int run_sweep_command(const SweepOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

@@ -44,6 +44,22 @@ int main(int argc, char** argv) {
     cases->add_option("--dir", co.dir, "folder of case files");
     cases->add_option("--show", co.show, "describe this case file");
 
+    verify::SweepOptions so;
+    auto* sweep = app.add_subcommand("sweep", "mechanical analog over fill levels (CSV or JSON)");
+    sweep->add_option("--case", so.case_path, "tank case file")->required();
+    sweep->add_option("--fills", so.fills, "fill heights with unit, comma-separated: \"10 in,20 in\"");
+    sweep->add_option("--range", so.range, "\"<from>:<to>:<step>\" each with unit");
+    sweep->add_flag("--table-rows", so.table_rows, "every kept row of the case's table");
+    sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")->delimiter(',');
+    sweep->add_option("--modes", so.modes, "modes per order");
+    sweep->add_option("--preset", so.preset, "coarse, medium, fine");
+    sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4");
+    sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)");
+    sweep->add_flag("-q,--quiet", so.quiet, "no progress on the terminal");
+    sweep->add_option("--format", so.format, "csv or json");
+    sweep->add_option("--columns", so.columns, "output only these columns, in this order");
+    sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -53,6 +69,7 @@ int main(int argc, char** argv) {
         if (*modes) return verify::run_modes(mo, std::cout);
         if (*bench) return verify::run_bench(bo, std::cout);
         if (*cases) return verify::run_cases(co, std::cout);
+        if (*sweep) return verify::run_sweep_command(so, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

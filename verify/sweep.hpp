@@ -1,0 +1,44 @@
+#pragma once
+// Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
+// analog, and estimate the discretisation error of every quantity from a second, coarser mesh.
+#include <string>
+#include <vector>
+
+#include "fem/analog.hpp"
+#include "fem/slosh_problem.hpp"
+#include "verify/tank_case.hpp"
+
+namespace slosh::verify {
+
+struct SweepSettings {
+    fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
+    /// The error estimate's second mesh is coarser by this factor in every size.
+    double coarsening = 1.5;
+    int jobs = 1;
+    bool progress = false;
+};
+
+/// A value and its estimated discretisation error (same unit).
+struct Estimate {
+    double value = 0, error = 0;
+};
+
+struct FillResult {
+    double fill_height = 0, volume = 0, surface_radius = 0, liquid_mass = 0;
+    std::vector<fem::Mode> modes;       // every m, fine mesh
+    std::vector<Estimate> kappa;        // per mode, same order
+    fem::MechanicalAnalog analog;       // fine mesh
+    // Error estimates of the analog (same layout as analog.modes).
+    std::vector<Estimate> slosh_mass, slosh_depth;
+    Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
+    int unknowns = 0;
+};
+
+/// Richardson estimate of the error of `fine`, from `coarse` on a mesh `ratio` times coarser,
+/// for a quantity converging at `order`: |fine - coarse| / (ratio^order - 1).
+double richardson_error(double fine, double coarse, double ratio, double order);
+
+/// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
+std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
+
+} // namespace slosh::verify
