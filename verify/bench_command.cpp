@@ -9,7 +9,12 @@
 #include "fem/slosh_problem.hpp"
 #include "verify/bessel.hpp"
 #include "verify/commands.hpp"
+#include "verify/sweep.hpp"
+#include "verify/tank_case.hpp"
 #include "verify/units.hpp"
+
+#include <chrono>
+#include <thread>
 
 namespace slosh::verify {
 
@@ -29,7 +34,38 @@ mesh::BoundaryLoop cylinder(double radius, double height) {
 }
 } // namespace
 
+namespace {
+int bench_sweep(const BenchOptions& o, std::ostream& out) {
+    const TankCase tank = load_case(o.sweep_case);
+    if (tank.table_walls.empty()) throw InputError(o.sweep_case + ": the sweep benchmark needs a table wall");
+    const auto loop = tank.contour.close();
+    std::vector<double> fills;
+    for (double z : tank.table_walls[0].z)
+        if (z > loop.z_min + 1e-9 * loop.length_scale && z < loop.z_max - 1e-9 * loop.length_scale) fills.push_back(z);
+    SweepSettings s;
+    s.problem = fem::preset("medium");
+    s.problem.orders = {1};
+    s.problem.modes = 5;
+    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_sweep(tank, fills, s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    long unknowns = 0;
+    for (const auto& f : r) unknowns += f.unknowns;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate "
+                  "(two meshes per fill), P%d, %d threads\n"
+                  "wall time %.3f s, %.1f ms per fill, mean %ld unknowns per fine mesh, peak memory %.1f MiB\n",
+                  tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs, wall, 1e3 * wall / static_cast<double>(fills.size()),
+                  unknowns / static_cast<long>(fills.size()), peak_memory_mib());
+    out << line;
+    return 0;
+}
+} // namespace
+
 int run_bench(const BenchOptions& o, std::ostream& out) {
+    if (!o.sweep_case.empty()) return bench_sweep(o, out);
     if (!(o.depth_ratio > 0.0)) throw InputError("--depth must be positive");
     if (o.modes < 1 || o.m < 0 || o.repeats < 1) throw InputError("--modes, --m, --repeats out of range");
     constexpr double radius = 1.0;

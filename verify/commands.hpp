@@ -29,6 +29,9 @@ struct BenchOptions {
     std::vector<int> element_orders = {2, 3, 4};
     std::vector<double> sizes = {0.2, 0.1, 0.05};
     int repeats = 3;
+    /// When set: time a full sweep over every kept row of this case's table instead.
+    std::string sweep_case;
+    int jobs = 0;
 };
 
 int run_bench(const BenchOptions& o, std::ostream& out);

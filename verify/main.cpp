@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
     bench->add_option("--element-orders", bo.element_orders, "element orders")->delimiter(',');
     bench->add_option("--sizes", bo.sizes, "relative surface element sizes")->delimiter(',');
     bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)");
+    bench->add_option("--sweep-case", bo.sweep_case, "time a full table sweep of this case instead");
+    bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark");
 
     verify::CasesOptions co;
     auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
