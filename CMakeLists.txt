@@ -59,6 +59,9 @@ add_library(slosh_verify
   verify/csv_table.cpp
   verify/table_contour.cpp
   verify/cases_command.cpp
+  verify/equivalent_cylinder.cpp
+  verify/table_check.cpp
+  verify/check_table_command.cpp
   verify/sweep.cpp
   verify/sweep_command.cpp
   verify/case_file.cpp

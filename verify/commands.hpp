@@ -61,4 +61,10 @@ struct SweepOptions {
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out);
 
+struct CheckTableOptions {
+    std::string table, format = "text", output;
+};
+
+int run_check_table(const CheckTableOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

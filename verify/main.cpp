@@ -62,6 +62,12 @@ int main(int argc, char** argv) {
     sweep->add_option("--columns", so.columns, "output only these columns, in this order");
     sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
 
+    verify::CheckTableOptions cto;
+    auto* check = app.add_subcommand("check-table", "validate a slosh parameter table against its own columns");
+    check->add_option("--table", cto.table, "tables/<name>.csv")->required();
+    check->add_option("--format", cto.format, "text, csv or json");
+    check->add_option("-o,--output", cto.output, "write the findings to this file");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -72,6 +78,7 @@ int main(int argc, char** argv) {
         if (*bench) return verify::run_bench(bo, std::cout);
         if (*cases) return verify::run_cases(co, std::cout);
         if (*sweep) return verify::run_sweep_command(so, std::cout);
+        if (*check) return verify::run_check_table(cto, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;
