@@ -60,10 +60,13 @@ add_library(slosh_verify
   verify/table_contour.cpp
   verify/cases_command.cpp
   verify/equivalent_cylinder.cpp
+  verify/bessel_series.cpp
   verify/table_check.cpp
   verify/check_table_command.cpp
   verify/sweep.cpp
   verify/sweep_command.cpp
+  verify/fill_selection.cpp
+  verify/compare_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp

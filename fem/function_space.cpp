@@ -134,6 +134,19 @@ FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
     // A curved element must map one to one: check the Jacobian at a fine set of points.
     const LagrangeTriangle& geo = fe;
     constexpr int probe = 8;
+    bool folded = false;
+    // Places the non-vertex nodes of element e on the affine map of its vertices.
+    auto straighten = [&](std::size_t e) {
+        const auto& lattice_nodes = fe.lattice();
+        for (int a = 3; a < m_nloc; ++a) {
+            const int g = m_elements[e * m_nloc + a];
+            std::array<double, 2> x{0, 0};
+            for (int k = 0; k < 3; ++k)
+                for (int d = 0; d < 2; ++d) x[d] += lattice_nodes[a][k] / double(p) * m_nodes[m_elements[e * m_nloc + k]][d];
+            m_nodes[g] = x;
+        }
+        m_curved[e] = false;
+    };
     for (std::size_t e = 0; e < m_curved.size(); ++e) {
         if (!m_curved[e]) continue;
         for (int i = 0; i <= probe; ++i)
@@ -146,13 +159,15 @@ FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
                     j11 += s.dxi[a] * x[0], j12 += s.deta[a] * x[0];
                     j21 += s.dxi[a] * x[1], j22 += s.deta[a] * x[1];
                 }
-                if (!(j11 * j22 - j12 * j21 > 0.0)) {
-                    const auto& v = m_nodes[m_elements[e * m_nloc]];
-                    throw std::runtime_error("curved element near (r=" + std::to_string(v[0]) + " m, z=" +
-                                             std::to_string(v[1]) + " m) folds over: the wall curves too "
-                                             "sharply for its size; use a smaller mesh size");
-                }
+                if (!(j11 * j22 - j12 * j21 > 0.0)) folded = true;
             }
+        // A curved element that would fold over (a thin sliver in a sharp corner of a curved
+        // wall) keeps straight edges instead: locally second-order geometry, but valid.
+        if (folded) {
+            straighten(e);
+            ++m_straightened;
+        }
+        folded = false;
     }
 
     std::set<int> axis, surface;

@@ -40,6 +40,8 @@ public:
     double length_scale() const { return m_length; }
     /// The mesh vertices are nodes 0 .. vertex_count - 1.
     int vertex_count() const { return m_vertices; }
+    /// Curved elements given straight edges because their curved map would fold over.
+    int straightened() const { return m_straightened; }
 
 private:
     int m_order, m_nloc, m_vertices;
@@ -49,6 +51,7 @@ private:
     std::vector<SurfaceEdge> m_boundary;
     std::vector<int> m_axis, m_surface;
     double m_length = 1;
+    int m_straightened = 0;
 };
 
 } // namespace slosh::fem

@@ -67,4 +67,16 @@ struct CheckTableOptions {
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out);
 
+struct CompareOptions {
+    std::string case_path, fills, range;
+    bool table_rows = false;
+    int modes = 3;
+    std::string preset = "medium";
+    int jobs = 0;
+    bool quiet = false;
+    std::string format = "text", output;
+};
+
+int run_compare(const CompareOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

@@ -68,6 +68,18 @@ int main(int argc, char** argv) {
     check->add_option("--format", cto.format, "text, csv or json");
     check->add_option("-o,--output", cto.output, "write the findings to this file");
 
+    verify::CompareOptions cmo;
+    auto* compare = app.add_subcommand("compare", "FEM against the equivalent cylinder, the table and the Bessel series");
+    compare->add_option("--case", cmo.case_path, "tank case file")->required();
+    compare->add_option("--fills", cmo.fills, "fill heights with unit, comma-separated (default: the case's)");
+    compare->add_option("--range", cmo.range, "\"<from>:<to>:<step>\" each with unit");
+    compare->add_flag("--table-rows", cmo.table_rows, "every kept row of the case's table");
+    compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine");
+    compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)");
+    compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
+    compare->add_option("--format", cmo.format, "text, csv or json");
+    compare->add_option("-o,--output", cmo.output, "output file");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -79,6 +91,7 @@ int main(int argc, char** argv) {
         if (*cases) return verify::run_cases(co, std::cout);
         if (*sweep) return verify::run_sweep_command(so, std::cout);
         if (*check) return verify::run_check_table(cto, std::cout);
+        if (*compare) return verify::run_compare(cmo, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

@@ -12,7 +12,11 @@
 namespace slosh::verify {
 
 double richardson_error(double fine, double coarse, double ratio, double order) {
-    return std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
+    // Roache's grid convergence index for two grids (J. Fluids Eng. 116 (1994) 405): safety
+    // factor 3, because two unstructured meshes are not nested and the observed order is not
+    // measured.
+    constexpr double two_grid_safety = 3.0;
+    return two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
 }
 
 namespace {
@@ -22,9 +26,11 @@ struct Solved {
     fem::MechanicalAnalog analog;
     double volume, radius;
     int unknowns;
+    std::vector<BesselSeriesMode> bessel;
 };
 
-Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& ps, const TankCase& tank) {
+Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& ps, const TankCase& tank,
+                 bool ritz) {
     fem::SloshProblem p(loop, h, ps);
     p.setup();
     p.solve();
@@ -39,6 +45,7 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
         if (m.m == 1) k.push_back(m.kappa), psi.push_back(&m.psi);
     s.analog = fem::mechanical_analog(p.space(), p.stiffness_of(1), k, psi,
                                       {tank.density, tank.axial_acceleration, h, s.volume, p.region().centroid_z()});
+    if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
 }
@@ -68,8 +75,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
     auto worker = [&] {
         for (std::size_t i; (i = next++) < fills.size();) {
             try {
-                const Solved f = solve_one(loop, fills[i], fine, tank);
-                const Solved c = solve_one(loop, fills[i], coarse, tank);
+                const Solved f = solve_one(loop, fills[i], fine, tank, s.bessel_series);
+                const Solved c = solve_one(loop, fills[i], coarse, tank, false);
                 FillResult r;
                 r.fill_height = fills[i];
                 r.volume = f.volume;
@@ -77,6 +84,7 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                 r.liquid_mass = f.analog.liquid_mass;
                 r.unknowns = f.unknowns;
                 r.modes = f.modes;
+                r.bessel = f.bessel;
                 for (std::size_t k = 0; k < f.modes.size(); ++k)
                     r.kappa.push_back({f.modes[k].kappa, richardson_error(f.modes[k].kappa, c.modes[k].kappa, s.coarsening, 2 * p)});
                 r.analog = f.analog;

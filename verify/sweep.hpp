@@ -6,6 +6,7 @@
 
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/bessel_series.hpp"
 #include "verify/tank_case.hpp"
 
 namespace slosh::verify {
@@ -16,6 +17,8 @@ struct SweepSettings {
     double coarsening = 1.5;
     int jobs = 1;
     bool progress = false;
+    /// Also run the Bessel-series Ritz method on each fine mesh.
+    bool bessel_series = false;
 };
 
 /// A value and its estimated discretisation error (same unit).
@@ -32,10 +35,12 @@ struct FillResult {
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;
+    std::vector<BesselSeriesMode> bessel; // when requested
 };
 
 /// Richardson estimate of the error of `fine`, from `coarse` on a mesh `ratio` times coarser,
-/// for a quantity converging at `order`: |fine - coarse| / (ratio^order - 1).
+/// for a quantity converging at `order`, with the two-grid safety factor 3 of Roache's grid
+/// convergence index: 3 |fine - coarse| / (ratio^order - 1).
 double richardson_error(double fine, double coarse, double ratio, double order);
 
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.

@@ -12,6 +12,7 @@
 
 #include "verify/atomic_file.hpp"
 #include "verify/commands.hpp"
+#include "verify/fill_selection.hpp"
 #include "verify/sweep.hpp"
 
 namespace slosh::verify {
@@ -98,45 +99,15 @@ std::string number(double v) {
     return buf;
 }
 
-std::vector<double> parse_fill_list(const std::string& text, const std::string& field) {
-    std::vector<double> out;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');) out.push_back(parse_length(item, field));
-    return out;
-}
-
 } // namespace
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("sweep: --case FILE is required");
-    const int given = !o.fills.empty() + !o.range.empty() + o.table_rows;
-    if (given != 1) throw InputError("sweep: give exactly one of --fills, --range or --table-rows");
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
     if (o.modes < 1) throw InputError("--modes must be at least 1");
     const TankCase tank = load_case(o.case_path);
 
-    std::vector<double> fills;
-    if (!o.fills.empty()) fills = parse_fill_list(o.fills, "--fills");
-    if (!o.range.empty()) {
-        std::vector<std::string> parts;
-        std::stringstream ss(o.range);
-        for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-        if (parts.size() != 3) throw InputError("--range: expected \"<from> <unit>:<to> <unit>:<step> <unit>\"");
-        const double a = parse_length(parts[0], "--range from"), b = parse_length(parts[1], "--range to"),
-                     d = parse_length(parts[2], "--range step");
-        if (!(d > 0)) throw InputError("--range: step must be positive");
-        if (!(b >= a)) throw InputError("--range: empty range (to < from)");
-        const auto count = static_cast<long>(std::floor((b - a) / d + 1e-9)) + 1;
-        if (count > 100000) throw InputError("--range: more than 100000 fill levels");
-        for (long k = 0; k < count; ++k) fills.push_back(a + static_cast<double>(k) * d);
-    }
-    if (o.table_rows) {
-        if (tank.table_walls.empty()) throw InputError(o.case_path + ": --table-rows needs a wall read from a table");
-        const auto loop = tank.contour.close();
-        for (double z : tank.table_walls[0].z)
-            if (z > loop.z_min + 1e-9 * loop.length_scale && z < loop.z_max - 1e-9 * loop.length_scale) fills.push_back(z);
-    }
-    if (fills.empty()) throw InputError("sweep: empty list of fill levels");
+    const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, false});
 
     SweepSettings s;
     try {

@@ -1,0 +1,38 @@
+#pragma once
+// The Bessel-series Lagrangian (Rayleigh-Ritz) method of the Lockheed SLOSH program, after Lomen
+// (physics.md section 5): the m = 1 quotient k(Psi, Psi) / s(Psi, Psi) over a fixed basis in
+// R = r/a, Z = (z - h)/a,
+//     f_j     = R^(2j-1)                 j = 1..n_shallow
+//     f_{n+j} = J_1(e_1j R) exp(e_1j Z)  j = 1..n_deep
+// with its integrals evaluated over the FEM's liquid mesh instead of the original contour
+// integrals.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "fem/function_space.hpp"
+
+namespace slosh::verify {
+
+struct BesselSeriesOptions {
+    int shallow = 5, deep = 5;
+    int modes = 3;
+};
+
+struct BesselSeriesMode {
+    double kappa;             // 1/m, an upper bound of the exact value
+    Eigen::VectorXd coefficients;
+    double mass;              // kg
+    double depth;             // m below the surface
+};
+
+struct BesselSeriesResult {
+    std::vector<BesselSeriesMode> modes;
+    int rank = 0;             // basis functions independent on the free surface
+};
+
+/// Solves on the liquid section meshed by V (its quadrature and boundary only).
+BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height, double surface_radius,
+                                 double density, const BesselSeriesOptions& o = {});
+
+} // namespace slosh::verify
