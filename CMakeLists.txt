@@ -45,6 +45,7 @@ add_library(slosh_fem
   fem/assembly.cpp
   fem/eigen_solver.cpp
   fem/analog.cpp
+  fem/force_distribution.cpp
   fem/slosh_problem.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
@@ -67,6 +68,7 @@ add_library(slosh_verify
   verify/sweep_command.cpp
   verify/fill_selection.cpp
   verify/compare_command.cpp
+  verify/layers_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp

@@ -62,6 +62,15 @@ template <class G> void edges(const fem::FunctionSpace& V, mesh::BoundaryTag tag
 
 } // namespace
 
+double bessel_series_mode(const Eigen::VectorXd& c, const BesselSeriesOptions& o, double h, double a, double r,
+                          double z) {
+    Basis b{o.shallow, o.deep, a, h, {}};
+    for (int j = 1; j <= o.deep; ++j) b.e.push_back(bessel_derivative_root(1, j));
+    Eigen::VectorXd f(b.size()), fr(b.size()), fz(b.size());
+    b.eval(r, z, f, fr, fz);
+    return f.dot(c);
+}
+
 BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a, double rho, const BesselSeriesOptions& o) {
     if (o.shallow < 0 || o.deep < 0 || o.shallow + o.deep < 1) throw std::invalid_argument("bessel series: empty basis");
     Basis b{o.shallow, o.deep, a, h, {}};

@@ -31,6 +31,10 @@ struct BesselSeriesResult {
     int rank = 0;             // basis functions independent on the free surface
 };
 
+/// Evaluates a Ritz mode at (r, z).
+double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o, double fill_height,
+                          double surface_radius, double r, double z);
+
 /// Solves on the liquid section meshed by V (its quadrature and boundary only).
 BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height, double surface_radius,
                                  double density, const BesselSeriesOptions& o = {});

@@ -79,4 +79,12 @@ struct CompareOptions {
 
 int run_compare(const CompareOptions& o, std::ostream& out);
 
+struct LayersOptions {
+    std::string case_path, fill;
+    int layers = 10, modes = 3;
+    std::string preset = "medium", format = "text", output;
+};
+
+int run_layers(const LayersOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

@@ -80,6 +80,16 @@ int main(int argc, char** argv) {
     compare->add_option("--format", cmo.format, "text, csv or json");
     compare->add_option("-o,--output", cmo.output, "output file");
 
+    verify::LayersOptions lo;
+    auto* layers = app.add_subcommand("layers", "lateral force distribution over propellant layers (FEM and Ritz)");
+    layers->add_option("--case", lo.case_path, "tank case file")->required();
+    layers->add_option("--fill", lo.fill, "fill height with unit")->required();
+    layers->add_option("--layers", lo.layers, "number of equal-height layers");
+    layers->add_option("--modes", lo.modes, "modes (1..10)");
+    layers->add_option("--preset", lo.preset, "coarse, medium, fine");
+    layers->add_option("--format", lo.format, "text or csv");
+    layers->add_option("-o,--output", lo.output, "output file");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -92,6 +102,7 @@ int main(int argc, char** argv) {
         if (*sweep) return verify::run_sweep_command(so, std::cout);
         if (*check) return verify::run_check_table(cto, std::cout);
         if (*compare) return verify::run_compare(cmo, std::cout);
+        if (*layers) return verify::run_layers(lo, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;
