@@ -187,6 +187,38 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
         res.residuals.push_back((kx - kappa * sx).norm() / (kx.norm() + std::abs(kappa) * sx.norm()));
     }
     res.solve_seconds = seconds_since(t1);
+    // Guard rails: every value finite, ascending, residuals and S-orthogonality at the level the
+    // Lanczos tolerance promises. A failure here is reported, never passed on.
+    constexpr double residual_limit = 1e-8, orthogonality_limit = 1e-8;
+    for (int k = 0; k < nev; ++k) {
+        if (!std::isfinite(res.kappa[k]) || !res.vectors.col(k).allFinite()) {
+            res.status = EigenStatus::not_converged;
+            res.message = "mode " + std::to_string(k + 1) + " is not finite";
+            return res;
+        }
+        if (k > 0 && res.kappa[k] < res.kappa[k - 1]) {
+            res.status = EigenStatus::not_converged;
+            res.message = "eigenvalues out of order at mode " + std::to_string(k + 1);
+            return res;
+        }
+        if (!(res.kappa[k] > 0)) {
+            res.status = EigenStatus::not_converged;
+            res.message = "non-positive eigenvalue " + std::to_string(res.kappa[k]) + " at mode " + std::to_string(k + 1);
+            return res;
+        }
+        if (res.residuals[k] > residual_limit) {
+            res.status = EigenStatus::not_converged;
+            res.message = "mode " + std::to_string(k + 1) + " has relative residual " + std::to_string(res.residuals[k]);
+            return res;
+        }
+    }
+    const Eigen::MatrixXd G = res.vectors.transpose() * (S * res.vectors);
+    res.orthogonality = (G - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff();
+    if (res.orthogonality > orthogonality_limit) {
+        res.status = EigenStatus::not_converged;
+        res.message = "loss of S-orthogonality between modes: " + std::to_string(res.orthogonality);
+        return res;
+    }
     res.status = EigenStatus::converged;
     return res;
 }

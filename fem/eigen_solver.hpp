@@ -39,6 +39,7 @@ struct EigenResult {
     std::vector<double> kappa;          // ascending
     Eigen::MatrixXd vectors;            // full-size columns, s(x, x) = 1
     std::vector<double> residuals;      // |K x - kappa S x| / (|K x| + kappa |S x|)
+    double orthogonality = 0;           // max |x_i^T S x_j - delta_ij|
     int iterations = 0, operations = 0;
     double factor_seconds = 0, solve_seconds = 0;
 };

@@ -204,13 +204,23 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         if (e.tag == BoundaryTag::axis) e.mid[0] = 0.0;
         if (e.tag == BoundaryTag::free_surface) e.mid[1] = region.fill_height;
     }
+    // Bad elements: inverted after snapping, or with an angle below what any input corner
+    // explains (CGAL keeps angles near 20.7 degrees away from small input angles).
+    constexpr double min_angle_degrees = 0.5;
+    const double min_sine = std::sin(min_angle_degrees * pi / 180.0);
     for (const auto& t : mesh.triangles) {
         const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
         const double area2 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        const std::string where = "near (r=" + std::to_string(a[0]) + " m, z=" + std::to_string(a[1]) + " m)";
+        if (!std::isfinite(area2)) throw MeshError("non-finite vertex " + where);
         if (!(area2 > 0.0))
-            throw MeshError("inverted element near (r=" + std::to_string(a[0]) + ", z=" +
-                            std::to_string(a[1]) + ") after placing vertices on the wall; "
-                            "use a smaller mesh size");
+            throw MeshError("inverted element " + where + " after placing vertices on the wall; use a smaller mesh size");
+        const double la = std::hypot(b[0] - c[0], b[1] - c[1]), lb = std::hypot(c[0] - a[0], c[1] - a[1]),
+                     lc = std::hypot(a[0] - b[0], a[1] - b[1]);
+        const double longest = std::max({la, lb, lc}), second = la + lb + lc - longest - std::min({la, lb, lc});
+        if (area2 / (longest * second) < min_sine)
+            throw MeshError("degenerate element (angle below 0.5 degrees) " + where +
+                            ": the contour has a cusp or a near-tangent wall there");
     }
     return mesh;
 }

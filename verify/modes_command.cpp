@@ -6,6 +6,7 @@
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
+#include "mesh/mesher.hpp"
 #include "verify/atomic_file.hpp"
 #include "verify/commands.hpp"
 #include "verify/tank_case.hpp"
@@ -83,8 +84,14 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     std::vector<std::pair<std::string, std::string>> pending;
     for (double h : fills) {
         fem::SloshProblem problem(loop, h, settings);
-        problem.setup();
-        problem.solve();
+        try {
+            problem.setup();
+            problem.solve();
+        } catch (const mesh::MeshError& e) {
+            throw mesh::MeshError("case " + tank.name + ", fill " + std::to_string(h / u) + " " + un + ": " + e.what());
+        } catch (const fem::NumericalError& e) {
+            throw fem::NumericalError("case " + tank.name + ": " + e.what());
+        }
         const double a = problem.region().surface_radius();
         const double V = problem.region().volume();
         table << "\n"

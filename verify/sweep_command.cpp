@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mesh/mesher.hpp"
 #include "verify/atomic_file.hpp"
 #include "verify/commands.hpp"
 #include "verify/fill_selection.hpp"
@@ -144,7 +145,14 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         cols = chosen;
     }
 
-    const auto results = run_sweep(tank, fills, s);
+    std::vector<FillResult> results;
+    try {
+        results = run_sweep(tank, fills, s);
+    } catch (const mesh::MeshError& e) {
+        throw mesh::MeshError("case " + tank.name + ": " + e.what());
+    } catch (const fem::NumericalError& e) {
+        throw fem::NumericalError("case " + tank.name + ": " + e.what());
+    }
 
     std::ostringstream text;
     if (o.format == "csv") {
