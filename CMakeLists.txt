@@ -88,6 +88,16 @@ add_executable(slosh verify/main.cpp)
 target_link_libraries(slosh PRIVATE slosh_verify)
 target_compile_definitions(slosh PRIVATE SLOSH_VERSION="${PROJECT_VERSION}")
 
+# libFuzzer targets (clang only): cmake -DSLOSH_FUZZ=ON with CXX=clang++; see scripts/fuzz.sh.
+option(SLOSH_FUZZ "Build the libFuzzer targets" OFF)
+if(SLOSH_FUZZ)
+  foreach(target case_file contour_file table_csv contour_mesh)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE slosh_verify)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE slosh_test_sources CONFIGURE_DEPENDS tests/*.cpp)

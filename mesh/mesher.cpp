@@ -119,6 +119,27 @@ double projection(Point p, const Chord& c) {
 
 TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     const SizeField size(region, options);
+    // Refuse meshes no run could finish (a fill a hair above the bottom makes a liquid layer far
+    // thinner than its free surface is wide): estimate the element count from the section's area
+    // and the size at the surface, which bounds the size everywhere but at graded corners.
+    {
+        double area = 0;
+        for (const auto& loop : region.loops)
+            for (const auto& piece : loop) {
+                constexpr int samples = 64;
+                for (int k = 0; k < samples; ++k) {
+                    const Point a = piece.curve->point(double(k) / samples), b = piece.curve->point(double(k + 1) / samples);
+                    area += 0.5 * (a.r * b.z - a.z * b.r);
+                }
+            }
+        const double h = size(Point{region.surface_radius(), region.fill_height});
+        constexpr double max_triangles = 5e6;
+        const double estimate = 2.0 * area / (h * h);
+        if (!(estimate < max_triangles))
+            throw MeshError("the liquid section would need about " + std::to_string(static_cast<long long>(estimate)) +
+                            " triangles (element size " + std::to_string(h) + " m over " + std::to_string(area) +
+                            " m^2): the fill is too close to the bottom or the top of the tank for its free surface");
+    }
     CDT cdt;
     std::vector<Chord> chords;
     for (const auto& loop : region.loops) {
@@ -220,7 +241,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         const double longest = std::max({la, lb, lc}), second = la + lb + lc - longest - std::min({la, lb, lc});
         if (area2 / (longest * second) < min_sine)
             throw MeshError("degenerate element (angle below 0.5 degrees) " + where +
-                            ": the contour has a cusp or a near-tangent wall there");
+                            ": a cusp of the contour, or a wall meeting the free surface at a very small angle (nearly empty or nearly full)");
     }
     return mesh;
 }

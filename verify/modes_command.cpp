@@ -88,7 +88,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             problem.setup();
             problem.solve();
         } catch (const mesh::MeshError& e) {
-            throw mesh::MeshError("case " + tank.name + ", fill " + std::to_string(h / u) + " " + un + ": " + e.what());
+            throw mesh::MeshError("case " + tank.name + ", fill " + format_row("%.10g", h / u) + " " + un + ": " + e.what());
         } catch (const fem::NumericalError& e) {
             throw fem::NumericalError("case " + tank.name + ": " + e.what());
         }
