@@ -14,7 +14,7 @@ constexpr double relative_geometry_tolerance = 1e-9;
 std::string fmt_point(Point p) {
     std::ostringstream os;
     os.precision(10);
-    os << "(r=" << p.r << ", z=" << p.z << ")";
+    os << "(r=" << p.r << " m, z=" << p.z << " m)";
     return os.str();
 }
 
@@ -108,8 +108,8 @@ BoundaryLoop Contour::close() const {
             push(m_segments[i], BoundaryTag::wall, name(i));
         if (last.r > tol) push(std::make_shared<LineSegment>(last, a1), BoundaryTag::wall, "top lid");
         if (std::abs(last.z - first.z) <= tol)
-            throw ContourError("open contour starts and ends at the same height z=" +
-                               std::to_string(first.z) + ": it encloses nothing on the axis");
+            throw ContourError("open contour starts and ends at the same height " + fmt_point(first) + " and " +
+                               fmt_point(last) + ": it encloses nothing on the axis");
         push(std::make_shared<LineSegment>(a1, a0), BoundaryTag::axis, "axis");
     }
 

@@ -132,7 +132,9 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
                     area += 0.5 * (a.r * b.z - a.z * b.r);
                 }
             }
-        const double h = size(Point{region.surface_radius(), region.fill_height});
+        // At the middle of a free-surface interval: away from the graded contact lines.
+        const auto& fs = region.free_surface.front();
+        const double h = size(Point{0.5 * (fs.first + fs.second), region.fill_height});
         constexpr double max_triangles = 5e6;
         const double estimate = 2.0 * area / (h * h);
         if (!(estimate < max_triangles))
