@@ -74,6 +74,7 @@ add_library(slosh_verify
   verify/sweep_command.cpp
   verify/fill_selection.cpp
   verify/compare_command.cpp
+  verify/comparison.cpp
   verify/layers_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
