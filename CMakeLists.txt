@@ -38,7 +38,8 @@ add_library(slosh_mesh
   mesh/size_field.cpp
   mesh/mesher.cpp
   mesh/quadratic_nodes.cpp
-  mesh/mesh_io.cpp)
+  mesh/mesh_io.cpp
+  mesh/version.cpp)
 target_include_directories(slosh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slosh_mesh PRIVATE CGAL::CGAL)
 target_compile_options(slosh_mesh PRIVATE ${slosh_warnings})
@@ -52,7 +53,8 @@ add_library(slosh_fem
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp
-  fem/slosh_problem.cpp)
+  fem/slosh_problem.cpp
+  fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
 target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
@@ -76,6 +78,8 @@ add_library(slosh_verify
   verify/compare_command.cpp
   verify/comparison.cpp
   verify/layers_command.cpp
+  verify/report.cpp
+  verify/report_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp
@@ -84,6 +88,7 @@ target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(slosh_verify PUBLIC slosh_fem Threads::Threads tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(slosh_verify PRIVATE ${slosh_warnings})
+target_compile_definitions(slosh_verify PRIVATE SLOSH_REPORT_VERSION="${PROJECT_VERSION}")
 
 add_executable(slosh verify/main.cpp)
 target_link_libraries(slosh PRIVATE slosh_verify)

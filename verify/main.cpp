@@ -90,6 +90,15 @@ int main(int argc, char** argv) {
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("-o,--output", lo.output, "output file");
 
+    verify::ReportCommandOptions ro;
+    auto* report = app.add_subcommand("report", "verification report of a case (HTML, Markdown, figures, data)");
+    report->add_option("--case", ro.case_path, "tank case file")->required();
+    report->add_option("-o,--output", ro.output_dir, "output folder")->required();
+    report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine");
+    report->add_option("--modes", ro.modes, "m = 1 modes in the analog");
+    report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)");
+    report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -103,6 +112,7 @@ int main(int argc, char** argv) {
         if (*check) return verify::run_check_table(cto, std::cout);
         if (*compare) return verify::run_compare(cmo, std::cout);
         if (*layers) return verify::run_layers(lo, std::cout);
+        if (*report) return verify::run_report(ro, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

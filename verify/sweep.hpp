@@ -1,6 +1,7 @@
 #pragma once
 // Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
 // analog, and estimate the discretisation error of every quantity from a second, coarser mesh.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,20 @@ struct FillResult {
 /// for a quantity converging at `order`, with the two-grid safety factor 3 of Roache's grid
 /// convergence index: 3 |fine - coarse| / (ratio^order - 1).
 double richardson_error(double fine, double coarse, double ratio, double order);
+
+/// A named output column of a sweep (the unit is in the name).
+struct SweepColumn {
+    std::string name;
+    std::function<double(const FillResult&)> value;
+};
+
+/// The columns of `slosh sweep` for this case (imperial units for cases in in or ft).
+std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders);
+
+/// The sweep as CSV or JSON text.
+std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders,
+                         const std::vector<FillResult>& results, const std::string& format,
+                         const std::vector<SweepColumn>& columns);
 
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);

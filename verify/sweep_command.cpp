@@ -33,10 +33,7 @@ Units units_for(const TankCase& c) {
     return {"m", "m3", "kg", "kg_m2", 1, 1, 1, 1};
 }
 
-struct Column {
-    std::string name;
-    std::function<double(const FillResult&)> value;
-};
+using Column = SweepColumn;
 
 std::vector<Column> columns_for(const Units& u, const SweepSettings& s, const std::vector<int>& orders) {
     std::vector<Column> c;
@@ -102,6 +99,48 @@ std::string number(double v) {
 
 } // namespace
 
+std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders,
+                         const std::vector<FillResult>& results, const std::string& format,
+                         const std::vector<SweepColumn>& cols) {
+    (void)orders;
+    const Units u = units_for(tank);
+    std::ostringstream text;
+    if (format == "csv") {
+        for (std::size_t k = 0; k < cols.size(); ++k) text << (k ? "," : "") << cols[k].name;
+        text << "\n";
+        for (const auto& r : results) {
+            for (std::size_t k = 0; k < cols.size(); ++k) {
+                const double v = cols[k].value(r);
+                if (!std::isfinite(v)) throw fem::NumericalError("column " + cols[k].name + " is not finite");
+                text << (k ? "," : "") << number(v);
+            }
+            text << "\n";
+        }
+    } else {
+        nlohmann::ordered_json j;
+        j["case"] = tank.name;
+        j["units"] = {{"length", u.length}, {"volume", u.volume}, {"mass", u.mass}, {"inertia", u.inertia}};
+        j["element_order"] = s.problem.element_order;
+        j["error_estimate"] = "grid convergence index (safety factor 3) from a mesh 1.5 times coarser; order 2p "
+                              "(eigenvalues), p (analog)";
+        for (const auto& r : results) {
+            nlohmann::ordered_json row;
+            for (const auto& c : cols) {
+                const double v = c.value(r);
+                if (!std::isfinite(v)) throw fem::NumericalError("column " + c.name + " is not finite");
+                row[c.name] = v;
+            }
+            j["rows"].push_back(row);
+        }
+        text << j.dump(1) << "\n";
+    }
+    return text.str();
+}
+
+std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders) {
+    return columns_for(units_for(tank), s, orders);
+}
+
 int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("sweep: --case FILE is required");
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
@@ -154,37 +193,9 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         throw fem::NumericalError("case " + tank.name + ": " + e.what());
     }
 
-    std::ostringstream text;
-    if (o.format == "csv") {
-        for (std::size_t k = 0; k < cols.size(); ++k) text << (k ? "," : "") << cols[k].name;
-        text << "\n";
-        for (const auto& r : results) {
-            for (std::size_t k = 0; k < cols.size(); ++k) {
-                const double v = cols[k].value(r);
-                if (!std::isfinite(v)) throw fem::NumericalError("column " + cols[k].name + " is not finite");
-                text << (k ? "," : "") << number(v);
-            }
-            text << "\n";
-        }
-    } else {
-        nlohmann::ordered_json j;
-        j["case"] = tank.name;
-        j["units"] = {{"length", u.length}, {"volume", u.volume}, {"mass", u.mass}, {"inertia", u.inertia}};
-        j["element_order"] = s.problem.element_order;
-        j["error_estimate"] = "Richardson from a mesh 1.5 times coarser; order 2p (eigenvalues), p (analog)";
-        for (const auto& r : results) {
-            nlohmann::ordered_json row;
-            for (const auto& c : cols) {
-                const double v = c.value(r);
-                if (!std::isfinite(v)) throw fem::NumericalError("column " + c.name + " is not finite");
-                row[c.name] = v;
-            }
-            j["rows"].push_back(row);
-        }
-        text << j.dump(1) << "\n";
-    }
-    if (o.output.empty()) out << text.str();
-    else write_file_atomic(o.output, text.str());
+    const std::string text = format_sweep(tank, s, o.orders, results, o.format, cols);
+    if (o.output.empty()) out << text;
+    else write_file_atomic(o.output, text);
     return 0;
 }
 

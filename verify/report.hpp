@@ -1,0 +1,21 @@
+#pragma once
+// The verification report of a case: inputs, mesh and mode pictures, fill sweeps of the analog
+// against the legacy methods, convergence study, table findings, conclusions. One self-contained
+// HTML file (images inline), a Markdown twin, the figures as PNG, and the data behind every figure
+// as CSV and JSON.
+#include <string>
+
+namespace slosh::verify {
+
+struct ReportOptions {
+    std::string case_path, output_dir;
+    std::string preset = "medium";
+    int modes = 5;
+    int jobs = 0;
+    bool progress = false;
+};
+
+/// Builds the report in a staging folder and moves it to output_dir only when complete.
+void build_report(const ReportOptions& o);
+
+} // namespace slosh::verify
