@@ -39,7 +39,8 @@ add_library(slosh_mesh
   mesh/mesher.cpp
   mesh/quadratic_nodes.cpp
   mesh/mesh_io.cpp
-  mesh/version.cpp)
+  mesh/version.cpp
+  mesh/revolve.cpp)
 target_include_directories(slosh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slosh_mesh PRIVATE CGAL::CGAL)
 target_compile_options(slosh_mesh PRIVATE ${slosh_warnings})
@@ -80,6 +81,7 @@ add_library(slosh_verify
   verify/layers_command.cpp
   verify/report.cpp
   verify/report_command.cpp
+  verify/export_vtk_command.cpp
   verify/case_file.cpp
   verify/atomic_file.cpp
   verify/modes_command.cpp

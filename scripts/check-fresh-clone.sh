@@ -11,10 +11,16 @@ first=$(grep -m1 -o '^\./scripts/[a-z-]*\.sh' README.md)
 [ -n "$first" ] || { echo "check-fresh-clone: no first command found in README.md" >&2; exit 1; }
 echo "check-fresh-clone: running $first in $work/slosh"
 bash "$first" > "$work/main-job.log" 2>&1 || { tail -30 "$work/main-job.log"; echo "check-fresh-clone: $first failed" >&2; exit 1; }
-out=out/main-job/modes.txt
-[ -s "$out" ] || { echo "check-fresh-clone: $out missing or empty" >&2; exit 1; }
-# Complete: every requested mode (m = 0..3, n = 1..5) has a row, and no value is NaN.
-rows=$(grep -cE '^ +[0-3] +[1-5] ' "$out" || true)
-[ "$rows" -eq 20 ] || { echo "check-fresh-clone: $out has $rows mode rows, expected 20" >&2; exit 1; }
-if grep -qi nan "$out"; then echo "check-fresh-clone: $out contains NaN" >&2; exit 1; fi
-echo "check-fresh-clone: main job output complete ($rows mode rows)"
+dir=out/lwt-lo2-report
+for f in report.html report.md data/sweep.csv data/comparison.csv data/convergence.csv data/table_findings.csv figures/lambda.png; do
+  [ -s "$dir/$f" ] || { echo "check-fresh-clone: $dir/$f missing or empty" >&2; exit 1; }
+done
+# Complete: one row per fill in the report's table and in the data, every figure inline.
+fills=$(($(wc -l < "$dir/data/comparison.csv") - 1))
+rows=$(grep -c "^<tr><td>" "$dir/report.html" || true)
+images=$(grep -o "data:image/png;base64," "$dir/report.html" | wc -l)
+[ "$fills" -ge 100 ] || { echo "check-fresh-clone: only $fills fills in the sweep" >&2; exit 1; }
+[ "$images" -eq 13 ] || { echo "check-fresh-clone: $images inline images, expected 13" >&2; exit 1; }
+[ "$rows" -ge "$fills" ] || { echo "check-fresh-clone: $rows table rows for $fills fills" >&2; exit 1; }
+if grep -q "NaN" "$dir/data/sweep.csv"; then echo "check-fresh-clone: NaN in the sweep data" >&2; exit 1; fi
+echo "check-fresh-clone: main job output complete ($fills fills, $images figures)"

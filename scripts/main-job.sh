@@ -1,10 +1,8 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job on the built-in default case: the slosh modes of the
-# flat-bottom cylinder, written to out/main-job/modes.txt and shown.
+# Sets up, builds and runs the main job: the verification report of the Shuttle LWT External Tank
+# LO2 tank against NSTS 08209 Table 3.3.1.2.1, in out/lwt-lo2-report/ (open report.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-mkdir -p out/main-job
-./build/slosh modes --case cases/cylinder-flat.toml --fill "1.0 m" --orders 0,1,2,3 --modes 5 -o out/main-job/modes.txt
-cat out/main-job/modes.txt
-echo "main job: wrote out/main-job/modes.txt"
+./build/slosh report --case cases/et-lwt-lo2.toml -o out/lwt-lo2-report
+echo "main job: open out/lwt-lo2-report/report.html"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages slosh builds against, when any is missing.
+# Installs the Debian packages slosh builds against (and gnuplot for the report figures, Chromium
+# for the report's browser test), when any is missing.
 # Idempotent: a machine that already has them is left untouched.
 set -euo pipefail
 
@@ -9,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox
+  chromium
 )
 
 missing=()

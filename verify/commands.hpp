@@ -95,4 +95,12 @@ struct ReportCommandOptions {
 
 int run_report(const ReportCommandOptions& o, std::ostream& out);
 
+struct ExportVtkOptions {
+    std::string case_path, fill, output, preset = "medium";
+    std::vector<int> orders = {1};
+    int modes = 3, segments = 48;
+};
+
+int run_export_vtk(const ExportVtkOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

@@ -99,6 +99,16 @@ int main(int argc, char** argv) {
     report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)");
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");
 
+    verify::ExportVtkOptions eo;
+    auto* vtk = app.add_subcommand("export-vtk", "mode shapes revolved into 3-D (.vtu for ParaView)");
+    vtk->add_option("--case", eo.case_path, "tank case file")->required();
+    vtk->add_option("--fill", eo.fill, "fill height with unit")->required();
+    vtk->add_option("-o,--output", eo.output, "output .vtu file")->required();
+    vtk->add_option("--orders", eo.orders, "azimuthal orders")->delimiter(',');
+    vtk->add_option("--modes", eo.modes, "modes per order");
+    vtk->add_option("--segments", eo.segments, "segments around the axis");
+    vtk->add_option("--preset", eo.preset, "coarse, medium, fine");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -113,6 +123,7 @@ int main(int argc, char** argv) {
         if (*compare) return verify::run_compare(cmo, std::cout);
         if (*layers) return verify::run_layers(lo, std::cout);
         if (*report) return verify::run_report(ro, std::cout);
+        if (*vtk) return verify::run_export_vtk(eo, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;
