@@ -28,7 +28,15 @@ bool segments_intersect(Point p0, Point p1, Point q0, Point q1, double eps) {
     const double s = eps * eps;
     if (((d1 > s && d2 < -s) || (d1 < -s && d2 > s)) && ((d3 > s && d4 < -s) || (d3 < -s && d4 > s)))
         return true;
-    return false;
+    // Touching or collinear overlap: an end of one segment on the other (a wall lying along the
+    // axis, a cusp folding back onto the contour).
+    auto on = [eps](Point p, Point a, Point b) {
+        const Point d = b - a;
+        const double len2 = d.r * d.r + d.z * d.z;
+        const double t = len2 > 0 ? std::clamp(((p.r - a.r) * d.r + (p.z - a.z) * d.z) / len2, 0.0, 1.0) : 0.0;
+        return distance(p, a + t * d) <= eps;
+    };
+    return on(p0, q0, q1) || on(p1, q0, q1) || on(q0, p0, p1) || on(q1, p0, p1);
 }
 } // namespace
 
@@ -134,7 +142,7 @@ BoundaryLoop Contour::close() const {
                 std::max(e.a.z, e.b.z) < zi0 || std::min(e.a.z, e.b.z) > zi1)
                 continue;
             if (segments_intersect(edges[i].a, edges[i].b, e.a, e.b, tol))
-                throw ContourError("contour crosses itself: " + loop_names[edges[i].curve] +
+                throw ContourError("contour crosses or touches itself: " + loop_names[edges[i].curve] +
                                    " and " + loop_names[e.curve] + " intersect near " +
                                    fmt_point(0.5 * (e.a + e.b)));
         }

@@ -81,7 +81,19 @@ TEST(Contour, ReportsSelfCrossing) {
     c.add(std::make_shared<LineSegment>(Point{0.2, 1}, Point{1, 1.2}));
     c.add(std::make_shared<LineSegment>(Point{1, 1.2}, Point{0.5, -0.5}));
     c.add(std::make_shared<LineSegment>(Point{0.5, -0.5}, Point{0, 2}));
-    EXPECT_NE(error_of(c).find("crosses itself"), std::string::npos) << error_of(c);
+    EXPECT_NE(error_of(c).find("crosses"), std::string::npos) << error_of(c);
+}
+
+// Found by fuzz_contour_mesh (fuzz/regressions/contour_mesh-timeout-1): a wall running down the
+// axis overlaps the closing axis segment; CGAL's refinement never ended on the sliver.
+TEST(Contour, ReportsAWallLyingOnTheAxis) {
+    Contour c;
+    c.add(std::make_shared<LineSegment>(Point{0, 0.7}, Point{0.5, 3.4}));
+    c.add(std::make_shared<LineSegment>(Point{0.5, 3.4}, Point{0, 3.4}));
+    c.add(std::make_shared<LineSegment>(Point{0, 3.4}, Point{0, -0.1}));
+    c.add(std::make_shared<LineSegment>(Point{0, -0.1}, Point{1.3, 0.7}));
+    c.add(std::make_shared<LineSegment>(Point{1.3, 0.7}, Point{0, -0.2}));
+    EXPECT_NE(error_of(c).find("touches itself"), std::string::npos) << error_of(c);
 }
 
 TEST(Contour, ReportsZeroLengthSegment) {

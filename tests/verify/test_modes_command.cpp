@@ -77,7 +77,7 @@ TEST(BadInput, FillOutsideTheTank) {
 
 TEST(BadInput, CrossingContour) {
     test::TempFile f("unit m\n0 0\n1 0\n0.2 1\n1 1.2\n0.5 -0.5\n0 2\n", ".txt");
-    expect_clean_failure("modes --contour " + f.path + " --fill '0.5 m'", "crosses itself");
+    expect_clean_failure("modes --contour " + f.path + " --fill '0.5 m'", "crosses or touches itself");
 }
 
 TEST(BadInput, EmptyFile) {
