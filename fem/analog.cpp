@@ -19,23 +19,13 @@ constexpr double pi = std::numbers::pi;
 // is (dz, -dr)/ds, so n_r ds = dz and n_z ds = -dr.
 template <class F>
 double edge_integral(const FunctionSpace& V, mesh::BoundaryTag tag, const Eigen::VectorXd* u, F f) {
-    const int p = V.order();
-    const LineRule g = gauss_legendre(p + 4);
-    const auto& X = V.nodes();
+    const LineRule g = gauss_legendre(V.order() + 4);
     double total = 0;
     for (const auto& e : V.boundary()) {
         if (e.tag != tag) continue;
         for (std::size_t q = 0; q < g.x.size(); ++q) {
-            double N[max_order + 1], dN[max_order + 1];
-            lagrange_edge(p, g.x[q], N, dN);
-            double r = 0, z = 0, dr = 0, dz = 0, val = 0;
-            for (int a = 0; a <= p; ++a) {
-                const auto& x = X[e.dofs[a]];
-                r += N[a] * x[0], z += N[a] * x[1];
-                dr += dN[a] * x[0], dz += dN[a] * x[1];
-                if (u) val += N[a] * (*u)[e.dofs[a]];
-            }
-            total += g.w[q] * f(r, z, dr, dz, val);
+            const EdgePoint p = V.edge_point(e, g.x[q]);
+            total += g.w[q] * f(p.r, p.z, p.dr, p.dz, u ? p.value(e, *u, V.order()) : 0.0);
         }
     }
     return total;
@@ -43,23 +33,14 @@ double edge_integral(const FunctionSpace& V, mesh::BoundaryTag tag, const Eigen:
 
 // Load vector b_i = int_W N_i g(r, z, dr, dz) dt for Neumann data on the wall.
 template <class G> Eigen::VectorXd wall_load(const FunctionSpace& V, G g) {
-    const int p = V.order();
-    const LineRule rule = gauss_legendre(p + 4);
-    const auto& X = V.nodes();
+    const LineRule rule = gauss_legendre(V.order() + 4);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(V.size());
     for (const auto& e : V.boundary()) {
         if (e.tag != mesh::BoundaryTag::wall) continue;
         for (std::size_t q = 0; q < rule.x.size(); ++q) {
-            double N[max_order + 1], dN[max_order + 1];
-            lagrange_edge(p, rule.x[q], N, dN);
-            double r = 0, z = 0, dr = 0, dz = 0;
-            for (int a = 0; a <= p; ++a) {
-                const auto& x = X[e.dofs[a]];
-                r += N[a] * x[0], z += N[a] * x[1];
-                dr += dN[a] * x[0], dz += dN[a] * x[1];
-            }
-            const double w = rule.w[q] * g(r, z, dr, dz);
-            for (int a = 0; a <= p; ++a) b[e.dofs[a]] += w * N[a];
+            const EdgePoint p = V.edge_point(e, rule.x[q]);
+            const double w = rule.w[q] * g(p.r, p.z, p.dr, p.dz);
+            for (int a = 0; a <= V.order(); ++a) b[e.dofs[a]] += w * p.N[a];
         }
     }
     return b;

@@ -126,22 +126,14 @@ SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {
     const LineRule g = gauss_legendre(p + 4);
     const int nn = p + 1;
     std::vector<Eigen::Triplet<double>> trip;
-    const auto& X = V.nodes();
     for (const auto& edge : V.boundary()) {
         if (edge.tag != tag) continue;
         double Me[max_order + 1][max_order + 1] = {};
         for (std::size_t q = 0; q < g.x.size(); ++q) {
-            double N[max_order + 1], dN[max_order + 1];
-            lagrange_edge(p, g.x[q], N, dN);
-            double r = 0, dr = 0, dz = 0;
-            for (int a = 0; a < nn; ++a) {
-                r += N[a] * X[edge.dofs[a]][0];
-                dr += dN[a] * X[edge.dofs[a]][0];
-                dz += dN[a] * X[edge.dofs[a]][1];
-            }
-            const double w = g.w[q] * std::hypot(dr, dz) * r;
+            const EdgePoint pt = V.edge_point(edge, g.x[q]);
+            const double w = g.w[q] * std::hypot(pt.dr, pt.dz) * pt.r;
             for (int a = 0; a < nn; ++a)
-                for (int b = 0; b < nn; ++b) Me[a][b] += w * N[a] * N[b];
+                for (int b = 0; b < nn; ++b) Me[a][b] += w * pt.N[a] * pt.N[b];
         }
         for (int a = 0; a < nn; ++a)
             for (int b = 0; b < nn; ++b) trip.emplace_back(edge.dofs[a], edge.dofs[b], Me[a][b]);

@@ -12,13 +12,8 @@ namespace {
 
 // Position and tangent of a boundary edge at parameter t.
 void at(const FunctionSpace& V, const SurfaceEdge& e, double t, double& r, double& z, double& dr, double& dz) {
-    double N[max_order + 1], dN[max_order + 1];
-    lagrange_edge(V.order(), t, N, dN);
-    r = z = dr = dz = 0;
-    for (int k = 0; k <= V.order(); ++k) {
-        const auto& x = V.nodes()[e.dofs[k]];
-        r += N[k] * x[0], z += N[k] * x[1], dr += dN[k] * x[0], dz += dN[k] * x[1];
-    }
+    const EdgePoint p = V.edge_point(e, t);
+    r = p.r, z = p.z, dr = p.dr, dz = p.dz;
 }
 
 using Psi = std::function<double(const SurfaceEdge&, double, double, double)>; // edge, t, r, z
@@ -87,13 +82,7 @@ std::vector<double> lateral_force_below(const FunctionSpace& V, const Eigen::Vec
                                         const std::vector<double>& heights) {
     return below(
         V,
-        [&](const SurfaceEdge& e, double t, double, double) {
-            double N[max_order + 1], dN[max_order + 1];
-            lagrange_edge(V.order(), t, N, dN);
-            double v = 0;
-            for (int k = 0; k <= V.order(); ++k) v += N[k] * psi[e.dofs[k]];
-            return v;
-        },
+        [&](const SurfaceEdge& e, double t, double, double) { return V.edge_point(e, t).value(e, psi, V.order()); },
         heights);
 }
 

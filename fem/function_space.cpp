@@ -193,4 +193,15 @@ FunctionSpace::FunctionSpace(const mesh::TriMesh& mesh, int order)
     m_surface.assign(surface.begin(), surface.end());
 }
 
+EdgePoint FunctionSpace::edge_point(const SurfaceEdge& e, double t) const {
+    EdgePoint p{};
+    double dN[max_order + 1];
+    lagrange_edge(m_order, t, p.N.data(), dN);
+    for (int k = 0; k <= m_order; ++k) {
+        const auto& x = m_nodes[e.dofs[k]];
+        p.r += p.N[k] * x[0], p.z += p.N[k] * x[1], p.dr += dN[k] * x[0], p.dz += dN[k] * x[1];
+    }
+    return p;
+}
+
 } // namespace slosh::fem

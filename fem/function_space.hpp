@@ -17,6 +17,20 @@ struct SurfaceEdge {
     mesh::BoundaryTag tag;
 };
 
+/// A point of a boundary edge's (isoparametric) geometry at parameter t in [0, 1], with the edge's
+/// shape functions there. Along the counter-clockwise boundary the outward normal is
+/// (dz, -dr)/ds, so n_r ds = dz dt and n_z ds = -dr dt.
+struct EdgePoint {
+    double r, z, dr, dz; // position and d/dt
+    std::array<double, max_order + 1> N;
+    /// sum_k N_k u[dofs_k] for a nodal vector u.
+    template <class Vector> double value(const SurfaceEdge& e, const Vector& u, int order) const {
+        double v = 0;
+        for (int k = 0; k <= order; ++k) v += N[k] * u[e.dofs[k]];
+        return v;
+    }
+};
+
 class FunctionSpace {
 public:
     FunctionSpace(const mesh::TriMesh& mesh, int order);
@@ -40,6 +54,8 @@ public:
     double length_scale() const { return m_length; }
     /// The mesh vertices are nodes 0 .. vertex_count - 1.
     int vertex_count() const { return m_vertices; }
+    /// The geometry of boundary edge e at parameter t.
+    EdgePoint edge_point(const SurfaceEdge& e, double t) const;
     /// Curved elements given straight edges because their curved map would fold over.
     int straightened() const { return m_straightened; }
 

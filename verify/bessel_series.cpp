@@ -43,19 +43,12 @@ struct Basis {
 
 // Integral over the boundary edges of `tag` of g(r, z, dr, dz) dt on the isoparametric edges.
 template <class G> void edges(const fem::FunctionSpace& V, mesh::BoundaryTag tag, G g) {
-    const int p = V.order();
-    const fem::LineRule rule = fem::gauss_legendre(p + 6);
+    const fem::LineRule rule = fem::gauss_legendre(V.order() + 6);
     for (const auto& e : V.boundary()) {
         if (e.tag != tag) continue;
         for (std::size_t q = 0; q < rule.x.size(); ++q) {
-            double N[fem::max_order + 1], dN[fem::max_order + 1];
-            fem::lagrange_edge(p, rule.x[q], N, dN);
-            double r = 0, z = 0, dr = 0, dz = 0;
-            for (int k = 0; k <= p; ++k) {
-                const auto& x = V.nodes()[e.dofs[k]];
-                r += N[k] * x[0], z += N[k] * x[1], dr += dN[k] * x[0], dz += dN[k] * x[1];
-            }
-            g(r, z, dr, dz, rule.w[q]);
+            const fem::EdgePoint p = V.edge_point(e, rule.x[q]);
+            g(p.r, p.z, p.dr, p.dz, rule.w[q]);
         }
     }
 }
