@@ -61,6 +61,16 @@ TEST(Cases, EveryCaseSolvesAtEveryFill) {
     }
 }
 
+// The command line on every case at its own fills (issue 3: "slosh modes --case cases/<name>").
+TEST(Cases, ModesCommandRunsOnEveryCase) {
+    for (const auto& f : case_files()) {
+        const auto r = test::run_slosh("modes --case " + f + " --preset coarse --orders 0,1 --modes 2");
+        EXPECT_EQ(r.status, 0) << f << ": " << r.err;
+        EXPECT_NE(r.out.find("kappa [1/m]"), std::string::npos) << f;
+        EXPECT_GE(static_cast<int>(std::count(r.out.begin(), r.out.end(), '\n')), 3 * 4) << f;
+    }
+}
+
 TEST(Cases, ListCommandGivesOneLineEach) {
     const auto r = test::run_slosh("cases");
     ASSERT_EQ(r.status, 0) << r.err;
