@@ -55,15 +55,7 @@ public:
         for (int i : V.axis_dofs()) m_free[i] = -1;
         int n = 0;
         for (int& f : m_free) f = f == 0 ? n++ : -1;
-        std::vector<Eigen::Triplet<double>> t;
-        for (int k = 0; k < K.outerSize(); ++k)
-            for (SparseMatrix::InnerIterator it(K, k); it; ++it) {
-                const int i = m_free[it.row()], j = m_free[it.col()];
-                if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
-            }
-        SparseMatrix A(n, n);
-        A.setFromTriplets(t.begin(), t.end());
-        m_chol.compute(A);
+        m_chol.compute(restrict_to(K, m_free, n));
         if (m_chol.info() != Eigen::Success)
             throw std::runtime_error("impulsive problem: factorization failed");
         m_n = n;

@@ -143,6 +143,18 @@ SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {
     return M;
 }
 
+SparseMatrix restrict_to(const SparseMatrix& A, const std::vector<int>& index, int n) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (SparseMatrix::InnerIterator it(A, k); it; ++it) {
+            const int i = index[it.row()], j = index[it.col()];
+            if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
+        }
+    SparseMatrix R(n, n);
+    R.setFromTriplets(t.begin(), t.end());
+    return R;
+}
+
 SparseMatrix surface_mass(const FunctionSpace& V) {
     return boundary_mass(V, mesh::BoundaryTag::free_surface);
 }

@@ -20,6 +20,9 @@ SparseMatrix surface_mass(const FunctionSpace& V);
 /// Boundary mass of a tag, int_tag Psi v r ds (used by patch tests and post-processing).
 SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag);
 
+/// The rows and columns of A kept by `index` (new index, or -1 to drop), as an n x n matrix.
+SparseMatrix restrict_to(const SparseMatrix& A, const std::vector<int>& index, int n);
+
 /// Geometry of one element at a quadrature point.
 struct ElementPoint {
     double r, z, weight;          // weight includes |J| (not r)

@@ -103,19 +103,7 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
         return res;
     }
 
-    // Restrictions to the free dofs.
-    auto restrict_free = [&](const SparseMatrix& M) {
-        std::vector<Eigen::Triplet<double>> t;
-        for (int k = 0; k < M.outerSize(); ++k)
-            for (SparseMatrix::InnerIterator it(M, k); it; ++it) {
-                const int i = free_of[it.row()], j = free_of[it.col()];
-                if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
-            }
-        SparseMatrix R(n_free, n_free);
-        R.setFromTriplets(t.begin(), t.end());
-        return R;
-    };
-    const SparseMatrix Kf = restrict_free(K), Sf = restrict_free(S);
+    const SparseMatrix Kf = restrict_to(K, free_of, n_free), Sf = restrict_to(S, free_of, n_free);
     const double sigma = o.relative_shift / length_scale;
 
     const auto t0 = Clock::now();
@@ -123,17 +111,9 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     Eigen::CholmodSimplicialLLT<SparseMatrix> chol;
     chol.compute(A);
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
-    SparseMatrix Sff(nf, nf);
-    {
-        std::vector<int> pos(n_free, -1);
-        for (int i = 0; i < nf; ++i) pos[surf[i]] = i;
-        std::vector<Eigen::Triplet<double>> t;
-        for (int k = 0; k < Sf.outerSize(); ++k)
-            for (SparseMatrix::InnerIterator it(Sf, k); it; ++it)
-                if (pos[it.row()] >= 0 && pos[it.col()] >= 0)
-                    t.emplace_back(pos[it.row()], pos[it.col()], it.value());
-        Sff.setFromTriplets(t.begin(), t.end());
-    }
+    std::vector<int> surface_of(n_free, -1);
+    for (int i = 0; i < nf; ++i) surface_of[surf[i]] = i;
+    const SparseMatrix Sff = restrict_to(Sf, surface_of, nf);
     Eigen::SimplicialLLT<SparseMatrix> sllt(Sff);
     res.factor_seconds = seconds_since(t0);
     if (chol.info() != Eigen::Success || sllt.info() != Eigen::Success) {
