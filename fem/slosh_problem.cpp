@@ -51,6 +51,16 @@ std::string SloshProblem::fill_text() const {
     return os.str();
 }
 
+MechanicalAnalog SloshProblem::analog(double density, double axial_acceleration) {
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : m_modes)
+        if (m.m == 1) kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    if (kappa.empty()) throw std::logic_error("SloshProblem::analog: no m = 1 modes were solved");
+    return mechanical_analog(*m_space, stiffness_of(1), kappa, psi,
+                             {density, axial_acceleration, m_fill, m_region.volume(), m_region.centroid_z()});
+}
+
 void SloshProblem::solve() {
     if (!m_space) setup();
     m_modes.clear();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fem/analog.hpp"
 #include "fem/assembly.hpp"
 #include "fem/eigen_solver.hpp"
 #include "fem/function_space.hpp"
@@ -56,6 +57,8 @@ public:
     /// Stiffness of order m (assembled on demand, cached).
     const SparseMatrix& stiffness_of(int m);
     const SparseMatrix& surface_mass_matrix() const { return m_S; }
+    /// The lateral mechanical analog from the m = 1 modes solved (m = 1 must be among the orders).
+    MechanicalAnalog analog(double density, double axial_acceleration);
 
 private:
     std::string fill_text() const;

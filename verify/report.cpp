@@ -188,16 +188,11 @@ private:
             fem::SloshProblem p(m_loop, m_rep, s);
             p.setup();
             p.solve();
-            std::vector<double> k;
-            std::vector<const Eigen::VectorXd*> psi;
-            for (const auto& m : p.modes()) k.push_back(m.kappa), psi.push_back(&m.psi);
-            const auto a = fem::mechanical_analog(p.space(), p.stiffness_of(1), k, psi,
-                                                  {m_tank.density, m_tank.axial_acceleration, m_rep, p.region().volume(),
-                                                   p.region().centroid_z()});
+            const auto a = p.analog(m_tank.density, m_tank.axial_acceleration);
             const double rad = p.region().surface_radius();
             m_levels.push_back({scale, p.space().size(),
-                                {std::sqrt(k[0] * rad), a.modes[0].mass / m_u.M, a.modes[0].depth / m_u.L,
-                                 std::sqrt(k.back() * rad), a.fixed_mass / m_u.M, a.fixed_inertia / m_u.I}});
+                                {std::sqrt(a.modes.front().kappa * rad), a.modes[0].mass / m_u.M, a.modes[0].depth / m_u.L,
+                                 std::sqrt(a.modes.back().kappa * rad), a.fixed_mass / m_u.M, a.fixed_inertia / m_u.I}});
         }
         std::ostringstream c;
         c << "quantity,unit,coarse,medium,fine,observed_order,richardson_error_of_fine\n";

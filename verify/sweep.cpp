@@ -39,12 +39,7 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
     s.volume = p.region().volume();
     s.radius = p.region().surface_radius();
     s.unknowns = p.space().size();
-    std::vector<double> k;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : s.modes)
-        if (m.m == 1) k.push_back(m.kappa), psi.push_back(&m.psi);
-    s.analog = fem::mechanical_analog(p.space(), p.stiffness_of(1), k, psi,
-                                      {tank.density, tank.axial_acceleration, h, s.volume, p.region().centroid_z()});
+    s.analog = p.analog(tank.density, tank.axial_acceleration);
     if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;

@@ -22,11 +22,7 @@ fem::MechanicalAnalog analog_of(const mesh::BoundaryLoop& loop, double h, int mo
     fem::SloshProblem p(loop, h, s);
     p.setup();
     p.solve();
-    std::vector<double> k;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes()) k.push_back(m.kappa), psi.push_back(&m.psi);
-    return fem::mechanical_analog(p.space(), p.stiffness_of(1), k, psi,
-                                  {rho, ax, h, p.region().volume(), p.region().centroid_z()});
+    return p.analog(rho, ax);
 }
 } // namespace
 
