@@ -62,37 +62,37 @@ target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
 
 # verify: reference models, case files, the command line.
 add_library(slosh_verify
-  verify/bessel.cpp
-  verify/cylinder_analog.cpp
-  verify/units.cpp
-  verify/contour_file.cpp
-  verify/csv_table.cpp
-  verify/table_contour.cpp
-  verify/cases_command.cpp
-  verify/equivalent_cylinder.cpp
-  verify/bessel_series.cpp
-  verify/table_check.cpp
-  verify/check_table_command.cpp
-  verify/sweep.cpp
-  verify/sweep_command.cpp
-  verify/fill_selection.cpp
-  verify/compare_command.cpp
-  verify/comparison.cpp
-  verify/layers_command.cpp
-  verify/report.cpp
-  verify/report_command.cpp
-  verify/export_vtk_command.cpp
-  verify/case_file.cpp
-  verify/atomic_file.cpp
-  verify/modes_command.cpp
-  verify/bench_command.cpp)
+  verify/legacy/bessel.cpp
+  verify/legacy/cylinder_analog.cpp
+  verify/cases/units.cpp
+  verify/cases/contour_file.cpp
+  verify/tables/csv_table.cpp
+  verify/tables/table_contour.cpp
+  verify/commands/cases_command.cpp
+  verify/legacy/equivalent_cylinder.cpp
+  verify/legacy/bessel_series.cpp
+  verify/tables/table_check.cpp
+  verify/commands/check_table_command.cpp
+  verify/report/sweep.cpp
+  verify/commands/sweep_command.cpp
+  verify/commands/fill_selection.cpp
+  verify/commands/compare_command.cpp
+  verify/report/comparison.cpp
+  verify/commands/layers_command.cpp
+  verify/report/report.cpp
+  verify/commands/report_command.cpp
+  verify/commands/export_vtk_command.cpp
+  verify/cases/case_file.cpp
+  verify/report/atomic_file.cpp
+  verify/commands/modes_command.cpp
+  verify/commands/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(slosh_verify PUBLIC slosh_fem Threads::Threads tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(slosh_verify PRIVATE ${slosh_warnings})
 target_compile_definitions(slosh_verify PRIVATE SLOSH_REPORT_VERSION="${PROJECT_VERSION}")
 
-add_executable(slosh verify/main.cpp)
+add_executable(slosh verify/commands/main.cpp)
 target_link_libraries(slosh PRIVATE slosh_verify)
 target_compile_definitions(slosh PRIVATE SLOSH_VERSION="${PROJECT_VERSION}")
 

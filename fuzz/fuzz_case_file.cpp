@@ -1,6 +1,6 @@
 // Case files (TOML): parse, validate and close the contour.
 #include "fuzz_support.hpp"
-#include "verify/tank_case.hpp"
+#include "verify/cases/tank_case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string path = slosh::fuzz::scratch(data, size, ".toml");

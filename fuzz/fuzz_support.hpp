@@ -9,7 +9,7 @@
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/units.hpp"
+#include "verify/cases/units.hpp"
 
 namespace slosh::fuzz {
 

@@ -1,6 +1,6 @@
 // Table CSV files: parse and build a checked wall from the default columns.
 #include "fuzz_support.hpp"
-#include "verify/table_contour.hpp"
+#include "verify/tables/table_contour.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string path = slosh::fuzz::scratch(data, size, ".csv");

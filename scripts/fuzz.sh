@@ -19,7 +19,8 @@ for t in case_file contour_file table_csv contour_mesh; do
   corpus="$(mktemp -d)"
   cp fuzz/corpus/$t/* "$corpus"/
   log="build-fuzz/fuzz_$t.log"
-  if ./build-fuzz/fuzz_$t "$corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 >"$log" 2>&1; then
+  mkdir -p build-fuzz/artifacts/$t
+  if ./build-fuzz/fuzz_$t "$corpus" -artifact_prefix=build-fuzz/artifacts/$t/ -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 >"$log" 2>&1; then
     result=ok
   else
     result=FAILED; status=1

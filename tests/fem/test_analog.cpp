@@ -8,7 +8,7 @@
 #include "../support.hpp"
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/cylinder_analog.hpp"
+#include "verify/legacy/cylinder_analog.hpp"
 
 using namespace slosh;
 

@@ -8,7 +8,7 @@
 
 #include "fem_support.hpp"
 #include "fem/eigen_solver.hpp"
-#include "verify/bessel.hpp"
+#include "verify/legacy/bessel.hpp"
 
 using namespace slosh;
 

@@ -6,7 +6,7 @@
 
 #include "../support.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/bessel.hpp"
+#include "verify/legacy/bessel.hpp"
 
 using namespace slosh;
 

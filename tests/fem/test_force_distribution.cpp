@@ -8,8 +8,8 @@
 #include "../support.hpp"
 #include "fem/force_distribution.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/bessel.hpp"
-#include "verify/bessel_series.hpp"
+#include "verify/legacy/bessel.hpp"
+#include "verify/legacy/bessel_series.hpp"
 
 using namespace slosh;
 

@@ -1,0 +1,121 @@
+// slosh modes end to end, and every class of bad input: one line on stderr naming the problem,
+// a non-zero exit, and no output file left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "../cli_support.hpp"
+#include "verify/legacy/bessel.hpp"
+
+using namespace slosh;
+
+namespace {
+const std::string cylinder_case = R"(name = "c"
+length_unit = "in"
+[[segment]]
+type = "line"
+from = [0, 0]
+to = [10, 0]
+[[segment]]
+type = "line"
+to = [10, 30]
+[[segment]]
+type = "line"
+to = [0, 30]
+)";
+
+void expect_clean_failure(const std::string& args, const std::string& needle) {
+    const std::string out = (std::filesystem::temp_directory_path() / "slosh_never_written.json").string();
+    std::filesystem::remove(out);
+    const auto r = test::run_slosh(args + " -o " + out);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_EQ(test::lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+}
+} // namespace
+
+TEST(ModesCommand, JsonMatchesTheExactCylinderInTheCaseUnits) {
+    test::TempFile f(cylinder_case);
+    const auto r = test::run_slosh("modes --case " + f.path + " --fill '10 in' --orders 1 --modes 2 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const double R = 10 * 0.0254;
+    const auto& fill = j["fills"][0];
+    EXPECT_NEAR(fill["surface_radius_m"].get<double>(), R, 1e-15);
+    const double kappa = fill["modes"][0]["kappa_per_m"].get<double>();
+    EXPECT_NEAR(kappa / verify::cylinder_kappa(1, 1, R, R) - 1, 0, 1e-7);
+    const double lambda = fill["modes"][0]["lambda"].get<double>();
+    EXPECT_NEAR(lambda, std::sqrt(kappa * R), 1e-14);
+    EXPECT_NEAR(fill["modes"][0]["omega_rad_per_s"].get<double>(), std::sqrt(kappa * 9.80665), 1e-12);
+}
+
+TEST(ModesCommand, TableNamesEveryUnit) {
+    const auto r = test::run_slosh("modes --case cases/cylinder-flat.toml --fill '1 m' --modes 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* u : {"kappa [1/m]", "lambda [-]", "omega [rad/s]", "f [Hz]", "m/s^2"})
+        EXPECT_NE(r.out.find(u), std::string::npos) << u;
+}
+
+TEST(ModesCommand, WritesMeshFiles) {
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string vtu = (dir / "slosh_test.vtu").string(), msh = (dir / "slosh_test.msh").string();
+    const auto r = test::run_slosh("modes --case cases/cylinder-flat.toml --fill '1 m' --vtu " + vtu + " --msh " + msh);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(test::slurp(vtu).find("psi_m1_n1"), std::string::npos);
+    EXPECT_NE(test::slurp(msh).find("$Elements"), std::string::npos);
+    std::filesystem::remove(vtu);
+    std::filesystem::remove(msh);
+}
+
+TEST(BadInput, FillOutsideTheTank) {
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '5 m'", "above the tank top");
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '-1 m'", "below the tank bottom");
+}
+
+TEST(BadInput, CrossingContour) {
+    test::TempFile f("unit m\n0 0\n1 0\n0.2 1\n1 1.2\n0.5 -0.5\n0 2\n", ".txt");
+    expect_clean_failure("modes --contour " + f.path + " --fill '0.5 m'", "crosses or touches itself");
+}
+
+TEST(BadInput, EmptyFile) {
+    test::TempFile f("");
+    expect_clean_failure("modes --case " + f.path + " --fill '1 m'", "missing field 'name'");
+    test::TempFile g("", ".txt");
+    expect_clean_failure("modes --contour " + g.path + " --fill '1 m'", "at least two points");
+}
+
+TEST(BadInput, MalformedFiles) {
+    test::TempFile toml("name = \"x\"\nlength_unit = \"m\"\n[[segment]\ntype = 1\n");
+    expect_clean_failure("modes --case " + toml.path + " --fill '1 m'", toml.path + ":3");
+    test::TempFile seg(cylinder_case + "[[segment]]\ntype = \"spline\"\nto = [0, 1]\n");
+    expect_clean_failure("modes --case " + seg.path + " --fill '1 in'", "unknown segment type 'spline'");
+    test::TempFile txt("unit m\n0 0\n1 zero\n", ".txt");
+    expect_clean_failure("modes --contour " + txt.path + " --fill '1 m'", txt.path + ":3");
+    expect_clean_failure("modes --case does/not/exist.toml --fill '1 m'", "does/not/exist.toml");
+}
+
+TEST(BadInput, UnknownUnit) {
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 furlong'", "unknown length unit 'furlong'");
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1'", "has no unit");
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 m' --accel '3 parsec'",
+                         "unknown acceleration unit");
+    test::TempFile f("name = \"x\"\nlength_unit = \"cubit\"\n");
+    expect_clean_failure("modes --case " + f.path + " --fill '1 m'", "unknown length unit 'cubit'");
+}
+
+TEST(BadInput, NotANumber) {
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill 'nan m'", "not a finite number");
+    test::TempFile f("unit m\n0 0\n1 nan\n1 1\n0 1\n", ".txt");
+    expect_clean_failure("modes --contour " + f.path + " --fill '0.5 m'", "not a finite number");
+    test::TempFile g(cylinder_case + "[[segment]]\ntype = \"line\"\nto = [nan, 1]\n");
+    expect_clean_failure("modes --case " + g.path + " --fill '1 in'", "not finite");
+}
+
+TEST(BadInput, NumericalFailureIsReported) {
+    // More modes than the free surface has unknowns: reported, not a silent short list.
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 m' --preset coarse --modes 500",
+                         "numerical failure");
+}

@@ -1,0 +1,34 @@
+#pragma once
+// A tank case: contour, units, liquid, acceleration and fill levels, from a TOML case file
+// (docs/case-format.md) or a plain contour file (a polyline of "r z" rows).
+#include <string>
+#include <vector>
+
+#include "mesh/contour.hpp"
+#include "verify/tables/table_contour.hpp"
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+struct TankCase {
+    std::string path, name, description;
+    std::string length_unit_name = "m";
+    double length_unit = 1.0;              // metres per length unit
+    mesh::Contour contour;                 // in metres
+    std::string liquid = "water";
+    double density = 1000.0;               // kg/m^3
+    double axial_acceleration = standard_gravity; // m/s^2
+    std::vector<double> fills;             // metres
+    std::string table;                     // published table to compare with (path), if any
+    /// For a wall read from a tanking table: the rows used and those left out, with reasons.
+    std::vector<TableContour> table_walls;
+    std::vector<std::string> table_files;
+};
+
+/// Reads a TOML case file; throws InputError "path:line: problem".
+TankCase load_case(const std::string& path);
+
+/// Reads a plain contour file: '#' comments, a line "unit <u>", then one "r z" point per line.
+TankCase load_contour_file(const std::string& path);
+
+} // namespace slosh::verify

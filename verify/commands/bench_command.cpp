@@ -1,0 +1,116 @@
+// slosh bench: accuracy and cost of the flat-bottom cylinder over element orders and mesh sizes.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "fem/slosh_problem.hpp"
+#include "verify/legacy/bessel.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/report/sweep.hpp"
+#include "verify/cases/tank_case.hpp"
+#include "verify/cases/units.hpp"
+
+#include <chrono>
+#include <thread>
+
+namespace slosh::verify {
+
+namespace {
+double peak_memory_mib() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+mesh::BoundaryLoop cylinder(double radius, double height) {
+    mesh::Contour c;
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{0, 0}, mesh::Point{radius, 0}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, 0}, mesh::Point{radius, height}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, height}, mesh::Point{0, height}));
+    return c.close();
+}
+} // namespace
+
+namespace {
+int bench_sweep(const BenchOptions& o, std::ostream& out) {
+    const TankCase tank = load_case(o.sweep_case);
+    if (tank.table_walls.empty()) throw InputError(o.sweep_case + ": the sweep benchmark needs a table wall");
+    const auto loop = tank.contour.close();
+    std::vector<double> fills;
+    for (double z : tank.table_walls[0].z)
+        if (z > loop.z_min + 1e-9 * loop.length_scale && z < loop.z_max - 1e-9 * loop.length_scale) fills.push_back(z);
+    SweepSettings s;
+    s.problem = fem::preset("medium");
+    s.problem.orders = {1};
+    s.problem.modes = 5;
+    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_sweep(tank, fills, s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    long unknowns = 0;
+    for (const auto& f : r) unknowns += f.unknowns;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate "
+                  "(two meshes per fill), P%d, %d threads\n"
+                  "wall time %.3f s, %.1f ms per fill, mean %ld unknowns per fine mesh, peak memory %.1f MiB\n",
+                  tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs, wall, 1e3 * wall / static_cast<double>(fills.size()),
+                  unknowns / static_cast<long>(fills.size()), peak_memory_mib());
+    out << line;
+    return 0;
+}
+} // namespace
+
+int run_bench(const BenchOptions& o, std::ostream& out) {
+    if (!o.sweep_case.empty()) return bench_sweep(o, out);
+    if (!(o.depth_ratio > 0.0)) throw InputError("--depth must be positive");
+    if (o.modes < 1 || o.m < 0 || o.repeats < 1) throw InputError("--modes, --m, --repeats out of range");
+    constexpr double radius = 1.0;
+    const double depth = o.depth_ratio * radius;
+    const auto loop = cylinder(radius, 2.0 * depth);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "slosh bench: flat-bottom cylinder R = %g m, h/R = %g, m = %d, first %d modes, "
+                  "best of %d runs, one thread\n",
+                  radius, o.depth_ratio, o.m, o.modes, o.repeats);
+    out << line;
+    out << "   P  size [a]  triangles  unknowns  mesh [s]  assembly [s]  factor [s]  eigen [s]  total [s]"
+           "  peak mem [MiB]  max rel error [-]\n";
+    for (int p : o.element_orders)
+        for (double hs : o.sizes) {
+            fem::ProblemSettings s;
+            s.element_order = p;
+            s.mesh.surface_size = hs;
+            s.mesh.global_size = 2.5 * hs;
+            s.orders = {o.m};
+            s.modes = o.modes;
+            fem::Timings best{1e300, 1e300, 1e300, 1e300};
+            double best_total = 1e300, err = 0;
+            std::size_t tris = 0;
+            int dofs = 0;
+            for (int k = 0; k < o.repeats; ++k) {
+                fem::SloshProblem problem(loop, depth, s);
+                problem.setup();
+                problem.solve();
+                const auto& t = problem.timings();
+                const double total = t.meshing + t.assembly + t.factorization + t.eigensolution;
+                if (total < best_total) best_total = total, best = t;
+                tris = problem.triangulation().triangles.size();
+                dofs = problem.space().size();
+                err = 0;
+                for (const auto& md : problem.modes())
+                    err = std::max(err, std::abs(md.kappa / cylinder_kappa(md.m, md.n, radius, depth) - 1.0));
+            }
+            std::snprintf(line, sizeof line,
+                          "%4d %9.4f %10zu %9d %9.4f %13.4f %11.4f %10.4f %10.4f %15.1f %18.3e\n", p, hs, tris,
+                          dofs, best.meshing, best.assembly, best.factorization, best.eigensolution, best_total,
+                          peak_memory_mib(), err);
+            out << line << std::flush;
+        }
+    return 0;
+}
+
+} // namespace slosh::verify

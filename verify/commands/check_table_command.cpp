@@ -1,0 +1,77 @@
+// slosh check-table: the validation findings of a slosh parameter table.
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "verify/report/atomic_file.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/tables/table_check.hpp"
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+namespace {
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+std::string num(double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+} // namespace
+
+int run_check_table(const CheckTableOptions& o, std::ostream& out) {
+    if (o.table.empty()) throw InputError("check-table: --table FILE is required");
+    if (o.format != "text" && o.format != "csv" && o.format != "json")
+        throw InputError("--format must be 'text', 'csv' or 'json'");
+    const TableCheck c = check_table(o.table);
+    std::ostringstream s;
+    if (o.format == "text") {
+        s << "slosh check-table: " << c.table << " (" << c.title << ")\n";
+        s << c.rows << " rows, " << c.checked << " recomputed with the equivalent-cylinder model of NSTS 08209 "
+          << "3.3.1.2 (density " << num(c.density) << " lb/ft^3, g0 32.174 ft/s^2)\n";
+        s << "tolerances: slosh mass " << (c.table.find("lo2") != std::string::npos ? "2.0" : "0.3")
+          << " slug, slosh XCG 0.1 in, lambda 0.001\n";
+        std::map<std::string, int> counts;
+        for (const auto& f : c.findings) ++counts[f.kind];
+        s << "findings:";
+        for (const auto& [k, n] : counts) s << " " << k << " " << n << ";";
+        s << (counts.empty() ? " none\n" : "\n");
+        for (const auto& f : c.findings) {
+            s << "  [" << f.kind << "]";
+            if (f.row) s << " row " << f.row << " (line " << f.line << ")";
+            if (!f.column.empty()) s << " " << f.column;
+            s << ": " << f.reason << "\n";
+        }
+    } else if (o.format == "csv") {
+        s << "kind,row,line,column,table_value,recomputed,difference,tolerance,reason\n";
+        for (const auto& f : c.findings)
+            s << f.kind << "," << f.row << "," << f.line << "," << f.column << "," << num(f.table_value) << ","
+              << num(f.recomputed) << "," << num(f.difference) << "," << num(f.tolerance) << "," << csv_field(f.reason) << "\n";
+    } else {
+        nlohmann::ordered_json j;
+        j["table"] = c.table;
+        j["title"] = c.title;
+        j["rows"] = c.rows;
+        j["recomputed_rows"] = c.checked;
+        j["density_lb_per_ft3"] = c.density;
+        j["implied_density_lb_per_ft3"] = c.implied_density;
+        j["findings"] = nlohmann::json::array();
+        for (const auto& f : c.findings)
+            j["findings"].push_back({{"kind", f.kind}, {"row", f.row}, {"line", f.line}, {"column", f.column},
+                                     {"table_value", f.table_value}, {"recomputed", f.recomputed},
+                                     {"difference", f.difference}, {"tolerance", f.tolerance}, {"reason", f.reason}});
+        s << j.dump(1) << "\n";
+    }
+    if (o.output.empty()) out << s.str();
+    else write_file_atomic(o.output, s.str());
+    return 0;
+}
+
+} // namespace slosh::verify

@@ -1,0 +1,23 @@
+#include <unistd.h>
+
+#include <ostream>
+
+#include "verify/commands/commands.hpp"
+#include "verify/report/report.hpp"
+
+namespace slosh::verify {
+
+int run_report(const ReportCommandOptions& o, std::ostream& out) {
+    ReportOptions r;
+    r.case_path = o.case_path;
+    r.output_dir = o.output_dir;
+    r.preset = o.preset;
+    r.modes = o.modes;
+    r.jobs = o.jobs;
+    r.progress = !o.quiet && ::isatty(STDERR_FILENO);
+    build_report(r);
+    out << "slosh report: wrote " << o.output_dir << "/report.html, report.md, figures/ and data/\n";
+    return 0;
+}
+
+} // namespace slosh::verify

@@ -1,0 +1,202 @@
+// slosh sweep: the analog over fill levels as CSV or JSON, units in every column name.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "mesh/mesher.hpp"
+#include "verify/report/atomic_file.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
+#include "verify/report/sweep.hpp"
+
+namespace slosh::verify {
+
+namespace {
+
+struct Units {
+    std::string length, volume, mass, inertia;
+    double L, V, M, I;
+};
+
+// Imperial for cases in inches or feet (the NSTS 08209 columns), SI otherwise.
+Units units_for(const TankCase& c) {
+    constexpr double in = 0.0254, ft = 0.3048, slug = 14.593902937206364;
+    if (c.length_unit_name == "in" || c.length_unit_name == "ft")
+        return {"in", "ft3", "slug", "slug_ft2", in, ft * ft * ft, slug, slug * ft * ft};
+    return {"m", "m3", "kg", "kg_m2", 1, 1, 1, 1};
+}
+
+using Column = SweepColumn;
+
+std::vector<Column> columns_for(const Units& u, const SweepSettings& s, const std::vector<int>& orders) {
+    std::vector<Column> c;
+    const double L = u.L, V = u.V, M = u.M, I = u.I;
+    auto mode1 = [](const FillResult& r, int n) -> const fem::SloshMass& { return r.analog.modes.at(n); };
+    auto lambda = [](const FillResult& r, int m, int n, bool err) {
+        for (std::size_t k = 0; k < r.modes.size(); ++k)
+            if (r.modes[k].m == m && r.modes[k].n == n) {
+                const double kap = r.kappa[k].value, a = r.surface_radius;
+                return err ? 0.5 * std::sqrt(a / kap) * r.kappa[k].error : std::sqrt(kap * a);
+            }
+        return std::numeric_limits<double>::quiet_NaN();
+    };
+    // NSTS 08209 order first.
+    c.push_back({"fluid_volume_" + u.volume, [V](const FillResult& r) { return r.volume / V; }});
+    c.push_back({"surface_height_" + u.length, [L](const FillResult& r) { return r.fill_height / L; }});
+    c.push_back({"surface_radius_" + u.length, [L](const FillResult& r) { return r.surface_radius / L; }});
+    c.push_back({"slosh_mass_" + u.mass, [=](const FillResult& r) { return mode1(r, 0).mass / M; }});
+    c.push_back({"slosh_xcg_from_surface_" + u.length, [=](const FillResult& r) { return mode1(r, 0).depth / L; }});
+    c.push_back({"lambda", [=](const FillResult& r) { return lambda(r, 1, 1, false); }});
+    c.push_back({"lambda_error", [=](const FillResult& r) { return lambda(r, 1, 1, true); }});
+    c.push_back({"slosh_mass_error_" + u.mass, [M](const FillResult& r) { return r.slosh_mass.at(0).error / M; }});
+    c.push_back({"slosh_xcg_error_" + u.length, [L](const FillResult& r) { return r.slosh_depth.at(0).error / L; }});
+    c.push_back({"liquid_mass_" + u.mass, [M](const FillResult& r) { return r.liquid_mass / M; }});
+    c.push_back({"frequency_1_hz", [](const FillResult& r) { return r.analog.modes.at(0).omega / (2 * M_PI); }});
+    c.push_back({"spring_1_" + std::string(u.mass == "slug" ? "lbf_per_ft" : "n_per_m"),
+                 [u](const FillResult& r) { return r.analog.modes.at(0).spring / (u.mass == "slug" ? 4.4482216152605 / 0.3048 : 1.0); }});
+    c.push_back({"pendulum_length_1_" + u.length, [=](const FillResult& r) { return mode1(r, 0).pendulum_length / L; }});
+    c.push_back({"hinge_below_surface_1_" + u.length, [=](const FillResult& r) { return mode1(r, 0).hinge_depth / L; }});
+    for (int n = 2; n <= s.problem.modes; ++n) {
+        const std::string k = std::to_string(n);
+        c.push_back({"lambda_" + k, [=](const FillResult& r) { return lambda(r, 1, n, false); }});
+        c.push_back({"lambda_" + k + "_error", [=](const FillResult& r) { return lambda(r, 1, n, true); }});
+        c.push_back({"slosh_mass_" + k + "_" + u.mass, [=](const FillResult& r) { return mode1(r, n - 1).mass / M; }});
+        c.push_back({"slosh_mass_" + k + "_error_" + u.mass, [=](const FillResult& r) { return r.slosh_mass.at(n - 1).error / M; }});
+        c.push_back({"slosh_depth_" + k + "_" + u.length, [=](const FillResult& r) { return mode1(r, n - 1).depth / L; }});
+        c.push_back({"slosh_depth_" + k + "_error_" + u.length, [=](const FillResult& r) { return r.slosh_depth.at(n - 1).error / L; }});
+    }
+    c.push_back({"fixed_mass_" + u.mass, [M](const FillResult& r) { return r.fixed_mass.value / M; }});
+    c.push_back({"fixed_mass_error_" + u.mass, [M](const FillResult& r) { return r.fixed_mass.error / M; }});
+    c.push_back({"fixed_mass_height_" + u.length, [L](const FillResult& r) { return r.fixed_height.value / L; }});
+    c.push_back({"fixed_mass_height_error_" + u.length, [L](const FillResult& r) { return r.fixed_height.error / L; }});
+    c.push_back({"fixed_inertia_" + u.inertia, [I](const FillResult& r) { return r.fixed_inertia.value / I; }});
+    c.push_back({"fixed_inertia_error_" + u.inertia, [I](const FillResult& r) { return r.fixed_inertia.error / I; }});
+    c.push_back({"impulsive_mass_" + u.mass, [M](const FillResult& r) { return r.impulsive_mass.value / M; }});
+    c.push_back({"sum_rule_residual_" + u.mass, [M](const FillResult& r) { return r.analog.sum_rule_residual / M; }});
+    c.push_back({"modes_kept", [](const FillResult& r) { return static_cast<double>(r.analog.modes.size()); }});
+    for (int m : orders) {
+        if (m == 1) continue;
+        for (int n = 1; n <= s.problem.modes; ++n)
+            c.push_back({"lambda_m" + std::to_string(m) + "_n" + std::to_string(n),
+                         [=](const FillResult& r) { return lambda(r, m, n, false); }});
+    }
+    c.push_back({"unknowns", [](const FillResult& r) { return static_cast<double>(r.unknowns); }});
+    return c;
+}
+
+std::string number(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+} // namespace
+
+std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders,
+                         const std::vector<FillResult>& results, const std::string& format,
+                         const std::vector<SweepColumn>& cols) {
+    (void)orders;
+    const Units u = units_for(tank);
+    std::ostringstream text;
+    if (format == "csv") {
+        for (std::size_t k = 0; k < cols.size(); ++k) text << (k ? "," : "") << cols[k].name;
+        text << "\n";
+        for (const auto& r : results) {
+            for (std::size_t k = 0; k < cols.size(); ++k) {
+                const double v = cols[k].value(r);
+                if (!std::isfinite(v)) throw fem::NumericalError("column " + cols[k].name + " is not finite");
+                text << (k ? "," : "") << number(v);
+            }
+            text << "\n";
+        }
+    } else {
+        nlohmann::ordered_json j;
+        j["case"] = tank.name;
+        j["units"] = {{"length", u.length}, {"volume", u.volume}, {"mass", u.mass}, {"inertia", u.inertia}};
+        j["element_order"] = s.problem.element_order;
+        j["error_estimate"] = "grid convergence index (safety factor 3) from a mesh 1.5 times coarser; order 2p "
+                              "(eigenvalues), p (analog)";
+        for (const auto& r : results) {
+            nlohmann::ordered_json row;
+            for (const auto& c : cols) {
+                const double v = c.value(r);
+                if (!std::isfinite(v)) throw fem::NumericalError("column " + c.name + " is not finite");
+                row[c.name] = v;
+            }
+            j["rows"].push_back(row);
+        }
+        text << j.dump(1) << "\n";
+    }
+    return text.str();
+}
+
+std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders) {
+    return columns_for(units_for(tank), s, orders);
+}
+
+int run_sweep_command(const SweepOptions& o, std::ostream& out) {
+    if (o.case_path.empty()) throw InputError("sweep: --case FILE is required");
+    if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
+    if (o.modes < 1) throw InputError("--modes must be at least 1");
+    const TankCase tank = load_case(o.case_path);
+
+    const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, false});
+
+    SweepSettings s;
+    try {
+        s.problem = fem::preset(o.preset);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--preset: ") + e.what());
+    }
+    if (o.element_order) {
+        if (o.element_order < 1 || o.element_order > fem::max_order)
+            throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
+        s.problem.element_order = o.element_order;
+    }
+    s.problem.orders = o.orders;
+    for (int m : o.orders)
+        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
+    s.problem.modes = o.modes;
+    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.progress = !o.quiet && ::isatty(STDERR_FILENO);
+
+    const Units u = units_for(tank);
+    auto cols = columns_for(u, s, o.orders);
+    if (!o.columns.empty()) {
+        std::vector<Column> chosen;
+        std::stringstream ss(o.columns);
+        for (std::string name; std::getline(ss, name, ',');) {
+            auto it = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.name == name; });
+            if (it == cols.end()) {
+                std::string known;
+                for (const auto& c : cols) known += (known.empty() ? "" : ", ") + c.name;
+                throw InputError("--columns: unknown column '" + name + "' (known: " + known + ")");
+            }
+            chosen.push_back(*it);
+        }
+        cols = chosen;
+    }
+
+    std::vector<FillResult> results;
+    try {
+        results = run_sweep(tank, fills, s);
+    } catch (const mesh::MeshError& e) {
+        throw mesh::MeshError("case " + tank.name + ": " + e.what());
+    } catch (const fem::NumericalError& e) {
+        throw fem::NumericalError("case " + tank.name + ": " + e.what());
+    }
+
+    const std::string text = format_sweep(tank, s, o.orders, results, o.format, cols);
+    if (o.output.empty()) out << text;
+    else write_file_atomic(o.output, text);
+    return 0;
+}
+
+} // namespace slosh::verify

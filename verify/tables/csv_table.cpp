@@ -1,0 +1,72 @@
+#include "verify/tables/csv_table.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+std::size_t CsvTable::column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return i;
+    std::string known;
+    for (const auto& h : header) known += (known.empty() ? "" : ", ") + h;
+    throw InputError(path + ": no column '" + name + "' (columns: " + known + ")");
+}
+
+CsvTable read_csv(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    CsvTable t;
+    t.path = path;
+    std::vector<std::string> record;
+    std::string field;
+    bool quoted = false, any = false;
+    int line = 1, record_line = 1;
+    auto end_record = [&] {
+        record.push_back(field);
+        field.clear();
+        if (t.header.empty()) {
+            t.header = record;
+        } else {
+            if (record.size() != t.header.size())
+                throw InputError(path + ":" + std::to_string(record_line) + ": " + std::to_string(record.size()) +
+                                 " fields, the header has " + std::to_string(t.header.size()));
+            t.rows.push_back(record);
+            t.lines.push_back(record_line);
+        }
+        record.clear();
+        any = false;
+    };
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (quoted) {
+            if (c == '"') {
+                if (i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
+                else quoted = false;
+            } else {
+                if (c == '\n') ++line;
+                field += c;
+            }
+            continue;
+        }
+        if (c == '"') quoted = true, any = true;
+        else if (c == ',') record.push_back(field), field.clear(), any = true;
+        else if (c == '\r') continue;
+        else if (c == '\n') {
+            if (any || !field.empty()) end_record();
+            ++line;
+            record_line = line;
+        } else field += c, any = true;
+    }
+    if (quoted) throw InputError(path + ":" + std::to_string(record_line) + ": unbalanced quote");
+    if (any || !field.empty()) end_record();
+    if (t.header.empty()) throw InputError(path + ": empty file (no header row)");
+    return t;
+}
+
+} // namespace slosh::verify

@@ -1,0 +1,166 @@
+#include "verify/tables/table_check.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "verify/legacy/equivalent_cylinder.hpp"
+#include "verify/tables/table_contour.hpp"
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+int TableCheck::count(const std::string& kind) const {
+    return static_cast<int>(std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
+}
+
+namespace {
+
+// Slosh masses are printed to 0.01 slug: above this mass the rounding moves their ratio to the
+// recomputation by less than 1e-4, so a factor beyond 2e-4 shared by the rows is not rounding.
+constexpr double factor_rows_min_mass = 50.0;
+constexpr double factor_threshold = 2e-4;
+constexpr int systematic_min_rows = 10;
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fmt(double v) {
+    std::ostringstream os;
+    os.precision(8);
+    os << v;
+    return os.str();
+}
+
+} // namespace
+
+TableCheck check_table(const std::string& csv_path) {
+    const CsvTable t = read_csv(csv_path);
+    TableCheck out;
+    out.table = csv_path;
+    namespace fs = std::filesystem;
+    const fs::path meta_path = fs::path(csv_path).replace_extension(".meta.toml");
+    toml::table meta;
+    try {
+        meta = toml::parse_file(meta_path.string());
+    } catch (const std::exception& e) {
+        throw InputError(meta_path.string() + ": cannot read the table's metadata (" + e.what() + ")");
+    }
+    out.title = meta["title"].value_or(std::string{});
+    out.density = meta["density_lb_per_ft3"].value_or(0.0);
+    if (!(out.density > 0)) throw InputError(meta_path.string() + ": no density_lb_per_ft3");
+    const std::string stem = fs::path(csv_path).stem().string();
+    const bool lo2 = stem.find("lo2") != std::string::npos;
+    Tolerances tol;
+    tol.slosh_mass = lo2 ? 2.0 : 0.3;
+
+    const std::size_t iv = t.column("fluid_volume_ft3"), ih = t.column("surface_height_in"),
+                      ir = t.column("surface_radius_in"), im = t.column("slosh_mass_slug"),
+                      ix = t.column("slosh_xcg_from_surface_in"), ig = t.column("lambda_gnc"),
+                      il = t.column("lambda_fcs"), is = t.column("status"), in = t.column("note");
+    struct Row {
+        int row, line;
+        double v, h, r, m, x, lg, lf;
+    };
+    std::vector<Row> rows;
+    double last_v = -1e300, last_h = -1e300;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const auto& f = t.rows[i];
+        const int row = static_cast<int>(i) + 1;
+        ++out.rows;
+        if (f[is] != "ok") {
+            out.findings.push_back({"garbled", row, t.lines[i], "", 0, 0, 0, 0,
+                                    "transcription status '" + f[is] + "'" + (f[in].empty() ? "" : ": " + f[in])});
+            continue;
+        }
+        Row r{row, t.lines[i], std::stod(f[iv]), std::stod(f[ih]), std::stod(f[ir]), std::stod(f[im]),
+              std::stod(f[ix]), std::stod(f[ig]), std::stod(f[il])};
+        if (!(r.v > last_v) || !(r.h > last_h)) {
+            out.findings.push_back({"non-monotone", row, t.lines[i], !(r.v > last_v) ? "fluid_volume_ft3" : "surface_height_in",
+                                    0, 0, 0, 0, "not above the previous readable row (volume " + fmt(last_v) + ", height " + fmt(last_h) + ")"});
+            continue;
+        }
+        last_v = r.v;
+        last_h = r.h;
+        rows.push_back(r);
+    }
+    out.checked = static_cast<int>(rows.size());
+
+    // Systematic slosh-mass factor: the density (or g0) actually used.
+    std::vector<double> ratios;
+    for (const auto& r : rows) {
+        const auto ec = equivalent_cylinder(r.v, r.r, out.density);
+        if (ec.slosh_mass >= factor_rows_min_mass) ratios.push_back(r.m / ec.slosh_mass);
+    }
+    out.implied_density = out.density;
+    if (static_cast<int>(ratios.size()) >= systematic_min_rows) {
+        const double f = median(ratios);
+        std::vector<double> dev;
+        for (double q : ratios) dev.push_back(std::abs(q - f));
+        const double mad = median(dev);
+        if (std::abs(f - 1) > factor_threshold && std::abs(f - 1) > 5 * mad) {
+            out.implied_density = out.density * f;
+            out.findings.push_back(
+                {"systematic", 0, 0, "slosh_mass_slug", f, 1.0, f - 1, factor_threshold,
+                 "slosh masses are " + fmt(f) + " times the recomputation over " + std::to_string(ratios.size()) +
+                     " rows (spread " + fmt(mad) + "): they were computed with a density of " + fmt(out.implied_density) +
+                     " lb/ft^3 (or g0 = " + fmt(nsts_g0_ft_per_s2 / f) + " ft/s^2), not the printed " + fmt(out.density)});
+        }
+    }
+    // Systematic offsets in the other recomputed columns.
+    std::vector<double> dx, dl;
+    for (const auto& r : rows) {
+        const auto ec = equivalent_cylinder(r.v, r.r, out.density);
+        if (r.v > 0) dx.push_back(r.x - ec.xcg), dl.push_back(r.lf - ec.lambda);
+    }
+    if (static_cast<int>(dx.size()) >= systematic_min_rows) {
+        const double ox = median(dx), ol = median(dl);
+        if (std::abs(ox) > tol.xcg / 2)
+            out.findings.push_back({"systematic", 0, 0, "slosh_xcg_from_surface_in", ox, 0, ox, tol.xcg / 2,
+                                    "slosh XCG offset by " + fmt(ox) + " in from the recomputation over the rows"});
+        if (std::abs(ol) > tol.lambda / 2)
+            out.findings.push_back({"systematic", 0, 0, "lambda_fcs", ol, 0, ol, tol.lambda / 2,
+                                    "FCS lambda offset by " + fmt(ol) + " from the recomputation over the rows"});
+    }
+
+    // Row by row, with the implied density for the masses.
+    double gnc_top = -1;
+    int gnc_rows = 0;
+    for (const auto& r : rows) {
+        const auto ec = equivalent_cylinder(r.v, r.r, out.implied_density);
+        const std::string empty = r.v <= 0 ? "empty tank: the equivalent cylinder has He = 0 and gives 0; " : "";
+        auto check = [&](const char* column, double table, double recomputed, double tolerance) {
+            if (std::abs(table - recomputed) > tolerance)
+                out.findings.push_back({"out-of-tolerance", r.row, r.line, column, table, recomputed, table - recomputed,
+                                        tolerance, empty + "differs from the equivalent-cylinder value by " +
+                                                       fmt(table - recomputed) + " (tolerance " + fmt(tolerance) + ")"});
+        };
+        check("slosh_mass_slug", r.m, ec.slosh_mass, tol.slosh_mass);
+        check("slosh_xcg_from_surface_in", r.x, ec.xcg, tol.xcg);
+        check("lambda_fcs", r.lf, ec.lambda, tol.lambda);
+        if (std::abs(r.lg - r.lf) > 0.5e-4) gnc_top = std::max(gnc_top, r.h), ++gnc_rows;
+    }
+    if (gnc_rows > 0)
+        out.findings.push_back({"note", 0, 0, "lambda_gnc", 0, 0, 0, 0,
+                                "GN&C lambda differs from the FCS lambda on " + std::to_string(gnc_rows) +
+                                    " rows, up to " + fmt(gnc_top) + " in: the hybrid model of section 3.3.1.2 "
+                                    "(ramp to the hemisphere value at MECO), not an equivalent-cylinder value; not checked"});
+
+    // Volume column against the contour the radius column describes.
+    TableColumns cols;
+    const TableContour wall = contour_from_table(t, cols);
+    for (const auto& m : wall.volume_mismatch)
+        out.findings.push_back({"volume-contour", m.row, m.line, "fluid_volume_ft3", 0, 0, 0, volume_relative_tolerance, m.reason});
+    for (const auto& e : wall.excluded)
+        if (e.reason.find("jumps") != std::string::npos)
+            out.findings.push_back({"non-monotone", e.row, e.line, "surface_radius_in", 0, 0, 0, 0, e.reason});
+    return out;
+}
+
+} // namespace slosh::verify
