@@ -35,14 +35,17 @@ add_library(slosh_mesh
   mesh/monotone_cubic.cpp
   mesh/contour.cpp
   mesh/liquid_region.cpp
+  mesh/fill_volume.cpp
   mesh/size_field.cpp
   mesh/mesher.cpp
   mesh/quadratic_nodes.cpp
   mesh/mesh_io.cpp
+  mesh/vtu_writer.cpp
   mesh/version.cpp
   mesh/revolve.cpp)
 target_include_directories(slosh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slosh_mesh PRIVATE CGAL::CGAL)
+find_package(ZLIB REQUIRED)
+target_link_libraries(slosh_mesh PRIVATE CGAL::CGAL ZLIB::ZLIB)
 target_compile_options(slosh_mesh PRIVATE ${slosh_warnings})
 
 # fem: elements, assembly, eigen-solution. Sees plain arrays only.
@@ -65,6 +68,9 @@ add_library(slosh_verify
   verify/legacy/bessel.cpp
   verify/legacy/cylinder_analog.cpp
   verify/cases/units.cpp
+  verify/cases/unit_system.cpp
+  verify/cases/fill_level.cpp
+  verify/cases/data_dir.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
@@ -82,6 +88,10 @@ add_library(slosh_verify
   verify/report/report.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
+  verify/commands/mode_fields.cpp
+  verify/report/run_program.cpp
+  verify/report/flight_profile.cpp
+  verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
   verify/report/atomic_file.cpp
   verify/commands/modes_command.cpp
@@ -92,9 +102,22 @@ target_link_libraries(slosh_verify PUBLIC slosh_fem Threads::Threads tomlplusplu
 target_compile_options(slosh_verify PRIVATE ${slosh_warnings})
 target_compile_definitions(slosh_verify PRIVATE SLOSH_REPORT_VERSION="${PROJECT_VERSION}")
 
+# Installed data: the cases and the tables they read (relative paths kept), under the data
+# folder; the binary finds it relative to itself (verify/cases/data_dir.cpp).
+include(GNUInstallDirs)
+file(RELATIVE_PATH slosh_data_relative "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/slosh")
+set_source_files_properties(verify/cases/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SLOSH_DATA_RELATIVE=\"${slosh_data_relative}\"")
+
 add_executable(slosh verify/commands/main.cpp)
 target_link_libraries(slosh PRIVATE slosh_verify)
 target_compile_definitions(slosh PRIVATE SLOSH_VERSION="${PROJECT_VERSION}")
+
+install(TARGETS slosh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY cases DESTINATION ${CMAKE_INSTALL_DATADIR}/slosh)
+install(DIRECTORY tables DESTINATION ${CMAKE_INSTALL_DATADIR}/slosh)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # libFuzzer targets (clang only): cmake -DSLOSH_FUZZ=ON with CXX=clang++; see scripts/fuzz.sh.
 option(SLOSH_FUZZ "Build the libFuzzer targets" OFF)

@@ -204,4 +204,19 @@ EdgePoint FunctionSpace::edge_point(const SurfaceEdge& e, double t) const {
     return p;
 }
 
+mesh::NodalMesh FunctionSpace::nodal_mesh() const {
+    mesh::NodalMesh n;
+    n.order = m_order;
+    n.nodes = m_nodes;
+    for (std::size_t e = 0; e < element_count(); ++e) {
+        const auto nodes = element(e);
+        n.triangles.emplace_back(nodes.begin(), nodes.end());
+    }
+    for (const auto& b : m_boundary) {
+        n.lines.emplace_back(b.dofs.begin(), b.dofs.begin() + m_order + 1);
+        n.line_tags.push_back(b.tag);
+    }
+    return n;
+}
+
 } // namespace slosh::fem

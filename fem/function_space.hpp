@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fem/lagrange_triangle.hpp"
+#include "mesh/nodal_mesh.hpp"
 #include "mesh/tri_mesh.hpp"
 
 namespace slosh::fem {
@@ -56,6 +57,8 @@ public:
     int vertex_count() const { return m_vertices; }
     /// The geometry of boundary edge e at parameter t.
     EdgePoint edge_point(const SurfaceEdge& e, double t) const;
+    /// Every node of every element and boundary edge, for the mesh files of the order solved.
+    mesh::NodalMesh nodal_mesh() const;
     /// Curved elements given straight edges because their curved map would fold over.
     int straightened() const { return m_straightened; }
 

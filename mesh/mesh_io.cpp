@@ -8,96 +8,107 @@
 namespace slosh::mesh {
 
 namespace {
-struct Layout {
-    std::vector<std::array<double, 2>> nodes;
-    std::vector<std::vector<int>> cells;         // triangles
-    std::vector<std::vector<int>> lines;         // boundary edges
-    std::vector<BoundaryTag> line_tags;
-};
 
-Layout layout(const TriMesh& mesh, int order) {
+constexpr int max_order = 4;
+
+// Gmsh 2.2 element types of lines and triangles by order (Gmsh reference manual, section
+// "MSH file format version 2": 1, 8, 26, 27 lines; 2, 9, 21, 23 triangles).
+constexpr int gmsh_line[max_order + 1] = {0, 1, 8, 26, 27};
+constexpr int gmsh_triangle[max_order + 1] = {0, 2, 9, 21, 23};
+
+void check_order(const NodalMesh& m) {
+    if (m.order < 1 || m.order > max_order)
+        throw std::invalid_argument("mesh export: order must be 1..4");
+}
+
+// VTK and Gmsh both order a triangle's interior nodes recursively, as a triangle of order
+// p - 3 (vertices first); the lattice order differs from that only at p = 4, where the three
+// interior nodes (2,1,1), (1,1,2), (1,2,1) are the inner triangle's vertices 0, 2, 1.
+std::vector<int> file_order(const std::vector<int>& t, int order) {
+    std::vector<int> n = t;
+    if (order == 4)
+        std::swap(n[13], n[14]);
+    return n;
+}
+
+} // namespace
+
+NodalMesh nodal_mesh(const TriMesh& mesh, int order) {
     if (order != 1 && order != 2) throw std::invalid_argument("mesh export: order must be 1 or 2");
-    Layout l;
+    NodalMesh l;
+    l.order = order;
     if (order == 1) {
         l.nodes = mesh.vertices;
-        for (const auto& t : mesh.triangles) l.cells.push_back({t[0], t[1], t[2]});
+        for (const auto& t : mesh.triangles)
+            l.triangles.push_back({t[0], t[1], t[2]});
         for (const auto& e : mesh.boundary) l.lines.push_back({e.v0, e.v1});
     } else {
         const auto q = quadratic_nodes(mesh);
         l.nodes = q.nodes;
-        for (const auto& t : q.triangles) l.cells.push_back({t.begin(), t.end()});
+        for (const auto& t : q.triangles)
+            l.triangles.push_back({t.begin(), t.end()});
         for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
             l.lines.push_back({mesh.boundary[i].v0, mesh.boundary[i].v1, q.boundary_mid[i]});
     }
     for (const auto& e : mesh.boundary) l.line_tags.push_back(e.tag);
     return l;
 }
-} // namespace
 
-std::string gmsh_text(const TriMesh& mesh, int order) {
-    const Layout l = layout(mesh, order);
+std::string gmsh_text(const NodalMesh& l, double length_unit) {
+    check_order(l);
     std::ostringstream os;
     os.precision(17);
     os << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
     os << "$PhysicalNames\n4\n1 1 \"W\"\n1 2 \"F\"\n1 3 \"A\"\n2 10 \"liquid\"\n$EndPhysicalNames\n";
     os << "$Nodes\n" << l.nodes.size() << "\n";
     for (std::size_t i = 0; i < l.nodes.size(); ++i)
-        os << i + 1 << " " << l.nodes[i][0] << " " << l.nodes[i][1] << " 0\n";
-    os << "$EndNodes\n$Elements\n" << l.lines.size() + l.cells.size() << "\n";
+        os << i + 1 << " " << l.nodes[i][0] / length_unit << " " << l.nodes[i][1] / length_unit
+           << " 0\n";
+    os << "$EndNodes\n$Elements\n" << l.lines.size() + l.triangles.size() << "\n";
     std::size_t id = 1;
-    const int line_type = order == 1 ? 1 : 8, tri_type = order == 1 ? 2 : 9;
     for (std::size_t i = 0; i < l.lines.size(); ++i) {
         const int tag = static_cast<int>(l.line_tags[i]);
-        os << id++ << " " << line_type << " 2 " << tag << " " << tag;
+        os << id++ << " " << gmsh_line[l.order] << " 2 " << tag << " " << tag;
         for (int n : l.lines[i]) os << " " << n + 1;
         os << "\n";
     }
-    for (const auto& c : l.cells) {
-        os << id++ << " " << tri_type << " 2 10 10";
-        for (int n : c) os << " " << n + 1;
+    for (const auto& c : l.triangles) {
+        os << id++ << " " << gmsh_triangle[l.order] << " 2 10 10";
+        for (int n : file_order(c, l.order))
+            os << " " << n + 1;
         os << "\n";
     }
     os << "$EndElements\n";
     return os.str();
 }
 
+std::string gmsh_text(const TriMesh& mesh, int order) {
+    return gmsh_text(nodal_mesh(mesh, order));
+}
+
+VtuGrid meridian_grid(const NodalMesh& l, double length_unit) {
+    check_order(l);
+    VtuGrid g;
+    for (const auto& p : l.nodes)
+        g.points.push_back({p[0] / length_unit, 0.0, p[1] / length_unit});
+    const std::uint8_t type = l.order == 1   ? vtk_triangle
+                              : l.order == 2 ? vtk_quadratic_triangle
+                                             : vtk_lagrange_triangle;
+    for (const auto& c : l.triangles) {
+        for (int n : file_order(c, l.order))
+            g.connectivity.push_back(n);
+        g.offsets.push_back(static_cast<std::int64_t>(g.connectivity.size()));
+        g.types.push_back(type);
+    }
+    return g;
+}
+
 std::string vtu_text(const TriMesh& mesh, int order,
                      const std::map<std::string, std::vector<double>>& point_data) {
-    const Layout l = layout(mesh, order);
+    VtuGrid g = meridian_grid(nodal_mesh(mesh, order));
     for (const auto& [name, values] : point_data)
-        if (values.size() != l.nodes.size())
-            throw std::invalid_argument("vtu export: array '" + name + "' has the wrong length");
-    std::ostringstream os;
-    os.precision(17);
-    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-          "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n";
-    os << "<Piece NumberOfPoints=\"" << l.nodes.size() << "\" NumberOfCells=\"" << l.cells.size()
-       << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    // The meridian plane (r, z) is drawn as the x-z plane.
-    for (const auto& p : l.nodes) os << p[0] << " 0 " << p[1] << "\n";
-    os << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
-          "format=\"ascii\">\n";
-    for (const auto& c : l.cells) {
-        for (int n : c) os << n << " ";
-        os << "\n";
-    }
-    os << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    std::size_t off = 0;
-    for (const auto& c : l.cells) os << (off += c.size()) << "\n";
-    os << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < l.cells.size(); ++i) os << (order == 1 ? 5 : 22) << "\n";
-    os << "</DataArray>\n</Cells>\n";
-    if (!point_data.empty()) {
-        os << "<PointData>\n";
-        for (const auto& [name, values] : point_data) {
-            os << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-            for (double v : values) os << v << "\n";
-            os << "</DataArray>\n";
-        }
-        os << "</PointData>\n";
-    }
-    os << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-    return os.str();
+        g.point_data.emplace_back(name, values);
+    return vtu_text(g, VtkEncoding::ascii);
 }
 
 } // namespace slosh::mesh

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages slosh builds against (and gnuplot for the report figures, Chromium
-# for the report's browser test), when any is missing.
+# for the report's browser test, VTK's Python module for the .vtu reading test), when any is missing.
 # Idempotent: a machine that already has them is left untouched.
 set -euo pipefail
 
@@ -8,7 +8,8 @@ packages=(
   build-essential cmake
   libeigen3-dev libsuitesparse-dev libcgal-dev libspectra-dev
   libgtest-dev libbenchmark-dev
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
+  python3-vtk9
   gnuplot-nox
   chromium
 )

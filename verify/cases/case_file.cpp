@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "verify/cases/fill_level.hpp"
 #include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
@@ -66,6 +67,40 @@ bool ccw_of(const toml::table& t, const std::string& path, const std::string& wh
     throw InputError(at(path, *t.get("direction")) + ": " + what + ": direction must be \"ccw\" or \"cw\"");
 }
 
+// [fill] levels = ["50 %", "10000 ft^3", "2e5 lb", "300 in"]: each solved for its height.
+void add_fill_levels(TankCase& c, const toml::node& n, const std::string& path) {
+    const toml::array* a = n.as_array();
+    if (!a || a->empty())
+        throw InputError(at(path, n) + ": fill: 'levels' must be a non-empty array of strings");
+    const mesh::BoundaryLoop loop = c.contour.close();
+    c.fill_given.resize(c.fills.size());
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string where = at(path, *a->get(i)) + ": fill.levels[" + std::to_string(i) + "]";
+        const auto s = a->get(i)->value<std::string>();
+        if (!s)
+            throw InputError(where + ": expected a string with a unit, e.g. \"50 %\"");
+        const FillLevel f = parse_fill(*s, where);
+        c.fills.push_back(fill_height(c, loop, f, where));
+        c.fill_given.push_back(f.quantity == FillQuantity::height ? "" : *s);
+    }
+}
+
+// [station] origin = "963.44179 in" (the station of z = 0), direction = "up" | "down" (where
+// stations increase along the tank axis).
+void read_station(TankCase& c, const toml::table& t, const std::string& path) {
+    const toml::node* origin = t.get("origin");
+    if (!origin)
+        throw InputError(at(path, t) + ": station: missing field 'origin' (the station of z = 0)");
+    c.station_origin =
+        parse_length(text(t, "origin", path, ""), at(path, *origin) + ": station.origin");
+    const std::string d = text(t, "direction", path, "up");
+    if (d != "up" && d != "down")
+        throw InputError(at(path, *t.get("direction")) +
+                         ": station.direction must be \"up\" or \"down\"");
+    c.station_sign = d == "up" ? 1.0 : -1.0;
+    c.has_station = true;
+}
+
 } // namespace
 
 TankCase load_case(const std::string& path) {
@@ -92,10 +127,12 @@ TankCase load_case(const std::string& path) {
     if (root.get("axial_acceleration"))
         c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),
                                                   at(path, *root.get("axial_acceleration")) + ": axial_acceleration");
-    if (const toml::table* fill = root["fill"].as_table()) {
-        if (fill->get("heights")) c.fills = numbers(*fill, "heights", path, "fill", u);
-    }
+    const toml::table* fill = root["fill"].as_table();
+    if (fill && fill->get("heights"))
+        c.fills = numbers(*fill, "heights", path, "fill", u);
     c.table = text(root, "table", path, "");
+    if (const toml::table* station = root["station"].as_table())
+        read_station(c, *station, path);
 
     const toml::array* segs = root["segment"].as_array();
     if (!segs || segs->empty()) throw InputError(path + ": no [[segment]] tables: the contour is empty");
@@ -156,6 +193,8 @@ TankCase load_case(const std::string& path) {
             throw InputError(where + ": " + e.what());
         }
     }
+    if (fill && fill->get("levels"))
+        add_fill_levels(c, *fill->get("levels"), path);
     return c;
 }
 

@@ -19,6 +19,14 @@ struct TankCase {
     double density = 1000.0;               // kg/m^3
     double axial_acceleration = standard_gravity; // m/s^2
     std::vector<double> fills;             // metres
+    /// Per fill: the level as the case file gives it when not a height ("50 %"), else empty.
+    std::vector<std::string> fill_given;
+    /// Vehicle stations ([station] in the case file): the station of z = 0, in metres, and
+    /// +1 when stations increase with z ("up"), -1 when they increase towards the bottom ("down").
+    bool has_station = false;
+    double station_origin = 0, station_sign = 1;
+    /// The vehicle station of height z (metres); meaningful when has_station.
+    double station(double z) const { return station_origin + station_sign * z; }
     std::string table;                     // published table to compare with (path), if any
     /// For a wall read from a tanking table: the rows used and those left out, with reasons.
     std::vector<TableContour> table_walls;

@@ -36,6 +36,31 @@ double lookup(const std::map<std::string, double>& table, const std::string& uni
     }
     return it->second;
 }
+
+std::string names(const std::map<std::string, double>& table) {
+    std::string known;
+    for (const auto& [k, v] : table)
+        known += (known.empty() ? "" : ", ") + k;
+    return known;
+}
+
+const std::map<std::string, double>& length_units() {
+    static const std::map<std::string, double> t = {
+        {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", inch}, {"ft", foot}};
+    return t;
+}
+
+const std::map<std::string, double>& volume_units() {
+    static const std::map<std::string, double> t = {
+        {"m^3", 1.0}, {"ft^3", foot * foot * foot}, {"in^3", inch * inch * inch}, {"l", 0.001}};
+    return t;
+}
+
+const std::map<std::string, double>& mass_units() {
+    static const std::map<std::string, double> t = {
+        {"kg", 1.0}, {"lb", pound}, {"lbm", pound}, {"slug", slug}};
+    return t;
+}
 } // namespace
 
 double parse_number(const std::string& text, const std::string& field) {
@@ -53,15 +78,15 @@ double parse_number(const std::string& text, const std::string& field) {
 }
 
 double length_unit(const std::string& unit, const std::string& field) {
-    static const std::map<std::string, double> t = {
-        {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", inch}, {"ft", foot}};
-    return lookup(t, unit, "length", field);
+    return lookup(length_units(), unit, "length", field);
 }
 
 double volume_unit(const std::string& unit, const std::string& field) {
-    static const std::map<std::string, double> t = {
-        {"m^3", 1.0}, {"ft^3", foot * foot * foot}, {"in^3", inch * inch * inch}, {"l", 0.001}};
-    return lookup(t, unit, "volume", field);
+    return lookup(volume_units(), unit, "volume", field);
+}
+
+double mass_unit(const std::string& unit, const std::string& field) {
+    return lookup(mass_units(), unit, "mass", field);
 }
 
 double parse_length(const std::string& text, const std::string& field) {
@@ -86,6 +111,34 @@ double parse_density(const std::string& text, const std::string& field) {
     const double rho = v * lookup(t, u, "density", field);
     if (!(rho > 0.0)) throw InputError(field + ": density must be positive");
     return rho;
+}
+
+FillLevel parse_fill(const std::string& text, const std::string& field) {
+    const auto [v, u] = split(text, field);
+    FillLevel f;
+    f.text = text;
+    if (const auto it = length_units().find(u); it != length_units().end()) {
+        f.quantity = FillQuantity::height;
+        f.value = v * it->second;
+    } else if (const auto iv = volume_units().find(u); iv != volume_units().end()) {
+        f.quantity = FillQuantity::volume;
+        f.value = v * iv->second;
+    } else if (const auto im = mass_units().find(u); im != mass_units().end()) {
+        f.quantity = FillQuantity::mass;
+        f.value = v * im->second;
+    } else if (u == "%") {
+        f.quantity = FillQuantity::percent;
+        f.value = v;
+    } else {
+        throw InputError(field + ": unknown fill unit '" + u + "': a fill is a height (" +
+                         names(length_units()) + "), a liquid volume (" + names(volume_units()) +
+                         "), a liquid mass (" + names(mass_units()) +
+                         ") or a percent of capacity (%)");
+    }
+    if (f.quantity != FillQuantity::height && !(f.value > 0.0))
+        throw InputError(field + ": '" + text +
+                         "': a liquid volume, mass or percent must be positive");
+    return f;
 }
 
 } // namespace slosh::verify

@@ -19,6 +19,22 @@ double parse_acceleration(const std::string& text, const std::string& field); //
 /// Cubic metres per unit of volume ("m^3", "ft^3", "in^3", "l").
 double volume_unit(const std::string& unit, const std::string& field);
 double parse_density(const std::string& text, const std::string& field);      // kg/m^3
+/// Kilograms per unit of mass ("kg", "lb", "lbm", "slug").
+double mass_unit(const std::string& unit, const std::string& field);
+
+/// What a fill level is given as.
+enum class FillQuantity { height, volume, mass, percent };
+
+/// A fill level as the user wrote it: "580 in", "10000 ft^3", "2e5 lb", "50 %".
+struct FillLevel {
+    FillQuantity quantity = FillQuantity::height;
+    double value = 0; // m, m^3, kg, or percent of the tank capacity
+    std::string text; // as given, for messages and output
+};
+
+/// Parses a fill level; the unit decides the quantity. An unknown unit names every accepted
+/// quantity and its units.
+FillLevel parse_fill(const std::string& text, const std::string& field);
 
 /// Parses a finite number; throws InputError naming `field`.
 double parse_number(const std::string& text, const std::string& field);

@@ -4,8 +4,11 @@
 #include <filesystem>
 #include <ostream>
 
-#include "verify/commands/commands.hpp"
+#include "mesh/fill_volume.hpp"
+#include "verify/cases/data_dir.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
+#include "verify/commands/commands.hpp"
 
 namespace slosh::verify {
 
@@ -13,14 +16,34 @@ int run_cases(const CasesOptions& o, std::ostream& out) {
     namespace fs = std::filesystem;
     if (!o.show.empty()) {
         const TankCase c = load_case(o.show);
+        const UnitSystem u = unit_system(o.units, c, "--units");
         const auto loop = c.contour.close();
-        char buf[256];
+        const DisplayUnit &L = u.length, &V = u.volume, &M = u.mass;
+        char buf[512];
         out << c.name << ": " << c.description << "\n";
-        std::snprintf(buf, sizeof buf, "length unit %s; liquid %s, density %.6g kg/m^3; axial acceleration %.6g m/s^2\n",
-                      c.length_unit_name.c_str(), c.liquid.c_str(), c.density, c.axial_acceleration);
+        std::snprintf(
+            buf, sizeof buf,
+            "case length unit %s; liquid %s, density %.6g %s; axial acceleration %.6g %s\n",
+            c.length_unit_name.c_str(), c.liquid.c_str(), u.density.from_si(c.density),
+            u.density.symbol.c_str(), u.acceleration.from_si(c.axial_acceleration),
+            u.acceleration.symbol.c_str());
         out << buf;
-        std::snprintf(buf, sizeof buf, "contour: %zu segments, z from %.6g to %.6g m, largest radius %.6g m\n",
-                      c.contour.segments().size(), loop.z_min, loop.z_max, loop.r_max);
+        std::snprintf(buf, sizeof buf,
+                      "contour: %zu segments, z from %.6g %s to %.6g %s, largest radius %.6g %s\n",
+                      c.contour.segments().size(), L.from_si(loop.z_min), L.symbol.c_str(),
+                      L.from_si(loop.z_max), L.symbol.c_str(), L.from_si(loop.r_max), L.symbol.c_str());
+        out << buf;
+        if (c.has_station) {
+            std::snprintf(
+                buf, sizeof buf, "stations: z = 0 %s at station %.10g %s, stations increase %s\n",
+                L.symbol.c_str(), L.from_si(c.station_origin), L.symbol.c_str(),
+                c.station_sign > 0 ? "upwards (with z)" : "downwards (towards the tank bottom)");
+            out << buf;
+        }
+        const double capacity = mesh::tank_capacity(loop);
+        std::snprintf(buf, sizeof buf, "capacity %.6g %s, %.6g %s of %s\n", V.from_si(capacity),
+                      V.symbol.c_str(), M.from_si(capacity * c.density), M.symbol.c_str(),
+                      c.liquid.c_str());
         out << buf;
         for (std::size_t k = 0; k < c.table_walls.size(); ++k) {
             const auto& t = c.table_walls[k];
@@ -37,8 +60,10 @@ int run_cases(const CasesOptions& o, std::ostream& out) {
         return 0;
     }
     std::vector<fs::path> files;
-    if (!fs::is_directory(o.dir)) throw InputError(o.dir + ": not a folder of cases");
-    for (const auto& e : fs::directory_iterator(o.dir))
+    const std::string dir = o.dir.empty() ? default_cases_dir() : o.dir;
+    if (!fs::is_directory(dir))
+        throw InputError(dir + ": not a folder of cases");
+    for (const auto& e : fs::directory_iterator(dir))
         if (e.path().extension() == ".toml") files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {

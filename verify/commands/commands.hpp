@@ -18,6 +18,8 @@ struct ModesOptions {
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
+    std::string units;                 // si or us; empty: the case's own
+    std::string vtk_format = "binary"; // ascii or binary (.vtu)
 };
 
 int run_modes(const ModesOptions& o, std::ostream& out);
@@ -37,8 +39,9 @@ struct BenchOptions {
 int run_bench(const BenchOptions& o, std::ostream& out);
 
 struct CasesOptions {
-    std::string dir = "cases";
+    std::string dir;  // empty: ./cases, else the installed cases (default_cases_dir())
     std::string show; // one case file to describe in detail
+    std::string units; // si or us for --show; empty: the case's own
 };
 
 int run_cases(const CasesOptions& o, std::ostream& out);
@@ -48,6 +51,7 @@ struct SweepOptions {
     std::string fills;      // "10 in,20 in"
     std::string range;      // "10 in:500 in:10 in"
     bool table_rows = false;
+    std::string accelerations; // "1 g0,3 g0": the sweep at each, in turn (default: the case's)
     std::vector<int> orders = {1};
     int modes = 5;
     std::string preset = "medium";
@@ -83,6 +87,7 @@ struct LayersOptions {
     std::string case_path, fill;
     int layers = 10, modes = 3;
     std::string preset = "medium", format = "text", output;
+    std::string units; // si or us; empty: the case's own
 };
 
 int run_layers(const LayersOptions& o, std::ostream& out);
@@ -99,8 +104,20 @@ struct ExportVtkOptions {
     std::string case_path, fill, output, preset = "medium";
     std::vector<int> orders = {1};
     int modes = 3, segments = 48;
+    std::string units;                 // si or us; empty: the case's own
+    std::string vtk_format = "binary"; // ascii or binary
 };
 
 int run_export_vtk(const ExportVtkOptions& o, std::ostream& out);
+
+struct ProfileOptions {
+    std::string case_path, profile; // the tank, and its flight profile (CSV)
+    int modes = 3;                  // m = 1 modes per time
+    std::string preset = "medium", format = "csv", output, plot;
+    std::string units; // si or us; empty: the case's own
+    bool quiet = false;
+};
+
+int run_profile_command(const ProfileOptions& o, std::ostream& out);
 
 } // namespace slosh::verify

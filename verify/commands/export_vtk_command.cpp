@@ -1,13 +1,15 @@
 // slosh export-vtk: mode shapes reconstructed in 3-D, phi = Psi(r, z) cos(m theta), with the
 // free-surface elevation of each mode, eta = kappa phi on F (zero elsewhere), as a .vtu file.
-#include <cstdio>
 #include <ostream>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/revolve.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
+#include "verify/commands/mode_fields.hpp"
+#include "verify/report/atomic_file.hpp"
 
 namespace slosh::verify {
 
@@ -15,34 +17,38 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
     if (o.case_path.empty() || o.fill.empty() || o.output.empty())
         throw InputError("export-vtk: --case FILE, --fill \"<value> <unit>\" and -o FILE.vtu are required");
     if (o.segments < 3 || o.segments > 720) throw InputError("--segments must be 3..720");
+    mesh::VtkEncoding encoding;
+    try {
+        encoding = mesh::vtk_encoding(o.vtk_format);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--vtk-format: ") + e.what());
+    }
     const TankCase tank = load_case(o.case_path);
-    const double h = parse_length(o.fill, "--fill");
+    const UnitSystem system = unit_system(o.units, tank, "--units");
+    const double h = select_fill(tank, o.fill, "--fill");
     auto s = fem::preset(o.preset);
     s.orders = o.orders;
     s.modes = o.modes;
     fem::SloshProblem p(tank.contour.close(), h, s);
     p.setup();
     p.solve();
-    const int nv = p.space().vertex_count();
-    std::vector<bool> on_surface(static_cast<std::size_t>(nv), false);
-    for (int i : p.space().surface_dofs())
-        if (i < nv) on_surface[i] = true;
+    // The wedges are linear: the fields at the mesh vertices.
+    const ModeFields f =
+        mode_fields(p, tank.axial_acceleration, system.length, p.space().vertex_count());
     std::vector<mesh::RevolvedField> fields;
-    for (const auto& md : p.modes()) {
-        char tag[64];
-        std::snprintf(tag, sizeof tag, "m%d_n%d", md.m, md.n);
-        mesh::RevolvedField phi{std::string("phi_").append(tag), md.m,
-                                std::vector<double>(md.psi.data(), md.psi.data() + nv)};
-        mesh::RevolvedField eta{std::string("eta_").append(tag), md.m, std::vector<double>(static_cast<std::size_t>(nv), 0.0)};
-        for (int i = 0; i < nv; ++i)
-            if (on_surface[i]) eta.values[i] = md.kappa * md.psi[i];
-        fields.push_back(std::move(phi));
-        fields.push_back(std::move(eta));
-    }
-    write_file_atomic(o.output, mesh::revolved_vtu(p.triangulation(), o.segments, fields));
-    out << "slosh export-vtk: wrote " << o.output << " (" << p.modes().size() << " modes, " << o.segments
-        << " segments around the axis; fields phi_mM_nN [1/m] and free-surface elevation eta_mM_nN [1/m^2], "
-           "for s(Psi, Psi) = 1)\n";
+    for (const auto& pf : f.point)
+        fields.push_back({pf.name, pf.m, pf.values});
+    mesh::VtuGrid grid =
+        mesh::revolved_grid(p.triangulation(), o.segments, fields, system.length.si);
+    grid.field_data = f.field;
+    write_file_atomic(o.output, mesh::vtu_text(grid, encoding));
+    const std::string& L = system.length.symbol;
+    out << "slosh export-vtk: wrote " << o.output << " (" << p.modes().size() << " modes, "
+        << o.segments << " segments around the axis, coordinates in " << L
+        << "; fields phi_mM_nN_per_" << L << " [1/" << L
+        << "] and free-surface elevation eta_mM_nN_per_" << L << "2 [1/" << L
+        << "^2], for s(Psi, Psi) = 1; field data kappa [1/" << L
+        << "], lambda [-], f [Hz] per mode)\n";
     return 0;
 }
 

@@ -8,10 +8,12 @@
 
 #include "fem/force_distribution.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/legacy/bessel_series.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
+#include "verify/legacy/bessel_series.hpp"
+#include "verify/report/atomic_file.hpp"
 
 namespace slosh::verify {
 
@@ -21,7 +23,7 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     if (o.modes < 1 || o.modes > 10) throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
     if (o.format != "text" && o.format != "csv") throw InputError("--format must be text or csv");
     const TankCase tank = load_case(o.case_path);
-    const double h = parse_length(o.fill, "--fill");
+    const double h = select_fill(tank, o.fill, "--fill");
     const auto loop = tank.contour.close();
     auto s = fem::preset(o.preset);
     s.orders = {1};
@@ -47,32 +49,53 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
                 p.space(), [&](double r, double z) { return bessel_series_mode(c, bo, h, a, r, z); }, tops));
         }
     }
-    const double u = tank.length_unit;
-    const std::string& un = tank.length_unit_name;
+    const UnitSystem system = unit_system(o.units, tank, "--units");
+    const double u = system.length.si;
+    const std::string& un = system.length.symbol;
+    // The coefficients have the unit 1/length (per output length unit: times u).
+    for (auto* table : {&fem_c, &ritz_c})
+        for (auto& mode : *table)
+            for (double& c : mode)
+                c *= u;
+    const std::string per = "[1/" + un + "]";
     std::ostringstream t;
     char b[256];
     if (o.format == "text") {
-        t << "slosh layers: " << tank.name << ", fill " << o.fill << ", " << o.layers << " layers from the lowest point\n";
-        t << "coefficient C_n(z) = pi int_{W below z} r Psi_n dz / X_n [1/m] (cumulative, eq. 3.9 form) and its\n"
-             "layer share C_n(z_m) - C_n(z_m-1) (eq. 3.14); FEM from the wall pressure, Ritz from the Bessel series\n";
+        std::snprintf(b, sizeof b, "%.6g %s", h / u, un.c_str());
+        t << "slosh layers: " << tank.name << ", fill " << o.fill << " (h = " << b << "), "
+          << o.layers << " layers from the lowest point\n";
+        t << "coefficient C_n(z) = pi int_{W below z} r Psi_n dz / X_n " << per
+          << " (cumulative, eq. 3.9 form) and its\n"
+             "layer share C_n(z_m) - C_n(z_m-1) (eq. 3.14); FEM from the wall pressure, Ritz from "
+             "the Bessel series\n";
         for (int n = 0; n < o.modes; ++n) {
             std::snprintf(b, sizeof b, "\nmode %d: FEM lambda %.6f, Bessel-series lambda %.6f\n", n + 1,
                           std::sqrt(p.modes()[n].kappa * a),
                           n < static_cast<int>(ritz.modes.size()) ? std::sqrt(ritz.modes[n].kappa * a) : NAN);
             t << b;
-            std::snprintf(b, sizeof b, "%14s %16s %16s %16s %16s\n", ("top [" + un + "]").c_str(), "FEM cum [1/m]",
-                          "FEM layer [1/m]", "Ritz cum [1/m]", "Ritz layer [1/m]");
-            t << b;
+            std::snprintf(b, sizeof b, "%14s %16s %16s %16s %16s", ("top [" + un + "]").c_str(),
+                          ("FEM cum " + per).c_str(), ("FEM layer " + per).c_str(),
+                          ("Ritz cum " + per).c_str(), ("Ritz layer " + per).c_str());
+            t << b
+              << (tank.has_station ? "  " + std::string("station [") + un + "]" : std::string())
+              << "\n";
             for (int k = 0; k < o.layers; ++k) {
                 const double f = fem_c[n][k], fp = k ? fem_c[n][k - 1] : 0.0;
                 const bool has = n < static_cast<int>(ritz_c.size());
                 const double r = has ? ritz_c[n][k] : NAN, rp = has ? (k ? ritz_c[n][k - 1] : 0.0) : NAN;
-                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g\n", tops[k] / u, f, f - fp, r, r - rp);
+                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g", tops[k] / u, f,
+                              f - fp, r, r - rp);
                 t << b;
+                if (tank.has_station) {
+                    std::snprintf(b, sizeof b, " %14.6g", tank.station(tops[k]) / u);
+                    t << b;
+                }
+                t << "\n";
             }
         }
     } else {
-        t << "mode,layer,top_" << un << ",fem_cumulative_per_m,fem_layer_per_m,ritz_cumulative_per_m,ritz_layer_per_m\n";
+        t << "mode,layer,top_" << un << ",fem_cumulative_per_" << un << ",fem_layer_per_" << un
+          << ",ritz_cumulative_per_" << un << ",ritz_layer_per_" << un << "\n";
         for (int n = 0; n < o.modes; ++n)
             for (int k = 0; k < o.layers; ++k) {
                 const bool has = n < static_cast<int>(ritz_c.size());

@@ -28,7 +28,10 @@ int main(int argc, char** argv) {
     modes->add_option("--format", mo.format, "table or json");
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
     modes->add_option("--vtu", mo.vtu, "write mesh and mode shapes (VTK .vtu)");
-    modes->add_option("--msh", mo.msh, "write the mesh (Gmsh 2.2 .msh)");
+    modes->add_option("--msh", mo.msh,
+                      "write the mesh of the element order solved (Gmsh 2.2 .msh)");
+    modes->add_option("--units", mo.units, "si or us (default: the case's own)");
+    modes->add_option("--vtk-format", mo.vtk_format, "binary (default) or ascii .vtu");
 
     verify::BenchOptions bo;
     auto* bench = app.add_subcommand("bench", "cost and accuracy on the flat-bottom cylinder");
@@ -43,8 +46,10 @@ int main(int argc, char** argv) {
 
     verify::CasesOptions co;
     auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
-    cases->add_option("--dir", co.dir, "folder of case files");
+    cases->add_option("--dir", co.dir,
+                      "folder of case files (default: ./cases, else the installed cases)");
     cases->add_option("--show", co.show, "describe this case file");
+    cases->add_option("--units", co.units, "si or us for --show (default: the case's own)");
 
     verify::SweepOptions so;
     auto* sweep = app.add_subcommand("sweep", "mechanical analog over fill levels (CSV or JSON)");
@@ -52,6 +57,8 @@ int main(int argc, char** argv) {
     sweep->add_option("--fills", so.fills, "fill heights with unit, comma-separated: \"10 in,20 in\"");
     sweep->add_option("--range", so.range, "\"<from>:<to>:<step>\" each with unit");
     sweep->add_flag("--table-rows", so.table_rows, "every kept row of the case's table");
+    sweep->add_option("--accel", so.accelerations,
+                      "axial accelerations with unit, comma-separated: \"1 g0,3 g0\"");
     sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")->delimiter(',');
     sweep->add_option("--modes", so.modes, "modes per order");
     sweep->add_option("--preset", so.preset, "coarse, medium, fine");
@@ -88,6 +95,7 @@ int main(int argc, char** argv) {
     layers->add_option("--modes", lo.modes, "modes (1..10)");
     layers->add_option("--preset", lo.preset, "coarse, medium, fine");
     layers->add_option("--format", lo.format, "text or csv");
+    layers->add_option("--units", lo.units, "si or us (default: the case's own)");
     layers->add_option("-o,--output", lo.output, "output file");
 
     verify::ReportCommandOptions ro;
@@ -108,6 +116,27 @@ int main(int argc, char** argv) {
     vtk->add_option("--modes", eo.modes, "modes per order");
     vtk->add_option("--segments", eo.segments, "segments around the axis");
     vtk->add_option("--preset", eo.preset, "coarse, medium, fine");
+    vtk->add_option("--units", eo.units, "si or us coordinates (default: the case's own)");
+    vtk->add_option("--vtk-format", eo.vtk_format, "binary (default) or ascii");
+
+    verify::ProfileOptions po;
+    auto* profile = app.add_subcommand(
+        "profile", "slosh frequencies and analog through a flight profile (CSV of time, "
+                   "acceleration, propellant)");
+    profile->add_option("--case", po.case_path, "tank case file")->required();
+    profile
+        ->add_option("--profile", po.profile,
+                     "profile CSV: time_s, axial_acceleration_<unit>, propellant_mass_<unit>")
+        ->required();
+    profile->add_option("--modes", po.modes, "m = 1 modes per time (1..10)");
+    profile->add_option("--preset", po.preset, "coarse, medium, fine");
+    profile->add_option("--format", po.format, "csv or json");
+    profile->add_option("-o,--output", po.output, "output file");
+    profile->add_option(
+        "--plot", po.plot,
+        "frequency-time figure (.png, drawn by gnuplot; its data and script beside it)");
+    profile->add_option("--units", po.units, "si or us (default: the case's own)");
+    profile->add_flag("-q,--quiet", po.quiet, "no progress on the terminal");
 
     try {
         app.parse(argc, argv);
@@ -124,6 +153,8 @@ int main(int argc, char** argv) {
         if (*layers) return verify::run_layers(lo, std::cout);
         if (*report) return verify::run_report(ro, std::cout);
         if (*vtk) return verify::run_export_vtk(eo, std::cout);
+        if (*profile)
+            return verify::run_profile_command(po, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

@@ -7,9 +7,11 @@
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
+#include "verify/commands/mode_fields.hpp"
+#include "verify/report/atomic_file.hpp"
 
 namespace slosh::verify {
 
@@ -40,8 +42,16 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const std::string source = o.case_path.empty() ? o.contour_path : o.case_path;
     if (!o.acceleration.empty()) tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
-    for (const auto& f : o.fills) fills.push_back(parse_length(f, "--fill"));
-    if (fills.empty()) fills = tank.fills;
+    std::vector<std::string> given; // the fill as the user wrote it, when not a height
+    for (const auto& f : o.fills) {
+        fills.push_back(select_fill(tank, f, "--fill"));
+        given.push_back(parse_fill(f, "--fill").quantity == FillQuantity::height ? "" : f);
+    }
+    if (fills.empty()) {
+        fills = tank.fills;
+        given = tank.fill_given;
+    }
+    given.resize(fills.size());
     if (fills.empty()) throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
     if ((!o.vtu.empty() || !o.msh.empty()) && fills.size() != 1)
         throw InputError("--vtu/--msh need exactly one fill height");
@@ -66,6 +76,14 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     settings.orders = o.orders;
     settings.modes = o.modes;
 
+    const UnitSystem system = unit_system(o.units, tank, "--units");
+    mesh::VtkEncoding encoding;
+    try {
+        encoding = mesh::vtk_encoding(o.vtk_format);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--vtk-format: ") + e.what());
+    }
+
     const mesh::BoundaryLoop loop = tank.contour.close();
     const double ax = tank.axial_acceleration;
     const double u = tank.length_unit;
@@ -78,11 +96,15 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["element_order"] = settings.element_order;
     std::ostringstream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
-    table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, settings.element_order);
+    const DisplayUnit &L = system.length, &Vu = system.volume, &Mu = system.mass,
+                      &Au = system.acceleration;
+    table << format_row("axial acceleration %.6g %s, P%d elements\n", Au.from_si(ax),
+                        Au.symbol.c_str(), settings.element_order);
 
     std::vector<std::string> files; // (path, content) written only after every fill succeeded
     std::vector<std::pair<std::string, std::string>> pending;
-    for (double h : fills) {
+    for (std::size_t i = 0; i < fills.size(); ++i) {
+        const double h = fills[i];
         fem::SloshProblem problem(loop, h, settings);
         try {
             problem.setup();
@@ -95,14 +117,28 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         const double a = problem.region().surface_radius();
         const double V = problem.region().volume();
         table << "\n"
-              << format_row("fill h = %.6g %s (%.6g m), free-surface radius a = %.6g m, liquid volume %.6g m^3\n",
-                            h / u, un.c_str(), h, a, V)
-              << format_row("mesh: %zu triangles, %d unknowns\n", problem.triangulation().triangles.size(),
-                            problem.space().size())
-              << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n";
+              << (given[i].empty() ? "" : "fill " + given[i] + ": ")
+              << format_row("fill h = %.6g %s, free-surface radius a = %.6g %s, liquid volume %.6g "
+                            "%s, liquid "
+                            "mass %.6g %s\n",
+                            L.from_si(h), L.symbol.c_str(), L.from_si(a), L.symbol.c_str(),
+                            Vu.from_si(V), Vu.symbol.c_str(), Mu.from_si(V * tank.density),
+                            Mu.symbol.c_str())
+              << (tank.has_station ? format_row("free surface at station %.6g %s\n",
+                                                L.from_si(tank.station(h)), L.symbol.c_str())
+                                   : std::string())
+              << format_row("mesh: %zu triangles, %d unknowns\n",
+                            problem.triangulation().triangles.size(), problem.space().size())
+              << format_row(
+                     "   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n",
+                     ("kappa [1/" + L.symbol + "]").c_str());
         nlohmann::ordered_json jf;
         jf["fill_height_m"] = h;
         jf["fill_height"] = {{"value", h / u}, {"unit", un}};
+        if (!given[i].empty())
+            jf["fill_given"] = given[i];
+        if (tank.has_station)
+            jf["surface_station_m"] = tank.station(h);
         jf["surface_radius_m"] = a;
         jf["liquid_volume_m3"] = V;
         jf["triangles"] = problem.triangulation().triangles.size();
@@ -113,8 +149,9 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             const double f = omega / (2.0 * M_PI);
             for (double v : {md.kappa, lambda, omega, f, md.residual})
                 check_finite(v, "mode m=" + std::to_string(md.m) + " n=" + std::to_string(md.n));
-            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e\n", md.m, md.n, md.kappa, lambda,
-                                omega, f, md.residual);
+            // kappa has the unit 1/length: per output unit it is kappa times the unit's length.
+            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e\n", md.m, md.n,
+                                md.kappa * L.si, lambda, omega, f, md.residual);
             jf["modes"].push_back({{"m", md.m},
                                    {"n", md.n},
                                    {"kappa_per_m", md.kappa},
@@ -124,15 +161,17 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                                    {"residual", md.residual}});
         }
         json["fills"].push_back(jf);
+        // Mesh files carry every node of the element order solved, in the output length unit.
+        const mesh::NodalMesh nodal = problem.space().nodal_mesh();
         if (!o.msh.empty())
-            pending.emplace_back(o.msh, mesh::gmsh_text(problem.triangulation(), settings.element_order == 1 ? 1 : 2));
+            pending.emplace_back(o.msh, mesh::gmsh_text(nodal, system.length.si));
         if (!o.vtu.empty()) {
-            std::map<std::string, std::vector<double>> data;
-            const int nv = problem.space().vertex_count();
-            for (const auto& md : problem.modes())
-                data["psi_m" + std::to_string(md.m) + "_n" + std::to_string(md.n)] =
-                    std::vector<double>(md.psi.data(), md.psi.data() + nv);
-            pending.emplace_back(o.vtu, mesh::vtu_text(problem.triangulation(), 1, data));
+            mesh::VtuGrid grid = mesh::meridian_grid(nodal, system.length.si);
+            const ModeFields f = mode_fields(problem, ax, system.length, problem.space().size());
+            for (const auto& pf : f.point)
+                grid.point_data.emplace_back(pf.name, pf.values);
+            grid.field_data = f.field;
+            pending.emplace_back(o.vtu, mesh::vtu_text(grid, encoding));
         }
     }
     const std::string text = o.format == "json" ? json.dump(2) + "\n" : table.str();

@@ -11,9 +11,10 @@
 #include <thread>
 
 #include "mesh/mesher.hpp"
-#include "verify/report/atomic_file.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
+#include "verify/report/atomic_file.hpp"
 #include "verify/report/sweep.hpp"
 
 namespace slosh::verify {
@@ -184,9 +185,29 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         cols = chosen;
     }
 
+    // Every acceleration in turn, each row with its acceleration in the first column.
+    std::vector<double> accelerations = {tank.axial_acceleration};
+    if (!o.accelerations.empty()) {
+        accelerations.clear();
+        std::stringstream ss(o.accelerations);
+        for (std::string item; std::getline(ss, item, ',');)
+            accelerations.push_back(parse_acceleration(item, "--accel"));
+        const bool imperial = u.mass == "slug";
+        const DisplayUnit unit = imperial ? us_units().acceleration : si_units().acceleration;
+        cols.insert(cols.begin(),
+                    {imperial ? "axial_acceleration_ft_per_s2" : "axial_acceleration_m_per_s2",
+                     [unit](const FillResult& r) { return unit.from_si(r.axial_acceleration); }});
+    }
+
     std::vector<FillResult> results;
     try {
-        results = run_sweep(tank, fills, s);
+        for (double a : accelerations) {
+            TankCase at_a = tank;
+            at_a.axial_acceleration = a;
+            auto part = run_sweep(at_a, fills, s);
+            results.insert(results.end(), std::make_move_iterator(part.begin()),
+                           std::make_move_iterator(part.end()));
+        }
     } catch (const mesh::MeshError& e) {
         throw mesh::MeshError("case " + tank.name + ": " + e.what());
     } catch (const fem::NumericalError& e) {

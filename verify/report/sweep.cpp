@@ -77,6 +77,7 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                 r.volume = f.volume;
                 r.surface_radius = f.radius;
                 r.liquid_mass = f.analog.liquid_mass;
+                r.axial_acceleration = tank.axial_acceleration;
                 r.unknowns = f.unknowns;
                 r.modes = f.modes;
                 r.bessel = f.bessel;

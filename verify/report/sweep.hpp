@@ -29,6 +29,7 @@ struct Estimate {
 
 struct FillResult {
     double fill_height = 0, volume = 0, surface_radius = 0, liquid_mass = 0;
+    double axial_acceleration = 0;      // m/s^2, the one the analog's springs use
     std::vector<fem::Mode> modes;       // every m, fine mesh
     std::vector<Estimate> kappa;        // per mode, same order
     fem::MechanicalAnalog analog;       // fine mesh

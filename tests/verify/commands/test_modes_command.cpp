@@ -64,7 +64,7 @@ TEST(ModesCommand, WritesMeshFiles) {
     const std::string vtu = (dir / "slosh_test.vtu").string(), msh = (dir / "slosh_test.msh").string();
     const auto r = test::run_slosh("modes --case cases/cylinder-flat.toml --fill '1 m' --vtu " + vtu + " --msh " + msh);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(test::slurp(vtu).find("psi_m1_n1"), std::string::npos);
+    EXPECT_NE(test::slurp(vtu).find("phi_m1_n1_per_m"), std::string::npos);
     EXPECT_NE(test::slurp(msh).find("$Elements"), std::string::npos);
     std::filesystem::remove(vtu);
     std::filesystem::remove(msh);

@@ -116,7 +116,7 @@ TEST(Report, BadInputLeavesNoFolder) {
 TEST(ExportVtk, RevolvesTheMeshAndTheModes) {
     const fs::path out = fs::temp_directory_path() / "slosh_modes.vtu";
     const auto r = slosh::test::run_slosh("export-vtk --case cases/cone-45.toml --fill '1 m' --orders 1 --modes 1 --segments 8 "
-                                          "--preset coarse -o " + out.string());
+                                          "--preset coarse --vtk-format ascii -o " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string vtu = slosh::test::slurp(out.string());
     std::smatch m;
@@ -124,8 +124,8 @@ TEST(ExportVtk, RevolvesTheMeshAndTheModes) {
     const long points = std::stol(m[1]), cells = std::stol(m[2]);
     EXPECT_EQ(points % 8, 0);
     EXPECT_EQ(cells % 8, 0);
-    EXPECT_NE(vtu.find("Name=\"phi_m1_n1\""), std::string::npos);
-    EXPECT_NE(vtu.find("Name=\"eta_m1_n1\""), std::string::npos);
+    EXPECT_NE(vtu.find("Name=\"phi_m1_n1_per_m\""), std::string::npos);
+    EXPECT_NE(vtu.find("Name=\"eta_m1_n1_per_m2\""), std::string::npos);
     // Wedges: type 13, one per triangle and segment.
     EXPECT_EQ(static_cast<long>(std::count(vtu.begin(), vtu.end(), '\n')) > cells, true);
     fs::remove(out);

@@ -1,0 +1,39 @@
+#include "verify/cases/unit_system.hpp"
+
+namespace slosh::verify {
+
+namespace {
+// Exact definitions: international inch, foot and pound; pound-force = pound x standard gravity.
+constexpr double inch = 0.0254, foot = 0.3048, pound = 0.45359237;
+constexpr double pound_force = pound * standard_gravity;
+constexpr double slug = pound_force / foot; // lbf s^2 / ft
+} // namespace
+
+UnitSystem si_units() {
+    return {"si",       {"m", 1.0},      {"m^3", 1.0},   {"kg", 1.0},
+            {"N", 1.0}, {"kg m^2", 1.0}, {"m/s^2", 1.0}, {"kg/m^3", 1.0}};
+}
+
+UnitSystem us_units() {
+    return {"us",
+            {"in", inch},
+            {"ft^3", foot * foot * foot},
+            {"slug", slug},
+            {"lbf", pound_force},
+            {"slug ft^2", slug * foot * foot},
+            {"ft/s^2", foot},
+            {"lb/ft^3", pound / (foot * foot * foot)}};
+}
+
+UnitSystem unit_system(const std::string& name, const TankCase& tank, const std::string& field) {
+    if (name == "si")
+        return si_units();
+    if (name == "us")
+        return us_units();
+    if (name.empty())
+        return tank.length_unit_name == "in" || tank.length_unit_name == "ft" ? us_units()
+                                                                              : si_units();
+    throw InputError(field + ": unknown unit system '" + name + "' (known: si, us)");
+}
+
+} // namespace slosh::verify

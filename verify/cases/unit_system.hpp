@@ -1,0 +1,32 @@
+#pragma once
+// Output units: SI (m, m^3, kg, N, kg m^2) or US customary as the NSTS 08209 tables use them
+// (in, ft^3, slug, lbf, slug ft^2). Quantities are SI inside the tool; a UnitSystem converts
+// them for printing and names the unit beside every number.
+#include <string>
+
+#include "verify/cases/tank_case.hpp"
+
+namespace slosh::verify {
+
+/// A unit to print in: its symbol and how many SI units one of it is.
+struct DisplayUnit {
+    std::string symbol;
+    double si = 1.0;
+
+    /// The SI value `v` in this unit.
+    double from_si(double v) const { return v / si; }
+};
+
+struct UnitSystem {
+    std::string name; // "si" or "us"
+    DisplayUnit length, volume, mass, force, inertia, acceleration, density;
+};
+
+UnitSystem si_units();
+UnitSystem us_units();
+
+/// "si" or "us"; an empty name gives the case's own system (US for cases in in or ft).
+/// Throws InputError naming `field` for any other name.
+UnitSystem unit_system(const std::string& name, const TankCase& tank, const std::string& field);
+
+} // namespace slosh::verify
