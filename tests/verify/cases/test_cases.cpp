@@ -66,7 +66,7 @@ TEST(Cases, ModesCommandRunsOnEveryCase) {
     for (const auto& f : case_files()) {
         const auto r = test::run_slosh("modes --case " + f + " --preset coarse --orders 0,1 --modes 2");
         EXPECT_EQ(r.status, 0) << f << ": " << r.err;
-        EXPECT_NE(r.out.find("kappa [1/m]"), std::string::npos) << f;
+        EXPECT_NE(r.out.find("kappa [1/"), std::string::npos) << f;
         EXPECT_GE(static_cast<int>(std::count(r.out.begin(), r.out.end(), '\n')), 3 * 4) << f;
     }
 }

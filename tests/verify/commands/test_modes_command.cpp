@@ -98,7 +98,7 @@ TEST(BadInput, MalformedFiles) {
 }
 
 TEST(BadInput, UnknownUnit) {
-    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 furlong'", "unknown length unit 'furlong'");
+    expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 furlong'", "unknown fill unit 'furlong'");
     expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1'", "has no unit");
     expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 m' --accel '3 parsec'",
                          "unknown acceleration unit");

@@ -13,9 +13,13 @@ using namespace slosh;
 namespace fs = std::filesystem;
 
 namespace {
-bool have_python_vtk() {
-    return std::system("python3 -c 'import vtk' >/dev/null 2>&1") == 0;
+// The Python that has VTK: the one on PATH, or Debian's own (python3-vtk9 installs there).
+std::string python_with_vtk() {
+    for (const char* p : {"python3", "/usr/bin/python3"})
+        if (std::system((std::string(p) + " -c 'import vtk' >/dev/null 2>&1").c_str()) == 0) return p;
+    return "";
 }
+bool have_python_vtk() { return !python_with_vtk().empty(); }
 
 // Reads a .vtu with vtkXMLUnstructuredGridReader and prints it as JSON: bounds, cell types,
 // point-data names and field data.
@@ -38,7 +42,7 @@ nlohmann::json read_vtu(const std::string& path) {
     test::TempFile script(reader, ".py");
     const fs::path out =
         fs::temp_directory_path() / ("slosh_vtk_" + std::to_string(::getpid()) + ".json");
-    const std::string cmd = "python3 '" + script.path + "' '" + path + "' >'" + out.string() + "'";
+    const std::string cmd = python_with_vtk() + " '" + script.path + "' '" + path + "' >'" + out.string() + "'";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     const auto j = nlohmann::json::parse(test::slurp(out.string()));
     fs::remove(out);
