@@ -89,7 +89,7 @@ TEST(Sweep, BadInputLeavesNoFile) {
         {"--fills '1 m' --columns lambda,frobnication", "unknown column 'frobnication'"},
         {"--fills '1 m' --table-rows", "exactly one of"},
         {"--table-rows", "needs a wall read from a table"},
-        {"--fills '1 parsec'", "unknown length unit"},
+        {"--fills '1 parsec'", "unknown fill unit 'parsec'"},
     };
     for (const auto& c : cases) {
         const auto r = test::run_slosh("sweep --case cases/cylinder-flat.toml --preset coarse " + c.args + " -o " + out);
