@@ -84,6 +84,10 @@ add_library(slosh_verify
   verify/commands/export_vtk_command.cpp
   verify/cases/case_file.cpp
   verify/report/atomic_file.cpp
+  verify/report/temporaries.cpp
+  verify/report/run_process.cpp
+  verify/report/output_paths.cpp
+  verify/report/report_folder.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

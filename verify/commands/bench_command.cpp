@@ -46,7 +46,7 @@ int bench_sweep(const BenchOptions& o, std::ostream& out) {
     s.problem = fem::preset("medium");
     s.problem.orders = {1};
     s.problem.modes = 5;
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = run_sweep(tank, fills, s);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

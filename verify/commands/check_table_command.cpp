@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/tables/table_check.hpp"
 #include "verify/cases/units.hpp"
@@ -30,6 +31,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
     if (o.table.empty()) throw InputError("check-table: --table FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be 'text', 'csv' or 'json'");
+    check_outputs({{"-o", o.output}}, {{"--table", o.table}});
     const TableCheck c = check_table(o.table);
     std::ostringstream s;
     if (o.format == "text") {

@@ -90,7 +90,7 @@ int run_layers(const LayersOptions& o, std::ostream& out);
 struct ReportCommandOptions {
     std::string case_path, output_dir, preset = "medium";
     int modes = 5, jobs = 0;
-    bool quiet = false;
+    bool quiet = false, force = false;
 };
 
 int run_report(const ReportCommandOptions& o, std::ostream& out);

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/report/comparison.hpp"
 #include "verify/tables/csv_table.hpp"
@@ -30,6 +31,7 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("compare: --case FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json") throw InputError("--format must be text, csv or json");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, true});
     const bool has_table = !tank.table.empty();
     SweepSettings s;
@@ -40,7 +42,7 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     }
     s.problem.orders = {1};
     s.problem.modes = std::max(3, o.modes);
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
     s.bessel_series = true;
     const auto results = run_sweep(tank, fills, s);

@@ -6,6 +6,7 @@
 #include "fem/slosh_problem.hpp"
 #include "mesh/revolve.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
 
@@ -16,6 +17,7 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
         throw InputError("export-vtk: --case FILE, --fill \"<value> <unit>\" and -o FILE.vtu are required");
     if (o.segments < 3 || o.segments > 720) throw InputError("--segments must be 3..720");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
     const double h = parse_length(o.fill, "--fill");
     auto s = fem::preset(o.preset);
     s.orders = o.orders;

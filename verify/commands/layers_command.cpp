@@ -9,6 +9,7 @@
 #include "fem/force_distribution.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/legacy/bessel_series.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
@@ -21,6 +22,7 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     if (o.modes < 1 || o.modes > 10) throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
     if (o.format != "text" && o.format != "csv") throw InputError("--format must be text or csv");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
     const double h = parse_length(o.fill, "--fill");
     const auto loop = tank.contour.close();
     auto s = fem::preset(o.preset);

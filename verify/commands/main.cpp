@@ -1,15 +1,78 @@
 // slosh: finite-element verification of propellant slosh in axisymmetric tanks.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <limits>
+#include <sstream>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/exit_codes.hpp"
+#include "verify/report/output_error.hpp"
+#include "verify/report/sweep.hpp"
+#include "verify/report/temporaries.hpp"
 
-int main(int argc, char** argv) {
-    using namespace slosh;
+namespace {
+
+using namespace slosh;
+
+// Option checks: a value out of range is an error naming the option, never a silent default.
+/// A number of at least `low`, or above it when `open`; the message states the accepted range.
+CLI::Validator at_least(double low, bool open = false,
+                        double high = std::numeric_limits<double>::infinity()) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v))
+                return "'" + text + "' is not a number";
+            if ((open ? v > low : v >= low) && v <= high)
+                return {};
+            std::ostringstream range;
+            range << (open ? "(" : "[") << low << ", ";
+            if (std::isfinite(high))
+                range << high << "]";
+            else
+                range << "infinity)";
+            return text + " is outside " + range.str();
+        },
+        "");
+}
+const CLI::Validator positive_count = at_least(1);
+const CLI::Validator azimuthal_order = at_least(0);
+const CLI::Validator relative_size = at_least(0, true, 1);
+const CLI::Validator element_order_range = at_least(1, false, fem::max_order);
+const CLI::Validator jobs_range = at_least(1, false, verify::max_jobs);
+const CLI::Validator known_preset(
+    [](std::string& name) -> std::string {
+        try {
+            fem::preset(name);
+            return {};
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+    },
+    "coarse|medium|fine");
+
+/// A failed write to standard output (disk full, closed) is an error like any other.
+int checked_stdout(int status) {
+    errno = 0;
+    std::cout.flush();
+    const bool flushed = std::fflush(stdout) == 0;
+    if (flushed && std::cout && !std::ferror(stdout))
+        return status;
+    const int err = errno;
+    std::cerr << "slosh: error: cannot write to standard output"
+              << (err ? std::string(": ") + std::strerror(err) : "") << "\n";
+    return status == verify::exit_code::success ? verify::exit_code::output : status;
+}
+
+int run(int argc, char** argv) {
     CLI::App app{"slosh: potential-flow slosh modes and mechanical analogs of axisymmetric tanks"};
     app.set_version_flag("--version", std::string("slosh ") + SLOSH_VERSION);
     app.require_subcommand(1);
@@ -17,13 +80,23 @@ int main(int argc, char** argv) {
     verify::ModesOptions mo;
     auto* modes = app.add_subcommand("modes", "slosh frequencies and mode shapes at fill levels");
     modes->add_option("--case", mo.case_path, "tank case file (TOML)");
-    modes->add_option("--contour", mo.contour_path, "plain contour file ('unit <u>' then 'r z' rows)");
+    modes->add_option("--contour", mo.contour_path,
+                      "plain contour file ('unit <u>' then 'r z' rows)");
     modes->add_option("--fill", mo.fills, "fill height with unit, e.g. \"1.2 m\" (repeatable)");
-    modes->add_option("--orders", mo.orders, "azimuthal orders m, e.g. 0,1,2")->delimiter(',');
-    modes->add_option("--modes", mo.modes, "modes per order");
-    modes->add_option("--preset", mo.preset, "discretisation: coarse, medium, fine");
-    modes->add_option("--element-order", mo.element_order, "Lagrange element order 1..4 (overrides preset)");
-    modes->add_option("--mesh-size", mo.mesh_size, "element size at the free surface, relative to its radius");
+    modes->add_option("--orders", mo.orders, "azimuthal orders m, e.g. 0,1,2")
+        ->delimiter(',')
+        ->check(azimuthal_order);
+    modes->add_option("--modes", mo.modes, "modes per order")->check(positive_count);
+    modes->add_option("--preset", mo.preset, "discretisation: coarse, medium, fine")
+        ->check(known_preset);
+    modes
+        ->add_option("--element-order", mo.element_order,
+                     "Lagrange element order 1..4 (overrides preset)")
+        ->check(element_order_range);
+    modes
+        ->add_option("--mesh-size", mo.mesh_size,
+                     "element size at the free surface, relative to its radius")
+        ->check(relative_size);
     modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
     modes->add_option("--format", mo.format, "table or json");
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
@@ -34,111 +107,160 @@ int main(int argc, char** argv) {
     auto* bench = app.add_subcommand("bench", "cost and accuracy on the flat-bottom cylinder");
     bench->add_option("--depth", bo.depth_ratio, "h/R");
     bench->add_option("--m", bo.m, "azimuthal order");
-    bench->add_option("--modes", bo.modes, "number of modes");
-    bench->add_option("--element-orders", bo.element_orders, "element orders")->delimiter(',');
-    bench->add_option("--sizes", bo.sizes, "relative surface element sizes")->delimiter(',');
-    bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)");
-    bench->add_option("--sweep-case", bo.sweep_case, "time a full table sweep of this case instead");
-    bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark");
+    bench->add_option("--modes", bo.modes, "number of modes")->check(positive_count);
+    bench->add_option("--element-orders", bo.element_orders, "element orders")
+        ->delimiter(',')
+        ->check(element_order_range);
+    bench->add_option("--sizes", bo.sizes, "relative surface element sizes")
+        ->delimiter(',')
+        ->check(relative_size);
+    bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)")
+        ->check(positive_count);
+    bench->add_option("--sweep-case", bo.sweep_case,
+                      "time a full table sweep of this case instead");
+    bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark")->check(jobs_range);
 
     verify::CasesOptions co;
-    auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
+    auto* cases =
+        app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
     cases->add_option("--dir", co.dir, "folder of case files");
     cases->add_option("--show", co.show, "describe this case file");
 
     verify::SweepOptions so;
     auto* sweep = app.add_subcommand("sweep", "mechanical analog over fill levels (CSV or JSON)");
     sweep->add_option("--case", so.case_path, "tank case file")->required();
-    sweep->add_option("--fills", so.fills, "fill heights with unit, comma-separated: \"10 in,20 in\"");
+    sweep->add_option("--fills", so.fills,
+                      "fill heights with unit, comma-separated: \"10 in,20 in\"");
     sweep->add_option("--range", so.range, "\"<from>:<to>:<step>\" each with unit");
     sweep->add_flag("--table-rows", so.table_rows, "every kept row of the case's table");
-    sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")->delimiter(',');
-    sweep->add_option("--modes", so.modes, "modes per order");
-    sweep->add_option("--preset", so.preset, "coarse, medium, fine");
-    sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4");
-    sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)");
+    sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")
+        ->delimiter(',')
+        ->check(azimuthal_order);
+    sweep->add_option("--modes", so.modes, "modes per order")->check(positive_count);
+    sweep->add_option("--preset", so.preset, "coarse, medium, fine")->check(known_preset);
+    sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4")
+        ->check(element_order_range);
+    sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)")->check(jobs_range);
     sweep->add_flag("-q,--quiet", so.quiet, "no progress on the terminal");
     sweep->add_option("--format", so.format, "csv or json");
     sweep->add_option("--columns", so.columns, "output only these columns, in this order");
     sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
 
     verify::CheckTableOptions cto;
-    auto* check = app.add_subcommand("check-table", "validate a slosh parameter table against its own columns");
+    auto* check = app.add_subcommand("check-table",
+                                     "validate a slosh parameter table against its own columns");
     check->add_option("--table", cto.table, "tables/<name>.csv")->required();
     check->add_option("--format", cto.format, "text, csv or json");
     check->add_option("-o,--output", cto.output, "write the findings to this file");
 
     verify::CompareOptions cmo;
-    auto* compare = app.add_subcommand("compare", "FEM against the equivalent cylinder, the table and the Bessel series");
+    auto* compare = app.add_subcommand(
+        "compare", "FEM against the equivalent cylinder, the table and the Bessel series");
     compare->add_option("--case", cmo.case_path, "tank case file")->required();
-    compare->add_option("--fills", cmo.fills, "fill heights with unit, comma-separated (default: the case's)");
+    compare->add_option("--fills", cmo.fills,
+                        "fill heights with unit, comma-separated (default: the case's)");
     compare->add_option("--range", cmo.range, "\"<from>:<to>:<step>\" each with unit");
     compare->add_flag("--table-rows", cmo.table_rows, "every kept row of the case's table");
-    compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine");
-    compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)");
+    compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine")
+        ->check(known_preset);
+    compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)")->check(jobs_range);
     compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
     compare->add_option("--format", cmo.format, "text, csv or json");
     compare->add_option("-o,--output", cmo.output, "output file");
 
     verify::LayersOptions lo;
-    auto* layers = app.add_subcommand("layers", "lateral force distribution over propellant layers (FEM and Ritz)");
+    auto* layers = app.add_subcommand(
+        "layers", "lateral force distribution over propellant layers (FEM and Ritz)");
     layers->add_option("--case", lo.case_path, "tank case file")->required();
     layers->add_option("--fill", lo.fill, "fill height with unit")->required();
     layers->add_option("--layers", lo.layers, "number of equal-height layers");
     layers->add_option("--modes", lo.modes, "modes (1..10)");
-    layers->add_option("--preset", lo.preset, "coarse, medium, fine");
+    layers->add_option("--preset", lo.preset, "coarse, medium, fine")->check(known_preset);
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("-o,--output", lo.output, "output file");
 
     verify::ReportCommandOptions ro;
-    auto* report = app.add_subcommand("report", "verification report of a case (HTML, Markdown, figures, data)");
+    auto* report = app.add_subcommand(
+        "report", "verification report of a case (HTML, Markdown, figures, data)");
     report->add_option("--case", ro.case_path, "tank case file")->required();
     report->add_option("-o,--output", ro.output_dir, "output folder")->required();
-    report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine");
+    report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine")
+        ->check(known_preset);
     report->add_option("--modes", ro.modes, "m = 1 modes in the analog");
-    report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)");
+    report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)")->check(jobs_range);
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");
+    report->add_flag("--force", ro.force,
+                     "write into a non-empty folder that is not a previous report (nothing else in "
+                     "it is touched)");
 
     verify::ExportVtkOptions eo;
-    auto* vtk = app.add_subcommand("export-vtk", "mode shapes revolved into 3-D (.vtu for ParaView)");
+    auto* vtk =
+        app.add_subcommand("export-vtk", "mode shapes revolved into 3-D (.vtu for ParaView)");
     vtk->add_option("--case", eo.case_path, "tank case file")->required();
     vtk->add_option("--fill", eo.fill, "fill height with unit")->required();
     vtk->add_option("-o,--output", eo.output, "output .vtu file")->required();
-    vtk->add_option("--orders", eo.orders, "azimuthal orders")->delimiter(',');
-    vtk->add_option("--modes", eo.modes, "modes per order");
+    vtk->add_option("--orders", eo.orders, "azimuthal orders")
+        ->delimiter(',')
+        ->check(azimuthal_order);
+    vtk->add_option("--modes", eo.modes, "modes per order")->check(positive_count);
     vtk->add_option("--segments", eo.segments, "segments around the axis");
-    vtk->add_option("--preset", eo.preset, "coarse, medium, fine");
+    vtk->add_option("--preset", eo.preset, "coarse, medium, fine")->check(known_preset);
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+            return app.exit(e); // --help, --version
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return verify::exit_code::input;
     }
     try {
-        if (*modes) return verify::run_modes(mo, std::cout);
-        if (*bench) return verify::run_bench(bo, std::cout);
-        if (*cases) return verify::run_cases(co, std::cout);
-        if (*sweep) return verify::run_sweep_command(so, std::cout);
-        if (*check) return verify::run_check_table(cto, std::cout);
-        if (*compare) return verify::run_compare(cmo, std::cout);
-        if (*layers) return verify::run_layers(lo, std::cout);
-        if (*report) return verify::run_report(ro, std::cout);
-        if (*vtk) return verify::run_export_vtk(eo, std::cout);
+        if (*modes)
+            return verify::run_modes(mo, std::cout);
+        if (*bench)
+            return verify::run_bench(bo, std::cout);
+        if (*cases)
+            return verify::run_cases(co, std::cout);
+        if (*sweep)
+            return verify::run_sweep_command(so, std::cout);
+        if (*check)
+            return verify::run_check_table(cto, std::cout);
+        if (*compare)
+            return verify::run_compare(cmo, std::cout);
+        if (*layers)
+            return verify::run_layers(lo, std::cout);
+        if (*report)
+            return verify::run_report(ro, std::cout);
+        if (*vtk)
+            return verify::run_export_vtk(eo, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
-        return 2;
+        return verify::exit_code::input;
     } catch (const mesh::ContourError& e) {
         std::cerr << "slosh: error: contour: " << e.what() << "\n";
-        return 2;
+        return verify::exit_code::input;
     } catch (const mesh::MeshError& e) {
         std::cerr << "slosh: error: mesh: " << e.what() << "\n";
-        return 3;
+        return verify::exit_code::mesh;
     } catch (const fem::NumericalError& e) {
         std::cerr << "slosh: error: numerical failure: " << e.what() << "\n";
-        return 4;
+        return verify::exit_code::numerical;
+    } catch (const verify::OutputError& e) {
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return verify::exit_code::output;
+    } catch (const verify::ResourceError& e) {
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return verify::exit_code::resources;
     } catch (const std::exception& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
-        return 1;
+        return verify::exit_code::internal;
     }
-    return 0;
+    return verify::exit_code::success;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    slosh::verify::remove_temporaries_on_signals();
+    return checked_stdout(run(argc, argv));
 }

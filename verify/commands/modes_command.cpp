@@ -8,6 +8,7 @@
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
 
@@ -38,6 +39,9 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
 
     TankCase tank = o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
     const std::string source = o.case_path.empty() ? o.contour_path : o.case_path;
+    std::vector<NamedPath> inputs{{"--case", o.case_path}, {"--contour", o.contour_path}};
+    for (const auto& in : case_inputs(tank)) inputs.push_back(in);
+    check_outputs({{"-o", o.output}, {"--vtu", o.vtu}, {"--msh", o.msh}}, inputs);
     if (!o.acceleration.empty()) tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
     for (const auto& f : o.fills) fills.push_back(parse_length(f, "--fill"));
@@ -80,8 +84,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
     table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, settings.element_order);
 
-    std::vector<std::string> files; // (path, content) written only after every fill succeeded
-    std::vector<std::pair<std::string, std::string>> pending;
+    OutputFiles outputs; // written together, only after every fill succeeded
     for (double h : fills) {
         fem::SloshProblem problem(loop, h, settings);
         try {
@@ -125,20 +128,20 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         }
         json["fills"].push_back(jf);
         if (!o.msh.empty())
-            pending.emplace_back(o.msh, mesh::gmsh_text(problem.triangulation(), settings.element_order == 1 ? 1 : 2));
+            outputs.add(o.msh, mesh::gmsh_text(problem.triangulation(), settings.element_order == 1 ? 1 : 2));
         if (!o.vtu.empty()) {
             std::map<std::string, std::vector<double>> data;
             const int nv = problem.space().vertex_count();
             for (const auto& md : problem.modes())
                 data["psi_m" + std::to_string(md.m) + "_n" + std::to_string(md.n)] =
                     std::vector<double>(md.psi.data(), md.psi.data() + nv);
-            pending.emplace_back(o.vtu, mesh::vtu_text(problem.triangulation(), 1, data));
+            outputs.add(o.vtu, mesh::vtu_text(problem.triangulation(), 1, data));
         }
     }
     const std::string text = o.format == "json" ? json.dump(2) + "\n" : table.str();
-    for (const auto& [path, content] : pending) write_file_atomic(path, content);
+    if (!o.output.empty()) outputs.add(o.output, text);
+    outputs.commit();
     if (o.output.empty()) out << text;
-    else write_file_atomic(o.output, text);
     return 0;
 }
 

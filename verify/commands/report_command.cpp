@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <filesystem>
 #include <ostream>
 
 #include "verify/commands/commands.hpp"
@@ -15,8 +16,10 @@ int run_report(const ReportCommandOptions& o, std::ostream& out) {
     r.modes = o.modes;
     r.jobs = o.jobs;
     r.progress = !o.quiet && ::isatty(STDERR_FILENO);
+    r.force = o.force;
     build_report(r);
-    out << "slosh report: wrote " << o.output_dir << "/report.html, report.md, figures/ and data/\n";
+    out << "slosh report: wrote " << (std::filesystem::path(o.output_dir) / "report.html").string()
+        << ", report.md, figures/ and data/\n";
     return 0;
 }
 

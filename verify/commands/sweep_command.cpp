@@ -12,6 +12,7 @@
 
 #include "mesh/mesher.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
@@ -146,6 +147,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
     if (o.modes < 1) throw InputError("--modes must be at least 1");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
 
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, false});
 
@@ -164,7 +166,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     for (int m : o.orders)
         if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
     s.problem.modes = o.modes;
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
 
     const Units u = units_for(tank);

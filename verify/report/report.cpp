@@ -19,6 +19,9 @@
 #include "mesh/mesher.hpp"
 #include "mesh/version.hpp"
 #include "verify/report/comparison.hpp"
+#include "verify/report/output_error.hpp"
+#include "verify/report/report_folder.hpp"
+#include "verify/report/run_process.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
 #include "verify/tables/table_check.hpp"
@@ -51,7 +54,7 @@ std::string slurp(const fs::path& p) {
 void spit(const fs::path& p, const std::string& s) {
     std::ofstream out(p, std::ios::binary);
     out << s;
-    if (!out) throw std::runtime_error(p.string() + ": cannot write");
+    if (!out) throw OutputError(p.string() + ": cannot write");
 }
 
 std::string escape(const std::string& s) {
@@ -99,28 +102,19 @@ public:
         m_tank = load_case(m_o.case_path);
         m_loop = m_tank.contour.close();
         m_u = units_of(m_tank);
-        m_stage = fs::path(m_o.output_dir).lexically_normal();
-        m_stage = m_stage.parent_path() / (".tmp." + m_stage.filename().string() + "." + std::to_string(::getpid()));
-        fs::remove_all(m_stage);
+        ReportFolder folder(m_o.output_dir, m_o.force); // removes its staging folder on failure
+        m_stage = folder.stage();
         fs::create_directories(m_stage / "figures");
         fs::create_directories(m_stage / "data");
-        try {
-            if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
-                throw InputError("report: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs it)");
-            sweep();
-            convergence();
-            modes_and_mesh();
-            if (!m_tank.table_walls.empty() && !m_tank.table.empty()) m_check_done = check();
-            plots();
-            write_documents();
-            const fs::path target(m_o.output_dir);
-            fs::remove_all(target);
-            fs::rename(m_stage, target);
-        } catch (...) {
-            std::error_code ec;
-            fs::remove_all(m_stage, ec);
-            throw;
-        }
+        if (!run_process({"gnuplot", "--version"}, m_stage).succeeded())
+            throw InputError("report: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs it)");
+        sweep();
+        convergence();
+        modes_and_mesh();
+        if (!m_tank.table_walls.empty() && !m_tank.table.empty()) m_check_done = check();
+        plots();
+        write_documents();
+        folder.commit();
     }
 
 private:
@@ -147,7 +141,7 @@ private:
         m_settings.problem = fem::preset(m_o.preset);
         m_settings.problem.orders = {0, 1, 2};
         m_settings.problem.modes = m_o.modes;
-        m_settings.jobs = m_o.jobs > 0 ? m_o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        m_settings.jobs = m_o.jobs > 0 ? m_o.jobs : default_jobs();
         m_settings.progress = m_o.progress;
         m_settings.bessel_series = true;
         m_results = run_sweep(m_tank, m_fills, m_settings);
@@ -330,8 +324,9 @@ private:
                                  ".png'\nset termoption noenhanced\nset datafile separator ','\nset key outside right top box\nset grid\n";
         const fs::path gp = m_stage / "figures" / (name + ".gp");
         spit(gp, head + body + "\n");
-        const std::string cmd = "cd '" + m_stage.string() + "' && gnuplot 'figures/" + name + ".gp' > 'figures/" + name + ".log' 2>&1";
-        if (std::system(cmd.c_str()) != 0 || !fs::exists(m_stage / "figures" / (name + ".png")))
+        const fs::path log = m_stage / "figures" / (name + ".log");
+        if (!run_process({"gnuplot", "figures/" + name + ".gp"}, m_stage, log).succeeded() ||
+            !fs::exists(m_stage / "figures" / (name + ".png")))
             throw std::runtime_error("report: gnuplot failed on figures/" + name + ".gp: " +
                                      slurp(m_stage / "figures" / (name + ".log")));
         m_figures.push_back({name, caption, body});

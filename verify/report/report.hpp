@@ -13,6 +13,8 @@ struct ReportOptions {
     int modes = 5;
     int jobs = 0;
     bool progress = false;
+    /// Write into a non-empty folder that is not a previous report (its other files untouched).
+    bool force = false;
 };
 
 /// Builds the report in a staging folder and moves it to output_dir only when complete.

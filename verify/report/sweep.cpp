@@ -1,10 +1,13 @@
 #include "verify/report/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include "mesh/mesher.hpp"
@@ -18,6 +21,8 @@ double richardson_error(double fine, double coarse, double ratio, double order) 
     constexpr double two_grid_safety = 3.0;
     return two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
 }
+
+int default_jobs() { return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs); }
 
 namespace {
 
@@ -104,9 +109,17 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
             }
         }
     };
-    const int jobs = std::max(1, std::min<int>(s.jobs, static_cast<int>(fills.size())));
+    if (s.jobs < 1 || s.jobs > max_jobs) throw InputError("-j: give 1.." + std::to_string(max_jobs) + " threads");
+    const int jobs = std::min<int>(s.jobs, static_cast<int>(fills.size()));
     std::vector<std::thread> pool;
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+    try {
+        for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+    } catch (const std::system_error& e) {
+        next = fills.size(); // the started workers finish their fill and stop
+        for (auto& t : pool) t.join();
+        throw ResourceError("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
+                            std::to_string(jobs) + " (" + e.code().message() + "): give fewer with -j");
+    }
     worker();
     for (auto& t : pool) t.join();
     for (std::size_t i = 0; i < fills.size(); ++i)

@@ -2,6 +2,7 @@
 // Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
 // analog, and estimate the discretisation error of every quantity from a second, coarser mesh.
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,11 +13,24 @@
 
 namespace slosh::verify {
 
+/// The most worker threads a sweep starts (-j): far above any core count slosh runs on, low
+/// enough that the thread stacks fit in a few GiB of address space.
+inline constexpr int max_jobs = 256;
+
+/// Threads when -j is not given: one per core, at most max_jobs.
+int default_jobs();
+
+/// The system refused a resource (a worker thread); the message says which and what to do.
+class ResourceError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 struct SweepSettings {
     fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
     /// The error estimate's second mesh is coarser by this factor in every size.
     double coarsening = 1.5;
-    int jobs = 1;
+    int jobs = 1; // 1..max_jobs
     bool progress = false;
     /// Also run the Bessel-series Ritz method on each fine mesh.
     bool bessel_series = false;
@@ -58,7 +72,8 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
                          const std::vector<FillResult>& results, const std::string& format,
                          const std::vector<SweepColumn>& columns);
 
-/// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
+/// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it,
+/// and ResourceError (after the started workers finished) when a worker thread cannot be created.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
 
 } // namespace slosh::verify
