@@ -54,6 +54,9 @@ add_library(slosh_fem
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp
+  fem/wall_problem.cpp
+  fem/deflection_shape.cpp
+  fem/propellant_matrices.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})

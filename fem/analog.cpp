@@ -1,12 +1,12 @@
 #include "fem/analog.hpp"
 
-#include <Eigen/CholmodSupport>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include "fem/lagrange_triangle.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/wall_problem.hpp"
 
 namespace slosh::fem {
 
@@ -30,52 +30,6 @@ double edge_integral(const FunctionSpace& V, mesh::BoundaryTag tag, const Eigen:
     }
     return total;
 }
-
-// Load vector b_i = int_W N_i g(r, z, dr, dz) dt for Neumann data on the wall.
-template <class G> Eigen::VectorXd wall_load(const FunctionSpace& V, G g) {
-    const LineRule rule = gauss_legendre(V.order() + 4);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(V.size());
-    for (const auto& e : V.boundary()) {
-        if (e.tag != mesh::BoundaryTag::wall) continue;
-        for (std::size_t q = 0; q < rule.x.size(); ++q) {
-            const EdgePoint p = V.edge_point(e, rule.x[q]);
-            const double w = rule.w[q] * g(p.r, p.z, p.dr, p.dz);
-            for (int a = 0; a <= V.order(); ++a) b[e.dofs[a]] += w * p.N[a];
-        }
-    }
-    return b;
-}
-
-// Solves K u = b with u = 0 on the free surface and the axis (the impulsive problems), on one
-// factorization for several right-hand sides.
-class DirichletSolver {
-public:
-    DirichletSolver(const FunctionSpace& V, const SparseMatrix& K) : m_free(V.size(), 0) {
-        for (int i : V.surface_dofs()) m_free[i] = -1;
-        for (int i : V.axis_dofs()) m_free[i] = -1;
-        int n = 0;
-        for (int& f : m_free) f = f == 0 ? n++ : -1;
-        m_chol.compute(restrict_to(K, m_free, n));
-        if (m_chol.info() != Eigen::Success)
-            throw std::runtime_error("impulsive problem: factorization failed");
-        m_n = n;
-    }
-    Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
-        Eigen::VectorXd bf(m_n);
-        for (std::size_t i = 0; i < m_free.size(); ++i)
-            if (m_free[i] >= 0) bf[m_free[i]] = b[i];
-        const Eigen::VectorXd uf = m_chol.solve(bf);
-        Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_free.size()));
-        for (std::size_t i = 0; i < m_free.size(); ++i)
-            if (m_free[i] >= 0) u[i] = uf[m_free[i]];
-        return u;
-    }
-
-private:
-    std::vector<int> m_free;
-    int m_n = 0;
-    Eigen::CholmodSimplicialLLT<SparseMatrix> m_chol;
-};
 
 } // namespace
 
@@ -116,7 +70,9 @@ MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K
 
     // Impulsive problems: chi (lateral: d chi/dn = n_r on W) and Omega (pitch about z_G:
     // d Omega/dn = (z - z_G) n_r - r n_z on W), both zero on F and on the axis.
-    const DirichletSolver solver(V, K1);
+    std::vector<int> fixed = V.surface_dofs();
+    fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
+    const ConstrainedSolver solver(K1, fixed, "impulsive problem");
     const double zg = in.centroid_z;
     const Eigen::VectorXd b_lat = wall_load(V, [](double r, double, double, double dz) { return r * dz; });
     const Eigen::VectorXd b_rot =

@@ -77,4 +77,25 @@ CylinderImpulsive cylinder_impulsive(double R, double h) {
     return c;
 }
 
+double cylinder_rigid_lid_pitch_inertia(double R, double h) {
+    // About z_G = h/2: Omega = r (z - h/2) + sum_n J1(k_n r) F_n(z) with the Dini series
+    // r = sum c_n J1(k_n r). The bottom asks dOmega/dz = -r, the rigid lid (no flux through F,
+    // the coupling note's chi) dOmega/dz = 0: F_n'(0) = -2 c_n, F_n'(h) = -c_n, so with
+    // sigma = z - h/2, F_n = c_n cosh(k sigma) / (2k sinh(kh/2)) - 3 c_n sinh(k sigma) / (2k cosh(kh/2)).
+    // I / (rho pi) = int g Omega r ds over the side (g = z - h/2) and the bottom (g = r).
+    double total = R * R * h * h * h / 12 - h * std::pow(R, 4) / 8;
+    for (int n = 1; n <= series_terms; ++n) {
+        const double kR = root(n), k = kR / R;
+        const double J1 = std::cyl_bessel_j(1.0, kR), J2 = std::cyl_bessel_j(2.0, kR);
+        const double norm = 0.5 * R * R * (1 - 1 / (kR * kR)) * J1 * J1; // int r J1^2 dr
+        const double r2J1 = R * R * J2 / k;                               // int r^2 J1 dr
+        const double cn = r2J1 / norm;
+        const double t = std::tanh(k * h / 2);
+        const double side = -(3 * cn / (k * k)) * (h / 2 - t / k); // int sigma F_n dz
+        const double bottom = cn / (2 * k) * (1 / t + 3 * t);      // F_n(0)
+        total += R * J1 * side + bottom * r2J1;
+    }
+    return pi * total / std::pow(R, 5);
+}
+
 } // namespace slosh::verify

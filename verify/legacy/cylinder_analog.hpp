@@ -18,4 +18,9 @@ struct CylinderImpulsive {
 /// The infinite-frequency (impulsive) analog of the cylinder from its series solutions.
 CylinderImpulsive cylinder_impulsive(double radius, double depth);
 
+/// The rigid-lid (closed, full) cylinder's pitch inertia about the liquid centre of mass,
+/// / (rho R^5): the potential-flow liquid of a flat-bottom cylinder whose surface cannot move
+/// (docs/theory.md, "Cylinder closed form of the rigid-lid pitch inertia").
+double cylinder_rigid_lid_pitch_inertia(double radius, double depth);
+
 } // namespace slosh::verify
