@@ -74,6 +74,7 @@ add_library(slosh_verify
   verify/commands/cases_command.cpp
   verify/legacy/equivalent_cylinder.cpp
   verify/legacy/bessel_series.cpp
+  verify/legacy/lagrangian_method.cpp
   verify/tables/table_check.cpp
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp

@@ -23,11 +23,18 @@ struct Hermite {
 } // namespace
 
 DeflectionShape rigid_translation(const std::string& name) {
-    return {name, false, [](double) { return 1.0; }, [](double) { return 0.0; }, 0.0};
+    return {
+        name, ShapeKind::translation, false, [](double) { return 1.0; }, [](double) { return 0.0; },
+        0.0};
 }
 
 DeflectionShape rigid_rotation(double z_ref, const std::string& name) {
-    return {name, true, [z_ref](double z) { return z - z_ref; }, [](double) { return 1.0; }, 1.0};
+    return {name,
+            ShapeKind::rotation,
+            true,
+            [z_ref](double z) { return z - z_ref; },
+            [](double) { return 1.0; },
+            1.0};
 }
 
 DeflectionShape beam_end(bool upper, double z_lower, double L, const std::string& name) {
@@ -38,7 +45,12 @@ DeflectionShape beam_end(bool upper, double z_lower, double L, const std::string
         const double s = (z - z_lower) / L;
         return upper ? s : 1 - s;
     };
-    return {name, false, W, [=](double) { return sign / L; }, sign / L};
+    return {name,
+            upper ? ShapeKind::beam_upper : ShapeKind::beam_lower,
+            false,
+            W,
+            [=](double) { return sign / L; },
+            sign / L};
 }
 
 std::vector<DeflectionShape> hermite_element(double z1, double z2, const std::string& prefix) {
@@ -58,7 +70,7 @@ std::vector<DeflectionShape> hermite_element(double z1, double z2, const std::st
         };
         // The chord of the element rotates by (w2 - w1)/L.
         const double chord[4] = {-1 / L, 0, 1 / L, 0};
-        return DeflectionShape{name, angular, W, T, chord[k]};
+        return DeflectionShape{name, ShapeKind::hermite, angular, W, T, chord[k]};
     };
     return {make(0, false, prefix + "w1"), make(1, true, prefix + "theta1"),
             make(2, false, prefix + "w2"), make(3, true, prefix + "theta2")};
@@ -115,7 +127,7 @@ DeflectionShape tabulated_shape(const std::string& name, std::vector<double> z,
         return (H.d00 * y[i] + H.d01 * y[i + 1]) / L + H.d10 * d[i] + H.d11 * d[i + 1];
     };
     // Eq. 3.2 of the report carries Y_j laterally only: its layers do not rotate with Y_j'.
-    return {name, false, W, T, 0.0};
+    return {name, ShapeKind::tabulated, false, W, T, 0.0};
 }
 
 } // namespace slosh::fem

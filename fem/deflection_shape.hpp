@@ -8,8 +8,12 @@
 
 namespace slosh::fem {
 
+/// Where a shape comes from (the report's named terms need the beam ends and the Y_j).
+enum class ShapeKind { translation, rotation, beam_lower, beam_upper, hermite, tabulated };
+
 struct DeflectionShape {
     std::string name;
+    ShapeKind kind = ShapeKind::translation;
     /// Whether q_a is an angle (unit rad, W in m/rad) or a length (unit m, W dimensionless).
     bool angular = false;
     std::function<double(double)> W;     // lateral displacement per unit q_a

@@ -64,6 +64,20 @@ double bessel_series_mode(const Eigen::VectorXd& c, const BesselSeriesOptions& o
     return f.dot(c);
 }
 
+void bessel_series_modes_at(const Eigen::MatrixXd& c, const BesselSeriesOptions& o, double h, double a,
+                            const std::vector<std::array<double, 2>>& points, Eigen::MatrixXd& value,
+                            Eigen::MatrixXd& d_r, Eigen::MatrixXd& d_z) {
+    Basis b{o.shallow, o.deep, a, h, {}};
+    for (int j = 1; j <= o.deep; ++j) b.e.push_back(bessel_derivative_root(1, j));
+    const auto np = static_cast<Eigen::Index>(points.size());
+    value.resize(np, c.cols()), d_r.resize(np, c.cols()), d_z.resize(np, c.cols());
+    Eigen::VectorXd f(b.size()), fr(b.size()), fz(b.size());
+    for (Eigen::Index k = 0; k < np; ++k) {
+        b.eval(points[k][0], points[k][1], f, fr, fz);
+        value.row(k) = f.transpose() * c, d_r.row(k) = fr.transpose() * c, d_z.row(k) = fz.transpose() * c;
+    }
+}
+
 BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a, double rho, const BesselSeriesOptions& o) {
     if (o.shallow < 0 || o.deep < 0 || o.shallow + o.deep < 1) throw std::invalid_argument("bessel series: empty basis");
     Basis b{o.shallow, o.deep, a, h, {}};

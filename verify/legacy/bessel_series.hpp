@@ -6,6 +6,7 @@
 //     f_{n+j} = J_1(e_1j R) exp(e_1j Z)  j = 1..n_deep
 // with its integrals evaluated over the FEM's liquid mesh instead of the original contour
 // integrals.
+#include <array>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,6 +35,12 @@ struct BesselSeriesResult {
 /// Evaluates a Ritz mode at (r, z).
 double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o, double fill_height,
                           double surface_radius, double r, double z);
+
+/// Values and (r, z) derivatives of Ritz modes (the columns of `coefficients`) at points
+/// (r, z): row k of each output is point k, column n mode n.
+void bessel_series_modes_at(const Eigen::MatrixXd& coefficients, const BesselSeriesOptions& o, double fill_height,
+                            double surface_radius, const std::vector<std::array<double, 2>>& points,
+                            Eigen::MatrixXd& value, Eigen::MatrixXd& d_r, Eigen::MatrixXd& d_z);
 
 /// Solves on the liquid section meshed by V (its quadrature and boundary only).
 BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height, double surface_radius,

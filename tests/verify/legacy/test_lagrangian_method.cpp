@@ -1,0 +1,104 @@
+// The report's Lagrangian method against the FEM's exact potential flow: translation and the
+// slosh block agree within the Ritz basis error; rotation differs by the layers' solid inertia.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "../../support.hpp"
+#include "fem/propellant_matrices.hpp"
+#include "fem/slosh_problem.hpp"
+#include "verify/legacy/bessel.hpp"
+#include "verify/legacy/lagrangian_method.hpp"
+
+using namespace slosh;
+
+namespace {
+constexpr double rho = 1000.0, ax = 9.80665;
+
+struct Both {
+    fem::PropellantMatrices fem;
+    verify::LagrangianMethod report;
+};
+
+Both both(const mesh::BoundaryLoop& loop, double h, int modes,
+          const std::vector<fem::DeflectionShape>& shapes) {
+    auto s = fem::preset("medium");
+    s.orders = {1};
+    s.modes = modes;
+    fem::SloshProblem p(loop, h, s);
+    p.setup();
+    p.solve();
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
+    return {fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in),
+            verify::lagrangian_method(p.space(), h, p.region().surface_radius(), rho, ax, shapes,
+                                      modes)};
+}
+} // namespace
+
+// Deep flat cylinder: the deep Bessel terms are the exact modes up to exp(-2 e h/R), so the Ritz
+// basis error is that of the FEM; translation then agrees entry by entry.
+TEST(LagrangianMethod, TranslationAndSloshBlockAgreeWithinTheRitzError) {
+    const double R = 1.0;
+    for (double h : {0.5, 2.0}) {
+        const auto b = both(test::cylinder_loop(R, 3 * h), h, 3, {fem::rigid_translation()});
+        EXPECT_NEAR(b.report.A_qq(0, 0), b.fem.A_qq(0, 0), 1e-10 * b.fem.A_qq(0, 0));
+        for (int n = 0; n < 3; ++n) {
+            const double exact = verify::cylinder_kappa(1, n + 1, R, h);
+            const double ritz_error = (b.report.kappa[n] - exact) / exact;
+            const double dqx = (b.report.A_qx(0, n) - b.fem.A_qx(0, n)) / b.fem.A_qx(0, n);
+            const double dxx = (b.report.A_xx(n, n) - b.fem.A_xx(n, n)) / b.fem.A_xx(n, n);
+            const double dbx = (b.report.B_xx(n, n) - b.fem.B_xx(n, n)) / b.fem.B_xx(n, n);
+            std::printf("h/R = %.1f, n = %d: Ritz kappa error %.2e; A_qx %.2e, A_xx %.2e, B_xx "
+                        "%.2e (relative)\n",
+                        h, n + 1, ritz_error, dqx, dxx, dbx);
+            // An upper bound (Ritz); its mode error is about the square root of its eigenvalue
+            // error; the medium FEM adds its pointwise mode error at the contact line, which sets
+            // the normalisation (1e-4 for the third mode).
+            EXPECT_GT(ritz_error, -1e-12);
+            const double bound = 10 * std::sqrt(std::max(ritz_error, 0.0)) + 1e-4;
+            EXPECT_LT(std::abs(dqx), bound);
+            EXPECT_LT(std::abs(dxx), bound);
+            EXPECT_LT(std::abs(dbx), bound);
+        }
+    }
+}
+
+// Rotation: the report's layers rotate like a solid (rotational flow, curl v = 2 theta-dot), so its
+// pitch inertia is the solid's; the FEM's potential flow under a lid that does not move (no flux
+// through F) differs from it both ways (docs/theory.md). The slosh coupling differs by exactly
+// the free-surface term -rho X_n / kappa_n for the same psi_n (the report's xi_n is the
+// elevation relative to the rotating tank), up to the Ritz modes' error.
+TEST(LagrangianMethod, RotationCarriesTheSolidInertiaOfTheLayers) {
+    const double R = 1.0;
+    for (double h : {0.5, 2.0}) {
+        const double zg = h / 2;
+        const auto b = both(test::cylinder_loop(R, 3 * h), h, 3,
+                            {fem::rigid_translation(), fem::rigid_rotation(zg)});
+        const double M = b.fem.A_qq(0, 0);
+        const double solid = M * (R * R / 4 + h * h / 12); // a solid cylinder about its centre
+        EXPECT_NEAR(b.report.A_qq(1, 1), solid, 1e-9 * solid);
+        EXPECT_NEAR(b.report.A_qq(0, 1), 0.0, 1e-9 * solid); // about the centre of mass
+        for (int n = 0; n < 3; ++n) {
+            // X_n = A_qx(translation) / rho with psi_n = 1 at the contact line.
+            const double shift = b.fem.A_qx(0, n) / b.fem.kappa[n];
+            const double d = b.report.A_qx(1, n) - b.fem.A_qx(1, n);
+            std::printf(
+                "h/R = %.1f, n = %d: A_qx(rotation) report %.8g, FEM %.8g kg, difference %.8g, "
+                "-rho X_n / kappa_n %.8g kg\n",
+                h, n + 1, b.report.A_qx(1, n), b.fem.A_qx(1, n), d, -shift);
+            // Mode errors are about the square root of the Ritz eigenvalue error; 2e-4 is the
+            // medium FEM's error of the third mode's coupling.
+            const double exact = verify::cylinder_kappa(1, n + 1, R, h);
+            const double ritz_error = std::max((b.report.kappa[n] - exact) / exact, 0.0);
+            EXPECT_NEAR(d, -shift, (std::sqrt(ritz_error) + 2e-4) * std::abs(shift));
+        }
+        std::printf(
+            "h/R = %.1f: rigid-lid pitch inertia, report %.8g, FEM %.8g kg m^2 (solid %.8g)\n", h,
+            b.report.A_qq(1, 1), b.fem.A_qq(1, 1), solid);
+    }
+}
