@@ -83,10 +83,12 @@ add_library(slosh_verify
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
   verify/commands/layers_command.cpp
+  verify/commands/lagrange_command.cpp
   verify/report/report.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
   verify/cases/case_file.cpp
+  verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)

@@ -4,23 +4,14 @@
 #include <filesystem>
 
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/toml_fields.hpp"
 
 namespace slosh::verify {
 
 namespace {
 
-std::string at(const std::string& path, const toml::node& n) {
-    const auto& s = n.source();
-    return path + ":" + std::to_string(s.begin.line);
-}
+using namespace toml_fields;
 
-double number(const toml::node& n, const std::string& where) {
-    if (auto v = n.value<double>()) {
-        if (!std::isfinite(*v)) throw InputError(where + ": value is not finite");
-        return *v;
-    }
-    throw InputError(where + ": expected a number");
-}
 
 mesh::Point point(const toml::table& t, const char* key, const std::string& path,
                   const std::string& what, double unit) {
@@ -31,32 +22,6 @@ mesh::Point point(const toml::table& t, const char* key, const std::string& path
         throw InputError(at(path, *n) + ": " + what + ": '" + key + "' must be [r, z]");
     return {number(*a->get(0), at(path, *n) + ": " + what + ": " + key + "[0]") * unit,
             number(*a->get(1), at(path, *n) + ": " + what + ": " + key + "[1]") * unit};
-}
-
-std::vector<double> numbers(const toml::table& t, const char* key, const std::string& path,
-                            const std::string& what, double unit) {
-    const toml::node* n = t.get(key);
-    if (!n) throw InputError(at(path, t) + ": " + what + ": missing field '" + key + "'");
-    const toml::array* a = n->as_array();
-    if (!a || a->empty())
-        throw InputError(at(path, *n) + ": " + what + ": '" + key + "' must be a non-empty array");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < a->size(); ++i)
-        v.push_back(number(*a->get(i), at(path, *n) + ": " + what + ": " + key + "[" +
-                                           std::to_string(i) + "]") * unit);
-    return v;
-}
-
-std::string text(const toml::table& t, const char* key, const std::string& path, const std::string& fallback,
-                 bool required = false) {
-    const toml::node* n = t.get(key);
-    if (!n) {
-        if (required) throw InputError(path + ": missing field '" + std::string(key) + "'");
-        return fallback;
-    }
-    auto s = n->value<std::string>();
-    if (!s) throw InputError(at(path, *n) + ": '" + key + "' must be a string");
-    return *s;
 }
 
 bool ccw_of(const toml::table& t, const std::string& path, const std::string& what) {

@@ -87,6 +87,14 @@ struct LayersOptions {
 
 int run_layers(const LayersOptions& o, std::ostream& out);
 
+struct LagrangeOptions {
+    std::string case_path, fill, shapes_path;
+    int modes = 3;
+    std::string preset = "medium", format = "table", output;
+};
+
+int run_lagrange(const LagrangeOptions& o, std::ostream& out);
+
 struct ReportCommandOptions {
     std::string case_path, output_dir, preset = "medium";
     int modes = 5, jobs = 0;

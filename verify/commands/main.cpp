@@ -90,6 +90,16 @@ int main(int argc, char** argv) {
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("-o,--output", lo.output, "output file");
 
+    verify::LagrangeOptions lgo;
+    auto* lagrange = app.add_subcommand("lagrange", "propellant mass and stiffness matrices in the vehicle's coordinates");
+    lagrange->add_option("--case", lgo.case_path, "tank case file")->required();
+    lagrange->add_option("--fill", lgo.fill, "fill height with unit")->required();
+    lagrange->add_option("--shapes", lgo.shapes_path, "deflection shapes file (TOML)")->required();
+    lagrange->add_option("--modes", lgo.modes, "slosh coordinates (1..10)");
+    lagrange->add_option("--preset", lgo.preset, "coarse, medium, fine");
+    lagrange->add_option("--format", lgo.format, "table, csv or json");
+    lagrange->add_option("-o,--output", lgo.output, "output file");
+
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand("report", "verification report of a case (HTML, Markdown, figures, data)");
     report->add_option("--case", ro.case_path, "tank case file")->required();
@@ -122,6 +132,7 @@ int main(int argc, char** argv) {
         if (*check) return verify::run_check_table(cto, std::cout);
         if (*compare) return verify::run_compare(cmo, std::cout);
         if (*layers) return verify::run_layers(lo, std::cout);
+        if (*lagrange) return verify::run_lagrange(lgo, std::cout);
         if (*report) return verify::run_report(ro, std::cout);
         if (*vtk) return verify::run_export_vtk(eo, std::cout);
     } catch (const verify::InputError& e) {
