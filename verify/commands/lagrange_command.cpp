@@ -31,8 +31,8 @@ struct Solved {
     int unknowns = 0;
 };
 
-Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& s, const TankCase& tank,
-             const ShapeSet& shapes, LagrangianMethod* report) {
+Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& s,
+             const TankCase& tank, const ShapeSet& shapes, LagrangianMethod* report) {
     fem::SloshProblem p(loop, h, s);
     p.setup();
     p.solve();
@@ -41,22 +41,28 @@ Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSetting
     out.centroid_z = p.region().centroid_z();
     out.unknowns = p.space().size();
     out.zmin = h;
-    for (const auto& v : p.space().nodes()) out.zmin = std::min(out.zmin, v[1]);
+    for (const auto& v : p.space().nodes())
+        out.zmin = std::min(out.zmin, v[1]);
     for (const auto& t : shapes.tabulated)
         if (t.z_min > out.zmin || t.z_max < h)
-            throw InputError(shapes.path + ": shape '" + t.name + "': its rows do not span the liquid (" +
-                             std::to_string(out.zmin / shapes.length_unit) + " to " +
-                             std::to_string(h / shapes.length_unit) + " " + shapes.length_unit_name + ")");
+            throw InputError(
+                shapes.path + ": shape '" + t.name + "': its rows do not span the liquid (" +
+                std::to_string(out.zmin / shapes.length_unit) + " to " +
+                std::to_string(h / shapes.length_unit) + " " + shapes.length_unit_name + ")");
     std::vector<double> kappa;
     std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes()) kappa.push_back(m.kappa), psi.push_back(&m.psi);
-    const double z0 = std::isnan(shapes.weight_reference_z) ? out.centroid_z : shapes.weight_reference_z;
-    const fem::PropellantInput in{tank.density, tank.axial_acceleration, h, p.region().volume(), out.centroid_z, z0};
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const double z0 =
+        std::isnan(shapes.weight_reference_z) ? out.centroid_z : shapes.weight_reference_z;
+    const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
+                                  p.region().volume(), out.centroid_z,          z0};
     try {
-        out.P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in);
+        out.P =
+            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in);
         if (report)
-            *report = lagrangian_method(p.space(), h, out.surface_radius, tank.density, tank.axial_acceleration,
-                                        shapes.shapes, s.modes);
+            *report = lagrangian_method(p.space(), h, out.surface_radius, tank.density,
+                                        tank.axial_acceleration, shapes.shapes, s.modes);
     } catch (const std::runtime_error& e) {
         throw fem::NumericalError(std::string(e.what()) + " (fill " + std::to_string(h) + " m)");
     }
@@ -75,8 +81,10 @@ std::string entry_unit(bool stiffness, const std::string& a, const std::string& 
 
 int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     if (o.case_path.empty() || o.fill.empty() || o.shapes_path.empty())
-        throw InputError("lagrange: --case FILE, --fill \"<value> <unit>\" and --shapes FILE are required");
-    if (o.modes < 1 || o.modes > max_ritz_modes) throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
+        throw InputError(
+            "lagrange: --case FILE, --fill \"<value> <unit>\" and --shapes FILE are required");
+    if (o.modes < 1 || o.modes > max_ritz_modes)
+        throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
     if (o.format != "table" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be table, csv or json");
     const TankCase tank = load_case(o.case_path);
@@ -104,7 +112,8 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     const Eigen::MatrixXd RA = R.A(), RB = R.B();
     const auto labels = P.labels(), units = P.units();
     const int n = static_cast<int>(labels.size()), nq = P.q_count();
-    const double z0 = std::isnan(shapes.weight_reference_z) ? f.centroid_z : shapes.weight_reference_z;
+    const double z0 =
+        std::isnan(shapes.weight_reference_z) ? f.centroid_z : shapes.weight_reference_z;
 
     struct Entry {
         std::string matrix;
@@ -119,66 +128,84 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                                richardson_error(A(i, j), Ac(i, j), coarsening, rate), RA(i, j)});
             if (i >= nq && j >= nq)
                 entries.push_back({"B", i, j, entry_unit(true, units[i], units[j]), B(i, j),
-                                   richardson_error(B(i, j), Bc(i, j), coarsening, rate), RB(i, j)});
+                                   richardson_error(B(i, j), Bc(i, j), coarsening, rate),
+                                   RB(i, j)});
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
             entries.push_back({"B_g", i, j, entry_unit(true, units[i], units[j]), P.B_g(i, j),
-                               richardson_error(P.B_g(i, j), c.P.B_g(i, j), coarsening, rate), NAN});
+                               richardson_error(P.B_g(i, j), c.P.B_g(i, j), coarsening, rate),
+                               NAN});
 
     std::ostringstream t;
     char b[512];
-    const std::string conventions =
-        "coordinates: the shapes' q_a (unit m or rad), then xi_n = free-surface elevation (m) at the outer contact "
-        "line r = a of m = 1 mode n; T = qdot^T A qdot / 2, P = q^T B q / 2. A and B without the weight terms; "
-        "B_g (FEM) holds the liquid's weight on the deflected beam (beam held axially at the weight reference), to "
-        "add when the vehicle model does not already carry the axial-acceleration terms. FEM: exact potential "
-        "flow, xi_n the absolute elevation; report's method: layers follow the beam and its chord, xi_n relative to "
-        "the tank (docs/theory.md).";
+    const std::string conventions = "coordinates: the shapes' q_a (unit m or rad), then xi_n = "
+                                    "free-surface elevation (m) at the outer contact "
+                                    "line r = a of m = 1 mode n; T = qdot^T A qdot / 2, P = q^T B "
+                                    "q / 2. A and B without the weight terms; "
+                                    "B_g (FEM) holds the liquid's weight on the deflected beam "
+                                    "(beam held axially at the weight reference), to "
+                                    "add when the vehicle model does not already carry the "
+                                    "axial-acceleration terms. FEM: exact potential "
+                                    "flow, xi_n the absolute elevation; report's method: layers "
+                                    "follow the beam and its chord, xi_n relative to "
+                                    "the tank (docs/theory.md).";
     if (o.format == "table") {
-        t << "slosh lagrange: " << tank.name << ", fill " << o.fill << ", shapes " << o.shapes_path << "\n";
+        t << "slosh lagrange: " << tank.name << ", fill " << o.fill << ", shapes " << o.shapes_path
+          << "\n";
         std::snprintf(b, sizeof b,
-                      "liquid mass %.9g kg, surface radius %.9g m, centre of mass z %.9g m, weight reference z %.9g "
+                      "liquid mass %.9g kg, surface radius %.9g m, centre of mass z %.9g m, weight "
+                      "reference z %.9g "
                       "m, a_x %.9g m/s^2, %d unknowns (order %d)\n",
-                      P.liquid_mass, f.surface_radius, f.centroid_z, z0, tank.axial_acceleration, f.unknowns,
-                      fine.element_order);
-        t << b << conventions << "\n\nslosh modes (Ritz basis error = report's method against the FEM):\n";
+                      P.liquid_mass, f.surface_radius, f.centroid_z, z0, tank.axial_acceleration,
+                      f.unknowns, fine.element_order);
+        t << b << conventions
+          << "\n\nslosh modes (Ritz basis error = report's method against the FEM):\n";
         for (int k = 0; k < P.x_count(); ++k) {
-            std::snprintf(b, sizeof b, "  xi_%d: kappa FEM %.10g 1/m, Ritz %.10g 1/m (relative difference %+.2e)\n",
-                          k + 1, P.kappa[k], R.kappa[k], (R.kappa[k] - P.kappa[k]) / P.kappa[k]);
+            std::snprintf(
+                b, sizeof b,
+                "  xi_%d: kappa FEM %.10g 1/m, Ritz %.10g 1/m (relative difference %+.2e)\n", k + 1,
+                P.kappa[k], R.kappa[k], (R.kappa[k] - P.kappa[k]) / P.kappa[k]);
             t << b;
         }
-        std::snprintf(b, sizeof b, "\n%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n", "", "row", "column", "unit",
-                      "FEM", "FEM error", "report's method", "difference", "relative");
+        std::snprintf(b, sizeof b, "\n%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n", "", "row",
+                      "column", "unit", "FEM", "FEM error", "report's method", "difference",
+                      "relative");
         t << b;
         // Entries the report's method does not have, and relative differences of zero entries,
         // print as "-".
         auto number = [](double v, const char* f) {
             char x[64];
-            if (std::isnan(v)) return std::string("-");
+            if (std::isnan(v))
+                return std::string("-");
             std::snprintf(x, sizeof x, f, v + 0.0); // + 0.0: no "-0"
             return std::string(x);
         };
         for (const auto& e : entries) {
             const double d = e.report - e.fem;
-            std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n", e.matrix.c_str(),
-                          labels[e.i].c_str(), labels[e.j].c_str(), e.unit.c_str(), number(e.fem, "%.10g").c_str(),
+            std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n",
+                          e.matrix.c_str(), labels[e.i].c_str(), labels[e.j].c_str(),
+                          e.unit.c_str(), number(e.fem, "%.10g").c_str(),
                           number(e.error, "%.2e").c_str(), number(e.report, "%.10g").c_str(),
-                          number(d, "%.10g").c_str(), number(e.fem != 0 ? d / std::abs(e.fem) : NAN, "%.2e").c_str());
+                          number(d, "%.10g").c_str(),
+                          number(e.fem != 0 ? d / std::abs(e.fem) : NAN, "%.2e").c_str());
             t << b;
         }
-        t << "\nreport's named terms (dimensionless; T = pi a^3 rho {...} eq. A.2, P = (pi/2) rho a_x a^2 sum p_nm xi_n "
+        t << "\nreport's named terms (dimensionless; T = pi a^3 rho {...} eq. A.2, P = (pi/2) rho "
+             "a_x a^2 sum p_nm xi_n "
              "xi_m eq. A.7, lambda_n = kappa_n a):\n";
         for (const auto& nt : R.named) {
-            std::snprintf(b, sizeof b, "  %-8s (eq. %s) %17.10g\n", nt.name.c_str(), nt.where.c_str(), nt.value);
+            std::snprintf(b, sizeof b, "  %-8s (eq. %s) %17.10g\n", nt.name.c_str(),
+                          nt.where.c_str(), nt.value);
             t << b;
         }
     } else if (o.format == "csv") {
         t << "matrix,row,column,unit,fem,fem_error,report_method,difference\n";
         // Entries the report's method does not have are empty fields.
         for (const auto& e : entries) {
-            std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(), labels[e.i].c_str(),
-                          labels[e.j].c_str(), e.unit.c_str(), e.fem + 0.0, e.error);
+            std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(),
+                          labels[e.i].c_str(), labels[e.j].c_str(), e.unit.c_str(), e.fem + 0.0,
+                          e.error);
             t << b;
             if (!std::isnan(e.report)) {
                 std::snprintf(b, sizeof b, "%.12g,%.12g", e.report + 0.0, e.report - e.fem + 0.0);
@@ -198,21 +225,27 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         j["surface_radius_m"] = f.surface_radius;
         j["weight_reference_z_m"] = z0;
         j["axial_acceleration_m_per_s2"] = tank.axial_acceleration;
-        for (int i = 0; i < n; ++i) j["coordinates"].push_back({{"name", labels[i]}, {"unit", units[i]}});
+        for (int i = 0; i < n; ++i)
+            j["coordinates"].push_back({{"name", labels[i]}, {"unit", units[i]}});
         for (int k = 0; k < P.x_count(); ++k)
             j["kappa_per_m"].push_back({{"fem", P.kappa[k]}, {"report_method", R.kappa[k]}});
         for (const auto& e : entries) {
-            nlohmann::ordered_json je{{"matrix", e.matrix}, {"row", labels[e.i]}, {"column", labels[e.j]},
-                                      {"unit", e.unit},     {"fem", e.fem},      {"fem_error", e.error}};
-            if (!std::isnan(e.report)) je["report_method"] = e.report;
+            nlohmann::ordered_json je{{"matrix", e.matrix},    {"row", labels[e.i]},
+                                      {"column", labels[e.j]}, {"unit", e.unit},
+                                      {"fem", e.fem},          {"fem_error", e.error}};
+            if (!std::isnan(e.report))
+                je["report_method"] = e.report;
             j["entries"].push_back(je);
         }
         for (const auto& nt : R.named)
-            j["named_terms"].push_back({{"name", nt.name}, {"equation", nt.where}, {"value", nt.value}});
+            j["named_terms"].push_back(
+                {{"name", nt.name}, {"equation", nt.where}, {"value", nt.value}});
         t << j.dump(2) << "\n";
     }
-    if (o.output.empty()) out << t.str();
-    else write_file_atomic(o.output, t.str());
+    if (o.output.empty())
+        out << t.str();
+    else
+        write_file_atomic(o.output, t.str());
     return 0;
 }
 

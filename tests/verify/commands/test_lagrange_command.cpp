@@ -1,0 +1,108 @@
+// slosh lagrange through the command line: the CSV parses strictly and carries the matrices'
+// symmetric half with units; bad shapes files fail in one line with exit status 2 and no file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../cli_support.hpp"
+
+using slosh::test::run_slosh;
+using slosh::test::TempFile;
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');)
+        f.push_back(x);
+    if (!line.empty() && line.back() == ',')
+        f.emplace_back();
+    return f;
+}
+const std::string cylinder =
+    "--case cases/cylinder-flat.toml --fill \"1 m\" --preset coarse --modes 2";
+} // namespace
+
+TEST(LagrangeCommand, CsvCarriesTheMatricesWithUnits) {
+    const auto r =
+        run_slosh("lagrange " + cylinder + " --shapes cases/shapes/rigid-body.toml --format csv");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::stringstream in(r.out);
+    std::string line;
+    std::getline(in, line);
+    ASSERT_EQ(line, "matrix,row,column,unit,fem,fem_error,report_method,difference");
+    std::map<std::string, std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+        const auto f = split(line);
+        ASSERT_EQ(f.size(), 8u) << line;
+        for (int k : {4, 5}) {
+            std::size_t used = 0;
+            const double v = std::stod(f[k], &used);
+            EXPECT_EQ(used, f[k].size()) << line;
+            EXPECT_TRUE(std::isfinite(v)) << line;
+        }
+        rows[f[0] + " " + f[1] + " " + f[2]] = f;
+    }
+    // 4 coordinates: 10 entries of A, 3 of B (the slosh block), 3 of B_g.
+    EXPECT_EQ(rows.size(), 16u);
+    const auto& yy = rows.at("A y y");
+    EXPECT_EQ(yy[3], "kg");
+    EXPECT_NEAR(std::stod(yy[4]), 1000 * M_PI, 1e-9 * 1000 * M_PI); // chi = r: A_qq = M exactly
+    EXPECT_NEAR(std::stod(yy[6]), 1000 * M_PI, 1e-9 * 1000 * M_PI);
+    EXPECT_EQ(rows.at("A pitch pitch")[3], "kg m^2");
+    EXPECT_EQ(rows.at("A y pitch")[3], "kg m");
+    EXPECT_EQ(rows.at("B xi_1 xi_1")[3], "N/m");
+    EXPECT_EQ(rows.at("B_g pitch pitch")[3], "N m");
+    EXPECT_TRUE(rows.at("B_g pitch pitch")[6].empty()); // the report's method has no weight terms
+    // Each slosh coordinate alone: omega^2 = a_x kappa, and kappa_1 R = e tanh(e h/R).
+    const double e = 1.841183781, kappa = e * std::tanh(e),
+                 w2 = std::stod(rows.at("B xi_1 xi_1")[4]) / std::stod(rows.at("A xi_1 xi_1")[4]);
+    EXPECT_NEAR(w2, 9.80665 * kappa, 1e-4 * w2);
+}
+
+TEST(LagrangeCommand, JsonNamesTheCoordinatesAndTheReportsTerms) {
+    const auto r = run_slosh("lagrange " + cylinder +
+                             " --shapes cases/shapes/cylinder-flat-beam.toml --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["coordinates"].size(), 5u);
+    EXPECT_EQ(j["coordinates"][0]["name"], "beam_u_l");
+    EXPECT_EQ(j["coordinates"][4]["name"], "xi_2");
+    std::map<std::string, double> named;
+    for (const auto& t : j["named_terms"])
+        named[t["name"]] = t["value"];
+    // V^qq of the beam end over the cylinder (R = 1, 0 < z < 1, beam from -1, L = 6), from eq. A.1:
+    // (1/2) int (2 s^2 + R^2 / L^2) R dR dZ with s = (z + 1)/6 = 7/216 + 1/288.
+    EXPECT_NEAR(named.at("V^qq"), 7.0 / 216 + 1.0 / 288, 1e-12);
+    EXPECT_TRUE(named.count("ULB_1") && named.count("BS_12") && named.count("p_22"));
+}
+
+TEST(LagrangeCommand, BadShapesFailInOneLineAndWriteNothing) {
+    const std::string out =
+        (std::filesystem::temp_directory_path() / "slosh_lagrange_bad.csv").string();
+    std::filesystem::remove(out);
+    const TempFile unknown("length_unit = \"m\"\n[[shape]]\ntype = \"twist\"\n");
+    const TempFile short_table("length_unit = \"m\"\n[[shape]]\ntype = \"tabulated\"\nname = "
+                               "\"z1\"\nz = [0.5, 2.0]\nY = [0.0, 1.0]\n");
+    const TempFile no_unit("[[shape]]\ntype = \"translation\"\n");
+    const TempFile twice("length_unit = \"m\"\n[[shape]]\ntype = \"translation\"\n[[shape]]\ntype "
+                         "= \"translation\"\n");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {unknown.path, "unknown shape type 'twist'"},
+        {short_table.path, "do not span the liquid"},
+        {no_unit.path, "missing field 'length_unit'"},
+        {twice.path, "used twice"},
+        {"/nonexistent/shapes.toml", "could not be opened"}};
+    for (const auto& [path, message] : cases) {
+        const auto r =
+            run_slosh("lagrange " + cylinder + " --shapes " + path + " --format csv -o " + out);
+        EXPECT_EQ(r.status, 2) << path;
+        EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out)) << path;
+    }
+}
