@@ -54,6 +54,9 @@ add_library(slosh_fem
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp
+  fem/wall_problem.cpp
+  fem/deflection_shape.cpp
+  fem/propellant_matrices.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
@@ -71,6 +74,7 @@ add_library(slosh_verify
   verify/commands/cases_command.cpp
   verify/legacy/equivalent_cylinder.cpp
   verify/legacy/bessel_series.cpp
+  verify/legacy/lagrangian_method.cpp
   verify/tables/table_check.cpp
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp
@@ -79,10 +83,12 @@ add_library(slosh_verify
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
   verify/commands/layers_command.cpp
+  verify/commands/lagrange_command.cpp
   verify/report/report.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
   verify/cases/case_file.cpp
+  verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
   verify/report/temporaries.cpp
   verify/report/run_process.cpp

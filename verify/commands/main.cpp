@@ -179,6 +179,16 @@ int run(int argc, char** argv) {
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("-o,--output", lo.output, "output file");
 
+    verify::LagrangeOptions lgo;
+    auto* lagrange = app.add_subcommand("lagrange", "propellant mass and stiffness matrices in the vehicle's coordinates");
+    lagrange->add_option("--case", lgo.case_path, "tank case file")->required();
+    lagrange->add_option("--fill", lgo.fill, "fill height with unit")->required();
+    lagrange->add_option("--shapes", lgo.shapes_path, "deflection shapes file (TOML)")->required();
+    lagrange->add_option("--modes", lgo.modes, "slosh coordinates (1..10)");
+    lagrange->add_option("--preset", lgo.preset, "coarse, medium, fine")->check(known_preset);
+    lagrange->add_option("--format", lgo.format, "table, csv or json");
+    lagrange->add_option("-o,--output", lgo.output, "output file");
+
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(
         "report", "verification report of a case (HTML, Markdown, figures, data)");
@@ -229,6 +239,8 @@ int run(int argc, char** argv) {
             return verify::run_compare(cmo, std::cout);
         if (*layers)
             return verify::run_layers(lo, std::cout);
+        if (*lagrange)
+            return verify::run_lagrange(lgo, std::cout);
         if (*report)
             return verify::run_report(ro, std::cout);
         if (*vtk)
