@@ -54,6 +54,7 @@ add_library(slosh_fem
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp
+  fem/damping.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
@@ -64,6 +65,8 @@ target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
 add_library(slosh_verify
   verify/legacy/bessel.cpp
   verify/legacy/cylinder_analog.cpp
+  verify/legacy/cylinder_damping.cpp
+  verify/legacy/damping_correlations.cpp
   verify/cases/units.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
@@ -72,8 +75,10 @@ add_library(slosh_verify
   verify/legacy/equivalent_cylinder.cpp
   verify/legacy/bessel_series.cpp
   verify/tables/table_check.cpp
+  verify/tables/damping_table_check.cpp
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp
+  verify/report/mode_damping.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
   verify/commands/compare_command.cpp

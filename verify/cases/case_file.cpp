@@ -88,6 +88,10 @@ TankCase load_case(const std::string& path) {
         c.liquid = text(*liquid, "name", path, c.liquid);
         if (liquid->get("density"))
             c.density = parse_density(text(*liquid, "density", path, ""), at(path, *liquid->get("density")) + ": liquid.density");
+        if (liquid->get("kinematic_viscosity"))
+            c.kinematic_viscosity = parse_kinematic_viscosity(
+                text(*liquid, "kinematic_viscosity", path, ""),
+                at(path, *liquid->get("kinematic_viscosity")) + ": liquid.kinematic_viscosity");
     }
     if (root.get("axial_acceleration"))
         c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),
@@ -96,6 +100,38 @@ TankCase load_case(const std::string& path) {
         if (fill->get("heights")) c.fills = numbers(*fill, "heights", path, "fill", u);
     }
     c.table = text(root, "table", path, "");
+    if (const toml::node* nb = root.get("baffle")) {
+        const toml::array* baffles = nb->as_array();
+        if (!baffles)
+            throw InputError(at(path, *nb) + ": 'baffle' must be an array of tables ([[baffle]])");
+        for (std::size_t i = 0; i < baffles->size(); ++i) {
+            const toml::table* b = baffles->get(i)->as_table();
+            const std::string what = "baffle " + std::to_string(i + 1);
+            if (!b)
+                throw InputError(at(path, *baffles->get(i)) + ": " + what + " must be a table");
+            const std::string where = at(path, *b) + ": " + what;
+            BaffleSpec spec;
+            spec.line = static_cast<int>(b->source().begin.line);
+            spec.label = text(*b, "label", where, "");
+            const toml::node* height = b->get("height");
+            if (!height)
+                throw InputError(where + ": missing field 'height'");
+            spec.height = number(*height, where + ": height") * u;
+            const toml::node* width = b->get("width");
+            const toml::node* inner = b->get("inner_radius");
+            if (!width == !inner)
+                throw InputError(where + ": give exactly one of 'width' and 'inner_radius'");
+            if (width)
+                spec.width = number(*width, where + ": width") * u;
+            if (inner)
+                spec.inner_radius = number(*inner, where + ": inner_radius") * u;
+            if (width && !(spec.width > 0))
+                throw InputError(where + ": width must be positive");
+            if (inner && !(spec.inner_radius >= 0))
+                throw InputError(where + ": inner_radius must not be negative");
+            c.baffles.push_back(spec);
+        }
+    }
 
     const toml::array* segs = root["segment"].as_array();
     if (!segs || segs->empty()) throw InputError(path + ": no [[segment]] tables: the contour is empty");

@@ -10,6 +10,15 @@
 
 namespace slosh::verify {
 
+/// A ring baffle as the case file gives it: its plane and either its width or its inner radius.
+struct BaffleSpec {
+    double height = 0;       // m
+    double width = 0;        // m, 0 when the inner radius is given
+    double inner_radius = 0; // m, 0 when the width is given
+    std::string label;
+    int line = 0; // of the case file, for messages
+};
+
 struct TankCase {
     std::string path, name, description;
     std::string length_unit_name = "m";
@@ -17,12 +26,14 @@ struct TankCase {
     mesh::Contour contour;                 // in metres
     std::string liquid = "water";
     double density = 1000.0;               // kg/m^3
+    double kinematic_viscosity = 0;        // m^2/s; 0: not given (no damping computed)
     double axial_acceleration = standard_gravity; // m/s^2
     std::vector<double> fills;             // metres
     std::string table;                     // published table to compare with (path), if any
     /// For a wall read from a tanking table: the rows used and those left out, with reasons.
     std::vector<TableContour> table_walls;
     std::vector<std::string> table_files;
+    std::vector<BaffleSpec> baffles; // ring baffles, in file order
 };
 
 /// Reads a TOML case file; throws InputError "path:line: problem".

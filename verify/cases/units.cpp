@@ -88,4 +88,14 @@ double parse_density(const std::string& text, const std::string& field) {
     return rho;
 }
 
+double parse_kinematic_viscosity(const std::string& text, const std::string& field) {
+    static const std::map<std::string, double> t = {
+        {"m^2/s", 1.0}, {"mm^2/s", 1e-6}, {"cSt", 1e-6}, {"ft^2/s", foot * foot}};
+    const auto [v, u] = split(text, field);
+    const double nu = v * lookup(t, u, "kinematic viscosity", field);
+    if (!(nu > 0.0))
+        throw InputError(field + ": kinematic viscosity must be positive");
+    return nu;
+}
+
 } // namespace slosh::verify

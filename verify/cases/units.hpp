@@ -19,6 +19,8 @@ double parse_acceleration(const std::string& text, const std::string& field); //
 /// Cubic metres per unit of volume ("m^3", "ft^3", "in^3", "l").
 double volume_unit(const std::string& unit, const std::string& field);
 double parse_density(const std::string& text, const std::string& field);      // kg/m^3
+/// Kinematic viscosity ("m^2/s", "mm^2/s", "cSt", "ft^2/s"), positive; m^2/s.
+double parse_kinematic_viscosity(const std::string& text, const std::string& field);
 
 /// Parses a finite number; throws InputError naming `field`.
 double parse_number(const std::string& text, const std::string& field);

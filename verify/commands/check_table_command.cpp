@@ -5,10 +5,11 @@
 #include <ostream>
 #include <sstream>
 
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
-#include "verify/tables/table_check.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/report/atomic_file.hpp"
+#include "verify/tables/damping_table_check.hpp"
+#include "verify/tables/table_check.hpp"
 
 namespace slosh::verify {
 
@@ -24,12 +25,111 @@ std::string num(double v) {
     std::snprintf(b, sizeof b, "%.10g", v);
     return b;
 }
+void write_findings(std::ostringstream& s, const std::vector<Finding>& findings) {
+    std::map<std::string, int> counts;
+    for (const auto& f : findings)
+        ++counts[f.kind];
+    s << "findings:";
+    for (const auto& [k, n] : counts)
+        s << " " << k << " " << n << ";";
+    s << (counts.empty() ? " none\n" : "\n");
+    for (const auto& f : findings) {
+        s << "  [" << f.kind << "]";
+        if (f.row)
+            s << " row " << f.row << " (line " << f.line << ")";
+        if (!f.column.empty())
+            s << " " << f.column;
+        s << ": " << f.reason << "\n";
+    }
+}
+
+std::string damping_report(const DampingTableCheck& c, const std::string& format) {
+    std::ostringstream s;
+    if (format == "text") {
+        s << "slosh check-table: " << c.table << " (" << c.title << ")\n";
+        s << c.rows << " rows, " << c.kept
+          << " readable in increasing height; damping ratio in percent against "
+          << "surface height, linear between rows (NSTS 08209 3.3.1.3); tank radius from "
+          << c.radius_table << "\n";
+        s << "inferred baffles (the damping rises as the surface passes one):\n";
+        s << "  height [in]  between [in]       radius [in]  decay [1/in]  4.6/R [1/in]  ratio "
+             "[-]\n";
+        for (std::size_t k = 0; k < c.baffles.size(); ++k) {
+            const auto& b = c.baffles[k];
+            char line[256];
+            std::snprintf(line, sizeof line, "  %11.1f  %6.1f..%-8.1f %10.2f%s", b.height_in,
+                          b.below_in, b.above_in, b.radius_in, b.radius_gap ? "?" : " ");
+            s << line;
+            for (const auto& f : c.fits)
+                if (f.baffle == static_cast<int>(k)) {
+                    std::snprintf(line, sizeof line, "  %12.5f  %12.5f  %9.3f", f.decay_per_in,
+                                  f.miles_per_in, f.decay_per_in / f.miles_per_in);
+                    s << line;
+                }
+            s << "\n";
+        }
+        s << "(? : radius interpolated across unreadable rows of the slosh table)\n";
+        write_findings(s, c.findings);
+    } else if (format == "csv") {
+        s << "kind,row,line,column,table_value,recomputed,difference,tolerance,reason\n";
+        for (const auto& f : c.findings)
+            s << f.kind << "," << f.row << "," << f.line << "," << f.column << ","
+              << num(f.table_value) << "," << num(f.recomputed) << "," << num(f.difference) << ","
+              << num(f.tolerance) << "," << csv_field(f.reason) << "\n";
+    } else {
+        nlohmann::ordered_json j;
+        j["table"] = c.table;
+        j["title"] = c.title;
+        j["kind"] = "damping";
+        j["rows"] = c.rows;
+        j["readable_rows"] = c.kept;
+        j["radius_table"] = c.radius_table;
+        j["floor_damping_percent"] = c.floor_percent;
+        j["baffles"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < c.baffles.size(); ++k) {
+            const auto& b = c.baffles[k];
+            nlohmann::ordered_json jb = {{"height_in", b.height_in},
+                                         {"below_in", b.below_in},
+                                         {"above_in", b.above_in},
+                                         {"radius_in", b.radius_in},
+                                         {"radius_interpolated_across_gap", b.radius_gap},
+                                         {"row", b.row},
+                                         {"line", b.line}};
+            for (const auto& f : c.fits)
+                if (f.baffle == static_cast<int>(k)) {
+                    jb["decay_per_in"] = f.decay_per_in;
+                    jb["miles_decay_per_in"] = f.miles_per_in;
+                    jb["fit_rows"] = f.rows;
+                }
+            j["baffles"].push_back(jb);
+        }
+        j["findings"] = nlohmann::json::array();
+        for (const auto& f : c.findings)
+            j["findings"].push_back({{"kind", f.kind},
+                                     {"row", f.row},
+                                     {"line", f.line},
+                                     {"column", f.column},
+                                     {"reason", f.reason}});
+        s << j.dump(1) << "\n";
+    }
+    return s.str();
+}
+
 } // namespace
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out) {
     if (o.table.empty()) throw InputError("check-table: --table FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be 'text', 'csv' or 'json'");
+    if (is_damping_table(o.table)) {
+        const std::string text =
+            damping_report(check_damping_table(o.table, o.radius_table), o.format);
+        if (o.output.empty())
+            out << text;
+        else
+            write_file_atomic(o.output, text);
+        return 0;
+    }
     const TableCheck c = check_table(o.table);
     std::ostringstream s;
     if (o.format == "text") {

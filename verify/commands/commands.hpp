@@ -18,6 +18,7 @@ struct ModesOptions {
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
+    std::string wave_amplitude; // at the wall, with unit; empty: the amplitude-free baffle form
 };
 
 int run_modes(const ModesOptions& o, std::ostream& out);
@@ -63,6 +64,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out);
 
 struct CheckTableOptions {
     std::string table, format = "text", output;
+    std::string radius_table; // damping tables: the slosh table giving the tank radius
 };
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out);

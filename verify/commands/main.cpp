@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
     modes->add_option("--vtu", mo.vtu, "write mesh and mode shapes (VTK .vtu)");
     modes->add_option("--msh", mo.msh, "write the mesh (Gmsh 2.2 .msh)");
+    modes->add_option(
+        "--wave-amplitude", mo.wave_amplitude,
+        "wave amplitude at the wall with unit, for the baffle drag (default: amplitude-free form)");
 
     verify::BenchOptions bo;
     auto* bench = app.add_subcommand("bench", "cost and accuracy on the flat-bottom cylinder");
@@ -63,10 +66,14 @@ int main(int argc, char** argv) {
     sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
 
     verify::CheckTableOptions cto;
-    auto* check = app.add_subcommand("check-table", "validate a slosh parameter table against its own columns");
+    auto* check = app.add_subcommand(
+        "check-table", "validate a slosh parameter or damping table against its own columns");
     check->add_option("--table", cto.table, "tables/<name>.csv")->required();
     check->add_option("--format", cto.format, "text, csv or json");
     check->add_option("-o,--output", cto.output, "write the findings to this file");
+    check->add_option(
+        "--radius-table", cto.radius_table,
+        "damping tables: the slosh table whose surface radius gives R (default: the same tank's)");
 
     verify::CompareOptions cmo;
     auto* compare = app.add_subcommand("compare", "FEM against the equivalent cylinder, the table and the Bessel series");

@@ -7,9 +7,10 @@
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/report/atomic_file.hpp"
+#include "verify/report/mode_damping.hpp"
 
 namespace slosh::verify {
 
@@ -46,6 +47,13 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if ((!o.vtu.empty() || !o.msh.empty()) && fills.size() != 1)
         throw InputError("--vtu/--msh need exactly one fill height");
 
+    const double amplitude =
+        o.wave_amplitude.empty() ? 0.0 : parse_length(o.wave_amplitude, "--wave-amplitude");
+    if (!o.wave_amplitude.empty() && !(amplitude > 0))
+        throw InputError("--wave-amplitude must be positive");
+    const std::string method = damping_method(tank);
+    const bool damping = method != "none";
+
     fem::ProblemSettings settings;
     try {
         settings = fem::preset(o.preset);
@@ -76,9 +84,30 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["source"] = source;
     json["axial_acceleration_m_per_s2"] = ax;
     json["element_order"] = settings.element_order;
+    json["damping_method"] = method;
+    if (tank.kinematic_viscosity > 0)
+        json["kinematic_viscosity_m2_per_s"] = tank.kinematic_viscosity;
+    if (!tank.baffles.empty()) {
+        json["wave_amplitude_m"] = amplitude; // 0: the amplitude-free form of Miles's relation
+        for (const auto& b : tank.baffles)
+            json["baffles"].push_back({{"height_m", b.height},
+                                       {"width_m", b.width},
+                                       {"inner_radius_m", b.inner_radius},
+                                       {"label", b.label}});
+    }
     std::ostringstream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
     table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, settings.element_order);
+    if (damping) {
+        table << "damping: " << method;
+        if (tank.kinematic_viscosity > 0)
+            table << format_row(", kinematic viscosity %.6g m^2/s", tank.kinematic_viscosity);
+        if (!tank.baffles.empty())
+            table << format_row(", %zu ring baffle(s), ", tank.baffles.size())
+                  << (amplitude > 0 ? format_row("wave amplitude %.6g m at the wall", amplitude)
+                                    : std::string("amplitude-free Miles form"));
+        table << "\n";
+    }
 
     std::vector<std::string> files; // (path, content) written only after every fill succeeded
     std::vector<std::pair<std::string, std::string>> pending;
@@ -95,11 +124,17 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         const double a = problem.region().surface_radius();
         const double V = problem.region().volume();
         table << "\n"
-              << format_row("fill h = %.6g %s (%.6g m), free-surface radius a = %.6g m, liquid volume %.6g m^3\n",
+              << format_row("fill h = %.6g %s (%.6g m), free-surface radius a = %.6g m, liquid "
+                            "volume %.6g m^3\n",
                             h / u, un.c_str(), h, a, V)
-              << format_row("mesh: %zu triangles, %d unknowns\n", problem.triangulation().triangles.size(),
-                            problem.space().size())
-              << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n";
+              << format_row("mesh: %zu triangles, %d unknowns\n",
+                            problem.triangulation().triangles.size(), problem.space().size())
+              << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  "
+                 "residual [-]"
+              << (damping ? "  zeta_wall [-]  zeta_baffles [-]" : "") << "\n";
+        const std::vector<ModeDamping> zeta =
+            damping ? mode_damping(tank, problem, h, amplitude)
+                    : std::vector<ModeDamping>(problem.modes().size());
         nlohmann::ordered_json jf;
         jf["fill_height_m"] = h;
         jf["fill_height"] = {{"value", h / u}, {"unit", un}};
@@ -108,20 +143,29 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
-        for (const auto& md : problem.modes()) {
+        for (std::size_t i = 0; i < problem.modes().size(); ++i) {
+            const auto& md = problem.modes()[i];
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
             const double f = omega / (2.0 * M_PI);
             for (double v : {md.kappa, lambda, omega, f, md.residual})
                 check_finite(v, "mode m=" + std::to_string(md.m) + " n=" + std::to_string(md.n));
-            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e\n", md.m, md.n, md.kappa, lambda,
-                                omega, f, md.residual);
-            jf["modes"].push_back({{"m", md.m},
-                                   {"n", md.n},
-                                   {"kappa_per_m", md.kappa},
-                                   {"lambda", lambda},
-                                   {"omega_rad_per_s", omega},
-                                   {"frequency_hz", f},
-                                   {"residual", md.residual}});
+            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e", md.m, md.n,
+                                md.kappa, lambda, omega, f, md.residual)
+                  << (damping ? format_row(" %14.6e %17.6e", zeta[i].wall, zeta[i].baffles) : "")
+                  << "\n";
+            nlohmann::ordered_json jm = {{"m", md.m},
+                                         {"n", md.n},
+                                         {"kappa_per_m", md.kappa},
+                                         {"lambda", lambda},
+                                         {"omega_rad_per_s", omega},
+                                         {"frequency_hz", f},
+                                         {"residual", md.residual}};
+            if (damping) {
+                jm["damping_ratio_wall"] = zeta[i].wall;
+                jm["damping_ratio_baffles"] = zeta[i].baffles;
+                jm["damping_ratio"] = zeta[i].total();
+            }
+            jf["modes"].push_back(jm);
         }
         json["fills"].push_back(jf);
         if (!o.msh.empty())
