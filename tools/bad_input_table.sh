@@ -20,6 +20,10 @@ printf 'name = "x"\nlength_unit = "cubit"\n' > "$tmp/unit.toml"
 printf 'name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\nto = [1, 0]\n[[segment]]\ntype = "line"\nfrom = [1, 0.5]\nto = [1, 1]\n' > "$tmp/gap.toml"
 printf 'name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "spline"\nfrom = [0, 0]\nto = [1, 0]\n' > "$tmp/type.toml"
 printf 'a,b\n1,2,3\n' > "$tmp/ragged.csv"
+base='name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\nto = [1, 0]\n[[segment]]\ntype = "line"\nto = [1, 2]\n'
+printf "$base"'[[baffle]]\nheight = 0.5\nwidth = 0.1\ninner_radius = 0.9\n' > "$tmp/baffle-both.toml"
+printf "$base"'[[baffle]]\nheight = 0.5\ninner_radius = 1.5\nlabel = "ring 1"\n' > "$tmp/baffle-outside.toml"
+printf "$base"'[liquid]\nkinematic_viscosity = "1e-6"\n' > "$tmp/viscosity.toml"
 cases=(
   "fill above the tank|modes --case cases/cylinder-flat.toml --fill '5 m'"
   "fill below the tank|modes --case cases/cylinder-flat.toml --fill '-1 m'"
@@ -49,6 +53,9 @@ cases=(
   "unknown sweep column|sweep --case cases/cylinder-flat.toml --fills '1 m' --columns lambda,frobnication"
   "table rows without a table|sweep --case cases/cylinder-flat.toml --table-rows"
   "ragged CSV table|check-table --table $tmp/ragged.csv"
+  "baffle with both width and inner radius|modes --case $tmp/baffle-both.toml --fill '1 m'"
+  "baffle beyond the wall|modes --case $tmp/baffle-outside.toml --fill '1 m'"
+  "viscosity without unit|modes --case $tmp/viscosity.toml --fill '1 m'"
 )
 {
   echo "# Bad input and the messages it gets"

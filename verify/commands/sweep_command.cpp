@@ -138,7 +138,25 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
 }
 
 std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders) {
-    return columns_for(units_for(tank), s, orders);
+    std::vector<Column> c = columns_for(units_for(tank), s, orders);
+    if (damping_method(tank) == "none")
+        return c;
+    // The first lateral mode's damping (dimensionless; docs/theory.md, "Damping").
+    auto first = [](const FillResult& r) {
+        for (std::size_t k = 0; k < r.modes.size(); ++k)
+            if (r.modes[k].m == 1 && r.modes[k].n == 1)
+                return k;
+        throw fem::NumericalError("no m = 1 mode for the damping columns");
+    };
+    c.push_back(
+        {"damping_ratio_wall", [=](const FillResult& r) { return r.damping.at(first(r)).wall; }});
+    c.push_back({"damping_ratio_baffles",
+                 [=](const FillResult& r) { return r.damping.at(first(r)).baffles; }});
+    c.push_back(
+        {"damping_ratio", [=](const FillResult& r) { return r.damping_ratio.at(first(r)).value; }});
+    c.push_back({"damping_ratio_error",
+                 [=](const FillResult& r) { return r.damping_ratio.at(first(r)).error; }});
+    return c;
 }
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out) {
@@ -167,8 +185,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
 
-    const Units u = units_for(tank);
-    auto cols = columns_for(u, s, o.orders);
+    auto cols = sweep_columns(tank, s, o.orders);
     if (!o.columns.empty()) {
         std::vector<Column> chosen;
         std::stringstream ss(o.columns);

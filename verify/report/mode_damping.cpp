@@ -1,10 +1,20 @@
 #include "verify/report/mode_damping.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "verify/cases/units.hpp"
 
 namespace slosh::verify {
+
+namespace {
+std::string metres(double v) {
+    std::ostringstream os;
+    os.precision(6);
+    os << v << " m";
+    return os.str();
+}
+} // namespace
 
 std::vector<fem::RingBaffle> submerged_baffles(const TankCase& tank,
                                                const fem::SloshProblem& problem, double fill) {
@@ -17,12 +27,10 @@ std::vector<fem::RingBaffle> submerged_baffles(const TankCase& tank,
         const std::string name = tank.path + ":" + std::to_string(b.line) + ": baffle" +
                                  (b.label.empty() ? "" : " '" + b.label + "'");
         if (!(wall > 0))
-            throw InputError(name + ": no wetted wall at its height " + std::to_string(b.height) +
-                             " m");
+            throw InputError(name + ": no wetted wall at its height " + metres(b.height));
         if (!(inner >= 0) || !(inner < wall))
-            throw InputError(name + ": its inner radius " + std::to_string(inner) +
-                             " m is not inside the wall (radius " + std::to_string(wall) +
-                             " m at its height)");
+            throw InputError(name + ": its inner radius " + metres(inner) +
+                             " is not inside the wall (radius " + metres(wall) + " at its height)");
         out.push_back({b.height, inner, b.label});
     }
     return out;

@@ -27,6 +27,7 @@ struct Solved {
     double volume, radius;
     int unknowns;
     std::vector<BesselSeriesMode> bessel;
+    std::vector<ModeDamping> damping;
 };
 
 Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& ps, const TankCase& tank,
@@ -41,6 +42,8 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
     s.unknowns = p.space().size();
     s.analog = p.analog(tank.density, tank.axial_acceleration);
     if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
+    if (damping_method(tank) != "none")
+        s.damping = mode_damping(tank, p, h, 0.0);
     for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
 }
@@ -92,6 +95,11 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                 r.fixed_height = est(f.analog.fixed_height, c.analog.fixed_height);
                 r.impulsive_mass = est(f.analog.impulsive_mass, c.analog.impulsive_mass);
                 r.fixed_inertia = est(f.analog.fixed_inertia, c.analog.fixed_inertia);
+                // The damping functionals hold the mode's gradient on the wall: order p, as
+                // for the analog's.
+                r.damping = f.damping;
+                for (std::size_t k = 0; k < f.damping.size(); ++k)
+                    r.damping_ratio.push_back(est(f.damping[k].total(), c.damping[k].total()));
                 out[i] = std::move(r);
             } catch (...) {
                 errors[i] = std::current_exception();
@@ -119,6 +127,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                 throw mesh::MeshError(at + std::string(e.what()));
             } catch (const fem::NumericalError&) {
                 throw; // names its fill already
+            } catch (const InputError& e) {
+                throw InputError(at + std::string(e.what()));
             } catch (const std::exception& e) {
                 throw fem::NumericalError(at + std::string(e.what()));
             }

@@ -7,8 +7,9 @@
 
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/legacy/bessel_series.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/legacy/bessel_series.hpp"
+#include "verify/report/mode_damping.hpp"
 
 namespace slosh::verify {
 
@@ -37,6 +38,10 @@ struct FillResult {
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;
     std::vector<BesselSeriesMode> bessel; // when requested
+    /// Per mode (same order as modes), fine mesh, when the case has a viscosity or baffles
+    /// (baffles in the amplitude-free form); `damping_ratio` with its error estimate.
+    std::vector<ModeDamping> damping;
+    std::vector<Estimate> damping_ratio;
 };
 
 /// Richardson estimate of the error of `fine`, from `coarse` on a mesh `ratio` times coarser,

@@ -109,7 +109,9 @@ RadiusCurve radius_curve(const std::string& path) {
 } // namespace
 
 bool is_damping_table(const std::string& csv_path) {
-    return read_meta(csv_path)["kind"].value_or(std::string{}) == "damping";
+    // By its columns: the CSV's own errors come first, before any metadata is read.
+    const CsvTable t = read_csv(csv_path);
+    return std::find(t.header.begin(), t.header.end(), "damping_percent") != t.header.end();
 }
 
 double DampingTableCheck::damping_ratio_at(double h) const {

@@ -44,7 +44,7 @@ struct DampingTableCheck {
 DampingTableCheck check_damping_table(const std::string& csv_path,
                                       const std::string& radius_table = "");
 
-/// Whether the table's metadata says kind = "damping".
+/// Whether the table is a damping table (it has a damping_percent column).
 bool is_damping_table(const std::string& csv_path);
 
 } // namespace slosh::verify

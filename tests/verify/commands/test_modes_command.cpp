@@ -7,6 +7,8 @@
 
 #include "../cli_support.hpp"
 #include "verify/legacy/bessel.hpp"
+#include "verify/legacy/cylinder_damping.hpp"
+#include "verify/legacy/damping_correlations.hpp"
 
 using namespace slosh;
 
@@ -118,4 +120,39 @@ TEST(BadInput, NumericalFailureIsReported) {
     // More modes than the free surface has unknowns: reported, not a silent short list.
     expect_clean_failure("modes --case cases/cylinder-flat.toml --fill '1 m' --preset coarse --modes 500",
                          "numerical failure");
+}
+
+TEST(ModesCommand, DampingColumnsOfTheBaffledCylinder) {
+    // cases/cylinder-baffled.toml at 3 m: the Stokes-layer column against the closed form of
+    // docs/theory.md (1e-4: the medium preset's tangential derivative on the wall), the baffle
+    // column against Miles's relation summed over the two baffles (4 %: the narrow-baffle
+    // approximation, bounded in tests/fem/test_damping.cpp).
+    const auto r =
+        test::run_slosh("modes --case " + std::string(SLOSH_SOURCE_DIR) +
+                        "/cases/cylinder-baffled.toml --fill '3 m' --modes 1 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["damping_method"], "stokes-layer+baffles");
+    const auto& md = j["fills"][0]["modes"][0];
+    const double R = 1.0, h = 3.0, nu = 1.0e-6, w = 0.1;
+    const double omega = std::sqrt(verify::cylinder_kappa(1, 1, R, h) * 9.80665);
+    const double wall =
+        0.5 * std::sqrt(nu / (2 * omega)) * verify::cylinder_wall_factor(1, 1, R, h);
+    EXPECT_NEAR(md["damping_ratio_wall"].get<double>(), wall, 1e-4 * wall);
+    double miles = 0;
+    for (double d : {1.0, 0.4})
+        miles += verify::miles_ring_baffle_decrement(d, w, R) / (2 * M_PI);
+    EXPECT_NEAR(md["damping_ratio_baffles"].get<double>(), miles, 0.04 * miles);
+    EXPECT_DOUBLE_EQ(md["damping_ratio"].get<double>(),
+                     md["damping_ratio_wall"].get<double>() +
+                         md["damping_ratio_baffles"].get<double>());
+    // The original, amplitude-dependent form with 2 cm at the wall: (eta/R)^(1/2) of it.
+    const auto ra =
+        test::run_slosh("modes --case " + std::string(SLOSH_SOURCE_DIR) +
+                        "/cases/cylinder-baffled.toml --fill '3 m' --modes 1 --format json "
+                        "--wave-amplitude '2 cm'");
+    ASSERT_EQ(ra.status, 0) << ra.err;
+    const auto ja = nlohmann::json::parse(ra.out);
+    EXPECT_NEAR(ja["fills"][0]["modes"][0]["damping_ratio_baffles"].get<double>(),
+                md["damping_ratio_baffles"].get<double>() * std::sqrt(0.02), 1e-12);
 }
