@@ -74,6 +74,7 @@ add_library(slosh_verify
   verify/tables/table_check.cpp
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp
+  verify/report/error_estimate.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
   verify/commands/compare_command.cpp

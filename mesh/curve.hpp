@@ -36,6 +36,9 @@ public:
     virtual std::string kind() const = 0;
     /// Number of pieces a polyline needs to follow the curve for validation.
     virtual int sampling_hint() const { return 64; }
+    /// Parameters in (0, 1), ascending, where the curve is less smooth than elsewhere (the rows of
+    /// a table, where the interpolant is only C1): the mesher puts a vertex on each.
+    virtual std::vector<double> breakpoints() const { return {}; }
 
     Point start() const { return point(0.0); }
     Point end() const { return point(1.0); }
@@ -86,12 +89,14 @@ public:
     std::vector<double> level_crossings(double h) const override;
     std::string kind() const override { return "table"; }
     int sampling_hint() const override { return 8 * static_cast<int>(m_rows); }
+    std::vector<double> breakpoints() const override { return m_row_t; }
 
 private:
     double z_of(double t) const { return m_z0 + t * (m_z1 - m_z0); }
     MonotoneCubic m_r_of_z;
     double m_z0, m_z1;
     std::size_t m_rows;
+    std::vector<double> m_row_t; // the interior rows' parameters
 };
 
 /// The same curve traversed backwards.
@@ -103,6 +108,7 @@ public:
     std::vector<double> level_crossings(double h) const override;
     std::string kind() const override { return m_c->kind(); }
     int sampling_hint() const override { return m_c->sampling_hint(); }
+    std::vector<double> breakpoints() const override;
 
 private:
     CurvePtr m_c;
@@ -119,6 +125,7 @@ public:
     std::vector<double> level_crossings(double h) const override;
     std::string kind() const override { return m_c->kind(); }
     int sampling_hint() const override { return m_c->sampling_hint(); }
+    std::vector<double> breakpoints() const override;
 
 private:
     CurvePtr m_c;

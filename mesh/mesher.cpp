@@ -74,13 +74,14 @@ private:
     const SizeField* m_size;
 };
 
-// Parameters along a piece at which to place boundary vertices, spaced by the size field.
-std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
-    std::vector<double> t = {0.0};
-    double s = 0.0;
+// Parameters in [lo, hi] along a piece at which to place boundary vertices, spaced by the size
+// field; lo and hi are stations.
+std::vector<double> boundary_stations(const Curve& c, const SizeField& size, double lo, double hi) {
+    std::vector<double> t = {lo};
+    double s = lo;
     constexpr int max_stations = 1000000;
     auto step = [&](double at) {
-        const double tt = std::min(1.0, at);
+        const double tt = std::min(hi, at);
         return size(c.point(tt)) / std::max(norm(c.derivative(tt)), 1e-300);
     };
     // A chord must follow its curve: the sagitta stays below this fraction of the chord, so that
@@ -92,14 +93,31 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
     };
     while (static_cast<int>(t.size()) < max_stations) {
         double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
-        while (dt > 1e-9 && !sagitta_ok(s, std::min(1.0, s + dt))) dt *= 0.5;
-        if (s + dt >= 1.0) break;
+        while (dt > 1e-9 && !sagitta_ok(s, std::min(hi, s + dt))) dt *= 0.5;
+        if (s + dt >= hi) break;
         s += dt;
         t.push_back(s);
     }
-    // Merge a short last gap into its neighbour, then end at 1.
-    if (t.size() > 1 && 1.0 - t.back() < 0.5 * (t.back() - t[t.size() - 2])) t.pop_back();
-    t.push_back(1.0);
+    // Merge a short last gap into its neighbour, then end at hi.
+    if (t.size() > 1 && hi - t.back() < 0.5 * (t.back() - t[t.size() - 2])) t.pop_back();
+    t.push_back(hi);
+    return t;
+}
+
+// Stations along a whole piece: a vertex on every breakpoint (a tabulated wall's rows, where the
+// wall is only C1: an element across a row would lose the order its polynomial map gives).
+std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
+    // A row within this parameter distance of a piece end (a fill at a row) is that end.
+    constexpr double same_station = 1e-6;
+    std::vector<double> at = {0.0};
+    for (double b : c.breakpoints())
+        if (b - at.back() > same_station && 1.0 - b > same_station) at.push_back(b);
+    at.push_back(1.0);
+    std::vector<double> t = {0.0};
+    for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+        const auto part = boundary_stations(c, size, at[k], at[k + 1]);
+        t.insert(t.end(), part.begin() + 1, part.end());
+    }
     return t;
 }
 

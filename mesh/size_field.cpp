@@ -32,52 +32,56 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     m_reach = a;
     m_scale = o.scale;
     m_order = std::max(1, o.element_order);
-    // Contact lines: the free surface's end points that touch a wall (not the axis). Near a corner
-    // of interior angle alpha between a Neumann wall and the free surface the potential behaves
-    // like rho^(pi/alpha); degree-p elements keep their eigenvalue rate 2p when the mesh is graded
-    // as size ~ rho^(1 - mu) with mu = min(1, (pi/alpha)/p) (Babuska-Kellogg-Pitkaranta grading).
+    // Singular points: every vertex of the section's boundary between two pieces that are walls
+    // or free surface (not the axis, a symmetry line). Near a corner of interior angle alpha
+    // between Neumann walls, or a wall and the free surface, the potential behaves like
+    // rho^(pi/alpha) (Grisvard, "Elliptic Problems in Nonsmooth Domains", 1985, sec. 5.1);
+    // degree-p elements keep their eigenvalue rate 2p when the mesh is graded as
+    // size ~ rho^(1 - mu) with mu = min(1, (pi/alpha)/p) (Babuska-Kellogg-Pitkaranta grading).
+    // An integer pi/alpha (90 degrees, a straight continuation) is a smooth corner.
     for (const auto& loop : g.loops) {
         const std::size_t n = loop.size();
         for (std::size_t i = 0; i < n; ++i) {
-            if (loop[i].tag != BoundaryTag::free_surface) continue;
-            const auto& before = loop[(i + n - 1) % n];
-            const auto& after = loop[(i + 1) % n];
-            // At the start of F (outer end): the wall arrives; at its end (inner end): the wall leaves.
-            for (int end = 0; end < 2; ++end) {
-                const auto& wall = end == 0 ? before : after;
-                if (wall.tag != BoundaryTag::wall) continue;
-                const Point p = end == 0 ? loop[i].curve->start() : loop[i].curve->end();
-                const Point fs_dir = end == 0 ? loop[i].curve->derivative(0.0)
-                                              : -1.0 * loop[i].curve->derivative(1.0);
-                const Point w_dir = end == 0 ? -1.0 * wall.curve->derivative(1.0)
-                                             : wall.curve->derivative(0.0);
-                const double cosang = (fs_dir.r * w_dir.r + fs_dir.z * w_dir.z) / (norm(fs_dir) * norm(w_dir));
-                const double alpha = std::acos(std::clamp(cosang, -1.0, 1.0));
-                // An integer exponent (alpha = 90 degrees: pi/alpha = 2) is a smooth corner.
-                const double lambda = pi / alpha;
-                constexpr double integer_exponent = 1e-6;
-                const double mu = std::abs(lambda - std::round(lambda)) < integer_exponent
-                                      ? 1.0
-                                      : std::min(1.0, lambda / std::max(1, o.element_order));
-                m_contacts.push_back({p, alpha, 1.0 - mu});
-            }
+            const auto& in = loop[i];
+            const auto& out = loop[(i + 1) % n];
+            if (in.tag == BoundaryTag::axis || out.tag == BoundaryTag::axis) continue;
+            const bool contact = in.tag == BoundaryTag::free_surface || out.tag == BoundaryTag::free_surface;
+            if (in.tag == BoundaryTag::free_surface && out.tag == BoundaryTag::free_surface) continue;
+            const Point p = in.curve->end();
+            const Point d_in = in.curve->derivative(1.0), d_out = out.curve->derivative(0.0);
+            // The loop is counter-clockwise (liquid on the left): the interior angle is pi minus
+            // the turning angle from the incoming to the outgoing direction.
+            const double turn = std::atan2(d_in.r * d_out.z - d_in.z * d_out.r, d_in.r * d_out.r + d_in.z * d_out.z);
+            const double alpha = pi - turn;
+            const double lambda = pi / alpha;
+            constexpr double integer_exponent = 1e-6;
+            const double mu = std::abs(lambda - std::round(lambda)) < integer_exponent
+                                  ? 1.0
+                                  : std::min(1.0, lambda / std::max(1, o.element_order));
+            m_contacts.push_back({p, alpha, 1.0 - mu, 0.0, contact});
         }
     }
+    for (auto& c : m_contacts) c.base = smooth_size(c.p);
 }
 
-double SizeField::operator()(Point p) const {
+double SizeField::smooth_size(Point p) const {
     const double depth = std::max(0.0, m_h - p.z);
     // Far below the surface every mode has decayed (the slowest, m = 1 n = 1, like
     // exp(-1.84 d/a)); the error there scales like size^(2p) exp(-3.68 d/a), so the cap may grow
     // like exp(far_growth d/a) with far_growth < 1.84/p without that error growing with depth.
     const double far = std::max(0.0, depth / m_reach - far_depth);
     const double cap = m_global * std::exp(std::min(far_growth / m_order * far, max_exponent));
-    double s = std::min(cap, m_surface * (1.0 + m_grading * depth / m_reach));
+    return std::min(cap, m_surface * (1.0 + m_grading * depth / m_reach));
+}
+
+double SizeField::operator()(Point p) const {
+    double s = smooth_size(p);
+    // Each singular point grades the size from the smooth field's value there, within `reach`.
     for (const auto& c : m_contacts) {
         if (c.exponent <= 1e-12) continue;
         const double rho = distance(p, c.p);
         if (rho >= m_reach) continue;
-        s = std::min(s, std::max(m_min, m_surface * std::pow(rho / m_reach, c.exponent)));
+        s = std::min(s, std::max(m_min, c.base * std::pow(rho / m_reach, c.exponent)));
     }
     return m_scale * s;
 }

@@ -23,19 +23,26 @@ struct MeshOptions {
     double shape_bound = 0.125;
 };
 
+/// A singular point of the liquid section: a contact line (free surface meeting a wall) or a
+/// wall corner (two wall pieces meeting at an interior angle other than 180 degrees, including
+/// re-entrant corners above 180 degrees).
 struct ContactPoint {
     Point p;
-    double angle;    // interior angle between free surface and wall (rad)
+    double angle;    // interior angle of the liquid section at the point (rad, 0..2 pi)
     double exponent; // size ~ rho^exponent near the point (0: no grading)
+    double base;     // the size the grading starts from at distance `reach` (m)
+    bool contact;    // a contact line (else a wall corner)
 };
 
 class SizeField {
 public:
     SizeField(const LiquidRegion& g, const MeshOptions& o);
     double operator()(Point p) const;
+    /// Contact lines and graded wall corners.
     const std::vector<ContactPoint>& contacts() const { return m_contacts; }
 
 private:
+    double smooth_size(Point p) const;
     double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
     int m_order;
     std::vector<ContactPoint> m_contacts;

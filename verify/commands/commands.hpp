@@ -15,6 +15,7 @@ struct ModesOptions {
     std::string preset = "medium";
     int element_order = 0;  // 0: from the preset
     double mesh_size = 0;   // relative surface size; 0: from the preset
+    double tolerance = 0;   // relative accuracy asked for (--tol); 0: the preset as it is
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
@@ -52,6 +53,7 @@ struct SweepOptions {
     int modes = 5;
     std::string preset = "medium";
     int element_order = 0;
+    double tolerance = 0;   // --tol
     int jobs = 0;           // 0: every core
     bool quiet = false;
     std::string format = "csv";
@@ -72,6 +74,7 @@ struct CompareOptions {
     bool table_rows = false;
     int modes = 3;
     std::string preset = "medium";
+    double tolerance = 0; // --tol
     int jobs = 0;
     bool quiet = false;
     std::string format = "text", output;
@@ -89,6 +92,7 @@ int run_layers(const LayersOptions& o, std::ostream& out);
 
 struct ReportCommandOptions {
     std::string case_path, output_dir, preset = "medium";
+    double tolerance = 0; // --tol
     int modes = 5, jobs = 0;
     bool quiet = false;
 };

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <iostream>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -38,12 +39,14 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("--preset: ") + e.what());
     }
+    if (o.tolerance != 0) request_tolerance(s, o.tolerance, 0);
     s.problem.orders = {1};
     s.problem.modes = std::max(3, o.modes);
     s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
     s.bessel_series = true;
     const auto results = run_sweep(tank, fills, s);
+    std::cerr << tolerance_shortfall(tank, s, results);
 
     const std::vector<ComparisonRow> rows = compare_fills(tank, results);
 

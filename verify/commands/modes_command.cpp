@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <iostream>
 #include <sstream>
 
 #include "fem/slosh_problem.hpp"
@@ -10,6 +11,7 @@
 #include "verify/report/atomic_file.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/report/sweep.hpp"
 
 namespace slosh::verify {
 
@@ -75,15 +77,38 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration_m_per_s2"] = ax;
-    json["element_order"] = settings.element_order;
+    json["element_order"] = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    if (o.tolerance != 0) json["tolerance"] = o.tolerance;
     std::ostringstream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
-    table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, settings.element_order);
+    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, element_order);
 
     std::vector<std::string> files; // (path, content) written only after every fill succeeded
     std::vector<std::pair<std::string, std::string>> pending;
     for (double h : fills) {
-        fem::SloshProblem problem(loop, h, settings);
+        // With a tolerance: the sweep's estimator finds the mesh and order that meet it (or
+        // stops at its cost limit), and that discretisation is solved and printed.
+        std::string accuracy;
+        fem::ProblemSettings at = settings;
+        if (o.tolerance != 0) {
+            SweepSettings ss;
+            ss.problem = settings;
+            request_tolerance(ss, o.tolerance, o.element_order);
+            ss.jobs = 1;
+            const auto r = run_sweep(tank, {h}, ss);
+            at = ss.problem;
+            at.mesh.scale *= r[0].mesh_scale;
+            double worst = 0;
+            for (std::size_t k = 0; k < r[0].kappa.size(); ++k)
+                worst = std::max(worst, 0.5 * r[0].kappa[k].error / r[0].kappa[k].value);
+            const std::string shortfall = tolerance_shortfall(tank, ss, r);
+            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest lambda estimate %.2e relative)\n",
+                                                      o.tolerance, worst)
+                                         : shortfall;
+            if (!shortfall.empty()) std::cerr << shortfall;
+        }
+        fem::SloshProblem problem(loop, h, at);
         try {
             problem.setup();
             problem.solve();
@@ -99,6 +124,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                             h / u, un.c_str(), h, a, V)
               << format_row("mesh: %zu triangles, %d unknowns\n", problem.triangulation().triangles.size(),
                             problem.space().size())
+              << accuracy
               << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n";
         nlohmann::ordered_json jf;
         jf["fill_height_m"] = h;
@@ -108,6 +134,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
+        if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
         for (const auto& md : problem.modes()) {
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
             const double f = omega / (2.0 * M_PI);
@@ -125,7 +152,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         }
         json["fills"].push_back(jf);
         if (!o.msh.empty())
-            pending.emplace_back(o.msh, mesh::gmsh_text(problem.triangulation(), settings.element_order == 1 ? 1 : 2));
+            pending.emplace_back(o.msh, mesh::gmsh_text(problem.triangulation(), at.element_order == 1 ? 1 : 2));
         if (!o.vtu.empty()) {
             std::map<std::string, std::vector<double>> data;
             const int nv = problem.space().vertex_count();

@@ -12,6 +12,7 @@ int run_report(const ReportCommandOptions& o, std::ostream& out) {
     r.case_path = o.case_path;
     r.output_dir = o.output_dir;
     r.preset = o.preset;
+    r.tolerance = o.tolerance;
     r.modes = o.modes;
     r.jobs = o.jobs;
     r.progress = !o.quiet && ::isatty(STDERR_FILENO);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -160,6 +161,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
             throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
         s.problem.element_order = o.element_order;
     }
+    if (o.tolerance != 0) request_tolerance(s, o.tolerance, o.element_order);
     s.problem.orders = o.orders;
     for (int m : o.orders)
         if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
@@ -193,6 +195,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         throw fem::NumericalError("case " + tank.name + ": " + e.what());
     }
 
+    std::cerr << tolerance_shortfall(tank, s, results);
     const std::string text = format_sweep(tank, s, o.orders, results, o.format, cols);
     if (o.output.empty()) out << text;
     else write_file_atomic(o.output, text);

@@ -10,6 +10,7 @@ namespace slosh::verify {
 struct ReportOptions {
     std::string case_path, output_dir;
     std::string preset = "medium";
+    double tolerance = 0; // relative accuracy asked for (--tol); 0: the preset as it is
     int modes = 5;
     int jobs = 0;
     bool progress = false;

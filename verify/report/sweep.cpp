@@ -11,14 +11,6 @@
 
 namespace slosh::verify {
 
-double richardson_error(double fine, double coarse, double ratio, double order) {
-    // Roache's grid convergence index for two grids (J. Fluids Eng. 116 (1994) 405): safety
-    // factor 3, because two unstructured meshes are not nested and the observed order is not
-    // measured.
-    constexpr double two_grid_safety = 3.0;
-    return two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
-}
-
 namespace {
 
 struct Solved {
@@ -26,6 +18,7 @@ struct Solved {
     fem::MechanicalAnalog analog;
     double volume, radius;
     int unknowns;
+    double residual; // largest relative eigen-residual of the modes
     std::vector<BesselSeriesMode> bessel;
 };
 
@@ -39,13 +32,129 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
     s.volume = p.region().volume();
     s.radius = p.region().surface_radius();
     s.unknowns = p.space().size();
+    s.residual = 0;
+    for (const auto& m : s.modes) s.residual = std::max(s.residual, m.residual);
     s.analog = p.analog(tank.density, tank.axial_acceleration);
     if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
 }
 
+// Theoretical orders of convergence in the mesh size for elements of order p: 2p for the
+// eigenvalues (Babuska-Osborn) and for the analog's values, which are eigenvector and energy
+// functionals (masses, depths, inertias: docs/theory.md, "Error estimates").
+double theoretical_order(int element_order) { return 2.0 * element_order; }
+
+Estimate estimate_of(double fine, double medium, double coarse, double ratio, double order, double residual) {
+    const ErrorEstimate e = three_mesh_error(fine, medium, coarse, ratio, order, round_off_floor(fine, residual));
+    return {fine, e.error, e.observed_order, e.rule};
+}
+
+// The estimates of every value of the finest of three solutions (levels[2] finest).
+FillResult estimate(const Solved* levels[3], double ratio, int element_order) {
+    const Solved &f = *levels[2], &m = *levels[1], &c = *levels[0];
+    const double q = theoretical_order(element_order);
+    const double res = std::max({f.residual, m.residual, c.residual});
+    FillResult r;
+    r.volume = f.volume;
+    r.surface_radius = f.radius;
+    r.liquid_mass = f.analog.liquid_mass;
+    r.unknowns = f.unknowns;
+    r.modes = f.modes;
+    r.bessel = f.bessel;
+    r.element_order = element_order;
+    auto est = [&](double a, double b, double cc) { return estimate_of(a, b, cc, ratio, q, res); };
+    for (std::size_t k = 0; k < f.modes.size(); ++k)
+        r.kappa.push_back(est(f.modes[k].kappa, m.modes[k].kappa, c.modes[k].kappa));
+    r.analog = f.analog;
+    for (std::size_t k = 0; k < f.analog.modes.size(); ++k) {
+        r.slosh_mass.push_back(est(f.analog.modes[k].mass, m.analog.modes[k].mass, c.analog.modes[k].mass));
+        r.slosh_depth.push_back(est(f.analog.modes[k].depth, m.analog.modes[k].depth, c.analog.modes[k].depth));
+    }
+    r.fixed_mass = est(f.analog.fixed_mass, m.analog.fixed_mass, c.analog.fixed_mass);
+    r.fixed_height = est(f.analog.fixed_height, m.analog.fixed_height, c.analog.fixed_height);
+    r.impulsive_mass = est(f.analog.impulsive_mass, m.analog.impulsive_mass, c.analog.impulsive_mass);
+    r.fixed_inertia = est(f.analog.fixed_inertia, m.analog.fixed_inertia, c.analog.fixed_inertia);
+    return r;
+}
+
+// The requested values of a tolerance run whose relative estimate exceeds it ("name: reached").
+std::vector<std::string> values_short_of(const FillResult& r, double tolerance) {
+    std::vector<std::string> out;
+    auto check = [&](const std::string& name, double rel) {
+        if (!(rel <= tolerance)) {
+            char b[160];
+            std::snprintf(b, sizeof b, "%s %.2e", name.c_str(), rel);
+            out.push_back(b);
+        }
+    };
+    for (std::size_t k = 0; k < r.modes.size(); ++k)
+        // d lambda / lambda = d kappa / (2 kappa)
+        check("lambda m=" + std::to_string(r.modes[k].m) + " n=" + std::to_string(r.modes[k].n),
+              0.5 * r.kappa[k].error / std::abs(r.kappa[k].value));
+    check("slosh mass 1", r.slosh_mass.at(0).error / std::abs(r.slosh_mass[0].value));
+    check("slosh depth 1", r.slosh_depth.at(0).error / std::abs(r.slosh_depth[0].value));
+    return out;
+}
+
+// One fill: three meshes each `coarsening` times finer than the last, the finest reported; with
+// a tolerance, one more mesh a step (the two previous ones reused) until every requested value
+// meets it or the next mesh would exceed the cost limit.
+FillResult solve_fill(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& settings,
+                      const TankCase& tank, const SweepSettings& s) {
+    const double ratio = s.coarsening;
+    auto at_scale = [&](double scale, bool ritz) {
+        fem::ProblemSettings ps = settings;
+        ps.mesh.scale *= scale;
+        return solve_one(loop, h, ps, tank, ritz);
+    };
+    // Bessel series only on the mesh that may be reported.
+    std::vector<Solved> levels;
+    levels.push_back(at_scale(ratio * ratio, false));
+    levels.push_back(at_scale(ratio, false));
+    double scale = 1.0;
+    levels.push_back(at_scale(scale, s.bessel_series));
+    for (;;) {
+        const Solved* last[3] = {&levels[levels.size() - 3], &levels[levels.size() - 2], &levels.back()};
+        FillResult r = estimate(last, ratio, settings.element_order);
+        r.fill_height = h;
+        r.mesh_scale = scale;
+        if (!(s.tolerance > 0)) return r;
+        r.short_of = values_short_of(r, s.tolerance);
+        const double next_unknowns = levels.back().unknowns * ratio * ratio;
+        if (r.short_of.empty() || next_unknowns > s.max_unknowns) return r;
+        scale /= ratio;
+        levels.erase(levels.begin()); // only the last three are needed
+        levels.push_back(at_scale(scale, s.bessel_series));
+    }
+}
+
 } // namespace
+
+void request_tolerance(SweepSettings& s, double relative, int element_order) {
+    // Above 1 % the three-mesh estimate's own assumptions (asymptotic range) are not met.
+    constexpr double loosest = 1e-2;
+    if (!(relative > 0.0) || !(relative <= loosest)) throw InputError("--tol must be in (0, 0.01] (relative)");
+    s.tolerance = relative;
+    // P4 by default: the cheapest per digit on every verification tank (docs/theory.md).
+    s.problem.element_order = element_order != 0 ? element_order : fem::max_order;
+    s.problem.mesh.element_order = s.problem.element_order;
+}
+
+std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s, const std::vector<FillResult>& results) {
+    std::string out;
+    for (const auto& r : results) {
+        if (r.short_of.empty()) continue;
+        char b[256];
+        std::snprintf(b, sizeof b, "fill %.10g %s: tolerance %.3g not reached at the cost limit (%d unknowns, next mesh over %d):",
+                      r.fill_height / tank.length_unit, tank.length_unit_name.c_str(), s.tolerance, r.unknowns,
+                      s.max_unknowns);
+        out += b;
+        for (std::size_t k = 0; k < r.short_of.size(); ++k) out += (k ? ", " : " ") + r.short_of[k];
+        out += "\n";
+    }
+    return out;
+}
 
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s) {
     if (fills.empty()) throw InputError("sweep: no fill levels");
@@ -56,13 +165,6 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
     bool has_m1 = false;
     for (int m : fine.orders) has_m1 |= m == 1;
     if (!has_m1) fine.orders.push_back(1);
-    fem::ProblemSettings coarse = fine;
-    coarse.mesh.scale *= s.coarsening;
-    // Orders of convergence for the estimate: 2p for eigenvalues; p for the analog's
-    // functionals, a conservative rate because the impulsive problems are singular at the
-    // contact line (docs/theory.md, "Error estimates").
-    const double p = fine.element_order;
-
     std::vector<FillResult> out(fills.size());
     std::vector<std::exception_ptr> errors(fills.size());
     std::atomic<std::size_t> next{0}, done{0};
@@ -70,29 +172,7 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
     auto worker = [&] {
         for (std::size_t i; (i = next++) < fills.size();) {
             try {
-                const Solved f = solve_one(loop, fills[i], fine, tank, s.bessel_series);
-                const Solved c = solve_one(loop, fills[i], coarse, tank, false);
-                FillResult r;
-                r.fill_height = fills[i];
-                r.volume = f.volume;
-                r.surface_radius = f.radius;
-                r.liquid_mass = f.analog.liquid_mass;
-                r.unknowns = f.unknowns;
-                r.modes = f.modes;
-                r.bessel = f.bessel;
-                for (std::size_t k = 0; k < f.modes.size(); ++k)
-                    r.kappa.push_back({f.modes[k].kappa, richardson_error(f.modes[k].kappa, c.modes[k].kappa, s.coarsening, 2 * p)});
-                r.analog = f.analog;
-                auto est = [&](double a, double b) { return Estimate{a, richardson_error(a, b, s.coarsening, p)}; };
-                for (std::size_t k = 0; k < f.analog.modes.size(); ++k) {
-                    r.slosh_mass.push_back(est(f.analog.modes[k].mass, c.analog.modes[k].mass));
-                    r.slosh_depth.push_back(est(f.analog.modes[k].depth, c.analog.modes[k].depth));
-                }
-                r.fixed_mass = est(f.analog.fixed_mass, c.analog.fixed_mass);
-                r.fixed_height = est(f.analog.fixed_height, c.analog.fixed_height);
-                r.impulsive_mass = est(f.analog.impulsive_mass, c.analog.impulsive_mass);
-                r.fixed_inertia = est(f.analog.fixed_inertia, c.analog.fixed_inertia);
-                out[i] = std::move(r);
+                out[i] = solve_fill(loop, fills[i], fine, tank, s);
             } catch (...) {
                 errors[i] = std::current_exception();
             }

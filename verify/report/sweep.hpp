@@ -1,6 +1,7 @@
 #pragma once
 // Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
-// analog, and estimate the discretisation error of every quantity from a second, coarser mesh.
+// analog, and estimate the discretisation error of every quantity from three systematically
+// refined meshes (refining further, when a tolerance is asked for, until it is met).
 #include <functional>
 #include <string>
 #include <vector>
@@ -8,14 +9,20 @@
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/legacy/bessel_series.hpp"
+#include "verify/report/error_estimate.hpp"
 #include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
 
 struct SweepSettings {
     fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
-    /// The error estimate's second mesh is coarser by this factor in every size.
+    /// The error estimate's meshes are each coarser by this factor in every size than the next.
     double coarsening = 1.5;
+    /// Relative accuracy asked for (0: none, the preset is used as it is). Every lambda and the
+    /// first m = 1 slosh mass and depth are refined until their estimates are below it.
+    double tolerance = 0;
+    /// Cost limit of a tolerance run: no mesh with more unknowns than this is solved.
+    int max_unknowns = 2000000;
     int jobs = 1;
     bool progress = false;
     /// Also run the Bessel-series Ritz method on each fine mesh.
@@ -25,6 +32,8 @@ struct SweepSettings {
 /// A value and its estimated discretisation error (same unit).
 struct Estimate {
     double value = 0, error = 0;
+    double observed_order = 0; // from the three meshes (NaN where not defined)
+    EstimateRule rule = EstimateRule::round_off;
 };
 
 struct FillResult {
@@ -36,13 +45,13 @@ struct FillResult {
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;
+    double mesh_scale = 1;  // of the reported (finest) mesh, relative to the settings' sizes
+    int element_order = 0;
+    /// With a tolerance: the requested values whose estimate did not reach it (name and
+    /// relative estimate reached), empty when all did.
+    std::vector<std::string> short_of;
     std::vector<BesselSeriesMode> bessel; // when requested
 };
-
-/// Richardson estimate of the error of `fine`, from `coarse` on a mesh `ratio` times coarser,
-/// for a quantity converging at `order`, with the two-grid safety factor 3 of Roache's grid
-/// convergence index: 3 |fine - coarse| / (ratio^order - 1).
-double richardson_error(double fine, double coarse, double ratio, double order);
 
 /// A named output column of a sweep (the unit is in the name).
 struct SweepColumn {
@@ -57,6 +66,14 @@ std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings
 std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders,
                          const std::vector<FillResult>& results, const std::string& format,
                          const std::vector<SweepColumn>& columns);
+
+/// Asks `s` for relative accuracy `relative` (the command-line option `--tol`): P4 elements
+/// unless `element_order` (non-zero) says otherwise. Throws InputError outside (0, 0.01].
+void request_tolerance(SweepSettings& s, double relative, int element_order);
+
+/// One line per fill whose requested values did not all reach the tolerance (empty when all
+/// did): the fill in the case's unit, the cost limit, and each value with what it reached.
+std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s, const std::vector<FillResult>& results);
 
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);

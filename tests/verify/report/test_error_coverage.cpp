@@ -1,0 +1,206 @@
+// Coverage of the error estimates: over verification tanks with exact solutions (cylinder,
+// 45-degree cone, sphere hinge depths) or a much finer P4 run as the truth, the estimate of each
+// of lambda_1..3, m_1/M and d_1 must bound the true error (at least 95 % of the values) and never
+// exceed it by more than 100 times above the round-off floor; at the default settings and with a
+// requested tolerance of 1e-6, where every lambda must also be within 1e-6 of the truth.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "verify/legacy/bessel.hpp"
+#include "verify/legacy/cylinder_analog.hpp"
+#include "verify/report/sweep.hpp"
+
+using namespace slosh;
+
+namespace {
+
+constexpr int lambdas = 3;
+// The acceptance thresholds of issue 10.
+constexpr double required_bounded = 0.95;
+constexpr double largest_overestimate = 100.0;
+constexpr double requested_tolerance = 1e-6;
+
+struct Value {
+    std::string name;
+    double value, estimate, truth;
+};
+
+struct Tank {
+    std::string file;
+    std::vector<double> fills; // in the case's length unit
+    std::vector<int> orders;   // m solved (1 always)
+};
+
+// Truth runs: P4 on a mesh three times finer than the fine preset in every size (about nine
+// times its unknowns); their own error is checked against the exact values where they exist.
+fem::ProblemSettings truth_settings() {
+    auto s = fem::preset("fine");
+    s.mesh.scale = 1.0 / 3.0;
+    return s;
+}
+
+// The values of one fill, with the truth from the exact solution where one exists.
+using ExactFn = std::function<void(double h, const verify::FillResult& truth, std::vector<double>& exact)>;
+
+std::vector<Value> values_of(const std::string& tank, const verify::FillResult& r, const verify::FillResult& t,
+                             const std::vector<int>& orders, const ExactFn& exact) {
+    // truth vector: lambda (m, n) for every order, then m_1/M, d_1.
+    std::vector<double> truth;
+    for (const auto& md : t.modes) truth.push_back(std::sqrt(md.kappa * t.surface_radius));
+    truth.push_back(t.analog.modes[0].mass / t.liquid_mass);
+    truth.push_back(t.analog.modes[0].depth);
+    if (exact) exact(r.fill_height, t, truth);
+    std::vector<Value> out;
+    char at[96];
+    std::snprintf(at, sizeof at, "%s h=%.4g", tank.c_str(), r.fill_height);
+    for (std::size_t k = 0; k < r.modes.size(); ++k) {
+        const double kap = r.kappa[k].value, a = r.surface_radius;
+        out.push_back({std::string(at) + " lambda m=" + std::to_string(r.modes[k].m) + " n=" + std::to_string(r.modes[k].n),
+                       std::sqrt(kap * a), 0.5 * std::sqrt(a / kap) * r.kappa[k].error, truth[k]});
+    }
+    const double M = r.liquid_mass;
+    out.push_back({std::string(at) + " m_1/M", r.slosh_mass[0].value / M, r.slosh_mass[0].error / M, truth[r.modes.size()]});
+    out.push_back({std::string(at) + " d_1 [m]", r.slosh_depth[0].value, r.slosh_depth[0].error, truth[r.modes.size() + 1]});
+    (void)orders;
+    return out;
+}
+
+struct Coverage {
+    int total = 0, bounded = 0;
+    double worst_under = 0, worst_over = 0; // true / estimate, estimate / true (above the floor)
+    std::string under_at, over_at;
+    double worst_lambda = 0;
+    std::string lambda_at;
+};
+
+Coverage tally(const std::vector<Value>& values) {
+    Coverage c;
+    for (const auto& v : values) {
+        const double err = std::abs(v.value - v.truth);
+        // Truth runs carry their own round-off and discretisation error: below this the true
+        // error is not known and the value counts as bounded by any estimate at least as large.
+        const double floor = verify::round_off_floor(v.truth);
+        ++c.total;
+        const bool ok = err <= std::max(v.estimate, floor);
+        c.bounded += ok;
+        const double under = err / v.estimate, over = v.estimate / std::max(err, floor);
+        if (under > c.worst_under) c.worst_under = under, c.under_at = v.name;
+        if (over > c.worst_over) c.worst_over = over, c.over_at = v.name;
+        if (v.name.find("lambda") != std::string::npos && err / std::abs(v.truth) > c.worst_lambda)
+            c.worst_lambda = err / std::abs(v.truth), c.lambda_at = v.name;
+    }
+    return c;
+}
+
+void print(const char* title, const std::vector<Value>& values, const Coverage& c) {
+    std::printf("\n%s\n%-44s %16s %10s %10s %8s\n", title, "value", "computed", "true err", "estimate", "bounded");
+    for (const auto& v : values) {
+        const double err = std::abs(v.value - v.truth);
+        std::printf("%-44s %16.10g %10.2e %10.2e %8s\n", v.name.c_str(), v.value, err, v.estimate,
+                    err <= std::max(v.estimate, verify::round_off_floor(v.truth)) ? "yes" : "NO");
+    }
+    std::printf("%s: bounded %d of %d (%.1f %%); worst true/estimate %.3g (%s); worst estimate/true %.3g (%s); "
+                "worst lambda relative error %.2e (%s)\n",
+                title, c.bounded, c.total, 100.0 * c.bounded / c.total, c.worst_under, c.under_at.c_str(), c.worst_over,
+                c.over_at.c_str(), c.worst_lambda, c.lambda_at.c_str());
+}
+
+} // namespace
+
+TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
+    const std::string dir = std::string(SLOSH_SOURCE_DIR) + "/cases/";
+    const double half_pi = 0.5 * M_PI;
+    (void)half_pi;
+    // Exact values: the cylinder's Bessel roots and closed-form analog; the 45-degree cone
+    // (lambda_11 = 1, m_1 = 3/4 M); the sphere's hinge at its centre (d_n = h + 1/kappa_n).
+    const ExactFn cylinder = [](double h, const verify::FillResult& t, std::vector<double>& x) {
+        const double R = 1.0;
+        for (std::size_t k = 0; k < t.modes.size(); ++k)
+            x[k] = std::sqrt(verify::cylinder_kappa(t.modes[k].m, t.modes[k].n, R, h) * R);
+        x[t.modes.size()] = verify::cylinder_slosh_mass_fraction(1, R, h);
+        x[t.modes.size() + 1] = verify::cylinder_slosh_depth(1, R, h);
+    };
+    const ExactFn cone = [](double, const verify::FillResult& t, std::vector<double>& x) {
+        for (std::size_t k = 0; k < t.modes.size(); ++k)
+            if (t.modes[k].m == 1 && t.modes[k].n == 1) x[k] = 1.0;
+        x[t.modes.size()] = 0.75;
+    };
+    const ExactFn sphere = [](double h, const verify::FillResult& t, std::vector<double>& x) {
+        x[t.modes.size() + 1] = h + 1.0 / t.modes[0].kappa;
+    };
+    const struct {
+        Tank tank;
+        ExactFn exact;
+    } tanks[] = {
+        {{"cylinder-flat", {0.3, 0.5, 1.0, 2.0}, {0, 1, 2}}, cylinder},
+        {{"cone-45", {0.5, 1.5}, {1}}, cone},
+        {{"sphere", {-0.8, -0.4, 0.0, 0.4, 0.8}, {1}}, sphere},
+        {{"cylinder-hemispherical-bottom", {0.3, 1.0, 1.25, 2.0}, {1}}, nullptr},
+        {{"spheroid-oblate", {-0.2, 0.2}, {1}}, nullptr},
+        {{"spheroid-prolate", {-0.8, 0.8}, {1}}, nullptr},
+        {{"cone-30", {1.0}, {1}}, nullptr},
+        {{"cone-60", {1.0}, {1}}, nullptr},
+        {{"overhang", {1.3, 1.6}, {1}}, nullptr},
+        {{"lip", {1.3, 1.6}, {1}}, nullptr},
+        {{"toroid", {-0.15, 0.15}, {1}}, nullptr},
+        {{"et-lwt-lo2", {20, 60, 100, 200, 300, 400, 500, 560}, {1}}, nullptr},
+    };
+    std::vector<Value> at_default, at_tolerance;
+    int cases = 0;
+    for (const auto& t : tanks) {
+        const auto tank = verify::load_case(dir + t.tank.file + ".toml");
+        std::vector<double> fills;
+        for (double h : t.tank.fills) fills.push_back(h * tank.length_unit);
+        cases += static_cast<int>(fills.size());
+        verify::SweepSettings s;
+        s.jobs = 2;
+        s.problem = fem::preset("medium"); // the commands' default
+        s.problem.orders = t.tank.orders;
+        s.problem.modes = lambdas;
+        verify::SweepSettings truth = s;
+        truth.problem = truth_settings();
+        truth.problem.orders = t.tank.orders;
+        truth.problem.modes = lambdas;
+        verify::SweepSettings tol = s;
+        tol.tolerance = requested_tolerance;
+        tol.problem.element_order = fem::max_order;
+        tol.problem.mesh.element_order = fem::max_order;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto rt = verify::run_sweep(tank, fills, truth);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto rd = verify::run_sweep(tank, fills, s);
+        const auto rr = verify::run_sweep(tank, fills, tol);
+        const auto t2 = std::chrono::steady_clock::now();
+        int tol_unknowns = 0;
+        for (const auto& r : rr) tol_unknowns = std::max(tol_unknowns, r.unknowns);
+        std::fprintf(stderr, "%s: truth %.1f s (%d unknowns), default and tolerance runs %.1f s (up to %d unknowns)\n",
+                     t.tank.file.c_str(), std::chrono::duration<double>(t1 - t0).count(), rt[0].unknowns,
+                     std::chrono::duration<double>(t2 - t1).count(), tol_unknowns);
+        for (std::size_t i = 0; i < fills.size(); ++i) {
+            for (auto& v : values_of(t.tank.file, rd[i], rt[i], t.tank.orders, t.exact)) at_default.push_back(v);
+            for (auto& v : values_of(t.tank.file, rr[i], rt[i], t.tank.orders, t.exact)) at_tolerance.push_back(v);
+            // The truth run's own error where the exact value is known.
+            if (t.exact)
+                for (const auto& v : values_of(t.tank.file, rt[i], rt[i], t.tank.orders, t.exact))
+                    EXPECT_LE(std::abs(v.value - v.truth), 1e-3 * requested_tolerance * std::abs(v.truth)) << v.name << " (truth run)";
+        }
+    }
+    EXPECT_GE(cases, 30);
+    for (const auto& [title, values] : {std::pair{"default settings (preset medium)", &at_default},
+                                        std::pair{"--tol 1e-6", &at_tolerance}}) {
+        const Coverage c = tally(*values);
+        print(title, *values, c);
+        EXPECT_GE(c.bounded, required_bounded * c.total) << title;
+        EXPECT_LE(c.worst_over, largest_overestimate) << title << ": " << c.over_at;
+    }
+    for (const auto& v : at_tolerance)
+        if (v.name.find("lambda") != std::string::npos)
+            EXPECT_LE(std::abs(v.value - v.truth), requested_tolerance * std::abs(v.truth)) << v.name;
+}
