@@ -83,6 +83,7 @@ add_library(slosh_verify
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp
   verify/report/mode_damping.cpp
+  verify/report/error_estimate.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
   verify/commands/compare_command.cpp

@@ -97,6 +97,7 @@ int run(int argc, char** argv) {
         ->add_option("--mesh-size", mo.mesh_size,
                      "element size at the free surface, relative to its radius")
         ->check(relative_size);
+    modes->add_option("--tol", mo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
     modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
     modes->add_option("--format", mo.format, "table or json");
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
@@ -144,6 +145,7 @@ int run(int argc, char** argv) {
     sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4")
         ->check(element_order_range);
     sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)")->check(jobs_range);
+    sweep->add_option("--tol", so.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
     sweep->add_flag("-q,--quiet", so.quiet, "no progress on the terminal");
     sweep->add_option("--format", so.format, "csv or json");
     sweep->add_option("--columns", so.columns, "output only these columns, in this order");
@@ -170,6 +172,7 @@ int run(int argc, char** argv) {
     compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine")
         ->check(known_preset);
     compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)")->check(jobs_range);
+    compare->add_option("--tol", cmo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
     compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
     compare->add_option("--format", cmo.format, "text, csv or json");
     compare->add_option("-o,--output", cmo.output, "output file");
@@ -202,6 +205,7 @@ int run(int argc, char** argv) {
     report->add_option("-o,--output", ro.output_dir, "output folder")->required();
     report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine")
         ->check(known_preset);
+    report->add_option("--tol", ro.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
     report->add_option("--modes", ro.modes, "m = 1 modes in the analog");
     report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)")->check(jobs_range);
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");
