@@ -13,6 +13,7 @@
 #include "verify/cases/shapes_file.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/report/error_estimate.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/sweep.hpp"
@@ -125,16 +126,16 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
             entries.push_back({"A", i, j, entry_unit(false, units[i], units[j]), A(i, j),
-                               richardson_error(A(i, j), Ac(i, j), coarsening, rate), RA(i, j)});
+                               two_mesh_error(A(i, j), Ac(i, j), coarsening, rate), RA(i, j)});
             if (i >= nq && j >= nq)
                 entries.push_back({"B", i, j, entry_unit(true, units[i], units[j]), B(i, j),
-                                   richardson_error(B(i, j), Bc(i, j), coarsening, rate),
+                                   two_mesh_error(B(i, j), Bc(i, j), coarsening, rate),
                                    RB(i, j)});
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
             entries.push_back({"B_g", i, j, entry_unit(true, units[i], units[j]), P.B_g(i, j),
-                               richardson_error(P.B_g(i, j), c.P.B_g(i, j), coarsening, rate),
+                               two_mesh_error(P.B_g(i, j), c.P.B_g(i, j), coarsening, rate),
                                NAN});
 
     std::ostringstream t;

@@ -14,14 +14,6 @@
 
 namespace slosh::verify {
 
-double richardson_error(double fine, double coarse, double ratio, double order) {
-    // Roache's grid convergence index for two grids (J. Fluids Eng. 116 (1994) 405): safety
-    // factor 3, because two unstructured meshes are not nested and the observed order is not
-    // measured.
-    constexpr double two_grid_safety = 3.0;
-    return two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
-}
-
 int default_jobs() { return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs); }
 
 namespace {
