@@ -19,19 +19,21 @@ inline std::string slurp(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline Run run_slosh(const std::string& args) {
+/// Runs slosh in the folder `cwd`, after the shell commands `setup` (e.g. "ulimit -v 1000000;").
+inline Run run_slosh_in(const std::string& cwd, const std::string& args, const std::string& setup = "") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path();
     const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
     const std::string out = (dir / ("slosh_out_" + tag)).string(), err = (dir / ("slosh_err_" + tag)).string();
-    const std::string cmd = std::string("cd ") + SLOSH_SOURCE_DIR + " && " + SLOSH_BINARY + " " + args + " >" +
-                            out + " 2>" + err;
+    const std::string cmd = "cd '" + cwd + "' && " + setup + SLOSH_BINARY + " " + args + " >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
     Run r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
     std::filesystem::remove(out);
     std::filesystem::remove(err);
     return r;
 }
+
+inline Run run_slosh(const std::string& args) { return run_slosh_in(SLOSH_SOURCE_DIR, args); }
 
 /// A scratch file with the given content; removed with the object.
 struct TempFile {

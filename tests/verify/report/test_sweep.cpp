@@ -15,7 +15,8 @@ using namespace slosh;
 // On the flat-bottom cylinder the exact values are known: the Richardson estimate must cover
 // the true error of lambda, the slosh mass and its depth (and not be vacuous).
 TEST(Sweep, ErrorEstimatesBoundTheTrueErrorOnTheCylinder) {
-    const auto tank = verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml");
+    const auto tank =
+        verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml");
     verify::SweepSettings s;
     s.problem = fem::preset("coarse"); // large errors, so the estimate is tested where it matters
     s.problem.orders = {1};
@@ -38,18 +39,22 @@ TEST(Sweep, ErrorEstimatesBoundTheTrueErrorOnTheCylinder) {
             const double err = std::abs(x.value - x.truth);
             std::printf("h = %.2f m %-12s error %.2e, estimate %.2e\n", h, x.name, err, x.estimate);
             EXPECT_LE(err, x.estimate) << x.name << " at h = " << h;
-            EXPECT_LE(x.estimate, 1e-3 * std::abs(x.truth)) << x.name << " estimate too pessimistic";
+            EXPECT_LE(x.estimate, 1e-3 * std::abs(x.truth))
+                << x.name << " estimate too pessimistic";
         }
     }
 }
 
 namespace {
-std::string tmp(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+std::string tmp(const std::string& name) {
+    return (std::filesystem::temp_directory_path() / name).string();
+}
 } // namespace
 
 TEST(Sweep, OutputIsBitIdenticalAcrossRunsAndThreadCounts) {
     const std::string a = tmp("slosh_sweep_a.csv"), b = tmp("slosh_sweep_b.csv");
-    const std::string args = "sweep --case cases/sphere.toml --range '-0.8 m:0.8 m:0.4 m' --modes 3 --preset coarse";
+    const std::string args =
+        "sweep --case cases/sphere.toml --range '-0.8 m:0.8 m:0.4 m' --modes 3 --preset coarse";
     ASSERT_EQ(test::run_slosh(args + " -j 1 -o " + a).status, 0);
     ASSERT_EQ(test::run_slosh(args + " -j 2 -o " + b).status, 0);
     const std::string ta = test::slurp(a), tb = test::slurp(b);
@@ -61,7 +66,8 @@ TEST(Sweep, OutputIsBitIdenticalAcrossRunsAndThreadCounts) {
 }
 
 TEST(Sweep, ExternalTankColumnsLineUpWithTheTable) {
-    const auto r = test::run_slosh("sweep --case cases/et-lwt-lo2.toml --fills '100 in,200 in' --modes 2 --preset coarse");
+    const auto r = test::run_slosh(
+        "sweep --case cases/et-lwt-lo2.toml --fills '100 in,200 in' --modes 2 --preset coarse");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.rfind("fluid_volume_ft3,surface_height_in,surface_radius_in,slosh_mass_slug,"
                           "slosh_xcg_from_surface_in,lambda,",
@@ -71,7 +77,8 @@ TEST(Sweep, ExternalTankColumnsLineUpWithTheTable) {
 }
 
 TEST(Sweep, JsonCarriesUnits) {
-    const auto r = test::run_slosh("sweep --case cases/cone-45.toml --fills '1 m' --modes 2 --preset coarse --format json");
+    const auto r = test::run_slosh(
+        "sweep --case cases/cone-45.toml --fills '1 m' --modes 2 --preset coarse --format json");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"units\""), std::string::npos);
     EXPECT_NE(r.out.find("\"slosh_mass_kg\""), std::string::npos);
@@ -92,7 +99,8 @@ TEST(Sweep, BadInputLeavesNoFile) {
         {"--fills '1 parsec'", "unknown length unit"},
     };
     for (const auto& c : cases) {
-        const auto r = test::run_slosh("sweep --case cases/cylinder-flat.toml --preset coarse " + c.args + " -o " + out);
+        const auto r = test::run_slosh("sweep --case cases/cylinder-flat.toml --preset coarse " +
+                                       c.args + " -o " + out);
         EXPECT_NE(r.status, 0) << c.args;
         EXPECT_EQ(test::lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
