@@ -20,12 +20,14 @@ inline std::string slurp(const std::string& path) {
 }
 
 /// Runs slosh in the folder `cwd`, after the shell commands `setup` (e.g. "ulimit -v 1000000;").
-inline Run run_slosh_in(const std::string& cwd, const std::string& args, const std::string& setup = "") {
+inline Run run_slosh_in(const std::string& cwd, const std::string& args,
+                        const std::string& setup = "") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path();
     const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
     const std::string out = (dir / ("slosh_out_" + tag)).string(), err = (dir / ("slosh_err_" + tag)).string();
-    const std::string cmd = "cd '" + cwd + "' && " + setup + SLOSH_BINARY + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd =
+        "cd '" + cwd + "' && " + setup + SLOSH_BINARY + " " + args + " >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
     Run r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
     std::filesystem::remove(out);
@@ -33,7 +35,9 @@ inline Run run_slosh_in(const std::string& cwd, const std::string& args, const s
     return r;
 }
 
-inline Run run_slosh(const std::string& args) { return run_slosh_in(SLOSH_SOURCE_DIR, args); }
+inline Run run_slosh(const std::string& args) {
+    return run_slosh_in(SLOSH_SOURCE_DIR, args);
+}
 
 /// A scratch file with the given content; removed with the object.
 struct TempFile {

@@ -22,7 +22,9 @@ double richardson_error(double fine, double coarse, double ratio, double order) 
     return two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, order) - 1.0);
 }
 
-int default_jobs() { return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs); }
+int default_jobs() {
+    return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs);
+}
 
 namespace {
 
@@ -109,16 +111,19 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
             }
         }
     };
-    if (s.jobs < 1 || s.jobs > max_jobs) throw InputError("-j: give 1.." + std::to_string(max_jobs) + " threads");
+    if (s.jobs < 1 || s.jobs > max_jobs)
+        throw InputError("-j: give 1.." + std::to_string(max_jobs) + " threads");
     const int jobs = std::min<int>(s.jobs, static_cast<int>(fills.size()));
     std::vector<std::thread> pool;
     try {
-        for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+        for (int j = 1; j < jobs; ++j)
+            pool.emplace_back(worker);
     } catch (const std::system_error& e) {
         next = fills.size(); // the started workers finish their fill and stop
-        for (auto& t : pool) t.join();
-        throw ResourceError("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
-                            std::to_string(jobs) + " (" + e.code().message() + "): give fewer with -j");
+        for (auto& t : pool)
+            t.join();
+        throw ResourceError("cannot start " + std::to_string(jobs) + " worker threads (" +
+                            e.code().message() + "): give fewer with -j");
     }
     worker();
     for (auto& t : pool) t.join();

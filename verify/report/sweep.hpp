@@ -22,7 +22,7 @@ int default_jobs();
 
 /// The system refused a resource (a worker thread); the message says which and what to do.
 class ResourceError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

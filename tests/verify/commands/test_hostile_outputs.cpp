@@ -265,12 +265,14 @@ TEST(HostileOutputs, ThreadCreationFailureIsReportedAndLeavesNoTemporaries) {
                                 "m' --preset coarse -q -j 200 -o " +
                                     quoted(dir.path / "sweep.csv"),
                                 "ulimit -s 8192; ulimit -v 1000000; ");
-    expect_failure(r, code::resources, "cannot start worker thread", "sweep -j 200");
+    expect_failure(r, code::resources, "worker threads (Resource temporarily unavailable)",
+                   "sweep -j 200");
     EXPECT_NE(r.err.find("give fewer with -j"), std::string::npos);
     // The report: stacks of 2 GB in 8 GB of address space leave room for three threads.
     const auto rep = run_slosh_in(dir.str(), fast_report + " -j 20 -o report",
                                   "ulimit -s 2000000; ulimit -v 8000000; ");
-    expect_failure(rep, code::resources, "cannot start worker thread", "report -j 20");
+    expect_failure(rep, code::resources, "worker threads (Resource temporarily unavailable)",
+                   "report -j 20");
     EXPECT_TRUE(sentinel.unchanged());
     EXPECT_EQ(dir.listing(), "sentinel.txt\n");
 #endif
