@@ -78,6 +78,9 @@ add_library(slosh_verify
   verify/commands/fill_selection.cpp
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
+  verify/report/tank_regions.cpp
+  verify/report/column_names.cpp
+  verify/report/row_assessment.cpp
   verify/commands/layers_command.cpp
   verify/report/report.cpp
   verify/commands/report_command.cpp

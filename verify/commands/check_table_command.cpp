@@ -1,4 +1,5 @@
 // slosh check-table: the validation findings of a slosh parameter table.
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -13,17 +14,13 @@
 namespace slosh::verify {
 
 namespace {
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
 std::string num(double v) {
     char b[64];
     std::snprintf(b, sizeof b, "%.10g", v);
     return b;
 }
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json json_count(int v) { return v > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
 } // namespace
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out) {
@@ -50,10 +47,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
             s << ": " << f.reason << "\n";
         }
     } else if (o.format == "csv") {
-        s << "kind,row,line,column,table_value,recomputed,difference,tolerance,reason\n";
-        for (const auto& f : c.findings)
-            s << f.kind << "," << f.row << "," << f.line << "," << f.column << "," << num(f.table_value) << ","
-              << num(f.recomputed) << "," << num(f.difference) << "," << num(f.tolerance) << "," << csv_field(f.reason) << "\n";
+        s << findings_csv(c);
     } else {
         nlohmann::ordered_json j;
         j["table"] = c.table;
@@ -64,9 +58,10 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
         j["implied_density_lb_per_ft3"] = c.implied_density;
         j["findings"] = nlohmann::json::array();
         for (const auto& f : c.findings)
-            j["findings"].push_back({{"kind", f.kind}, {"row", f.row}, {"line", f.line}, {"column", f.column},
-                                     {"table_value", f.table_value}, {"recomputed", f.recomputed},
-                                     {"difference", f.difference}, {"tolerance", f.tolerance}, {"reason", f.reason}});
+            j["findings"].push_back({{"kind", f.kind}, {"row", json_count(f.row)}, {"line", json_count(f.line)},
+                                     {"column", f.column}, {"unit", finding_unit(f)}, {"table_value", json_number(f.table_value)},
+                                     {"recomputed", json_number(f.recomputed)}, {"difference", json_number(f.difference)},
+                                     {"tolerance", json_number(f.tolerance)}, {"reason", f.reason}});
         s << j.dump(1) << "\n";
     }
     if (o.output.empty()) out << s.str();

@@ -23,7 +23,7 @@
 namespace slosh::verify {
 
 namespace {
-constexpr double in = 0.0254, ft3 = 0.028316846592, slug = 14.593902937206364;
+constexpr double in = 0.0254, slug = 14.593902937206364;
 } // namespace
 
 int run_compare(const CompareOptions& o, std::ostream& out) {
@@ -48,8 +48,8 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     const std::vector<ComparisonRow> rows = compare_fills(tank, results);
 
     const bool imperial = tank.length_unit_name == "in" || tank.length_unit_name == "ft";
-    const double L = imperial ? in : 1.0, Mu = imperial ? slug : 1.0, Vu = imperial ? ft3 : 1.0;
-    const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg", vu = imperial ? "ft3" : "m3";
+    const double L = imperial ? in : 1.0, Mu = imperial ? slug : 1.0;
+    const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg";
     struct Quantity {
         const char* name;
         std::function<double(const Triple&)> get;
@@ -100,47 +100,18 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
             }
         }
     } else {
-        std::vector<std::string> names = {"surface_height_" + lu, "fluid_volume_" + vu, "surface_radius_" + lu};
-        for (const auto& q : quantities) {
-            const std::string un = q.unit_name == "-" ? "" : "_" + q.unit_name;
-            names.push_back(std::string("fem_") + q.name + un);
-            names.push_back(std::string("fem_") + q.name + "_error" + un);
-            for (const auto& m : methods) {
-                names.push_back(std::string(m.name) + "_" + q.name + un);
-                names.push_back(std::string(m.name) + "_" + q.name + "_diff_percent");
-            }
-        }
-        names.push_back("table_lambda_gnc");
-        auto values = [&](const ComparisonRow& r) {
-            std::vector<double> v = {r.h / L, r.volume / Vu, r.radius / L};
-            for (const auto& q : quantities) {
-                const double f = q.get(r.fem);
-                v.push_back(f / q.unit);
-                v.push_back(q.get(r.fem_error) / q.unit);
-                for (const auto& m : methods) {
-                    v.push_back(q.get(m.get(r)) / q.unit);
-                    v.push_back(percent(q.get(m.get(r)), f));
-                }
-            }
-            v.push_back(r.table_gnc);
-            return v;
-        };
+        const auto columns = comparison_columns(tank);
         if (o.format == "csv") {
-            for (std::size_t k = 0; k < names.size(); ++k) text << (k ? "," : "") << names[k];
-            text << "\n";
-            for (const auto& r : rows) {
-                const auto v = values(r);
-                for (std::size_t k = 0; k < v.size(); ++k) text << (k ? "," : "") << (std::isfinite(v[k]) ? short_number(v[k], 10) : "");
-                text << "\n";
-            }
+            text << comparison_csv(columns, rows);
         } else {
             nlohmann::ordered_json j;
             j["case"] = tank.name;
             for (const auto& r : rows) {
                 nlohmann::ordered_json row;
-                const auto v = values(r);
-                for (std::size_t k = 0; k < v.size(); ++k)
-                    row[names[k]] = std::isfinite(v[k]) ? nlohmann::ordered_json(v[k]) : nlohmann::ordered_json(nullptr);
+                for (const auto& c : columns) {
+                    const double v = c.value(r);
+                    row[c.name] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+                }
                 j["rows"].push_back(row);
             }
             for (const auto& m : methods)

@@ -12,6 +12,7 @@
 
 #include "mesh/mesher.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/column_names.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
@@ -40,12 +41,8 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s, const st
     const double L = u.L, V = u.V, M = u.M, I = u.I;
     auto mode1 = [](const FillResult& r, int n) -> const fem::SloshMass& { return r.analog.modes.at(n); };
     auto lambda = [](const FillResult& r, int m, int n, bool err) {
-        for (std::size_t k = 0; k < r.modes.size(); ++k)
-            if (r.modes[k].m == m && r.modes[k].n == n) {
-                const double kap = r.kappa[k].value, a = r.surface_radius;
-                return err ? 0.5 * std::sqrt(a / kap) * r.kappa[k].error : std::sqrt(kap * a);
-            }
-        return std::numeric_limits<double>::quiet_NaN();
+        const Estimate e = lambda_of(r, m, n);
+        return err ? e.error : e.value;
     };
     // NSTS 08209 order first.
     c.push_back({"fluid_volume_" + u.volume, [V](const FillResult& r) { return r.volume / V; }});
@@ -106,8 +103,9 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
     const Units u = units_for(tank);
     std::ostringstream text;
     if (format == "csv") {
-        for (std::size_t k = 0; k < cols.size(); ++k) text << (k ? "," : "") << cols[k].name;
-        text << "\n";
+        std::vector<std::string> names;
+        for (const auto& c : cols) names.push_back(c.name);
+        text << csv_header(names);
         for (const auto& r : results) {
             for (std::size_t k = 0; k < cols.size(); ++k) {
                 const double v = cols[k].value(r);

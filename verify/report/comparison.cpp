@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
+#include "verify/report/column_names.hpp"
 #include "verify/tables/csv_table.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
+#include "verify/tables/table_check.hpp"
 
 namespace slosh::verify {
 
@@ -21,11 +24,20 @@ public:
         const CsvTable t = read_csv(path);
         const std::size_t ih = t.column("surface_height_in"), im = t.column("slosh_mass_slug"),
                           ix = t.column("slosh_xcg_from_surface_in"), il = t.column("lambda_fcs"),
-                          ig = t.column("lambda_gnc"), is = t.column("status");
+                          ig = t.column("lambda_gnc"), is = t.column("status"), irow = t.column("row"),
+                          iline = t.column("source_line"), iv = t.column("fluid_volume_ft3"),
+                          ir = t.column("surface_radius_in");
+        const Tolerances tol;
+        double wall_moment = 0; // int r dz over the readable rows below, in^2 (trapezoids)
         for (const auto& r : t.rows) {
             if (r[is] != "ok") continue;
             const double h = std::stod(r[ih]) * in;
             if (!m_h.empty() && !(h > m_h.back())) continue;
+            const double radius_in = std::stod(r[ir]);
+            if (!m_h.empty()) wall_moment += 0.5 * (radius_in + m_radius_in.back()) * (h - m_h.back()) / in;
+            m_radius_in.push_back(radius_in);
+            const double dv_in3 = 2 * M_PI * tol.radius * wall_moment + M_PI * radius_in * radius_in * tol.height;
+            m_ref.push_back({std::stoi(r[irow]), std::stoi(r[iline]), std::stod(r[iv]) * ft3, dv_in3 * in * in * in});
             m_h.push_back(h);
             m_mass.push_back(std::stod(r[im]) * slug);
             m_xcg.push_back(std::stod(r[ix]) * in);
@@ -43,9 +55,17 @@ public:
         *gnc = lerp(m_gnc);
         return {lerp(m_fcs), lerp(m_mass), lerp(m_xcg)};
     }
+    /// The printed row at height h, if a fill lies on one (row 0 otherwise).
+    TableRowRef row_at(double h) const {
+        constexpr double same_height = 1e-9; // relative: fills taken from the rows are exact
+        for (std::size_t k = 0; k < m_h.size(); ++k)
+            if (std::abs(h - m_h[k]) <= same_height * std::max(1.0, std::abs(m_h[k]))) return m_ref[k];
+        return {};
+    }
 
 private:
-    std::vector<double> m_h, m_mass, m_xcg, m_fcs, m_gnc;
+    std::vector<double> m_h, m_mass, m_xcg, m_fcs, m_gnc, m_radius_in;
+    std::vector<TableRowRef> m_ref;
 };
 
 } // namespace
@@ -85,6 +105,73 @@ std::string exceedance_ranges(const std::vector<ComparisonRow>& rows,
 }
 
 
+std::vector<ComparisonColumn> comparison_columns(const TankCase& tank) {
+    const bool imperial = tank.length_unit_name == "in" || tank.length_unit_name == "ft";
+    const double L = imperial ? in : 1.0, M = imperial ? slug : 1.0, V = imperial ? ft3 : 1.0;
+    const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg", vu = imperial ? "ft3" : "m3";
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    std::vector<ComparisonColumn> c;
+    c.push_back({"surface_height_" + lu, [=](const ComparisonRow& r) { return r.h / L; }});
+    c.push_back({"fluid_volume_" + vu, [=](const ComparisonRow& r) { return r.volume / V; }});
+    c.push_back({"surface_radius_" + lu, [=](const ComparisonRow& r) { return r.radius / L; }});
+    c.push_back({"table_row", [=](const ComparisonRow& r) { return r.table_row.row ? r.table_row.row : none; }});
+    c.push_back({"table_source_line",
+                 [=](const ComparisonRow& r) { return r.table_row.source_line ? r.table_row.source_line : none; }});
+    c.push_back({"table_fluid_volume_" + vu, [=](const ComparisonRow& r) { return r.table_row.volume / V; }});
+    c.push_back({"table_fluid_volume_tolerance_" + vu,
+                 [=](const ComparisonRow& r) { return r.table_row.volume_tolerance / V; }});
+    c.push_back({"table_fluid_volume_diff_percent",
+                 [=](const ComparisonRow& r) { return percent(r.table_row.volume, r.volume); }});
+    struct Quantity {
+        std::string name;
+        double Triple::*get;
+        double unit;
+        std::string suffix;
+    };
+    const Quantity quantities[] = {{"lambda", &Triple::lambda, 1.0, ""},
+                                   {"slosh_mass", &Triple::mass, M, "_" + mu},
+                                   {"slosh_xcg_from_surface", &Triple::xcg, L, "_" + lu}};
+    struct Method {
+        std::string name;
+        Triple ComparisonRow::*get;
+    };
+    const Method methods[] = {{"equivalent_cylinder", &ComparisonRow::cylinder},
+                              {"table", &ComparisonRow::table},
+                              {"bessel_series", &ComparisonRow::ritz}};
+    for (const auto& q : quantities) {
+        const auto get = q.get;
+        const double u = q.unit;
+        c.push_back({"fem_" + q.name + q.suffix, [=](const ComparisonRow& r) { return r.fem.*get / u; }});
+        c.push_back({"fem_" + q.name + "_error" + q.suffix, [=](const ComparisonRow& r) { return r.fem_error.*get / u; }});
+        for (const auto& m : methods) {
+            const auto of = m.get;
+            // The table prints two frequency factors: the FCS one (equivalent cylinder) is
+            // compared; the GN&C one follows.
+            const std::string name = m.name + "_" + q.name + (m.name == "table" && q.name == "lambda" ? "_fcs" : "");
+            c.push_back({name + q.suffix, [=](const ComparisonRow& r) { return (r.*of).*get / u; }});
+            c.push_back({name + "_diff_percent", [=](const ComparisonRow& r) { return percent((r.*of).*get, r.fem.*get); }});
+        }
+    }
+    c.push_back({"table_lambda_gnc", [](const ComparisonRow& r) { return r.table_gnc; }});
+    c.push_back({"table_lambda_gnc_diff_percent", [](const ComparisonRow& r) { return percent(r.table_gnc, r.fem.lambda); }});
+    return c;
+}
+
+std::string comparison_csv(const std::vector<ComparisonColumn>& columns, const std::vector<ComparisonRow>& rows) {
+    std::vector<std::string> names;
+    for (const auto& c : columns) names.push_back(c.name);
+    std::string out = csv_header(names);
+    constexpr int digits = 10;
+    for (const auto& r : rows) {
+        for (std::size_t k = 0; k < columns.size(); ++k) {
+            const double v = columns[k].value(r);
+            out += (k ? "," : "") + (std::isfinite(v) ? short_number(v, digits) : std::string());
+        }
+        out += "\n";
+    }
+    return out;
+}
+
 std::vector<ComparisonRow> compare_fills(const TankCase& tank, const std::vector<FillResult>& results) {
     std::unique_ptr<PublishedTable> table;
     if (!tank.table.empty())
@@ -98,11 +185,15 @@ std::vector<ComparisonRow> compare_fills(const TankCase& tank, const std::vector
         w.radius = r.surface_radius;
         const auto& m1 = r.analog.modes.at(0);
         w.fem = {std::sqrt(m1.kappa * w.radius), m1.mass, m1.depth};
-        w.fem_error = {0.5 * std::sqrt(w.radius / m1.kappa) * r.kappa.at(0).error, r.slosh_mass.at(0).error,
-                       r.slosh_depth.at(0).error};
+        // Each quantity carries its own mode's error: the first lateral mode (m = 1, n = 1), which
+        // is not the sweep's first mode when it also solves m = 0.
+        w.fem_error = {lambda_of(r, 1, 1).error, r.slosh_mass.at(0).error, r.slosh_depth.at(0).error};
         const auto ec = equivalent_cylinder(w.volume / ft3, w.radius / in, tank.density / lb_per_ft3);
         w.cylinder = {ec.lambda, ec.slosh_mass * slug, ec.xcg * in};
-        if (table) w.table = table->at(w.h, &w.table_gnc);
+        if (table) {
+            w.table = table->at(w.h, &w.table_gnc);
+            w.table_row = table->row_at(w.h);
+        }
         if (!r.bessel.empty()) w.ritz = {std::sqrt(r.bessel[0].kappa * w.radius), r.bessel[0].mass, r.bessel[0].depth};
         rows.push_back(w);
     }

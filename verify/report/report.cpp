@@ -1,13 +1,18 @@
 #include "verify/report/report.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -18,7 +23,10 @@
 #include "fem/version.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/version.hpp"
+#include "verify/report/column_names.hpp"
 #include "verify/report/comparison.hpp"
+#include "verify/report/row_assessment.hpp"
+#include "verify/report/tank_regions.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
 #include "verify/tables/table_check.hpp"
@@ -86,6 +94,14 @@ std::string base64(const std::string& in) {
 
 std::string g(double v, int digits = 6) { return short_number(v, digits); }
 
+// The report cites documents by title and section: a file outside the repository that a case or
+// a table's provenance names (the reference texts the tables were transcribed from) is replaced
+// by a note, so that the report never points where a reader cannot follow.
+std::string inside_repository(const std::string& text) {
+    static const std::regex outside("(\\.\\./)*shared/[A-Za-z0-9_./-]+");
+    return std::regex_replace(text, outside, "[reference text outside the repository]");
+}
+
 // One figure: a gnuplot script writing figures/<name>.png from data/ files.
 struct Figure {
     std::string name, caption, script;
@@ -108,6 +124,8 @@ public:
             if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
                 throw InputError("report: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs it)");
             sweep();
+            geometry_band();
+            write_row_data();
             convergence();
             modes_and_mesh();
             if (!m_tank.table_walls.empty() && !m_tank.table.empty()) m_check_done = check();
@@ -155,25 +173,12 @@ private:
         const auto cols = sweep_columns(m_tank, m_settings, m_settings.problem.orders);
         spit(m_stage / "data" / "sweep.csv", format_sweep(m_tank, m_settings, m_settings.problem.orders, m_results, "csv", cols));
         spit(m_stage / "data" / "sweep.json", format_sweep(m_tank, m_settings, m_settings.problem.orders, m_results, "json", cols));
-        // Comparison data (one row per fill) in report units.
-        std::ostringstream c;
-        c << "h_" << m_u.l << ",fem_lambda,fem_lambda_error,cylinder_lambda,table_lambda_fcs,table_lambda_gnc,bessel_lambda,"
-          << "fem_mass_" << m_u.m << ",fem_mass_error,cylinder_mass,table_mass,bessel_mass,fem_xcg_" << m_u.l
-          << ",fem_xcg_error,cylinder_xcg,table_xcg,bessel_xcg,cylinder_lambda_pct,table_lambda_pct,bessel_lambda_pct,"
-          << "cylinder_mass_pct,table_mass_pct,bessel_mass_pct,cylinder_xcg_pct,table_xcg_pct,bessel_xcg_pct\n";
-        auto v = [](double x) { return std::isfinite(x) ? g(x, 10) : std::string("NaN"); };
-        for (const auto& r : m_rows) {
-            const double L = m_u.L, M = m_u.M;
-            c << v(r.h / L) << "," << v(r.fem.lambda) << "," << v(r.fem_error.lambda) << "," << v(r.cylinder.lambda) << ","
-              << v(r.table.lambda) << "," << v(r.table_gnc) << "," << v(r.ritz.lambda) << "," << v(r.fem.mass / M) << ","
-              << v(r.fem_error.mass / M) << "," << v(r.cylinder.mass / M) << "," << v(r.table.mass / M) << ","
-              << v(r.ritz.mass / M) << "," << v(r.fem.xcg / L) << "," << v(r.fem_error.xcg / L) << ","
-              << v(r.cylinder.xcg / L) << "," << v(r.table.xcg / L) << "," << v(r.ritz.xcg / L);
-            for (auto get : {&Triple::lambda, &Triple::mass, &Triple::xcg})
-                for (const Triple* t : {&r.cylinder, &r.table, &r.ritz}) c << "," << v(percent(t->*get, r.fem.*get));
-            c << "\n";
-        }
-        spit(m_stage / "data" / "comparison.csv", c.str());
+        // Comparison data (one row per fill) in report units: the columns of slosh compare.
+        m_columns = comparison_columns(m_tank);
+        spit(m_stage / "data" / "comparison.csv", comparison_csv(m_columns, m_rows));
+        m_regions = std::make_unique<TankRegions>(m_loop);
+        m_assess = assess_rows(m_tank, *m_regions, m_rows);
+        if (!m_tank.table.empty()) m_tol = table_tolerances(table_path());
         m_rep = m_fills[m_fills.size() / 2];
     }
 
@@ -211,10 +216,13 @@ private:
         spit(m_stage / "data" / "convergence.csv", c.str());
     }
 
+    // Two modes of each of m = 0, 1, 2: six surface profiles, the most a figure shows distinctly.
+    static constexpr int profile_modes = 2;
+
     void modes_and_mesh() {
         auto s = fem::preset(m_o.preset);
         s.orders = {0, 1, 2};
-        s.modes = 3;
+        s.modes = profile_modes;
         fem::SloshProblem p(m_loop, m_rep, s);
         p.setup();
         p.solve();
@@ -236,7 +244,7 @@ private:
         std::sort(f.begin(), f.end(), [&](int a, int b) { return V.nodes()[a][0] < V.nodes()[b][0]; });
         std::ostringstream sp;
         sp << "r_" << m_u.l;
-        for (const auto& m : p.modes()) sp << ",m" << m.m << "_n" << m.n;
+        for (const auto& m : p.modes()) sp << ",psi_m" << m.m << "_n" << m.n;
         sp << "\n";
         std::vector<double> peak;
         for (const auto& m : p.modes()) {
@@ -255,9 +263,13 @@ private:
         const fem::Mode* first = nullptr;
         for (const auto& m : p.modes())
             if (m.m == 1 && m.n == 1) first = &m;
+        // Scaled like the surface profiles: Psi / max |Psi| on the free surface (dimensionless).
+        double first_peak = 1;
+        for (std::size_t k = 0; k < p.modes().size(); ++k)
+            if (&p.modes()[k] == first) first_peak = peak[k];
         double r0 = 1e300, r1 = -1e300, z0 = 1e300, z1 = -1e300;
         for (const auto& v : mesh.vertices) r0 = std::min(r0, v[0]), r1 = std::max(r1, v[0]), z0 = std::min(z0, v[1]), z1 = std::max(z1, v[1]);
-        constexpr int nr = 90, nz = 90;
+        constexpr int nr = 200, nz = 200; // fine enough that the wall's staircase is under the wall line
         std::vector<double> grid(nr * nz, NAN);
         for (const auto& t : mesh.triangles) {
             const auto &A = mesh.vertices[t[0]], &B = mesh.vertices[t[1]], &C = mesh.vertices[t[2]];
@@ -283,11 +295,13 @@ private:
         for (int i = 0; i < nr; ++i) {
             for (int j = 0; j < nz; ++j) {
                 const double x = (r0 + (r1 - r0) * i / (nr - 1)) / m_u.L, y = (z0 + (z1 - z0) * j / (nz - 1)) / m_u.L;
-                gd << g(x, 8) << " " << g(y, 8) << " " << (std::isfinite(grid[i * nz + j]) ? g(grid[i * nz + j], 8) : "NaN") << "\n";
+                const double v = grid[i * nz + j] / first_peak;
+                gd << g(x, 8) << " " << g(y, 8) << " " << (std::isfinite(v) ? g(v, 8) : "NaN") << "\n";
             }
             gd << "\n";
         }
         spit(m_stage / "data" / "potential_m1_n1.dat", gd.str());
+        m_potential_box = {r0 / m_u.L, r1 / m_u.L, z0 / m_u.L, z1 / m_u.L};
         // Contour of the tank and the fills drawn.
         std::ostringstream ct;
         for (const auto& lc : m_loop.curves) {
@@ -350,48 +364,129 @@ private:
                  "]'\nplot 'data/mesh_edges.dat' using 1:2 with lines lw 0.5 lc rgb '#444444' title 'elements'");
         plot("surface_modes", "Free-surface profiles Psi(r, h) of the first modes of m = 0, 1, 2 at h = " + g(m_rep / m_u.L) +
                                   " " + L + " (each scaled to max |Psi| = 1).",
-             "set xlabel 'r [" + L + "]'\nset ylabel 'Psi / max|Psi| [-]'\nplot for [k=2:10] 'data/surface_modes.csv' using 1:k every ::1 with lines lw 2 title columnheader(k)");
+             "set xlabel 'r [" + L + "]'\nset ylabel 'Psi / max|Psi| [-]'\n" + six_styles() +
+                 "plot for [k=2:" + std::to_string(1 + 3 * profile_modes) + "] 'data/surface_modes.csv' using 1:k with lines ls (k-1) title columnheader(k)");
         plot("potential", "Velocity potential of the first lateral mode (m = 1, n = 1) at h = " + g(m_rep / m_u.L) + " " + L +
-                              " in the meridian plane: colour and contour lines.",
+                              " in the meridian plane, scaled to max |Psi| = 1 on the free surface: colour, labelled contour lines and the wall.",
              "set datafile separator whitespace\nset view map\nset size ratio -1\nset xlabel 'r [" + L + "]'\nset ylabel 'z [" + L +
-                 "]'\nset cblabel 'Psi [1/m]'\nset contour base\nset cntrparam levels 12\nunset surface\nset pm3d at b\nset palette rgbformulae 33,13,10\n"
-                 "splot 'data/potential_m1_n1.dat' using 1:2:3 with pm3d notitle, '' using 1:2:3 with lines lc rgb 'black' notitle");
-        const std::string cmp = "'data/comparison.csv'";
-        plot("lambda", "Frequency factor lambda = omega / sqrt(a_x / a) of the first lateral mode: FEM (error bars: estimate) against the legacy methods.",
-             hx + "set ylabel 'lambda [-]'\nplot " + cmp + " using 1:2:3 with yerrorlines lw 2 title 'FEM', " + cmp +
-                 " using 1:4 with lines dt 2 title 'equivalent cylinder', " + cmp + " using 1:5 with lines dt 3 title 'table (FCS)', " + cmp +
-                 " using 1:6 with lines dt 4 title 'table (GN&C)', " + cmp + " using 1:7 with lines dt 5 title 'Bessel series'");
-        plot("lambda_diff", "Difference of lambda from the FEM, in % of the FEM value.",
-             hx + "set ylabel 'difference [%]'\nplot " + cmp + " using 1:18 with lines title 'equivalent cylinder', " + cmp +
-                 " using 1:19 with lines title 'table (FCS)', " + cmp + " using 1:20 with lines title 'Bessel series'");
-        plot("mass", "First slosh mass: FEM (with error estimate) against the legacy methods.",
-             hx + "set ylabel 'slosh mass [" + M + "]'\nplot " + cmp + " using 1:8:9 with yerrorlines lw 2 title 'FEM', " + cmp +
-                 " using 1:10 with lines dt 2 title 'equivalent cylinder', " + cmp + " using 1:11 with lines dt 3 title 'table', " + cmp +
-                 " using 1:12 with lines dt 5 title 'Bessel series'");
-        plot("mass_diff", "Difference of the first slosh mass from the FEM, in % of the FEM value.",
-             hx + "set ylabel 'difference [%]'\nplot " + cmp + " using 1:21 with lines title 'equivalent cylinder', " + cmp +
-                 " using 1:22 with lines title 'table', " + cmp + " using 1:23 with lines title 'Bessel series'");
-        plot("xcg", "Depth of the first slosh mass below the free surface (NSTS 08209 'slosh XCG from surface').",
-             hx + "set ylabel 'slosh XCG below surface [" + L + "]'\nplot " + cmp + " using 1:13:14 with yerrorlines lw 2 title 'FEM', " + cmp +
-                 " using 1:15 with lines dt 2 title 'equivalent cylinder', " + cmp + " using 1:16 with lines dt 3 title 'table', " + cmp +
-                 " using 1:17 with lines dt 5 title 'Bessel series'");
-        plot("xcg_diff", "Difference of the slosh XCG from the FEM, in % of the FEM value.",
-             hx + "set ylabel 'difference [%]'\nplot " + cmp + " using 1:24 with lines title 'equivalent cylinder', " + cmp +
-                 " using 1:25 with lines title 'table', " + cmp + " using 1:26 with lines title 'Bessel series'");
+                 "]'\nset xrange [" + g(m_potential_box[0]) + ":" + g(m_potential_box[1]) + "]\nset yrange [" + g(m_potential_box[2]) + ":" +
+                 g(m_potential_box[3]) + "]\nset cblabel 'Psi / max|Psi| on the surface [-]'\nset palette rgbformulae 33,13,10\n"
+                 // The contour lines first, into a table, then one 2D plot: the map, the lines, their
+                 // levels as labels and the wall drawn over the map's edge.
+                 "set contour base\nset cntrparam levels incremental -1,0.2,1\nunset surface\nset table 'figures/potential_contours.dat'\n"
+                 "splot 'data/potential_m1_n1.dat' using 1:2:3 with lines notitle\nunset table\nunset contour\nset key outside right top box\n"
+                 "plot 'data/potential_m1_n1.dat' using 1:2:3 with image notitle, 'figures/potential_contours.dat' using 1:2 with lines "
+                 "lc rgb 'black' lw 1 title 'contours of Psi', 'figures/potential_contours.dat' using 1:2:(sprintf('%.1f', $3)) every 60 "
+                 "with labels boxed font ',9' notitle, 'data/contour.dat' using 1:2 with lines lw 3 lc rgb '#333333' title 'wall'");
+        const std::string cmp = "'data/comparison.csv'", rows = "'data/table_rows.csv'", band = "'data/geometry_band.csv'";
+        const bool table = has_table_values();
+        // Distinct colours and dash types; the table under review drawn as markers at its rows.
+        const std::string styles =
+            "set style line 1 lc rgb '#1f4e79' lw 2.5 dt 1\nset style line 2 lc rgb '#d62728' pt 7 ps 0.6 lw 1\n"
+            "set style line 3 lc rgb '#ff7f0e' pt 9 ps 0.6 lw 1\nset style line 4 lc rgb '#2ca02c' lw 1.5 dt 2\n"
+            "set style line 5 lc rgb '#9467bd' lw 1.5 dt 4\nset style line 6 lc rgb '#8c8c8c' lw 1\n"
+            "set style line 7 lc rgb '#17becf' lw 1.5 dt 3\nset style fill transparent solid 0.25 noborder\n";
+        struct Quantity {
+            std::string name, fig, fem, table, label, unit;
+            double scale;
+        };
+        const Quantity quantities[] = {
+            {"lambda", "lambda", "fem_lambda", "table_lambda_fcs", "lambda = omega / sqrt(a_x / a) [-]", "", 1.0},
+            {"slosh_mass", "mass", "fem_slosh_mass_" + M, "table_slosh_mass_" + M, "slosh mass [" + M + "]", M, m_u.M},
+            {"slosh_xcg_from_surface", "xcg", "fem_slosh_xcg_from_surface_" + L, "table_slosh_xcg_from_surface_" + L,
+             "slosh XCG below the surface [" + L + "]", L, m_u.L}};
+        const std::string captions[] = {
+            "Frequency factor lambda = omega / sqrt(a_x / a) of the first lateral mode over the fill: FEM (line) against the published "
+            "table at its rows (markers) and the legacy methods.",
+            "First slosh mass over the fill: FEM (line) against the published table at its rows (markers) and the legacy methods.",
+            "Depth of the first slosh mass below the free surface (NSTS 08209 'slosh XCG from surface'): FEM against the table at its "
+            "rows (markers) and the legacy methods."};
+        for (int q = 0; q < 3; ++q) {
+            const Quantity& x = quantities[q];
+            const std::string u = x.unit.empty() ? "" : "_" + x.unit;
+            std::string p = "plot " + cmp + " using 1:" + comparison_ref(x.fem) + " with lines ls 1 title 'FEM'";
+            if (table) {
+                p += ", " + cmp + " using 1:" + comparison_ref(x.table) + " with points ls 2 title 'table" +
+                     (q == 0 ? " FCS" : "") + " (rows)'";
+                if (q == 0) p += ", " + cmp + " using 1:" + comparison_ref("table_lambda_gnc") + " with points ls 3 title 'table GN&C (rows)'";
+            }
+            const std::string stem = q == 0 ? "lambda" : x.name;
+            p += ", " + cmp + " using 1:" + comparison_ref("equivalent_cylinder_" + stem + u) +
+                 " with lines ls 4 title 'equivalent cylinder', " + cmp + " using 1:" + comparison_ref("bessel_series_" + stem + u) +
+                 " with lines ls 5 title 'Bessel series'";
+            plot(x.fig, captions[q], hx + styles + "set ylabel '" + x.label + "'\n" + p);
+            // Differences from the FEM, in %: the table with its tolerance as error bars, the FEM's
+            // discretisation error and the geometry band around zero.
+            const std::string tcol = q == 0 ? "lambda_fcs" : x.name;
+            std::string d = "set ylabel 'difference from the FEM [%]'\nplot ";
+            d += cmp + " using 1:(100*" + comparison_ref("fem_" + stem + "_error" + u) + "/" + comparison_ref(x.fem) + "):(-100*" +
+                 comparison_ref("fem_" + stem + "_error" + u) + "/" + comparison_ref(x.fem) +
+                 ") with filledcurves ls 6 title 'FEM discretisation error'";
+            if (!m_band.empty())
+                d += ", " + band + " using 1:(0):(100*" + band_ref(stem + "_geometry_band" + u) + "/" + band_ref("fem_" + stem + u) +
+                     ") with yerrorbars ls 7 pt 0 title 'FEM geometry band'";
+            if (table) {
+                d += ", " + rows + " using 3:" + row_ref(tcol + "_diff_percent") + ":(100*" + row_ref(tcol + "_tolerance" + u) + "/" +
+                     row_ref("fem_" + stem + u) + ") with yerrorbars ls 2 title 'table" + (q == 0 ? " FCS" : "") +
+                     " (bars: its tolerance)'";
+                if (q == 0) d += ", " + rows + " using 3:" + row_ref("lambda_gnc_diff_percent") + " with points ls 3 title 'table GN&C'";
+            }
+            d += ", " + cmp + " using 1:" + comparison_ref("equivalent_cylinder_" + stem + "_diff_percent") +
+                 " with lines ls 4 title 'equivalent cylinder', " + cmp + " using 1:" + comparison_ref("bessel_series_" + stem + "_diff_percent") +
+                 " with lines ls 5 title 'Bessel series'";
+            plot(x.fig + "_diff",
+                 "Difference of the " + std::string(q == 0 ? "frequency factor" : q == 1 ? "slosh mass" : "slosh XCG") +
+                     " from the FEM in % of the FEM value: the table at its rows with its own tolerance as bars; around zero the FEM's "
+                     "discretisation error (shaded) and its geometry band (bars, at the fills of section 4).",
+                 hx + styles + d);
+        }
         const std::string sw = "'data/sweep.csv'";
         plot("higher_modes", "Frequency factors of the first " + std::to_string(m_o.modes) + " lateral (m = 1) modes over the fill.",
-             hx + "set ylabel 'lambda_n [-]'\nplot " + sw + " using 2:6 with lines lw 2 title 'n = 1'" + higher_mode_plots(sw));
+             hx + six_styles() + "set ylabel 'lambda_n [-]'\nplot " + sw + " using 2:" + column_ref("lambda") + " with lines ls 1 title 'n = 1'" +
+                 higher_mode_plots(sw));
         plot("analog", "Masses of the analog as fractions of the liquid mass: first slosh mass, fixed mass (modes kept) and impulsive mass; sum-rule residual.",
-             hx + "set ylabel 'fraction of liquid mass [-]'\nset y2label 'sum-rule residual [-]'\nset y2tics\nset logscale y2\nplot " + sw +
-                 " using 2:($4/$10) with lines lw 2 title 'slosh mass 1', " + sw + " using 2:(" + column_ref("fixed_mass_" + mass_tag()) +
-                 "/$10) with lines title 'fixed mass', " + sw + " using 2:(" + column_ref("impulsive_mass_" + mass_tag()) +
-                 "/$10) with lines dt 2 title 'impulsive mass', " + sw + " using 2:(abs(" + column_ref("sum_rule_residual_" + mass_tag()) +
-                 ")/$10) axes x1y2 with lines dt 3 title 'sum-rule residual (right)'");
+             hx + six_styles() + "set ylabel 'fraction of liquid mass [-]'\nset y2label 'sum-rule residual [-]'\nset y2tics\nset logscale y2\nplot " + sw +
+                 " using 2:($4/$10) with lines ls 1 title 'slosh mass 1', " + sw + " using 2:(" + column_ref("fixed_mass_" + mass_tag()) +
+                 "/$10) with lines ls 2 title 'fixed mass (modes kept)', " + sw + " using 2:(" + column_ref("impulsive_mass_" + mass_tag()) +
+                 "/$10) every 4 with points ls 3 title 'impulsive mass', " + sw + " using 2:(abs(" + column_ref("sum_rule_residual_" + mass_tag()) +
+                 ")/$10) axes x1y2 with lines ls 4 title 'sum-rule residual (right)'");
         plot("analog_inertia", "Fixed-mass height z_0 above the lowest point and fixed-mass pitch inertia I_0 over the fill.",
              hx + "set ylabel 'z_0 [" + L + "]'\nset y2label 'I_0 [" + m_u.i + "]'\nset y2tics\nplot " + sw + " using 2:" +
                  column_ref("fixed_mass_height_" + L) + " with lines lw 2 title 'z_0', " + sw + " using 2:" +
                  column_ref("fixed_inertia_" + inertia_tag()) + " axes x1y2 with lines title 'I_0 (right)'");
     }
+
+    // Six line styles, distinct in colour and in dash type (points for style 3).
+    static std::string six_styles() {
+        return "set style line 1 lc rgb '#1f4e79' lw 2 dt 1\nset style line 2 lc rgb '#d62728' lw 2 dt 2\n"
+               "set style line 3 lc rgb '#2ca02c' lw 2 dt 3 pt 6 ps 0.8\nset style line 4 lc rgb '#ff7f0e' lw 2 dt 4\n"
+               "set style line 5 lc rgb '#9467bd' lw 2 dt 5\nset style line 6 lc rgb '#8c564b' lw 2 dt 6\n";
+    }
+
+    static std::string ref_in(const std::vector<std::string>& header, const std::string& name, const char* file) {
+        for (std::size_t k = 0; k < header.size(); ++k)
+            if (header[k] == name) return "($" + std::to_string(k + 1) + ")";
+        throw std::runtime_error(std::string("report: no column ") + name + " in " + file);
+    }
+    std::string comparison_ref(const std::string& name) const {
+        std::vector<std::string> h;
+        for (const auto& c : m_columns) h.push_back(c.name);
+        return ref_in(h, name, "data/comparison.csv");
+    }
+    std::string header_of(const std::string& file) const {
+        std::ifstream in(m_stage / "data" / file);
+        std::string line;
+        std::getline(in, line);
+        return line;
+    }
+    std::string csv_ref(const std::string& file, const std::string& name) const {
+        std::vector<std::string> h;
+        std::stringstream ss(header_of(file));
+        for (std::string c; std::getline(ss, c, ',');) h.push_back(c);
+        return ref_in(h, name, file.c_str());
+    }
+    std::string row_ref(const std::string& name) const { return csv_ref("table_rows.csv", name); }
+    std::string band_ref(const std::string& name) const { return csv_ref("geometry_band.csv", name); }
 
     std::string mass_tag() const { return m_u.imperial ? "slug" : "kg"; }
     std::string inertia_tag() const { return m_u.imperial ? "slug_ft2" : "kg_m2"; }
@@ -410,7 +505,8 @@ private:
     std::string higher_mode_plots(const std::string& sw) const {
         std::string s;
         for (int n = 2; n <= m_o.modes; ++n)
-            s += ", " + sw + " using 2:" + column_ref("lambda_" + std::to_string(n)) + " with lines title 'n = " + std::to_string(n) + "'";
+            s += ", " + sw + " using 2:" + column_ref("lambda_" + std::to_string(n)) + " with lines ls " + std::to_string(n) +
+                 " title 'n = " + std::to_string(n) + "'";
         return s;
     }
 
@@ -419,30 +515,507 @@ private:
         double q1, q2, q3, order, error;
     };
 
+    // ---- The table's columns under review, in report units ----
+    struct TableColumnSpec {
+        std::string key, label, unit; // key: column stem in data/table_rows.csv; unit "" = dimensionless
+        double scale, tolerance;      // report unit in SI; the table's tolerance in report units
+        std::function<double(const ComparisonRow&)> table, fem, error;
+    };
+    std::vector<TableColumnSpec> table_columns() const {
+        const double L = m_u.L, M = m_u.M;
+        return {{"lambda_fcs", "FCS lambda", "", 1.0, m_tol.lambda, [](const ComparisonRow& r) { return r.table.lambda; },
+                 [](const ComparisonRow& r) { return r.fem.lambda; }, [](const ComparisonRow& r) { return r.fem_error.lambda; }},
+                {"lambda_gnc", "GN&C lambda", "", 1.0, m_tol.lambda, [](const ComparisonRow& r) { return r.table_gnc; },
+                 [](const ComparisonRow& r) { return r.fem.lambda; }, [](const ComparisonRow& r) { return r.fem_error.lambda; }},
+                {"slosh_mass", "slosh mass", m_u.m, M, m_tol.slosh_mass, [](const ComparisonRow& r) { return r.table.mass; },
+                 [](const ComparisonRow& r) { return r.fem.mass; }, [](const ComparisonRow& r) { return r.fem_error.mass; }},
+                {"slosh_xcg_from_surface", "slosh XCG (depth below the surface)", m_u.l, L, m_tol.xcg,
+                 [](const ComparisonRow& r) { return r.table.xcg; }, [](const ComparisonRow& r) { return r.fem.xcg; },
+                 [](const ComparisonRow& r) { return r.fem_error.xcg; }}};
+    }
+    // Within the table's tolerance: |table - FEM| <= tolerance + the FEM's discretisation error.
+    static bool passes(const TableColumnSpec& c, const ComparisonRow& r) {
+        return std::abs(c.table(r) - c.fem(r)) / c.scale <= c.tolerance + c.error(r) / c.scale;
+    }
+    bool has_table_values() const {
+        return std::any_of(m_rows.begin(), m_rows.end(), [](const ComparisonRow& r) { return std::isfinite(r.table.lambda); });
+    }
+
+    // ---- Uncertainty of the geometry: the table's thinning tolerances and the wall interpolation ----
+    struct BandRow {
+        std::size_t row;              // index into m_rows
+        Triple radius, height, interpolation; // largest |change| of each quantity, SI
+        Triple total() const {
+            return {radius.lambda + height.lambda + interpolation.lambda, radius.mass + height.mass + interpolation.mass,
+                    radius.xcg + height.xcg + interpolation.xcg};
+        }
+    };
+    void geometry_band() {
+        if (m_tank.table_walls.empty() || m_tank.contour.segments().size() != 1) {
+            m_band_note = "not computed: the band needs a wall that is one tabulated segment";
+            return;
+        }
+        const TableContour& w = m_tank.table_walls.front();
+        // The fills: the table rows nearest to the case's own fill levels, and the rows flagged as
+        // geometry artefacts (where the band shows why).
+        std::vector<std::size_t> pick;
+        for (double f : m_tank.fills) {
+            std::size_t best = 0;
+            for (std::size_t k = 1; k < m_rows.size(); ++k)
+                if (std::abs(m_rows[k].h - f) < std::abs(m_rows[best].h - f)) best = k;
+            pick.push_back(best);
+        }
+        for (std::size_t k = 0; k < m_rows.size(); ++k)
+            if (!m_assess[k].geometry_artefact.empty()) pick.push_back(k);
+        std::sort(pick.begin(), pick.end());
+        pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+        const Tolerances tol;
+        const double dr = tol.radius * 0.0254, dh = tol.height * 0.0254; // the tolerances are in inches
+        auto wall_with = [&](mesh::CurvePtr c) {
+            mesh::Contour k;
+            k.add(std::move(c));
+            return k.close();
+        };
+        std::vector<double> plus = w.r, minus = w.r;
+        for (auto& r : plus) r += dr;
+        for (auto& r : minus) r = std::max(r - dr, 0.5 * r);
+        // Straight segments between the rows: the monotone cubic through points that split every
+        // interval in three is exactly linear on the middle third and turns within the outer
+        // thirds (a shape-preserving cubic is linear between collinear data).
+        std::vector<double> zl, rl;
+        for (std::size_t i = 0; i + 1 < w.z.size(); ++i)
+            for (int q = 0; q < 3; ++q) {
+                zl.push_back(w.z[i] + (w.z[i + 1] - w.z[i]) * q / 3.0);
+                rl.push_back(w.r[i] + (w.r[i + 1] - w.r[i]) * q / 3.0);
+            }
+        zl.push_back(w.z.back()), rl.push_back(w.r.back());
+        const mesh::BoundaryLoop walls[] = {wall_with(std::make_shared<mesh::TabulatedCurve>(w.z, plus)),
+                                            wall_with(std::make_shared<mesh::TabulatedCurve>(w.z, minus)),
+                                            wall_with(std::make_shared<mesh::TabulatedCurve>(zl, rl))};
+        struct Job {
+            std::size_t pick;
+            const mesh::BoundaryLoop* loop;
+            double h;
+            Triple value;
+        };
+        std::vector<Job> jobs;
+        for (std::size_t p = 0; p < pick.size(); ++p) {
+            const double h = m_rows[pick[p]].h;
+            jobs.push_back({p, &walls[0], h, {}});
+            jobs.push_back({p, &walls[1], h, {}});
+            jobs.push_back({p, &walls[2], h, {}});
+            jobs.push_back({p, &m_loop, std::min(h + dh, 0.5 * (h + m_loop.z_max)), {}});
+            jobs.push_back({p, &m_loop, std::max(h - dh, 0.5 * (h + m_loop.z_min)), {}});
+        }
+        auto s = fem::preset(m_o.preset);
+        s.orders = {1};
+        s.modes = 1;
+        std::atomic<std::size_t> next{0};
+        std::vector<std::exception_ptr> errors(jobs.size());
+        auto work = [&] {
+            for (std::size_t i; (i = next++) < jobs.size();) try {
+                    fem::SloshProblem p(*jobs[i].loop, jobs[i].h, s);
+                    p.setup();
+                    p.solve();
+                    const auto a = p.analog(m_tank.density, m_tank.axial_acceleration);
+                    const auto& m1 = a.modes.at(0);
+                    jobs[i].value = {std::sqrt(m1.kappa * p.region().surface_radius()), m1.mass, m1.depth};
+                } catch (...) {
+                    errors[i] = std::current_exception();
+                }
+        };
+        std::vector<std::thread> pool;
+        for (int j = 1; j < m_settings.jobs; ++j) pool.emplace_back(work);
+        work();
+        for (auto& t : pool) t.join();
+        for (std::size_t i = 0; i < jobs.size(); ++i)
+            if (errors[i]) {
+                try {
+                    std::rethrow_exception(errors[i]);
+                } catch (const std::exception& e) {
+                    throw fem::NumericalError("report: geometry band at h = " + g(jobs[i].h / m_u.L) + " " + m_u.l + ": " + e.what());
+                }
+            }
+        for (std::size_t p = 0; p < pick.size(); ++p) {
+            const ComparisonRow& r = m_rows[pick[p]];
+            auto change = [&](const Triple& v) { return Triple{std::abs(v.lambda - r.fem.lambda), std::abs(v.mass - r.fem.mass), std::abs(v.xcg - r.fem.xcg)}; };
+            auto larger = [](const Triple& a, const Triple& b) {
+                return Triple{std::max(a.lambda, b.lambda), std::max(a.mass, b.mass), std::max(a.xcg, b.xcg)};
+            };
+            const Job* j = &jobs[5 * p];
+            m_band.push_back({pick[p], larger(change(j[0].value), change(j[1].value)), larger(change(j[3].value), change(j[4].value)),
+                              change(j[2].value)});
+        }
+        std::ostringstream c;
+        const std::string L = m_u.l, M = m_u.m;
+        std::vector<std::string> names = {"surface_height_" + L, "table_row"};
+        for (const std::string q : {"lambda", "slosh_mass", "slosh_xcg_from_surface"}) {
+            const std::string u = q == "lambda" ? "" : q == "slosh_mass" ? "_" + M : "_" + L;
+            for (const char* part : {"", "_error", "_radius_band", "_height_band", "_interpolation_band", "_geometry_band"})
+                names.push_back((std::string(part).empty() || std::string(part) == "_error" ? "fem_" : "") + q + part + u);
+        }
+        c << csv_header(names);
+        for (const auto& b : m_band) {
+            const ComparisonRow& r = m_rows[b.row];
+            c << g(r.h / m_u.L, 10) << "," << (r.table_row.row ? std::to_string(r.table_row.row) : "");
+            const Triple t = b.total();
+            const double scale[] = {1.0, m_u.M, m_u.L};
+            const double Triple::*get[] = {&Triple::lambda, &Triple::mass, &Triple::xcg};
+            for (int q = 0; q < 3; ++q)
+                for (const Triple* v : {&r.fem, &r.fem_error, &b.radius, &b.height, &b.interpolation, &t}) c << "," << g(v->*get[q] / scale[q], 10);
+            c << "\n";
+        }
+        spit(m_stage / "data" / "geometry_band.csv", c.str());
+    }
+
+    // ---- Verdict ----
+    // Fill ranges (merged over consecutive rows where `keep` holds), each with its regions.
+    std::string ranges_with_regions(const std::function<bool(std::size_t)>& keep) const {
+        std::string out;
+        for (std::size_t i = 0; i < m_rows.size();) {
+            if (!keep(i)) {
+                ++i;
+                continue;
+            }
+            std::size_t j = i;
+            while (j + 1 < m_rows.size() && keep(j + 1)) ++j;
+            std::vector<std::string> names;
+            for (std::size_t k = i; k <= j; ++k) {
+                const std::string n = region_name(m_assess[k].region);
+                if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+            }
+            std::string joined;
+            for (const auto& n : names) joined += (joined.empty() ? "" : ", ") + n;
+            out += (out.empty() ? "" : "; ") + g(m_rows[i].h / m_u.L, 5) + (j > i ? "-" + g(m_rows[j].h / m_u.L, 5) : "") + " " + m_u.l +
+                   " (" + joined + ")";
+            i = j + 1;
+        }
+        return out.empty() ? "none" : out;
+    }
+
+    std::string verdict() const {
+        std::ostringstream s;
+        const std::string L = m_u.l, M = m_u.m;
+        if (!has_table_values()) {
+            s << "<p>The case names no published table: the report compares the FEM with the legacy methods only "
+                 "(sections 5 and 6).</p>\n";
+            return s.str();
+        }
+        if (m_check_done)
+            s << "<p>The table under review is the <b>equivalent cylinder</b> of NSTS 08209 section 3.3.1.2: slosh check-table "
+                 "recomputes "
+              << m_findings.checked << " of its " << m_findings.rows << " rows from their own volume and radius, and "
+              << m_findings.count("out-of-tolerance") << " differ from that model by more than the table's tolerances (section 8). "
+              << "The FEM solves the same potential-flow problem on the tank's contour, the wall read from the table's radius "
+                 "column. Differences below are table minus FEM, in % of the FEM value; a row <b>holds</b> where |table - FEM| is "
+                 "within the table's tolerance (lambda "
+              << g(m_tol.lambda) << ", slosh mass " << g(m_tol.slosh_mass) << " " << M << ", slosh XCG " << g(m_tol.xcg) << " " << L
+              << ") plus the FEM's discretisation error.</p>\n";
+        // Rows set aside from the headline numbers, and rows where the tank differs.
+        auto flagged = [&](std::size_t k) { return m_assess[k].flagged(); };
+        const std::string vol = ranges_with_regions([&](std::size_t k) { return m_assess[k].volume_differs; });
+        const std::string geo = ranges_with_regions([&](std::size_t k) { return !m_assess[k].geometry_artefact.empty(); });
+        s << "<p><b>Rows set aside</b> (shown in section 5, left out of the statements below): geometry artefacts at " << geo;
+        for (std::size_t k = 0; k < m_rows.size(); ++k)
+            if (!m_assess[k].geometry_artefact.empty()) {
+                s << ": " << escape(m_assess[k].geometry_artefact);
+                break;
+            }
+        s << ".</p>\n<p><b>Where the tank differs</b> (marked V in section 5): " << volume_finding(vol) << "</p>\n";
+        s << "<ul>\n";
+        const double g0 = m_u.imperial ? 32.174 : 9.80665; // standard gravity in ft/s^2 (NSTS 08209) or m/s^2
+        const std::string force = m_u.imperial ? "lbf" : "N", moment = m_u.imperial ? "lbf ft" : "N m";
+        const double arm = m_u.imperial ? 0.3048 : 1.0; // moments in slug ft (lbf ft per g) or kg m
+        for (const auto& c : table_columns()) {
+            double worst = 0;
+            std::size_t at = m_rows.size();
+            for (std::size_t k = 0; k < m_rows.size(); ++k) {
+                const double d = percent(c.table(m_rows[k]), c.fem(m_rows[k]));
+                if (!flagged(k) && std::isfinite(d) && std::abs(d) > std::abs(worst)) worst = d, at = k;
+            }
+            if (at == m_rows.size()) continue;
+            const bool depth = c.key == "slosh_xcg_from_surface";
+            const std::string sense = depth ? (worst < 0 ? "too shallow" : "too deep") : (worst < 0 ? "low" : "high");
+            constexpr double within_percent = 1.0; // the threshold the legacy-method summary also uses
+            s << "<li><b>" << escape(c.label) << "</b>: the table is " << sense << " by up to " << g(std::abs(worst), 3) << " % in the "
+              << region_name(m_assess[at].region) << " (" << g(c.table(m_rows[at]) / c.scale, 5) << " against "
+              << g(c.fem(m_rows[at]) / c.scale, 6) << (c.unit.empty() ? "" : " " + c.unit) << " at h = " << g(m_rows[at].h / m_u.L) << " "
+              << L << ", row " << m_rows[at].table_row.row << ", source line " << m_rows[at].table_row.source_line << "). By region:";
+            for (TankRegion reg : {TankRegion::aft_dome, TankRegion::barrel, TankRegion::ogive, TankRegion::forward_dome, TankRegion::nose}) {
+                double lo = 1e300, hi = -1e300;
+                for (std::size_t k = 0; k < m_rows.size(); ++k) {
+                    const double d = percent(c.table(m_rows[k]), c.fem(m_rows[k]));
+                    if (m_assess[k].region == reg && !flagged(k) && std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
+                }
+                if (lo <= hi) s << " " << region_name(reg) << " " << g(lo, 3) << " to " << g(hi, 3) << " %;";
+            }
+            s << " within its own tolerance at "
+              << ranges_with_regions([&](std::size_t k) { return !flagged(k) && std::isfinite(c.table(m_rows[k])) && passes(c, m_rows[k]); })
+              << "; within 1 % at "
+              << ranges_with_regions([&](std::size_t k) {
+                     return !flagged(k) && std::abs(percent(c.table(m_rows[k]), c.fem(m_rows[k]))) <= within_percent;
+                 })
+              << ".";
+            if (m_assess[at].volume_differs) s << " (At that row the tank differs: see above.)";
+            if (c.key == "slosh_mass" || depth) {
+                // Consequence: the slosh force (m_1 per g of lateral acceleration) and its moment
+                // about the free surface (m_1 d_1).
+                double worst_m = 0, worst_md = 0, md_pct = 0;
+                std::size_t at_m = 0, at_md = 0;
+                for (std::size_t k = 0; k < m_rows.size(); ++k) {
+                    const auto& r = m_rows[k];
+                    if (flagged(k) || !std::isfinite(r.table.mass)) continue;
+                    const double dm = r.table.mass - r.fem.mass, dmd = r.table.mass * r.table.xcg - r.fem.mass * r.fem.xcg;
+                    if (std::abs(dm) > std::abs(worst_m)) worst_m = dm, at_m = k;
+                    if (std::abs(dmd) > std::abs(worst_md)) worst_md = dmd, at_md = k, md_pct = percent(r.table.mass * r.table.xcg, r.fem.mass * r.fem.xcg);
+                }
+                if (c.key == "slosh_mass")
+                    s << " Consequence: the table's slosh mass is " << g(std::abs(worst_m) / m_u.M, 4) << " " << M
+                      << (worst_m < 0 ? " short" : " over") << " at " << g(m_rows[at_m].h / m_u.L) << " " << L << ", a slosh force "
+                      << g(std::abs(worst_m) / m_u.M * g0, 4) << " " << force << (worst_m < 0 ? " too small" : " too large")
+                      << " per g of lateral acceleration.";
+                else
+                    s << " Consequence: with the slosh mass, the table's m_1 d_1 is " << g(std::abs(worst_md) / (m_u.M * arm), 4) << " "
+                      << (m_u.imperial ? "slug ft" : "kg m") << (worst_md < 0 ? " short" : " over") << " (" << g(md_pct, 3) << " %, at "
+                      << g(m_rows[at_md].h / m_u.L) << " " << L << "): the slosh force's moment about the free surface is off by "
+                      << g(std::abs(worst_md) / (m_u.M * arm) * g0, 4) << " " << moment << " per g of lateral acceleration.";
+            }
+            s << "</li>\n";
+        }
+        s << "</ul>\n<p><b>What the error bars cover.</b> The FEM values carry their discretisation error only (two meshes; "
+             "section 7), at most "
+          << g(100 * max_relative_error(), 2) << " % of lambda here. ";
+        if (!m_band.empty()) {
+            double lam = 0, mass = 0, xcg = 0;
+            for (const auto& b : m_band) {
+                const auto t = b.total();
+                const auto& r = m_rows[b.row];
+                if (m_assess[b.row].flagged()) continue;
+                lam = std::max(lam, 100 * t.lambda / r.fem.lambda), mass = std::max(mass, 100 * t.mass / r.fem.mass),
+                xcg = std::max(xcg, 100 * t.xcg / r.fem.xcg);
+            }
+            s << "The geometry is less certain than the mesh: the table's own thinning tolerances (radius " << g(Tolerances{}.radius)
+              << " in, height " << g(Tolerances{}.height)
+              << " in) and the wall's interpolation (monotone cubic against straight segments) move lambda by up to " << g(lam, 2)
+              << " %, the slosh mass by " << g(mass, 2) << " % and the slosh XCG by " << g(xcg, 2) << " % at the " << m_band.size()
+              << " fills of the geometry band (section 4; rows set aside excluded).";
+        } else {
+            s << "Geometry band " << escape(m_band_note) << ".";
+        }
+        s << "</p>\n";
+        return s.str();
+    }
+    double max_relative_error() const {
+        double worst = 0;
+        for (const auto& r : m_rows) worst = std::max(worst, r.fem_error.lambda / r.fem.lambda);
+        return worst;
+    }
+
+    std::string acceleration_text() const {
+        constexpr double g0 = 9.80665, ft = 0.3048; // standard gravity (m/s^2), m per ft
+        return m_u.imperial ? g(m_tank.axial_acceleration / ft, 6) + " ft/s^2 (" + g(m_tank.axial_acceleration / g0, 4) + " g0)"
+                            : g(m_tank.axial_acceleration) + " m/s^2";
+    }
+    std::string density_text() const {
+        constexpr double lb_per_ft3 = 16.018463373960138; // kg/m^3
+        return m_u.imperial ? g(m_tank.density / lb_per_ft3, 6) + " lb/ft^3" : g(m_tank.density) + " kg/m^3";
+    }
+    // The volume finding: where the table's liquid and the meshed liquid differ, by how much, and
+    // what the table says about it.
+    std::string volume_finding(const std::string& where) const {
+        if (where == "none") return "nowhere: the table's liquid volume and the meshed volume agree within the volume its tolerances allow.";
+        double worst_rel = 0, worst_abs = 0, at_rel = 0, at_abs = 0;
+        for (const auto& r : m_rows) {
+            const double d = r.table_row.volume - r.volume, p = percent(r.table_row.volume, r.volume);
+            if (std::isfinite(p) && std::abs(p) > std::abs(worst_rel)) worst_rel = p, at_rel = r.h;
+            if (std::isfinite(d) && std::abs(d) > std::abs(worst_abs)) worst_abs = d, at_abs = r.h;
+        }
+        std::ostringstream s;
+        s << "at " << where << " the table's liquid volume and the meshed one (the liquid below the surface inside the wall through "
+          << "the table's own radius column) differ by more than the table's tolerances allow there (2 pi 0.2 in int r dz + pi r^2 "
+             "0.1 in): by up to "
+          << g(worst_rel, 3) << " % (at " << g(at_rel / m_u.L) << " " << m_u.l << ") and "
+          << g(worst_abs / m_u.V, 4) << " " << m_u.v << " (at " << g(at_abs / m_u.L) << " " << m_u.l << ", " << region_name(m_regions->at(at_abs)) << "). "
+          << "Where the difference is the table's own: its liquid volume is not the volume of revolution of its radius column"
+          << (m_check_done ? " (slosh check-table finds " + std::to_string(m_findings.count("volume-contour")) +
+                                 " volume increments beyond 2 % and 1 ft^3, section 8)" : std::string())
+          << ". The table gives no reason; its only stated adjustment is the feedline volume subtracted below the adjustment "
+             "station (NSTS 08209 section 3.3.1.2). "
+          << "The slosh values compared at these rows belong in part to a different tank.";
+        return s.str();
+    }
+
+    std::string assumptions() const {
+        return "<ul>\n<li>Potential flow: inviscid, irrotational and incompressible liquid (no damping; baffle damping is not "
+               "modelled).</li>\n<li>Linear, small-amplitude motion about a flat free surface; no surface tension (high Bond "
+               "number).</li>\n<li>Rigid, axisymmetric wall: no tank elasticity, no baffles or internal hardware; the wall is the "
+               "table's surface-radius column joined by a monotone (Fritsch-Carlson) cubic, flat rigid lids where the column "
+               "ends off the axis.</li>\n<li>Constant axial acceleration " + acceleration_text() + " and uniform density " +
+               density_text() + " (the case's propellant density).</li>\n<li>Only the first lateral (m = 1) mode is compared with the table; "
+               "higher modes and the fixed mass are in section 7.</li>\n<li>Error bars are discretisation errors; the geometry band "
+               "(section 4) is separate and covers a subset of the fills.</li>\n</ul>\n";
+    }
+    // ---- The per-row table: every compared fill against the table's own tolerances ----
+    std::string flag_text(std::size_t k) const {
+        std::string f;
+        if (m_assess[k].volume_differs) f = "volume";
+        if (!m_assess[k].geometry_artefact.empty()) f += std::string(f.empty() ? "" : "+") + "geometry";
+        return f;
+    }
+    void write_row_data() {
+        const std::string L = m_u.l, V = m_u.imperial ? "ft3" : "m3";
+        const double Vs = m_u.V;
+        std::vector<std::string> names = {"table_row", "table_source_line", "surface_height_" + L, "region", "flag",
+                                          "table_fluid_volume_" + V, "fluid_volume_" + V, "fluid_volume_diff_" + V,
+                                          "table_fluid_volume_tolerance_" + V};
+        const auto cols = table_columns();
+        for (const auto& c : cols) {
+            const std::string u = c.unit.empty() ? "" : "_" + (c.unit == "slug ft^2" ? std::string("slug_ft2") : c.unit);
+            const std::string fem = c.key.starts_with("lambda") ? "lambda" : c.key;
+            for (const std::string& n : {"table_" + c.key + u, "fem_" + fem + u, "fem_" + fem + "_error" + u, c.key + "_diff" + u,
+                                         c.key + "_diff_percent", c.key + "_tolerance" + u, c.key + "_pass"})
+                names.push_back(n);
+        }
+        std::ostringstream o;
+        o << csv_header(names);
+        auto num = [](double v) { return std::isfinite(v) ? g(v, 10) : std::string(); };
+        for (std::size_t k = 0; k < m_rows.size(); ++k) {
+            const auto& r = m_rows[k];
+            o << (r.table_row.row ? std::to_string(r.table_row.row) : "") << ","
+              << (r.table_row.source_line ? std::to_string(r.table_row.source_line) : "") << "," << num(r.h / m_u.L) << ","
+              << region_name(m_assess[k].region) << "," << flag_text(k) << "," << num(r.table_row.volume / Vs) << ","
+              << num(r.volume / Vs) << "," << num((r.table_row.volume - r.volume) / Vs) << "," << num(r.table_row.volume_tolerance / Vs);
+            for (const auto& c : cols) {
+                const double t = c.table(r), f = c.fem(r);
+                o << "," << num(t / c.scale) << "," << num(f / c.scale) << "," << num(c.error(r) / c.scale) << ","
+                  << num((t - f) / c.scale) << "," << num(percent(t, f)) << "," << num(std::isfinite(t) ? c.tolerance : NAN) << ","
+                  << (std::isfinite(t) ? (passes(c, r) ? "pass" : "fail") : "");
+            }
+            o << "\n";
+        }
+        spit(m_stage / "data" / "table_rows.csv", o.str());
+    }
+
+    void row_table(std::ostringstream& h, std::ostringstream& md) const {
+        const std::string L = m_u.l, V = m_u.v;
+        const auto cols = table_columns();
+        h << "<h2>5. Values at every fill</h2>\n<p>One row per fill: the table's row number and the line of the source text it "
+             "was transcribed from; liquid volume of the table and of the meshed contour (flag <b>V</b>: they differ by more than "
+             "the table's tolerances allow, 2 pi (radius tolerance) int r dz + pi r^2 (height tolerance)); for each table column "
+             "its value, the FEM value with its discretisation error, the signed difference table - FEM, and <b>pass</b> where that "
+             "is within the table's tolerance plus the FEM error. Flag <b>G</b>: geometry artefact (the verdict gives the cause). "
+             "Every value is also in <code>data/table_rows.csv</code>.</p>\n<div style='overflow-x:auto'><table id='fills'>\n"
+             "<tr><th>row</th><th>source line</th><th>h [" << L << "]</th><th>region</th><th>flag</th><th>V table [" << V
+          << "]</th><th>V FEM [" << V << "]</th><th>V diff [%]</th>";
+        md << "## 5. Values at every fill\n\n| row | source line | h [" << L << "] | region | flag | V table [" << V << "] | V FEM [" << V
+           << "] | V diff [%] |";
+        int ncol = 8;
+        for (const auto& c : cols) {
+            const std::string u = c.unit.empty() ? "" : " [" + c.unit + "]";
+            h << "<th>table " << escape(c.label) << u << "</th><th>FEM" << u << " +/- error</th><th>diff" << u << " (%)</th><th>tol. "
+              << g(c.tolerance) << "</th>";
+            md << " table " << c.label << u << " | FEM" << u << " | +/- | diff (%) | tol. " << g(c.tolerance) << " |";
+            ncol += 5;
+        }
+        h << "</tr>\n";
+        md << "\n|";
+        for (int k = 0; k < ncol; ++k) md << " --- |";
+        md << "\n";
+        for (std::size_t k = 0; k < m_rows.size(); ++k) {
+            const auto& r = m_rows[k];
+            const auto& a = m_assess[k];
+            const std::string flag = std::string(a.volume_differs ? "V" : "") + (a.geometry_artefact.empty() ? "" : "G");
+            const std::string row = r.table_row.row ? std::to_string(r.table_row.row) : "";
+            const std::string line = r.table_row.source_line ? std::to_string(r.table_row.source_line) : "";
+            const double dv = percent(r.table_row.volume, r.volume);
+            h << "<tr><td>" << row << "</td><td>" << line << "</td><td>" << g(r.h / m_u.L) << "</td><td>" << region_name(a.region)
+              << "</td><td>" << flag << "</td><td>" << g(r.table_row.volume / m_u.V, 7) << "</td><td>" << g(r.volume / m_u.V, 7)
+              << "</td><td>" << g(dv, 3) << "</td>";
+            md << "| " << row << " | " << line << " | " << g(r.h / m_u.L) << " | " << region_name(a.region) << " | " << flag << " | "
+               << g(r.table_row.volume / m_u.V, 7) << " | " << g(r.volume / m_u.V, 7) << " | " << g(dv, 3) << " |";
+            for (const auto& c : cols) {
+                const double t = c.table(r), f = c.fem(r);
+                const bool has = std::isfinite(t);
+                const std::string pass = has ? (passes(c, r) ? "pass" : "fail") : "";
+                h << "<td>" << g(t / c.scale, 6) << "</td><td>" << g(f / c.scale, 8) << " &plusmn; " << g(c.error(r) / c.scale, 2)
+                  << "</td><td>" << g((t - f) / c.scale, 4) << " (" << g(percent(t, f), 3) << ")</td><td>" << pass << "</td>";
+                md << " " << g(t / c.scale, 6) << " | " << g(f / c.scale, 8) << " | " << g(c.error(r) / c.scale, 2) << " | "
+                   << g((t - f) / c.scale, 4) << " (" << g(percent(t, f), 3) << ") | " << pass << " |";
+            }
+            h << "</tr>\n";
+            md << "\n";
+        }
+        h << "</table></div>\n";
+        md << "\n";
+    }
+
+    void band_table(std::ostringstream& h, std::ostringstream& md) const {
+        h << "<h3>Geometry band</h3>\n";
+        md << "### Geometry band\n\n";
+        if (m_band.empty()) {
+            h << "<p>Geometry band " << escape(m_band_note) << ".</p>\n";
+            md << "Geometry band " << m_band_note << ".\n\n";
+            return;
+        }
+        const Tolerances tol;
+        h << "<p>The uncertainty the table's own geometry leaves, beside the discretisation error: the largest change of each "
+             "FEM value when the wall's radius moves by +/- "
+          << g(tol.radius) << " in, the fill height by +/- " << g(tol.height)
+          << " in (the table's thinning tolerances, NSTS 08209 section 3.3.1.2), and when the wall runs in straight segments between "
+             "the rows instead of the monotone cubic; the band is their sum. Computed at the table rows nearest to the case's own fill "
+             "levels and at the rows flagged G ("
+          << m_band.size() << " fills; each needs five more solutions). Data: <code>data/geometry_band.csv</code>.</p>\n"
+          << "<table><tr><th>h [" << m_u.l << "]</th><th>region</th><th>lambda</th><th>disc. error</th><th>radius</th><th>height</th>"
+             "<th>interp.</th><th>band [%]</th><th>slosh mass [" << m_u.m << "]</th><th>disc. error</th><th>band [%]</th><th>slosh XCG ["
+          << m_u.l << "]</th><th>disc. error</th><th>band [%]</th></tr>\n";
+        md << "| h [" << m_u.l << "] | region | lambda | disc. error | radius | height | interp. | band [%] | slosh mass [" << m_u.m
+           << "] | disc. error | band [%] | slosh XCG [" << m_u.l << "] | disc. error | band [%] |\n|"
+           << " --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        for (const auto& b : m_band) {
+            const auto& r = m_rows[b.row];
+            const auto t = b.total();
+            const std::string cells[] = {g(r.h / m_u.L), region_name(m_assess[b.row].region), g(r.fem.lambda, 7), g(r.fem_error.lambda, 2),
+                                         g(b.radius.lambda, 2), g(b.height.lambda, 2), g(b.interpolation.lambda, 2),
+                                         g(100 * t.lambda / r.fem.lambda, 2), g(r.fem.mass / m_u.M, 7), g(r.fem_error.mass / m_u.M, 2),
+                                         g(100 * t.mass / r.fem.mass, 2), g(r.fem.xcg / m_u.L, 7), g(r.fem_error.xcg / m_u.L, 2),
+                                         g(100 * t.xcg / r.fem.xcg, 2)};
+            h << "<tr>";
+            md << "|";
+            for (const auto& c : cells) h << "<td>" << c << "</td>", md << " " << c << " |";
+            h << "</tr>\n";
+            md << "\n";
+        }
+        h << "</table>\n";
+        md << "\n";
+    }
+
     std::string conclusions() const {
         std::ostringstream s;
         const std::string L = m_u.l;
         double worst_fem = 0;
         for (const auto& r : m_rows) worst_fem = std::max(worst_fem, r.fem_error.lambda / r.fem.lambda);
         s << "<li>The FEM frequency factor of the first lateral mode carries an estimated discretisation error of at most "
-          << g(100 * worst_fem, 2) << " % over the " << m_rows.size() << " fills (Richardson, two meshes).</li>\n";
+          << g(100 * worst_fem, 2) << " % over the " << m_rows.size() << " fills (Richardson, two meshes; the m = 1 mode's own error).</li>\n";
         const char* qn[] = {"lambda", "slosh mass", "slosh XCG"};
         auto get = [](const Triple& t, int q) { return q == 0 ? t.lambda : q == 1 ? t.mass : t.xcg; };
         for (int m = 0; m < 3; ++m) {
             const char* mn = m == 0 ? "equivalent cylinder" : m == 1 ? "published table" : "Bessel series";
-            if (m == 1 && m_tank.table.empty()) continue;
+            if (m == 1) continue; // the table has the verdict above
             for (int q = 0; q < 3; ++q) {
+                // The largest difference leaves out the rows set aside (geometry artefacts, a
+                // different tank); the ranges below cover every fill.
                 double worst = 0, at = 0;
-                for (const auto& r : m_rows) {
+                for (std::size_t k = 0; k < m_rows.size(); ++k) {
+                    const auto& r = m_rows[k];
                     const Triple& t = m == 0 ? r.cylinder : m == 1 ? r.table : r.ritz;
                     const double d = std::abs(percent(get(t, q), get(r.fem, q)));
-                    if (std::isfinite(d) && d > worst) worst = d, at = r.h;
+                    if (!m_assess[k].flagged() && std::isfinite(d) && d > worst) worst = d, at = r.h;
                 }
                 auto diff = [&](const ComparisonRow& r) {
                     const Triple& t = m == 0 ? r.cylinder : m == 1 ? r.table : r.ritz;
                     return percent(get(t, q), get(r.fem, q));
                 };
-                s << "<li>" << mn << ", " << qn[q] << ": largest difference " << g(worst, 3) << " % (at h = " << g(at / m_u.L)
+                s << "<li>" << mn << ", " << qn[q] << ": largest difference " << g(worst, 3) << " % outside the rows set aside (at h = " << g(at / m_u.L)
                   << " " << L << "); beyond 1 %: " << exceedance_ranges(m_rows, diff, 1, m_u.L, L)
                   << "; beyond 5 %: " << exceedance_ranges(m_rows, diff, 5, m_u.L, L)
                   << "; beyond 10 %: " << exceedance_ranges(m_rows, diff, 10, m_u.L, L) << ".</li>\n";
@@ -475,16 +1048,18 @@ private:
         h << "<h1>Slosh verification report: " << escape(m_tank.name) << "</h1>\n<p>" << escape(m_tank.description)
           << "</p>\n<p>Generated " << date << " by slosh " << SLOSH_REPORT_VERSION << ".</p>\n";
         md << "# Slosh verification report: " << m_tank.name << "\n\n" << m_tank.description << "\n\nGenerated " << date << ".\n\n";
-        h << "<h2>1. Conclusions</h2>\n<ul>\n" << conclusions() << "</ul>\n";
-        md << "## 1. Conclusions\n\n" << strip_tags(conclusions()) << "\n";
+        h << "<h2>1. Verdict</h2>\n" << verdict() << "<h3>Legacy methods against the FEM</h3>\n<ul>\n" << conclusions() << "</ul>\n";
+        md << "## 1. Verdict\n\n" << markdown(verdict()) << "\n### Legacy methods against the FEM\n\n" << strip_tags(conclusions()) << "\n";
+        h << "<h2>Assumptions and limits</h2>\n" << assumptions();
+        md << "## Assumptions and limits\n\n" << strip_tags(assumptions()) << "\n";
 
         h << "<h2>2. Inputs</h2>\n<p>Case file <code>" << escape(m_tank.path) << "</code>; liquid " << escape(m_tank.liquid)
           << ", density " << g(m_tank.density) << " kg/m^3; axial acceleration " << g(m_tank.axial_acceleration)
-          << " m/s^2.</p>\n<pre>" << escape(slurp(m_tank.path)) << "</pre>\n";
+          << " m/s^2.</p>\n<pre>" << escape(inside_repository(slurp(m_tank.path))) << "</pre>\n";
         if (!m_tank.table.empty()) {
             const fs::path meta = fs::path(table_path()).replace_extension(".meta.toml");
-            h << "<p>Published table <code>" << escape(table_path()) << "</code>, provenance:</p>\n<pre>" << escape(slurp(meta)) << "</pre>\n";
-            md << "Published table `" << table_path() << "`:\n\n```\n" << slurp(meta) << "```\n\n";
+            h << "<p>Published table <code>" << escape(table_path()) << "</code>, provenance:</p>\n<pre>" << escape(inside_repository(slurp(meta))) << "</pre>\n";
+            md << "Published table `" << table_path() << "`:\n\n```\n" << inside_repository(slurp(meta)) << "```\n\n";
         }
         h << "<p>Software: " << escape(mesh::cgal_version() + ", " + fem::library_versions()) << ".</p>\n";
         h << "<p>Settings: preset " << m_o.preset << " (Lagrange P" << m_settings.problem.element_order << ", free-surface element size "
@@ -508,29 +1083,9 @@ private:
         h << "<h2>4. Fill sweeps against the legacy methods</h2>\n";
         md << "## 4. Fill sweeps\n\n";
         for (const char* f : {"lambda", "lambda_diff", "mass", "mass_diff", "xcg", "xcg_diff"}) figure(h, md, f);
+        band_table(h, md);
 
-        h << "<h2>5. Values at every fill</h2>\n<p>FEM values with their error estimates, and the legacy values (table: linear in height between readable rows).</p>\n"
-             "<table id='fills'><tr><th>h [" << L << "]</th><th>FEM lambda</th><th>+/-</th><th>table FCS</th><th>table GN&amp;C</th>"
-             "<th>equiv. cyl.</th><th>Bessel</th><th>FEM mass [" << M << "]</th><th>+/-</th><th>table</th><th>equiv. cyl.</th>"
-             "<th>FEM XCG [" << L << "]</th><th>+/-</th><th>table</th><th>equiv. cyl.</th></tr>\n";
-        md << "## 5. Values at every fill\n\n| h [" << L << "] | FEM lambda | +/- | table FCS | table GN&C | equiv. cyl. | Bessel | FEM mass [" << M
-           << "] | +/- | table | FEM XCG [" << L << "] | +/- | table |\n|" << std::string(13 * 4, '-').substr(0, 0);
-        for (int k = 0; k < 13; ++k) md << " --- |";
-        md << "\n";
-        for (const auto& r : m_rows) {
-            h << "<tr><td>" << g(r.h / m_u.L) << "</td><td>" << g(r.fem.lambda, 8) << "</td><td>" << g(r.fem_error.lambda, 2)
-              << "</td><td>" << g(r.table.lambda, 5) << "</td><td>" << g(r.table_gnc, 5) << "</td><td>" << g(r.cylinder.lambda, 5)
-              << "</td><td>" << g(r.ritz.lambda, 6) << "</td><td>" << g(r.fem.mass / m_u.M, 8) << "</td><td>"
-              << g(r.fem_error.mass / m_u.M, 2) << "</td><td>" << g(r.table.mass / m_u.M) << "</td><td>" << g(r.cylinder.mass / m_u.M)
-              << "</td><td>" << g(r.fem.xcg / m_u.L, 8) << "</td><td>" << g(r.fem_error.xcg / m_u.L, 2) << "</td><td>"
-              << g(r.table.xcg / m_u.L) << "</td><td>" << g(r.cylinder.xcg / m_u.L) << "</td></tr>\n";
-            md << "| " << g(r.h / m_u.L) << " | " << g(r.fem.lambda, 8) << " | " << g(r.fem_error.lambda, 2) << " | " << g(r.table.lambda, 5)
-               << " | " << g(r.table_gnc, 5) << " | " << g(r.cylinder.lambda, 5) << " | " << g(r.ritz.lambda, 6) << " | "
-               << g(r.fem.mass / m_u.M, 8) << " | " << g(r.fem_error.mass / m_u.M, 2) << " | " << g(r.table.mass / m_u.M) << " | "
-               << g(r.fem.xcg / m_u.L, 8) << " | " << g(r.fem_error.xcg / m_u.L, 2) << " | " << g(r.table.xcg / m_u.L) << " |\n";
-        }
-        h << "</table>\n";
-        md << "\n";
+        row_table(h, md);
 
         h << "<h2>6. Higher modes and the full analog</h2>\n";
         md << "## 6. Higher modes and the full analog\n\n";
@@ -572,6 +1127,26 @@ private:
         md << "\n## 9. Data\n\nSee `data/` and `figures/` beside this file.\n";
         spit(m_stage / "report.html", h.str());
         spit(m_stage / "report.md", md.str());
+    }
+
+    // HTML paragraphs and list items as Markdown (the verdict is written once, in HTML).
+    static std::string markdown(const std::string& html) {
+        std::string r;
+        std::istringstream in(html);
+        for (std::string line; std::getline(in, line);) {
+            const bool item = line.starts_with("<li>");
+            std::string t;
+            bool tag = false;
+            for (char c : line) {
+                if (c == '<') tag = true;
+                else if (c == '>') tag = false;
+                else if (!tag) t += c;
+            }
+            for (auto [from, to] : {std::pair<std::string, std::string>{"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}})
+                for (std::size_t at; (at = t.find(from)) != std::string::npos;) t.replace(at, from.size(), to);
+            if (!t.empty()) r += (item ? "- " : "") + t + (item ? "\n" : "\n\n");
+        }
+        return r;
     }
 
     static std::string strip_tags(const std::string& s) {
@@ -621,6 +1196,13 @@ private:
     TableCheck m_findings;
     bool m_check_done = false;
     std::vector<Figure> m_figures;
+    std::vector<ComparisonColumn> m_columns;
+    std::unique_ptr<TankRegions> m_regions;
+    std::vector<RowAssessment> m_assess;
+    Tolerances m_tol;
+    std::vector<BandRow> m_band;
+    std::string m_band_note;
+    std::array<double, 4> m_potential_box{}; // r0, r1, z0, z1 of the potential map, report units
 };
 
 } // namespace

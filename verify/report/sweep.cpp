@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -124,6 +125,20 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
             }
         }
     return out;
+}
+
+} // namespace slosh::verify
+
+namespace slosh::verify {
+
+Estimate lambda_of(const FillResult& r, int m, int n) {
+    for (std::size_t k = 0; k < r.modes.size(); ++k)
+        if (r.modes[k].m == m && r.modes[k].n == n) {
+            const double kappa = r.kappa.at(k).value, a = r.surface_radius;
+            return {std::sqrt(kappa * a), 0.5 * std::sqrt(a / kappa) * r.kappa.at(k).error};
+        }
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    return {none, none};
 }
 
 } // namespace slosh::verify

@@ -62,3 +62,12 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
 
 } // namespace slosh::verify
+
+namespace slosh::verify {
+
+/// The frequency factor lambda = sqrt(kappa a) of mode (m, n) of a fill and its error estimate
+/// (from the same mode's kappa error: d lambda = (a / 4 kappa)^(1/2) d kappa); NaN when the
+/// sweep did not solve that mode.
+Estimate lambda_of(const FillResult& r, int m, int n);
+
+} // namespace slosh::verify

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "verify/legacy/equivalent_cylinder.hpp"
+#include "verify/report/column_names.hpp"
 #include "verify/tables/table_contour.hpp"
 #include "verify/cases/units.hpp"
 
@@ -24,6 +27,8 @@ namespace {
 constexpr double factor_rows_min_mass = 50.0;
 constexpr double factor_threshold = 2e-4;
 constexpr int systematic_min_rows = 10;
+// A finding's numbers that do not apply to it: written as empty fields, never as 0.
+constexpr double none = std::numeric_limits<double>::quiet_NaN();
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -38,7 +43,49 @@ std::string fmt(double v) {
     return os.str();
 }
 
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+std::string count_field(int v) { return v > 0 ? std::to_string(v) : std::string(); }
+std::string number_field(double v) {
+    if (!std::isfinite(v)) return {};
+    char b[64];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
 } // namespace
+
+std::string finding_unit(const Finding& f) {
+    if (f.kind == "systematic" && f.column == "slosh_mass_slug") return "1"; // a ratio
+    if (f.column.ends_with("_slug")) return "slug";
+    if (f.column.ends_with("_in")) return "in";
+    if (f.column.ends_with("_ft3")) return "ft3";
+    if (f.column.starts_with("lambda")) return "1";
+    return {};
+}
+
+Tolerances table_tolerances(const std::string& csv_path) {
+    // NSTS 08209 3.3.1.2: 2.0 slug for LO2, 0.3 slug for LH2.
+    constexpr double lo2_mass = 2.0, lh2_mass = 0.3;
+    Tolerances tol;
+    const bool lo2 = std::filesystem::path(csv_path).stem().string().find("lo2") != std::string::npos;
+    tol.slosh_mass = lo2 ? lo2_mass : lh2_mass;
+    return tol;
+}
+
+std::string findings_csv(const TableCheck& c) {
+    std::string s = csv_header({"kind", "row", "line", "column", "unit", "table_value", "recomputed", "difference",
+                                "tolerance", "reason"});
+    for (const auto& f : c.findings)
+        s += f.kind + "," + count_field(f.row) + "," + count_field(f.line) + "," + f.column + "," + finding_unit(f) + "," +
+             number_field(f.table_value) + "," + number_field(f.recomputed) + "," + number_field(f.difference) + "," +
+             number_field(f.tolerance) + "," + csv_field(f.reason) + "\n";
+    return s;
+}
 
 TableCheck check_table(const std::string& csv_path) {
     const CsvTable t = read_csv(csv_path);
@@ -55,10 +102,7 @@ TableCheck check_table(const std::string& csv_path) {
     out.title = meta["title"].value_or(std::string{});
     out.density = meta["density_lb_per_ft3"].value_or(0.0);
     if (!(out.density > 0)) throw InputError(meta_path.string() + ": no density_lb_per_ft3");
-    const std::string stem = fs::path(csv_path).stem().string();
-    const bool lo2 = stem.find("lo2") != std::string::npos;
-    Tolerances tol;
-    tol.slosh_mass = lo2 ? 2.0 : 0.3;
+    const Tolerances tol = table_tolerances(csv_path);
 
     const std::size_t iv = t.column("fluid_volume_ft3"), ih = t.column("surface_height_in"),
                       ir = t.column("surface_radius_in"), im = t.column("slosh_mass_slug"),
@@ -75,7 +119,7 @@ TableCheck check_table(const std::string& csv_path) {
         const int row = static_cast<int>(i) + 1;
         ++out.rows;
         if (f[is] != "ok") {
-            out.findings.push_back({"garbled", row, t.lines[i], "", 0, 0, 0, 0,
+            out.findings.push_back({"garbled", row, t.lines[i], "", none, none, none, none,
                                     "transcription status '" + f[is] + "'" + (f[in].empty() ? "" : ": " + f[in])});
             continue;
         }
@@ -83,7 +127,7 @@ TableCheck check_table(const std::string& csv_path) {
               std::stod(f[ix]), std::stod(f[ig]), std::stod(f[il])};
         if (!(r.v > last_v) || !(r.h > last_h)) {
             out.findings.push_back({"non-monotone", row, t.lines[i], !(r.v > last_v) ? "fluid_volume_ft3" : "surface_height_in",
-                                    0, 0, 0, 0, "not above the previous readable row (volume " + fmt(last_v) + ", height " + fmt(last_h) + ")"});
+                                    none, none, none, none, "not above the previous readable row (volume " + fmt(last_v) + ", height " + fmt(last_h) + ")"});
             continue;
         }
         last_v = r.v;
@@ -147,7 +191,7 @@ TableCheck check_table(const std::string& csv_path) {
         if (std::abs(r.lg - r.lf) > 0.5e-4) gnc_top = std::max(gnc_top, r.h), ++gnc_rows;
     }
     if (gnc_rows > 0)
-        out.findings.push_back({"note", 0, 0, "lambda_gnc", 0, 0, 0, 0,
+        out.findings.push_back({"note", 0, 0, "lambda_gnc", none, none, none, none,
                                 "GN&C lambda differs from the FCS lambda on " + std::to_string(gnc_rows) +
                                     " rows, up to " + fmt(gnc_top) + " in: the hybrid model of section 3.3.1.2 "
                                     "(ramp to the hemisphere value at MECO), not an equivalent-cylinder value; not checked"});
@@ -156,10 +200,10 @@ TableCheck check_table(const std::string& csv_path) {
     TableColumns cols;
     const TableContour wall = contour_from_table(t, cols);
     for (const auto& m : wall.volume_mismatch)
-        out.findings.push_back({"volume-contour", m.row, m.line, "fluid_volume_ft3", 0, 0, 0, volume_relative_tolerance, m.reason});
+        out.findings.push_back({"volume-contour", m.row, m.line, "fluid_volume_ft3", none, none, none, none, m.reason});
     for (const auto& e : wall.excluded)
         if (e.reason.find("jumps") != std::string::npos)
-            out.findings.push_back({"non-monotone", e.row, e.line, "surface_radius_in", 0, 0, 0, 0, e.reason});
+            out.findings.push_back({"non-monotone", e.row, e.line, "surface_radius_in", none, none, none, none, e.reason});
     return out;
 }
 

@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "../cli_support.hpp"
+#include "csv_checks.hpp"
 #include "verify/tables/csv_table.hpp"
 
 namespace fs = std::filesystem;
@@ -45,7 +46,7 @@ TEST(Report, IsCompleteAndSelfContained) {
     }
     EXPECT_EQ(images, 13);
     EXPECT_EQ(html.find("http"), std::string::npos);
-    for (const char* section : {"Conclusions", "Inputs", "Mesh and mode shapes", "Fill sweeps", "Values at every fill",
+    for (const char* section : {"Verdict", "Assumptions and limits", "Inputs", "Mesh and mode shapes", "Fill sweeps", "Values at every fill",
                                 "Higher modes", "Convergence study", "Table validation", "CGAL", "Eigen", "Spectra",
                                 "CHOLMOD", "Table 3.3.1.2.1", "observed order"})
         EXPECT_NE(html.find(section), std::string::npos) << section;
@@ -53,36 +54,171 @@ TEST(Report, IsCompleteAndSelfContained) {
     EXPECT_NE(html.find("beyond 10 %"), std::string::npos);
 }
 
-// For any fill: the FEM lambda with its error estimate and the table's value, in one row.
-TEST(Report, EveryFillShowsFemLambdaWithErrorAndTheTableValue) {
+namespace {
+// The checks of the generated LWT LO2 report, one report for all (each test builds its own).
+// The per-row table: for every fill its row number, source line, both volumes, and per table
+// column the table value, the FEM value with its error, the difference and pass/fail, as in the
+// data; the source lines are those of the table file.
+void per_row_table_traces_every_fill_to_its_source_row() {
     const std::string& html = report_html();
-    const auto data = slosh::verify::read_csv((report_dir / "data/comparison.csv").string());
+    const auto data = slosh::verify::read_csv((report_dir / "data/table_rows.csv").string());
+    const auto table = slosh::verify::read_csv(std::string(SLOSH_SOURCE_DIR) + "/tables/lwt-lo2-slosh.csv");
     ASSERT_GE(data.rows.size(), 100u);
-    const std::size_t h = data.column("h_in"), lam = data.column("fem_lambda"), err = data.column("fem_lambda_error"),
-                      tab = data.column("table_lambda_fcs");
-    // Rows of the per-fill table: the first four cells (h, FEM lambda, error, table FCS).
+    std::map<std::string, std::string> line_of_row;
+    for (const auto& r : table.rows) line_of_row[r[table.column("row")]] = r[table.column("source_line")];
+    // Cells of the report's rows, keyed by fill height (third cell).
     std::map<std::string, std::vector<std::string>> shown;
-    for (std::size_t at = html.find("<tr><td>"); at != std::string::npos; at = html.find("<tr><td>", at + 1)) {
+    const std::size_t start = html.find("<table id='fills'>");
+    ASSERT_NE(start, std::string::npos);
+    const std::size_t end = html.find("</table>", start);
+    for (std::size_t at = html.find("<tr><td>", start); at != std::string::npos && at < end; at = html.find("<tr><td>", at + 1)) {
         std::vector<std::string> cells;
-        std::size_t p = at;
-        for (int k = 0; k < 4; ++k) {
-            const std::size_t b = html.find("<td>", p) + 4, e = html.find("</td>", b);
-            cells.push_back(html.substr(b, e - b));
-            p = e;
+        const std::size_t stop = html.find("</tr>", at);
+        for (std::size_t p = html.find("<td>", at); p != std::string::npos && p < stop; p = html.find("<td>", p + 1)) {
+            const std::size_t e = html.find("</td>", p);
+            cells.push_back(html.substr(p + 4, e - p - 4));
         }
-        shown[cells[0]] = {cells[1], cells[2], cells[3]};
+        ASSERT_GE(cells.size(), 8u + 4 * 4);
+        shown[cells[2]] = cells;
     }
+    const std::size_t h = data.column("surface_height_in"), row = data.column("table_row"),
+                      line = data.column("table_source_line"), vt = data.column("table_fluid_volume_ft3"),
+                      vf = data.column("fluid_volume_ft3"), lam = data.column("fem_lambda"),
+                      pass = data.column("lambda_fcs_pass");
     for (const auto& r : data.rows) {
-        const double hv = std::stod(r[h]);
         char key[32];
-        std::snprintf(key, sizeof key, "%.6g", hv);
+        std::snprintf(key, sizeof key, "%.6g", std::stod(r[h]));
         ASSERT_TRUE(shown.count(key)) << "fill " << key << " missing from the report table";
         const auto& cells = shown[key];
-        EXPECT_NEAR(std::stod(cells[0]), std::stod(r[lam]), 1e-7) << key;
-        EXPECT_GT(std::stod(cells[1]), 0.0) << "no error estimate at " << key;
-        EXPECT_NEAR(std::stod(cells[1]), std::stod(r[err]), 0.05 * std::stod(r[err]) + 1e-15) << key;
-        if (r[tab] != "NaN") EXPECT_NEAR(std::stod(cells[2]), std::stod(r[tab]), 1e-4) << key;
+        ASSERT_FALSE(r[row].empty()) << "fill " << key << " is a table row";
+        EXPECT_EQ(cells[0], r[row]);
+        EXPECT_EQ(cells[1], r[line]);
+        EXPECT_EQ(line_of_row[r[row]], r[line]) << "row " << r[row] << " is not from that source line";
+        EXPECT_NEAR(std::stod(cells[5]), std::stod(r[vt]), 1e-6 * std::stod(r[vt]) + 0.01) << key;
+        EXPECT_NEAR(std::stod(cells[6]), std::stod(r[vf]), 1e-6 * std::stod(r[vf]) + 0.01) << key;
+        EXPECT_NEAR(std::stod(cells[9].substr(0, cells[9].find(' '))), std::stod(r[lam]), 1e-7) << key;
+        EXPECT_TRUE(r[pass] == "pass" || r[pass] == "fail");
+        EXPECT_EQ(cells[11], r[pass]) << key;
     }
+}
+
+// The verdict names, for each table column, the sign and the region of its largest deviation.
+void verdict_states_sign_and_region_per_column() {
+    const std::string& html = report_html();
+    const std::size_t a = html.find("<h2>1. Verdict</h2>"), b = html.find("<h2>Assumptions and limits</h2>");
+    ASSERT_NE(a, std::string::npos);
+    ASSERT_NE(b, std::string::npos);
+    const std::string v = html.substr(a, b - a);
+    for (const char* column : {"FCS lambda</b>: the table is low by up to", "GN&amp;C lambda</b>: the table is low by up to",
+                               "slosh mass</b>: the table is low by up to",
+                               "slosh XCG (depth below the surface)</b>: the table is too shallow by up to"}) {
+        const std::size_t at = v.find(column);
+        ASSERT_NE(at, std::string::npos) << column;
+        EXPECT_NE(v.substr(at, 120).find("in the ogive"), std::string::npos) << v.substr(at, 160);
+    }
+    EXPECT_NE(v.find("equivalent cylinder"), std::string::npos);
+    EXPECT_NE(v.find("Where the tank differs"), std::string::npos);
+    EXPECT_NE(v.find("per g of lateral acceleration"), std::string::npos);
+    EXPECT_NE(v.find("What the error bars cover"), std::string::npos);
+    for (const char* item : {"inviscid", "irrotational", "incompressible", "small-amplitude", "surface tension", "axisymmetric",
+                             "baffles", "Constant axial acceleration", "density"})
+        EXPECT_NE(html.find(item, b), std::string::npos) << item;
+}
+
+// Near the top the tabulated wall turns sharply between rows: where the wall's radius decreases
+// smoothly the FEM lambda rises with the fill; every row where it does not is flagged with the
+// cause.
+void lambda_is_monotone_where_the_wall_tapers_smoothly_or_the_row_is_flagged() {
+    report_html();
+    const auto data = slosh::verify::read_csv((report_dir / "data/table_rows.csv").string());
+    const std::size_t h = data.column("surface_height_in"), lam = data.column("fem_lambda"), err = data.column("fem_lambda_error"),
+                      region = data.column("region"), flag = data.column("flag");
+    double last = 0, last_err = 0;
+    int compared = 0, flagged = 0;
+    for (const auto& r : data.rows) {
+        const bool tapering = r[region] == "ogive" || r[region] == "nose";
+        if (!tapering) continue;
+        if (r[flag].find("geometry") != std::string::npos) {
+            ++flagged;
+            continue;
+        }
+        const double l = std::stod(r[lam]), e = std::stod(r[err]);
+        if (last > 0) {
+            EXPECT_GT(l + e + last_err, last) << "FEM lambda goes backwards at h = " << r[h] << " in";
+            ++compared;
+        }
+        last = l, last_err = e;
+    }
+    EXPECT_GT(compared, 40);
+    EXPECT_GE(flagged, 1);
+    // The headline numbers do not rest on a flagged row.
+    const std::string& html = report_html();
+    EXPECT_NE(html.find("turns by"), std::string::npos);
+    for (const auto& r : data.rows)
+        if (r[flag].find("geometry") != std::string::npos)
+            EXPECT_EQ(html.find("at h = " + r[h] + " in, row"), std::string::npos) << r[h];
+}
+
+// Every CSV of the report is strict, every column named with its unit or declared dimensionless.
+void every_data_file_is_strict_csv_with_units() {
+    report_html();
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(report_dir / "data"))
+        if (e.path().extension() == ".csv") slosh::test::expect_strict_csv(e.path().string()), ++files;
+    EXPECT_GE(files, 6);
+}
+
+// No path outside the repository in the report or the theory manual: documents by title.
+void no_path_outside_the_repository() {
+    const std::string& html = report_html();
+    const std::string md = slosh::test::slurp((report_dir / "report.md").string());
+    const std::string theory = slosh::test::slurp(std::string(SLOSH_SOURCE_DIR) + "/docs/theory.md");
+    for (const std::string* text : {&html, &md, &theory})
+        for (const char* outside : {"shared/", "/work/", "/tmp/", "/home/"}) EXPECT_EQ(text->find(outside), std::string::npos) << outside;
+}
+
+} // namespace
+
+TEST(Report, ReachesAVerdictAReviewerCanSign) {
+    {
+        SCOPED_TRACE("per-row table");
+        per_row_table_traces_every_fill_to_its_source_row();
+    }
+    {
+        SCOPED_TRACE("verdict and assumptions");
+        verdict_states_sign_and_region_per_column();
+    }
+    {
+        SCOPED_TRACE("near-top rows");
+        lambda_is_monotone_where_the_wall_tapers_smoothly_or_the_row_is_flagged();
+    }
+    {
+        SCOPED_TRACE("data files");
+        every_data_file_is_strict_csv_with_units();
+    }
+    {
+        SCOPED_TRACE("paths");
+        no_path_outside_the_repository();
+    }
+}
+
+// A case without a published table: no figure names the table in its legend.
+TEST(Report, NoLegendEntryForAbsentData) {
+    const fs::path dir = fs::temp_directory_path() / ("slosh_test_report_plain_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const auto r = slosh::test::run_slosh("report --case cases/cylinder-flat.toml --preset coarse -o " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    int scripts = 0;
+    for (const auto& e : fs::directory_iterator(dir / "figures"))
+        if (e.path().extension() == ".gp") {
+            ++scripts;
+            const std::string gp = slosh::test::slurp(e.path().string());
+            EXPECT_EQ(gp.find("title 'table"), std::string::npos) << e.path().filename();
+            EXPECT_EQ(gp.find("geometry band"), std::string::npos) << e.path().filename();
+        }
+    EXPECT_EQ(scripts, 13);
+    EXPECT_NE(slosh::test::slurp((dir / "report.html").string()).find("names no published table"), std::string::npos);
+    fs::remove_all(dir);
 }
 
 TEST(Report, EveryImageLoadsInChromium) {

@@ -1,0 +1,60 @@
+#include "verify/report/column_names.hpp"
+
+#include <regex>
+#include <stdexcept>
+
+namespace slosh::verify {
+
+namespace {
+
+// Longest first: "_slug_ft2" before "_ft2" would matter if both were listed.
+const char* const unit_suffixes[] = {
+    "slug_ft2",  "kg_m2",   "lbf_per_ft", "n_per_m", "lbf_ft_per_g", "n_m_per_g",
+    "lbf_per_g", "n_per_g", "slug_in",    "kg_m",    "ft3",          "m3",
+    "in",        "m",       "ft",         "slug",    "kg",           "hz",
+    "percent",   "per_m",   "kg_per_m3",  "m_per_s2"};
+
+// Frequency factors (lambda = omega / sqrt(a_x / a), NSTS 08209 3.3.1.2), normalised mode
+// shapes, observed orders and counts are dimensionless.
+// A frequency factor's errors, bands, differences and tolerances are dimensionless too.
+const std::regex dimensionless(
+    "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
+    "^observed_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$");
+// Long formats: the unit is in the row ("unit" column): the convergence study, table findings.
+const std::regex row_unit(
+    "^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|difference|tolerance)$");
+const std::regex
+    text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|([a-z_]*_)?pass)$");
+
+bool ends_with(const std::string& s, const std::string& t) {
+    return s.size() > t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+} // namespace
+
+ColumnUnit column_unit(const std::string& name) {
+    if (std::regex_match(name, text))
+        return {ColumnKind::text, ""};
+    if (std::regex_match(name, row_unit))
+        return {ColumnKind::row_unit, ""};
+    if (std::regex_match(name, dimensionless))
+        return {ColumnKind::dimensionless, "1"};
+    for (const char* u : unit_suffixes)
+        if (ends_with(name, std::string("_") + u))
+            return {ColumnKind::with_unit, u};
+    return {ColumnKind::undeclared, ""};
+}
+
+std::string csv_header(const std::vector<std::string>& names) {
+    std::string h;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (column_unit(names[k]).kind == ColumnKind::undeclared)
+            throw std::logic_error("output column '" + names[k] +
+                                   "' has no unit suffix and is not declared "
+                                   "dimensionless (verify/report/column_names.hpp)");
+        h += (k ? "," : "") + names[k];
+    }
+    return h + "\n";
+}
+
+} // namespace slosh::verify
