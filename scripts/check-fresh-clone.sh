@@ -12,7 +12,7 @@ first=$(grep -m1 -o '^\./scripts/[a-z-]*\.sh' README.md)
 echo "check-fresh-clone: running $first in $work/slosh"
 bash "$first" > "$work/main-job.log" 2>&1 || { tail -30 "$work/main-job.log"; echo "check-fresh-clone: $first failed" >&2; exit 1; }
 dir=out/lwt-lo2-report
-for f in report.html report.md data/sweep.csv data/comparison.csv data/convergence.csv data/table_findings.csv figures/lambda.png; do
+for f in report.html report.md data/sweep.csv data/comparison.csv data/table_rows.csv data/geometry_band.csv data/convergence.csv data/table_findings.csv figures/lambda.png; do
   [ -s "$dir/$f" ] || { echo "check-fresh-clone: $dir/$f missing or empty" >&2; exit 1; }
 done
 # Complete: one row per fill in the report's table and in the data, every figure inline.

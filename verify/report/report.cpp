@@ -698,19 +698,25 @@ private:
         const std::string L = m_u.l, M = m_u.m;
         if (!has_table_values()) {
             s << "<p>The case names no published table: the report compares the FEM with the legacy methods only "
-                 "(sections 5 and 6).</p>\n";
+                 "(sections 4 and 5).</p>\n";
             return s.str();
         }
-        if (m_check_done)
-            s << "<p>The table under review is the <b>equivalent cylinder</b> of NSTS 08209 section 3.3.1.2: slosh check-table "
-                 "recomputes "
-              << m_findings.checked << " of its " << m_findings.rows << " rows from their own volume and radius, and "
-              << m_findings.count("out-of-tolerance") << " differ from that model by more than the table's tolerances (section 8). "
-              << "The FEM solves the same potential-flow problem on the tank's contour, the wall read from the table's radius "
-                 "column. Differences below are table minus FEM, in % of the FEM value; a row <b>holds</b> where |table - FEM| is "
+        if (m_check_done) {
+            // The table "is" the equivalent cylinder when that model reproduces nearly all of its
+            // rows within the table's tolerances.
+            constexpr double reproduced_fraction = 0.95;
+            const int off = m_findings.count("out-of-tolerance");
+            const bool is_cylinder = m_findings.checked > 0 && m_findings.checked - off >= reproduced_fraction * m_findings.checked;
+            s << "<p>The table under review " << (is_cylinder ? "is the <b>equivalent cylinder</b>" : "is <b>not</b> reproduced by the equivalent cylinder")
+              << " of NSTS 08209 section 3.3.1.2: slosh check-table recomputes " << m_findings.checked << " of its " << m_findings.rows
+              << " rows from their own volume and radius, and " << off << " of them differ from that model by more than the table's "
+              << "tolerances (section 8). "
+              << "The FEM solves the potential-flow problem that model approximates by a cylinder on the tank's own contour, the "
+                 "wall read from the table's radius column. Differences below are table minus FEM, in % of the FEM value; a row <b>holds</b> where |table - FEM| is "
                  "within the table's tolerance (lambda "
               << g(m_tol.lambda) << ", slosh mass " << g(m_tol.slosh_mass) << " " << M << ", slosh XCG " << g(m_tol.xcg) << " " << L
               << ") plus the FEM's discretisation error.</p>\n";
+        }
         // Rows set aside from the headline numbers, and rows where the tank differs.
         auto flagged = [&](std::size_t k) { return m_assess[k].flagged(); };
         const std::string vol = ranges_with_regions([&](std::size_t k) { return m_assess[k].volume_differs; });
@@ -1054,8 +1060,7 @@ private:
         md << "## Assumptions and limits\n\n" << strip_tags(assumptions()) << "\n";
 
         h << "<h2>2. Inputs</h2>\n<p>Case file <code>" << escape(m_tank.path) << "</code>; liquid " << escape(m_tank.liquid)
-          << ", density " << g(m_tank.density) << " kg/m^3; axial acceleration " << g(m_tank.axial_acceleration)
-          << " m/s^2.</p>\n<pre>" << escape(inside_repository(slurp(m_tank.path))) << "</pre>\n";
+          << ", density " << density_text() << "; axial acceleration " << acceleration_text() << ".</p>\n<pre>" << escape(inside_repository(slurp(m_tank.path))) << "</pre>\n";
         if (!m_tank.table.empty()) {
             const fs::path meta = fs::path(table_path()).replace_extension(".meta.toml");
             h << "<p>Published table <code>" << escape(table_path()) << "</code>, provenance:</p>\n<pre>" << escape(inside_repository(slurp(meta))) << "</pre>\n";
@@ -1066,8 +1071,8 @@ private:
           << g(m_settings.problem.mesh.surface_size) << " a, global " << g(m_settings.problem.mesh.global_size)
           << " a), orders m = 0, 1, 2, " << m_o.modes << " modes each; error estimate from a mesh 1.5 times coarser "
           << "(grid convergence index, safety factor 3); " << m_fills.size() << " fill levels.</p>\n";
-        md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << g(m_tank.density) << " kg/m^3, axial acceleration "
-           << g(m_tank.axial_acceleration) << " m/s^2. Software: " << mesh::cgal_version() << ", " << fem::library_versions()
+        md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << density_text() << ", axial acceleration "
+           << acceleration_text() << ". Software: " << mesh::cgal_version() << ", " << fem::library_versions()
            << ". Preset " << m_o.preset << ", P" << m_settings.problem.element_order << ", " << m_fills.size() << " fills.\n\n";
         figure(h, md, "contour");
 
