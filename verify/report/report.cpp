@@ -418,7 +418,18 @@ private:
             // Differences from the FEM, in %: the table with its tolerance as error bars, the FEM's
             // discretisation error and the geometry band around zero.
             const std::string tcol = q == 0 ? "lambda_fcs" : x.name;
-            std::string d = "set ylabel 'difference from the FEM [%]'\nplot ";
+            // The range of the differences themselves: a tolerance bar of a nearly empty tank (2 slug
+            // on a 2 slug mass) must not flatten every curve.
+            double lo = 0, hi = 0;
+            for (const auto& r : m_rows)
+                for (const Triple* t : {&r.table, &r.cylinder, &r.ritz}) {
+                    const double v = percent((*t).*(q == 0 ? &Triple::lambda : q == 1 ? &Triple::mass : &Triple::xcg),
+                                             r.fem.*(q == 0 ? &Triple::lambda : q == 1 ? &Triple::mass : &Triple::xcg));
+                    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+                }
+            constexpr double margin = 0.1; // of the range, on either side
+            const double pad = margin * std::max(hi - lo, 1.0);
+            std::string d = "set yrange [" + g(lo - pad, 3) + ":" + g(hi + pad, 3) + "]\nset ylabel 'difference from the FEM [%]'\nplot ";
             d += cmp + " using 1:(100*" + comparison_ref("fem_" + stem + "_error" + u) + "/" + comparison_ref(x.fem) + "):(-100*" +
                  comparison_ref("fem_" + stem + "_error" + u) + "/" + comparison_ref(x.fem) +
                  ") with filledcurves ls 6 title 'FEM discretisation error'";
