@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "fem/lagrange_triangle.hpp"
+#include "fem/parallel.hpp"
 #include "fem/quadrature.hpp"
 
 namespace slosh::fem {
@@ -33,18 +33,26 @@ const TabulatedRule& cached_rule(int n, int apex) {
             for (int a = 0; a < 3; ++a) {
                 TabulatedRule t{collapsed_gauss(k, a), {}};
                 for (int p = 1; p <= max_order; ++p)
-                    for (const auto& b : t.rule.bary) t.shape[p].push_back(lagrange(p).shape(b));
+                    for (const auto& b : t.rule.bary)
+                        t.shape[p].push_back(lagrange(p).shape(b));
                 c.push_back(std::move(t));
             }
         return c;
     }();
-    if (n < 1 || n > max_points) throw std::invalid_argument("quadrature: unsupported number of points");
+    if (n < 1 || n > max_points)
+        throw std::invalid_argument("quadrature: unsupported number of points");
     return cache[static_cast<std::size_t>((n - 1) * 3 + apex)];
 }
 
 } // namespace
 
 std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m) {
+    std::vector<ElementPoint> out;
+    element_points(V, e, m, out);
+    return out;
+}
+
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out) {
     const auto en = V.element(e);
     const auto& X = V.nodes();
     const int p = V.order();
@@ -52,17 +60,19 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
     int apex = 0;
     double rmin = X[en[0]][0];
     for (int k = 1; k < 3; ++k)
-        if (X[en[k]][0] < rmin) rmin = X[en[k]][0], apex = k;
+        if (X[en[k]][0] < rmin)
+            rmin = X[en[k]][0], apex = k;
     double diam = 0;
     for (int k = 0; k < 3; ++k)
         diam = std::max(diam, std::hypot(X[en[k]][0] - X[en[(k + 1) % 3]][0],
                                          X[en[k]][1] - X[en[(k + 1) % 3]][1]));
     int n = p + 2 + (curved ? 2 : 0);
-    if (m != 0) n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
+    if (m != 0)
+        n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
     const TabulatedRule& tab = cached_rule(n, apex);
     const TriangleRule& rule = tab.rule;
     const int nn = node_count(p);
-    std::vector<ElementPoint> out(rule.w.size());
+    out.resize(rule.w.size());
     for (std::size_t q = 0; q < rule.w.size(); ++q) {
         const ShapeValues& s = tab.shape[p][q];
         const ShapeValues& g = tab.shape[curved ? p : 1][q];
@@ -77,7 +87,8 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
             j22 += g.deta[a] * x[1];
         }
         const double det = j11 * j22 - j12 * j21;
-        if (!(det > 0.0)) throw std::runtime_error("element " + std::to_string(e) + " is inverted");
+        if (!(det > 0.0))
+            throw std::runtime_error("element " + std::to_string(e) + " is inverted");
         ElementPoint& ep = out[q];
         ep.r = r;
         ep.z = z;
@@ -90,32 +101,89 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
             ep.dNz[a] = (-j12 * s.dxi[a] + j11 * s.deta[a]) / det;
         }
     }
-    return out;
 }
 
-SparseMatrix stiffness(const FunctionSpace& V, int m) {
-    if (m < 0) throw std::invalid_argument("azimuthal order m must be >= 0");
+namespace {
+
+// Upper triangle (a <= b, row by row) of the element stiffness of element e into Ke.
+void element_stiffness(const FunctionSpace& V, std::size_t e, int m,
+                       std::vector<ElementPoint>& points, double* Ke) {
     const double m2 = static_cast<double>(m) * m;
-    std::vector<Eigen::Triplet<double>> trip;
     const int nn = V.nodes_per_element();
-    trip.reserve(V.element_count() * nn * nn);
-    for (std::size_t e = 0; e < V.element_count(); ++e) {
-        double Ke[max_nodes][max_nodes] = {};
-        for (const auto& ep : element_points(V, e, m)) {
-            const double wr = ep.weight * ep.r;
-            const double wm = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
-            for (int a = 0; a < nn; ++a)
-                for (int b = a; b < nn; ++b)
-                    Ke[a][b] += wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) +
-                                wm * ep.N[a] * ep.N[b];
-        }
-        const auto en = V.element(e);
+    const int upper = nn * (nn + 1) / 2;
+    std::fill(Ke, Ke + upper, 0.0);
+    element_points(V, e, m, points);
+    for (const auto& ep : points) {
+        const double wr = ep.weight * ep.r;
+        const double wm = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
+        double* k = Ke;
         for (int a = 0; a < nn; ++a)
-            for (int b = 0; b < nn; ++b)
-                trip.emplace_back(en[a], en[b], a <= b ? Ke[a][b] : Ke[b][a]);
+            for (int b = a; b < nn; ++b)
+                *k++ +=
+                    wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) + wm * ep.N[a] * ep.N[b];
     }
+}
+
+// Adds element e's matrix (upper triangle Ke) into K, whose pattern is the space's coupling.
+void scatter(const FunctionSpace& V, std::size_t e, const double* Ke, SparseMatrix& K) {
+    const int nn = V.nodes_per_element();
+    const auto en = V.element(e);
+    const int* outer = K.outerIndexPtr();
+    const int* inner = K.innerIndexPtr();
+    double* values = K.valuePtr();
+    int upper_row[max_nodes]; // offset of row a of the upper triangle
+    for (int a = 0, o = 0; a < nn; o += nn - a, ++a)
+        upper_row[a] = o - a;
+    for (int b = 0; b < nn; ++b) {
+        const int* col = inner + outer[en[b]];
+        const int* end = inner + outer[en[b] + 1];
+        for (int a = 0; a < nn; ++a) {
+            const int* at = std::lower_bound(col, end, en[a]);
+            values[at - inner] += a <= b ? Ke[upper_row[a] + b] : Ke[upper_row[b] + a];
+        }
+    }
+}
+
+// Below this many elements a second thread costs more to start than it saves (measured with
+// `slosh bench`: about 0.1 ms to start and join against 10-20 us per P2-P4 element).
+constexpr std::size_t min_elements_per_thread = 200;
+
+} // namespace
+
+SparseMatrix stiffness(const FunctionSpace& V, int m, int threads) {
+    if (m < 0)
+        throw std::invalid_argument("azimuthal order m must be >= 0");
+    const DofCoupling& c = V.coupling();
     SparseMatrix K(V.size(), V.size());
-    K.setFromTriplets(trip.begin(), trip.end());
+    K.resizeNonZeros(static_cast<Eigen::Index>(c.rows.size()));
+    std::copy(c.start.begin(), c.start.end(), K.outerIndexPtr());
+    std::copy(c.rows.begin(), c.rows.end(), K.innerIndexPtr());
+    std::fill(K.valuePtr(), K.valuePtr() + c.rows.size(), 0.0);
+
+    const int nn = V.nodes_per_element();
+    const std::size_t upper = static_cast<std::size_t>(nn * (nn + 1) / 2),
+                      count = V.element_count();
+    const std::size_t parts = std::clamp<std::size_t>(
+        count / min_elements_per_thread, 1, static_cast<std::size_t>(std::max(threads, 1)));
+    if (parts == 1) {
+        std::vector<ElementPoint> points;
+        double Ke[max_nodes * (max_nodes + 1) / 2];
+        for (std::size_t e = 0; e < count; ++e) {
+            element_stiffness(V, e, m, points, Ke);
+            scatter(V, e, Ke, K);
+        }
+        return K;
+    }
+    // Element matrices in parallel over contiguous ranges, then summed in element order: the
+    // same additions in the same order as the one-thread loop.
+    std::vector<double> local(count * upper);
+    parallel_for(parts, static_cast<int>(parts), [&](std::size_t part) {
+        std::vector<ElementPoint> points;
+        for (std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e)
+            element_stiffness(V, e, m, points, local.data() + e * upper);
+    });
+    for (std::size_t e = 0; e < count; ++e)
+        scatter(V, e, local.data() + e * upper, K);
     return K;
 }
 
@@ -127,16 +195,19 @@ SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {
     const int nn = p + 1;
     std::vector<Eigen::Triplet<double>> trip;
     for (const auto& edge : V.boundary()) {
-        if (edge.tag != tag) continue;
+        if (edge.tag != tag)
+            continue;
         double Me[max_order + 1][max_order + 1] = {};
         for (std::size_t q = 0; q < g.x.size(); ++q) {
             const EdgePoint pt = V.edge_point(edge, g.x[q]);
             const double w = g.w[q] * std::hypot(pt.dr, pt.dz) * pt.r;
             for (int a = 0; a < nn; ++a)
-                for (int b = 0; b < nn; ++b) Me[a][b] += w * pt.N[a] * pt.N[b];
+                for (int b = 0; b < nn; ++b)
+                    Me[a][b] += w * pt.N[a] * pt.N[b];
         }
         for (int a = 0; a < nn; ++a)
-            for (int b = 0; b < nn; ++b) trip.emplace_back(edge.dofs[a], edge.dofs[b], Me[a][b]);
+            for (int b = 0; b < nn; ++b)
+                trip.emplace_back(edge.dofs[a], edge.dofs[b], Me[a][b]);
     }
     SparseMatrix M(V.size(), V.size());
     M.setFromTriplets(trip.begin(), trip.end());
@@ -144,11 +215,41 @@ SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {
 }
 
 SparseMatrix restrict_to(const SparseMatrix& A, const std::vector<int>& index, int n) {
+    // Kept indices in their old order map columns to columns and keep each column's rows sorted.
+    bool ordered = static_cast<Eigen::Index>(index.size()) == A.rows() && A.rows() == A.cols();
+    int last = -1;
+    for (std::size_t i = 0; i < index.size() && ordered; ++i)
+        if (index[i] >= 0)
+            ordered = index[i] == last + 1, last = index[i];
+    if (ordered && last + 1 == n && A.isCompressed()) {
+        SparseMatrix R(n, n);
+        Eigen::Index kept = 0;
+        for (int k = 0; k < A.outerSize(); ++k)
+            if (index[k] >= 0)
+                for (SparseMatrix::InnerIterator it(A, k); it; ++it)
+                    kept += index[it.row()] >= 0;
+        R.resizeNonZeros(kept);
+        int* outer = R.outerIndexPtr();
+        int* inner = R.innerIndexPtr();
+        double* values = R.valuePtr();
+        int nz = 0;
+        outer[0] = 0;
+        for (int k = 0; k < A.outerSize(); ++k) {
+            if (index[k] < 0)
+                continue;
+            for (SparseMatrix::InnerIterator it(A, k); it; ++it)
+                if (index[it.row()] >= 0)
+                    inner[nz] = index[it.row()], values[nz++] = it.value();
+            outer[index[k] + 1] = nz;
+        }
+        return R;
+    }
     std::vector<Eigen::Triplet<double>> t;
     for (int k = 0; k < A.outerSize(); ++k)
         for (SparseMatrix::InnerIterator it(A, k); it; ++it) {
             const int i = index[it.row()], j = index[it.col()];
-            if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
+            if (i >= 0 && j >= 0)
+                t.emplace_back(i, j, it.value());
         }
     SparseMatrix R(n, n);
     R.setFromTriplets(t.begin(), t.end());

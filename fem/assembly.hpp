@@ -12,7 +12,9 @@ namespace slosh::fem {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 /// Stiffness of azimuthal order m over all dofs (axis conditions are applied by the solver).
-SparseMatrix stiffness(const FunctionSpace& V, int m);
+/// With threads > 1 the element matrices are computed over element ranges in parallel and summed
+/// in element order, so the result is bit-identical to the one-thread assembly.
+SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
 
 /// Free-surface mass over all dofs (non-zero only on F).
 SparseMatrix surface_mass(const FunctionSpace& V);
@@ -20,17 +22,20 @@ SparseMatrix surface_mass(const FunctionSpace& V);
 /// Boundary mass of a tag, int_tag Psi v r ds (used by patch tests and post-processing).
 SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag);
 
-/// The rows and columns of A kept by `index` (new index, or -1 to drop), as an n x n matrix.
+/// The rows and columns of A kept by `index` (new index, or -1 to drop), as an n x n matrix
+/// (copied column by column without sorting where `index` keeps the order, the usual case).
 SparseMatrix restrict_to(const SparseMatrix& A, const std::vector<int>& index, int n);
 
 /// Geometry of one element at a quadrature point.
 struct ElementPoint {
-    double r, z, weight;          // weight includes |J| (not r)
+    double r, z, weight; // weight includes |J| (not r)
     std::array<double, max_nodes> N, dNr, dNz;
     int n;
 };
 
 /// Evaluates element e at the points of the rule chosen for order m (shared by post-processing).
 std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m);
+/// The same into `out`, a workspace reused from element to element (no allocation per element).
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out);
 
 } // namespace slosh::fem

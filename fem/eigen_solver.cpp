@@ -12,15 +12,56 @@ namespace slosh::fem {
 
 std::string to_string(EigenStatus s) {
     switch (s) {
-    case EigenStatus::converged: return "converged";
-    case EigenStatus::not_converged: return "not converged";
-    case EigenStatus::factorization_failed: return "factorization failed";
-    case EigenStatus::too_few_dofs: return "too few free-surface unknowns";
+    case EigenStatus::converged:
+        return "converged";
+    case EigenStatus::not_converged:
+        return "not converged";
+    case EigenStatus::factorization_failed:
+        return "factorization failed";
+    case EigenStatus::too_few_dofs:
+        return "too few free-surface unknowns";
     }
     return "?";
 }
 
+std::string to_string(Ordering o) {
+    switch (o) {
+    case Ordering::amd:
+        return "amd";
+    case Ordering::metis:
+        return "metis";
+    case Ordering::nested_dissection:
+        return "nesdis";
+    case Ordering::automatic:
+        return "auto";
+    }
+    return "?";
+}
+
+std::string to_string(Factorization f) {
+    return f == Factorization::simplicial ? "simplicial" : "supernodal";
+}
+
 namespace {
+
+using Cholesky = Eigen::CholmodDecomposition<SparseMatrix>;
+
+// One ordering only (nmethods = 1): CHOLMOD's default (nmethods = 0) tries AMD and, when the fill
+// is high, METIS too, paying for both orderings.
+void configure(Cholesky& chol, const EigenOptions& o) {
+    chol.setMode(o.factorization == Factorization::simplicial ? Eigen::CholmodSimplicialLLt
+                                                              : Eigen::CholmodSupernodalLLt);
+    cholmod_common& c = chol.cholmod();
+    if (o.ordering == Ordering::automatic) {
+        c.nmethods = 0;
+        return;
+    }
+    c.nmethods = 1;
+    c.method[0].ordering = o.ordering == Ordering::amd     ? CHOLMOD_AMD
+                           : o.ordering == Ordering::metis ? CHOLMOD_METIS
+                                                           : CHOLMOD_NESDIS;
+    c.postorder = 1;
+}
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -29,12 +70,11 @@ double seconds_since(Clock::time_point t0) {
 
 // y = B^T [A^-1]_FF B x on the free-surface unknowns, optionally with the constant projected out.
 class SurfaceOperator {
-public:
+  public:
     using Scalar = double;
 
-    SurfaceOperator(const Eigen::CholmodSimplicialLLT<SparseMatrix>& A,
-                    const Eigen::SimplicialLLT<SparseMatrix>& Sff, const std::vector<int>& surf,
-                    int n_free, const Eigen::VectorXd* deflate)
+    SurfaceOperator(const Cholesky& A, const Eigen::SimplicialLLT<SparseMatrix>& Sff,
+                    const std::vector<int>& surf, int n_free, const Eigen::VectorXd* deflate)
         : m_A(A), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
 
     Eigen::Index rows() const { return static_cast<Eigen::Index>(m_surf.size()); }
@@ -53,22 +93,26 @@ public:
     Eigen::VectorXd lift(const Eigen::VectorXd& y) const {
         const Eigen::VectorXd by = apply_B(y);
         Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m_n);
-        for (std::size_t i = 0; i < m_surf.size(); ++i) rhs[m_surf[i]] = by[i];
+        for (std::size_t i = 0; i < m_surf.size(); ++i)
+            rhs[m_surf[i]] = by[i];
         return m_A.solve(rhs);
     }
     void perform_op(const double* x_in, double* y_out) const {
         Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
-        if (m_deflate) y -= m_deflate->dot(y) * (*m_deflate);
+        if (m_deflate)
+            y -= m_deflate->dot(y) * (*m_deflate);
         const Eigen::VectorXd z = lift(y);
         Eigen::VectorXd zf(rows());
-        for (std::size_t i = 0; i < m_surf.size(); ++i) zf[i] = z[m_surf[i]];
+        for (std::size_t i = 0; i < m_surf.size(); ++i)
+            zf[i] = z[m_surf[i]];
         Eigen::VectorXd out = apply_Bt(zf);
-        if (m_deflate) out -= m_deflate->dot(out) * (*m_deflate);
+        if (m_deflate)
+            out -= m_deflate->dot(out) * (*m_deflate);
         Eigen::Map<Eigen::VectorXd>(y_out, rows()) = out;
     }
 
-private:
-    const Eigen::CholmodSimplicialLLT<SparseMatrix>& m_A;
+  private:
+    const Cholesky& m_A;
     const Eigen::SimplicialLLT<SparseMatrix>& m_S;
     const std::vector<int>& m_surf;
     int m_n;
@@ -77,23 +121,29 @@ private:
 
 } // namespace
 
-EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std::vector<int>& fixed,
-                         const std::vector<int>& surface, double length_scale, const EigenOptions& o) {
+EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
+                         const std::vector<int>& fixed, const std::vector<int>& surface,
+                         double length_scale, const EigenOptions& o) {
     EigenResult res;
     const int n = static_cast<int>(K.rows());
     // Free dof numbering.
     std::vector<int> free_of(n, 0);
-    for (int f : fixed) free_of[f] = -1;
+    for (int f : fixed)
+        free_of[f] = -1;
     int n_free = 0;
     for (int i = 0; i < n; ++i)
-        if (free_of[i] == 0) free_of[i] = n_free++;
-        else free_of[i] = -1;
+        if (free_of[i] == 0)
+            free_of[i] = n_free++;
+        else
+            free_of[i] = -1;
     std::vector<int> full_of(n_free);
     for (int i = 0; i < n; ++i)
-        if (free_of[i] >= 0) full_of[free_of[i]] = i;
+        if (free_of[i] >= 0)
+            full_of[free_of[i]] = i;
     std::vector<int> surf; // free-dof indices of surface dofs
     for (int s : surface)
-        if (free_of[s] >= 0) surf.push_back(free_of[s]);
+        if (free_of[s] >= 0)
+            surf.push_back(free_of[s]);
     const int nf = static_cast<int>(surf.size());
     const int nev = o.modes;
     if (nev < 1 || nf < nev + 2 + (o.deflate_constant ? 1 : 0)) {
@@ -108,19 +158,22 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
 
     const auto t0 = Clock::now();
     SparseMatrix A = Kf - sigma * Sf;
-    Eigen::CholmodSimplicialLLT<SparseMatrix> chol;
+    Cholesky chol;
+    configure(chol, o);
     chol.compute(A);
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
     std::vector<int> surface_of(n_free, -1);
-    for (int i = 0; i < nf; ++i) surface_of[surf[i]] = i;
+    for (int i = 0; i < nf; ++i)
+        surface_of[surf[i]] = i;
     const SparseMatrix Sff = restrict_to(Sf, surface_of, nf);
     Eigen::SimplicialLLT<SparseMatrix> sllt(Sff);
     res.factor_seconds = seconds_since(t0);
     if (chol.info() != Eigen::Success || sllt.info() != Eigen::Success) {
         res.status = EigenStatus::factorization_failed;
-        res.message = chol.info() != Eigen::Success
-                          ? "Cholesky factorization of K - sigma S failed (matrix not positive definite)"
-                          : "Cholesky factorization of the free-surface mass failed";
+        res.message =
+            chol.info() != Eigen::Success
+                ? "Cholesky factorization of K - sigma S failed (matrix not positive definite)"
+                : "Cholesky factorization of the free-surface mass failed";
         return res;
     }
 
@@ -142,8 +195,9 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     res.operations = static_cast<int>(eigs.num_operations());
     if (eigs.info() != Spectra::CompInfo::Successful) {
         res.status = EigenStatus::not_converged;
-        res.message = "Lanczos iteration did not converge: " + std::to_string(eigs.num_iterations()) +
-                      " restarts, tolerance " + std::to_string(o.tolerance);
+        res.message =
+            "Lanczos iteration did not converge: " + std::to_string(eigs.num_iterations()) +
+            " restarts, tolerance " + std::to_string(o.tolerance);
         res.solve_seconds = seconds_since(t1);
         return res;
     }
@@ -157,14 +211,18 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
         xf /= std::sqrt(xf.dot(Sf * xf));
         int peak = surf[0];
         for (int s : surf)
-            if (std::abs(xf[s]) > std::abs(xf[peak])) peak = s;
-        if (xf[peak] < 0) xf = -xf;
+            if (std::abs(xf[s]) > std::abs(xf[peak]))
+                peak = s;
+        if (xf[peak] < 0)
+            xf = -xf;
         Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-        for (int i = 0; i < n_free; ++i) x[full_of[i]] = xf[i];
+        for (int i = 0; i < n_free; ++i)
+            x[full_of[i]] = xf[i];
         res.kappa.push_back(kappa);
         res.vectors.col(k) = x;
         const Eigen::VectorXd kx = Kf * xf, sx = Sf * xf;
-        res.residuals.push_back((kx - kappa * sx).norm() / (kx.norm() + std::abs(kappa) * sx.norm()));
+        res.residuals.push_back((kx - kappa * sx).norm() /
+                                (kx.norm() + std::abs(kappa) * sx.norm()));
     }
     res.solve_seconds = seconds_since(t1);
     // Guard rails: every value finite, ascending, residuals and S-orthogonality at the level the
@@ -183,12 +241,14 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
         }
         if (!(res.kappa[k] > 0)) {
             res.status = EigenStatus::not_converged;
-            res.message = "non-positive eigenvalue " + std::to_string(res.kappa[k]) + " at mode " + std::to_string(k + 1);
+            res.message = "non-positive eigenvalue " + std::to_string(res.kappa[k]) + " at mode " +
+                          std::to_string(k + 1);
             return res;
         }
         if (res.residuals[k] > residual_limit) {
             res.status = EigenStatus::not_converged;
-            res.message = "mode " + std::to_string(k + 1) + " has relative residual " + std::to_string(res.residuals[k]);
+            res.message = "mode " + std::to_string(k + 1) + " has relative residual " +
+                          std::to_string(res.residuals[k]);
             return res;
         }
     }

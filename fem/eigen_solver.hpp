@@ -20,6 +20,13 @@
 
 namespace slosh::fem {
 
+/// Fill-reducing ordering of the CHOLMOD factorization (cholmod_common.method[0].ordering).
+enum class Ordering { amd, metis, nested_dissection, automatic };
+/// CHOLMOD's factor kind: simplicial (column by column) or supernodal (dense blocks, BLAS).
+enum class Factorization { simplicial, supernodal };
+std::string to_string(Ordering o);
+std::string to_string(Factorization f);
+
 struct EigenOptions {
     int modes = 5;
     /// Shift relative to the scale 1/L of the problem (negative).
@@ -28,6 +35,9 @@ struct EigenOptions {
     int max_iterations = 1000;
     /// Remove the constant (m = 0).
     bool deflate_constant = false;
+    /// Chosen by `slosh bench --orderings`, see docs/verification.md section 3.
+    Ordering ordering = Ordering::amd;
+    Factorization factorization = Factorization::simplicial;
 };
 
 enum class EigenStatus { converged, not_converged, factorization_failed, too_few_dofs };
@@ -36,16 +46,17 @@ std::string to_string(EigenStatus s);
 struct EigenResult {
     EigenStatus status = EigenStatus::not_converged;
     std::string message;
-    std::vector<double> kappa;          // ascending
-    Eigen::MatrixXd vectors;            // full-size columns, s(x, x) = 1
-    std::vector<double> residuals;      // |K x - kappa S x| / (|K x| + kappa |S x|)
-    double orthogonality = 0;           // max |x_i^T S x_j - delta_ij|
+    std::vector<double> kappa;     // ascending
+    Eigen::MatrixXd vectors;       // full-size columns, s(x, x) = 1
+    std::vector<double> residuals; // |K x - kappa S x| / (|K x| + kappa |S x|)
+    double orthogonality = 0;      // max |x_i^T S x_j - delta_ij|
     int iterations = 0, operations = 0;
     double factor_seconds = 0, solve_seconds = 0;
 };
 
 /// Solves on the dofs not in `fixed` (Dirichlet zero). `length_scale` sets the shift.
-EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std::vector<int>& fixed,
-                         const std::vector<int>& surface, double length_scale, const EigenOptions& o);
+EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
+                         const std::vector<int>& fixed, const std::vector<int>& surface,
+                         double length_scale, const EigenOptions& o);
 
 } // namespace slosh::fem

@@ -26,13 +26,21 @@ struct EdgePoint {
     /// sum_k N_k u[dofs_k] for a nodal vector u.
     template <class Vector> double value(const SurfaceEdge& e, const Vector& u, int order) const {
         double v = 0;
-        for (int k = 0; k <= order; ++k) v += N[k] * u[e.dofs[k]];
+        for (int k = 0; k <= order; ++k)
+            v += N[k] * u[e.dofs[k]];
         return v;
     }
 };
 
+/// The dof pairs that share an element, i.e. the non-zeros of every matrix assembled over the
+/// elements, column by column: column j has the rows rows[start[j]] .. rows[start[j + 1] - 1],
+/// ascending (compressed sparse column).
+struct DofCoupling {
+    std::vector<int> start, rows;
+};
+
 class FunctionSpace {
-public:
+  public:
     FunctionSpace(const mesh::TriMesh& mesh, int order);
 
     int order() const { return m_order; }
@@ -58,8 +66,10 @@ public:
     EdgePoint edge_point(const SurfaceEdge& e, double t) const;
     /// Curved elements given straight edges because their curved map would fold over.
     int straightened() const { return m_straightened; }
+    /// Sparsity of the element matrices, built once with the space and shared by every order m.
+    const DofCoupling& coupling() const { return m_coupling; }
 
-private:
+  private:
     int m_order, m_nloc, m_vertices;
     std::vector<std::array<double, 2>> m_nodes;
     std::vector<int> m_elements;
@@ -68,6 +78,7 @@ private:
     std::vector<int> m_axis, m_surface;
     double m_length = 1;
     int m_straightened = 0;
+    DofCoupling m_coupling;
 };
 
 } // namespace slosh::fem

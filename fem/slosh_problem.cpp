@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "fem/parallel.hpp"
 #include "mesh/mesher.hpp"
 
 namespace slosh::fem {
@@ -18,9 +19,11 @@ SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemS
     : m_tank(std::move(tank)), m_fill(fill_height), m_settings(std::move(settings)) {
     if (m_settings.element_order < 1 || m_settings.element_order > max_order)
         throw std::invalid_argument("element order must be 1.." + std::to_string(max_order));
-    if (m_settings.modes < 1) throw std::invalid_argument("number of modes must be at least 1");
+    if (m_settings.modes < 1)
+        throw std::invalid_argument("number of modes must be at least 1");
     for (int m : m_settings.orders)
-        if (m < 0) throw std::invalid_argument("azimuthal orders must be >= 0");
+        if (m < 0)
+            throw std::invalid_argument("azimuthal orders must be >= 0");
     m_settings.mesh.element_order = m_settings.element_order;
 }
 
@@ -37,9 +40,10 @@ void SloshProblem::setup() {
 
 const SparseMatrix& SloshProblem::stiffness_of(int m) {
     auto it = m_K.find(m);
-    if (it != m_K.end()) return it->second;
+    if (it != m_K.end())
+        return it->second;
     const auto t0 = Clock::now();
-    auto& K = m_K[m] = stiffness(*m_space, m);
+    auto& K = m_K[m] = stiffness(*m_space, m, m_settings.threads);
     m_timings.assembly += seconds_since(t0);
     return K;
 }
@@ -55,23 +59,36 @@ MechanicalAnalog SloshProblem::analog(double density, double axial_acceleration)
     std::vector<double> kappa;
     std::vector<const Eigen::VectorXd*> psi;
     for (const auto& m : m_modes)
-        if (m.m == 1) kappa.push_back(m.kappa), psi.push_back(&m.psi);
-    if (kappa.empty()) throw std::logic_error("SloshProblem::analog: no m = 1 modes were solved");
-    return mechanical_analog(*m_space, stiffness_of(1), kappa, psi,
-                             {density, axial_acceleration, m_fill, m_region.volume(), m_region.centroid_z()});
+        if (m.m == 1)
+            kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    if (kappa.empty())
+        throw std::logic_error("SloshProblem::analog: no m = 1 modes were solved");
+    return mechanical_analog(
+        *m_space, stiffness_of(1), kappa, psi,
+        {density, axial_acceleration, m_fill, m_region.volume(), m_region.centroid_z()});
 }
 
 void SloshProblem::solve() {
-    if (!m_space) setup();
+    if (!m_space)
+        setup();
     m_modes.clear();
-    for (int m : m_settings.orders) {
-        const SparseMatrix& K = stiffness_of(m);
+    const std::vector<int>& orders = m_settings.orders;
+    for (int m : orders)
+        stiffness_of(m); // assembled first (each in parallel itself): the map is not thread-safe
+    // The orders are independent eigenproblems: solved in parallel, gathered in their order.
+    std::vector<EigenResult> results(orders.size());
+    parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {
+        const int m = orders[i];
         EigenOptions eo = m_settings.eigen;
         eo.modes = m_settings.modes;
         eo.deflate_constant = m == 0;
         const std::vector<int> none;
-        const EigenResult r = lowest_modes(K, m_S, m == 0 ? none : m_space->axis_dofs(),
-                                           m_space->surface_dofs(), m_region.surface_radius(), eo);
+        results[i] = lowest_modes(m_K.at(m), m_S, m == 0 ? none : m_space->axis_dofs(),
+                                  m_space->surface_dofs(), m_region.surface_radius(), eo);
+    });
+    for (std::size_t i = 0; i < orders.size(); ++i) {
+        const int m = orders[i];
+        const EigenResult& r = results[i];
         m_timings.factorization += r.factor_seconds;
         m_timings.eigensolution += r.solve_seconds;
         if (r.status != EigenStatus::converged)

@@ -18,7 +18,7 @@ namespace slosh::fem {
 
 /// An eigen-solution that did not succeed (reported, never silent).
 class NumericalError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -28,6 +28,8 @@ struct ProblemSettings {
     std::vector<int> orders = {1};
     int modes = 5;
     EigenOptions eigen;
+    /// Threads inside one solve (stiffness assembly, the orders m); results do not depend on it.
+    int threads = 1;
 };
 
 struct Mode {
@@ -42,7 +44,7 @@ struct Timings {
 };
 
 class SloshProblem {
-public:
+  public:
     SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings);
 
     void setup();
@@ -60,7 +62,7 @@ public:
     /// The lateral mechanical analog from the m = 1 modes solved (m = 1 must be among the orders).
     MechanicalAnalog analog(double density, double axial_acceleration);
 
-private:
+  private:
     std::string fill_text() const;
     mesh::BoundaryLoop m_tank;
     double m_fill;

@@ -21,7 +21,8 @@ class AssemblyByOrder : public ::testing::TestWithParam<int> {};
 TEST_P(AssemblyByOrder, StiffnessIsSymmetricForEveryM) {
     const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
     const FunctionSpace V(mesh, GetParam());
-    for (int m = 0; m <= 3; ++m) EXPECT_LT(asymmetry(stiffness(V, m)), 1e-15) << m;
+    for (int m = 0; m <= 3; ++m)
+        EXPECT_LT(asymmetry(stiffness(V, m)), 1e-15) << m;
     EXPECT_LT(asymmetry(surface_mass(V)), 1e-15);
 }
 
@@ -59,8 +60,10 @@ TEST_P(AssemblyByOrder, MatricesScaleWithTheTank) {
     const FunctionSpace V(mesh, p);
     for (double s : {1e-3, 1e3}) {
         auto scaled = mesh;
-        for (auto& v : scaled.vertices) v = {v[0] * s, v[1] * s};
-        for (auto& e : scaled.boundary) e.mid = {e.mid[0] * s, e.mid[1] * s};
+        for (auto& v : scaled.vertices)
+            v = {v[0] * s, v[1] * s};
+        for (auto& e : scaled.boundary)
+            e.mid = {e.mid[0] * s, e.mid[1] * s};
         const FunctionSpace Vs(scaled, p);
         for (int m : {0, 1, 2}) {
             const SparseMatrix K = stiffness(V, m), Ks = stiffness(Vs, m);
@@ -83,16 +86,35 @@ struct Patch {
 // u(r, z) cos(m theta) harmonic in 3-D: k(u, v) = int_boundary r du/dn v ds for every v.
 TEST(PatchTest, HarmonicPolynomialsGiveTheirBoundaryFlux) {
     const std::vector<Patch> patches = {
-        {0, 1, [](double, double z) { return z; }, [](double, double) { return std::array<double, 2>{0, 1}; }, "z"},
+        {0, 1, [](double, double z) { return z; },
+         [](double, double) {
+             return std::array<double, 2>{0, 1};
+         },
+         "z"},
         {0, 2, [](double r, double z) { return z * z - r * r / 2; },
-         [](double r, double z) { return std::array<double, 2>{-r, 2 * z}; }, "z^2 - r^2/2"},
-        {1, 1, [](double r, double) { return r; }, [](double, double) { return std::array<double, 2>{1, 0}; }, "x"},
+         [](double r, double z) {
+             return std::array<double, 2>{-r, 2 * z};
+         },
+         "z^2 - r^2/2"},
+        {1, 1, [](double r, double) { return r; },
+         [](double, double) {
+             return std::array<double, 2>{1, 0};
+         },
+         "x"},
         {1, 2, [](double r, double z) { return r * z; },
-         [](double r, double z) { return std::array<double, 2>{z, r}; }, "x z"},
+         [](double r, double z) {
+             return std::array<double, 2>{z, r};
+         },
+         "x z"},
         {2, 2, [](double r, double) { return r * r; },
-         [](double r, double) { return std::array<double, 2>{2 * r, 0}; }, "x^2 - y^2"},
+         [](double r, double) {
+             return std::array<double, 2>{2 * r, 0};
+         },
+         "x^2 - y^2"},
         {1, 3, [](double r, double z) { return r * (4 * z * z - r * r); },
-         [](double r, double z) { return std::array<double, 2>{4 * z * z - 3 * r * r, 8 * r * z}; },
+         [](double r, double z) {
+             return std::array<double, 2>{4 * z * z - 3 * r * r, 8 * r * z};
+         },
          "x (4 z^2 - r^2)"},
     };
     const std::vector<std::pair<const char*, mesh::TriMesh>> meshes = {
@@ -102,15 +124,77 @@ TEST(PatchTest, HarmonicPolynomialsGiveTheirBoundaryFlux) {
         for (int p = 1; p <= max_order; ++p) {
             const FunctionSpace V(mesh, p);
             for (const auto& patch : patches) {
-                if (patch.degree > p) continue;
+                if (patch.degree > p)
+                    continue;
                 const SparseMatrix K = stiffness(V, patch.m);
                 const Eigen::VectorXd u = test::interpolate(V, patch.u);
                 Eigen::VectorXd d = K * u - test::boundary_flux(V, patch.grad);
                 // Axis dofs carry Psi = 0 for m >= 1: their equations are not part of the problem.
                 if (patch.m > 0)
-                    for (int i : V.axis_dofs()) d[i] = 0;
+                    for (int i : V.axis_dofs())
+                        d[i] = 0;
                 EXPECT_LT(d.lpNorm<Eigen::Infinity>(), 1e-12 * (K * u).lpNorm<Eigen::Infinity>())
                     << name << " P" << p << " u = " << patch.name;
             }
+        }
+}
+
+// The assembly into the space's coupling pattern, with and without threads, against the
+// straightforward one: element matrices from element_points into triplets, summed by Eigen.
+TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.08);
+    for (int p : {1, 3}) {
+        const FunctionSpace V(mesh, p);
+        ASSERT_GT(V.element_count(), 400u); // enough elements for two threads
+        for (int m : {0, 2}) {
+            std::vector<Eigen::Triplet<double>> t;
+            const int nn = V.nodes_per_element();
+            for (std::size_t e = 0; e < V.element_count(); ++e) {
+                const auto en = V.element(e);
+                Eigen::MatrixXd Ke = Eigen::MatrixXd::Zero(nn, nn);
+                for (const auto& ep : element_points(V, e, m))
+                    for (int a = 0; a < nn; ++a)
+                        for (int b = 0; b < nn; ++b)
+                            Ke(a, b) += ep.weight * ep.r * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) +
+                                        (m == 0 ? 0.0 : ep.weight * m * m / ep.r * ep.N[a] * ep.N[b]);
+                for (int a = 0; a < nn; ++a)
+                    for (int b = 0; b < nn; ++b) t.emplace_back(en[a], en[b], Ke(a, b));
+            }
+            SparseMatrix reference(V.size(), V.size());
+            reference.setFromTriplets(t.begin(), t.end());
+            const SparseMatrix one = stiffness(V, m, 1), two = stiffness(V, m, 2);
+            // Same sums in another association order: roundoff of the entries only.
+            EXPECT_LT((one - reference).norm(), 1e-12 * reference.norm()) << "P" << p << " m=" << m;
+            EXPECT_EQ(one.nonZeros(), reference.nonZeros());
+            // Threads change nothing, bit for bit.
+            ASSERT_EQ(one.nonZeros(), two.nonZeros());
+            for (Eigen::Index k = 0; k < one.nonZeros(); ++k) {
+                ASSERT_EQ(one.valuePtr()[k], two.valuePtr()[k]);
+                ASSERT_EQ(one.innerIndexPtr()[k], two.innerIndexPtr()[k]);
+            }
+        }
+    }
+}
+
+// The column-by-column copy (order kept) against the general path (a permutation).
+TEST(AssemblyPaths, RestrictionKeepingTheOrderMatchesTheGeneralOne) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
+    const FunctionSpace V(mesh, 2);
+    const SparseMatrix K = stiffness(V, 1);
+    const int n = V.size();
+    std::vector<int> kept(n, -1), reversed(n, -1);
+    int count = 0;
+    for (int i = 0; i < n; i += 3)
+        kept[i] = count++; // every third dof, in order
+    for (int i = 0; i < n; ++i)
+        if (kept[i] >= 0)
+            reversed[i] = count - 1 - kept[i];
+    const SparseMatrix A = restrict_to(K, kept, count), B = restrict_to(K, reversed, count);
+    ASSERT_EQ(A.nonZeros(), B.nonZeros());
+    for (int i = 0; i < n; i += 3)
+        for (int j = 0; j < n; j += 3) {
+            const double expected = K.coeff(i, j);
+            EXPECT_EQ(A.coeff(kept[i], kept[j]), expected);
+            EXPECT_EQ(B.coeff(reversed[i], reversed[j]), expected);
         }
 }

@@ -37,9 +37,11 @@ TEST(EigenSolver, ModesAreSOrthonormalAndAscending) {
     ASSERT_EQ(r.status, EigenStatus::converged);
     const Eigen::MatrixXd G = r.vectors.transpose() * S * r.vectors;
     EXPECT_LT((G - Eigen::MatrixXd::Identity(5, 5)).norm(), 1e-9);
-    for (int k = 1; k < 5; ++k) EXPECT_GT(r.kappa[k], r.kappa[k - 1] * (1 + 1e-6));
+    for (int k = 1; k < 5; ++k)
+        EXPECT_GT(r.kappa[k], r.kappa[k - 1] * (1 + 1e-6));
     // Psi = 0 on the axis.
-    for (int i : V.axis_dofs()) EXPECT_EQ(r.vectors(i, 0), 0.0);
+    for (int i : V.axis_dofs())
+        EXPECT_EQ(r.vectors(i, 0), 0.0);
 }
 
 TEST(EigenSolver, ReportsTooFewSurfaceUnknowns) {
@@ -47,7 +49,32 @@ TEST(EigenSolver, ReportsTooFewSurfaceUnknowns) {
     const FunctionSpace V(mesh, 1);
     EigenOptions o;
     o.modes = 50;
-    const auto r = lowest_modes(stiffness(V, 1), surface_mass(V), V.axis_dofs(), V.surface_dofs(), 1.0, o);
+    const auto r =
+        lowest_modes(stiffness(V, 1), surface_mass(V), V.axis_dofs(), V.surface_dofs(), 1.0, o);
     EXPECT_EQ(r.status, EigenStatus::too_few_dofs);
     EXPECT_FALSE(r.message.empty());
+}
+
+// Another ordering or factor kind changes only the rounding of the factor: the eigenvalues, whose
+// residuals are below 1e-12 (the Lanczos tolerance), agree to that level.
+TEST(EigenSolver, OrderingsAndFactorKindsAgree) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.2, 0.08);
+    const FunctionSpace V(mesh, 3);
+    const SparseMatrix K = stiffness(V, 1), S = surface_mass(V);
+    EigenOptions o;
+    o.modes = 5;
+    const auto base = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
+    ASSERT_EQ(base.status, EigenStatus::converged) << base.message;
+    for (Ordering ordering :
+         {Ordering::amd, Ordering::metis, Ordering::nested_dissection, Ordering::automatic})
+        for (Factorization f : {Factorization::simplicial, Factorization::supernodal}) {
+            o.ordering = ordering;
+            o.factorization = f;
+            const auto r = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
+            ASSERT_EQ(r.status, EigenStatus::converged)
+                << to_string(ordering) << " " << to_string(f);
+            for (int k = 0; k < o.modes; ++k)
+                EXPECT_NEAR(r.kappa[k] / base.kappa[k], 1.0, 1e-12)
+                    << to_string(ordering) << " " << to_string(f);
+        }
 }

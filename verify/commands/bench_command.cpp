@@ -7,11 +7,11 @@
 #include <ostream>
 
 #include "fem/slosh_problem.hpp"
-#include "verify/legacy/bessel.hpp"
-#include "verify/commands/commands.hpp"
-#include "verify/report/sweep.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/legacy/bessel.hpp"
+#include "verify/report/sweep.hpp"
 
 #include <chrono>
 #include <thread>
@@ -32,84 +32,135 @@ mesh::BoundaryLoop cylinder(double radius, double height) {
     c.add(std::make_shared<mesh::LineSegment>(mesh::Point{radius, height}, mesh::Point{0, height}));
     return c.close();
 }
+
+fem::Ordering ordering_of(const std::string& name) {
+    for (auto o : {fem::Ordering::amd, fem::Ordering::metis, fem::Ordering::nested_dissection,
+                   fem::Ordering::automatic})
+        if (name == fem::to_string(o))
+            return o;
+    throw InputError("--orderings: unknown ordering '" + name + "' (amd, metis, nesdis, auto)");
+}
+
+fem::Factorization factorization_of(const std::string& name) {
+    for (auto f : {fem::Factorization::simplicial, fem::Factorization::supernodal})
+        if (name == fem::to_string(f))
+            return f;
+    throw InputError("--factorizations: unknown factor kind '" + name +
+                     "' (simplicial, supernodal)");
+}
 } // namespace
 
 namespace {
 int bench_sweep(const BenchOptions& o, std::ostream& out) {
     const TankCase tank = load_case(o.sweep_case);
-    if (tank.table_walls.empty()) throw InputError(o.sweep_case + ": the sweep benchmark needs a table wall");
+    if (tank.table_walls.empty())
+        throw InputError(o.sweep_case + ": the sweep benchmark needs a table wall");
     const auto loop = tank.contour.close();
     std::vector<double> fills;
     for (double z : tank.table_walls[0].z)
-        if (z > loop.z_min + 1e-9 * loop.length_scale && z < loop.z_max - 1e-9 * loop.length_scale) fills.push_back(z);
+        if (z > loop.z_min + 1e-9 * loop.length_scale && z < loop.z_max - 1e-9 * loop.length_scale)
+            fills.push_back(z);
     SweepSettings s;
     s.problem = fem::preset("medium");
     s.problem.orders = {1};
     s.problem.modes = 5;
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs =
+        o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = run_sweep(tank, fills, s);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     long unknowns = 0;
-    for (const auto& f : r) unknowns += f.unknowns;
+    for (const auto& f : r)
+        unknowns += f.unknowns;
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate "
-                  "(two meshes per fill), P%d, %d threads\n"
-                  "wall time %.3f s, %.1f ms per fill, mean %ld unknowns per fine mesh, peak memory %.1f MiB\n",
-                  tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs, wall, 1e3 * wall / static_cast<double>(fills.size()),
-                  unknowns / static_cast<long>(fills.size()), peak_memory_mib());
+    std::snprintf(
+        line, sizeof line,
+        "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate "
+        "(two meshes per fill), P%d, %d threads\n"
+        "wall time %.3f s, %.1f ms per fill, mean %ld unknowns per fine mesh, peak memory %.1f "
+        "MiB\n",
+        tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs, wall,
+        1e3 * wall / static_cast<double>(fills.size()), unknowns / static_cast<long>(fills.size()),
+        peak_memory_mib());
     out << line;
     return 0;
 }
 } // namespace
 
 int run_bench(const BenchOptions& o, std::ostream& out) {
-    if (!o.sweep_case.empty()) return bench_sweep(o, out);
-    if (!(o.depth_ratio > 0.0)) throw InputError("--depth must be positive");
-    if (o.modes < 1 || o.m < 0 || o.repeats < 1) throw InputError("--modes, --m, --repeats out of range");
+    if (!o.sweep_case.empty())
+        return bench_sweep(o, out);
+    if (!(o.depth_ratio > 0.0))
+        throw InputError("--depth must be positive");
+    if (o.modes < 1 || o.m < 0 || o.repeats < 1)
+        throw InputError("--modes, --m, --repeats out of range");
+    if (o.threads < 1)
+        throw InputError("--threads must be at least 1");
+    std::vector<fem::Ordering> orderings;
+    std::vector<fem::Factorization> factorizations;
+    for (const auto& n : o.orderings)
+        orderings.push_back(ordering_of(n));
+    for (const auto& n : o.factorizations)
+        factorizations.push_back(factorization_of(n));
+    if (orderings.empty() || factorizations.empty())
+        throw InputError("--orderings, --factorizations: give at least one");
     constexpr double radius = 1.0;
     const double depth = o.depth_ratio * radius;
     const auto loop = cylinder(radius, 2.0 * depth);
     char line[512];
     std::snprintf(line, sizeof line,
                   "slosh bench: flat-bottom cylinder R = %g m, h/R = %g, m = %d, first %d modes, "
-                  "best of %d runs, one thread\n",
-                  radius, o.depth_ratio, o.m, o.modes, o.repeats);
+                  "best of %d runs, assembly on %d thread%s\n",
+                  radius, o.depth_ratio, o.m, o.modes, o.repeats, o.threads,
+                  o.threads == 1 ? "" : "s");
     out << line;
-    out << "   P  size [a]  triangles  unknowns  mesh [s]  assembly [s]  factor [s]  eigen [s]  total [s]"
-           "  peak mem [MiB]  max rel error [-]\n";
+    out << "   P  size [a]  triangles  unknowns  ordering      factor  mesh [s]  assembly [s]  "
+           "factor [s]  eigen [s]"
+           "  total [s]  peak mem [MiB]  max rel error [-]\n";
     for (int p : o.element_orders)
-        for (double hs : o.sizes) {
-            fem::ProblemSettings s;
-            s.element_order = p;
-            s.mesh.surface_size = hs;
-            s.mesh.global_size = 2.5 * hs;
-            s.orders = {o.m};
-            s.modes = o.modes;
-            fem::Timings best{1e300, 1e300, 1e300, 1e300};
-            double best_total = 1e300, err = 0;
-            std::size_t tris = 0;
-            int dofs = 0;
-            for (int k = 0; k < o.repeats; ++k) {
-                fem::SloshProblem problem(loop, depth, s);
-                problem.setup();
-                problem.solve();
-                const auto& t = problem.timings();
-                const double total = t.meshing + t.assembly + t.factorization + t.eigensolution;
-                if (total < best_total) best_total = total, best = t;
-                tris = problem.triangulation().triangles.size();
-                dofs = problem.space().size();
-                err = 0;
-                for (const auto& md : problem.modes())
-                    err = std::max(err, std::abs(md.kappa / cylinder_kappa(md.m, md.n, radius, depth) - 1.0));
-            }
-            std::snprintf(line, sizeof line,
-                          "%4d %9.4f %10zu %9d %9.4f %13.4f %11.4f %10.4f %10.4f %15.1f %18.3e\n", p, hs, tris,
-                          dofs, best.meshing, best.assembly, best.factorization, best.eigensolution, best_total,
-                          peak_memory_mib(), err);
-            out << line << std::flush;
-        }
+        for (double hs : o.sizes)
+            for (fem::Ordering ordering : orderings)
+                for (fem::Factorization factorization : factorizations) {
+                    fem::ProblemSettings s;
+                    s.element_order = p;
+                    s.mesh.surface_size = hs;
+                    s.mesh.global_size = 2.5 * hs;
+                    s.orders = {o.m};
+                    s.modes = o.modes;
+                    s.threads = o.threads;
+                    s.eigen.ordering = ordering;
+                    s.eigen.factorization = factorization;
+                    fem::Timings best{1e300, 1e300, 1e300, 1e300};
+                    double best_total = 1e300, err = 0;
+                    std::size_t tris = 0;
+                    int dofs = 0;
+                    for (int k = 0; k < o.repeats; ++k) {
+                        fem::SloshProblem problem(loop, depth, s);
+                        problem.setup();
+                        problem.solve();
+                        const auto& t = problem.timings();
+                        const double total =
+                            t.meshing + t.assembly + t.factorization + t.eigensolution;
+                        if (total < best_total)
+                            best_total = total, best = t;
+                        tris = problem.triangulation().triangles.size();
+                        dofs = problem.space().size();
+                        err = 0;
+                        for (const auto& md : problem.modes())
+                            err = std::max(
+                                err, std::abs(md.kappa / cylinder_kappa(md.m, md.n, radius, depth) -
+                                              1.0));
+                    }
+                    std::snprintf(line, sizeof line,
+                                  "%4d %9.4f %10zu %9d  %-8s %10s %9.4f %13.4f %11.4f %10.4f "
+                                  "%10.4f %15.1f %18.3e\n",
+                                  p, hs, tris, dofs, fem::to_string(ordering).c_str(),
+                                  fem::to_string(factorization).c_str(), best.meshing,
+                                  best.assembly, best.factorization, best.eigensolution, best_total,
+                                  peak_memory_mib(), err);
+                    out << line << std::flush;
+                }
     return 0;
 }
 

@@ -13,8 +13,8 @@ struct ModesOptions {
     std::vector<int> orders = {1};
     int modes = 5;
     std::string preset = "medium";
-    int element_order = 0;  // 0: from the preset
-    double mesh_size = 0;   // relative surface size; 0: from the preset
+    int element_order = 0;    // 0: from the preset
+    double mesh_size = 0;     // relative surface size; 0: from the preset
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
@@ -29,6 +29,11 @@ struct BenchOptions {
     std::vector<int> element_orders = {2, 3, 4};
     std::vector<double> sizes = {0.2, 0.1, 0.05};
     int repeats = 3;
+    /// CHOLMOD fill-reducing orderings and factor kinds to compare (amd, metis, nesdis, auto;
+    /// simplicial, supernodal), and threads of the stiffness assembly.
+    std::vector<std::string> orderings = {"amd"};
+    std::vector<std::string> factorizations = {"simplicial"};
+    int threads = 1;
     /// When set: time a full sweep over every kept row of this case's table instead.
     std::string sweep_case;
     int jobs = 0;
@@ -45,17 +50,17 @@ int run_cases(const CasesOptions& o, std::ostream& out);
 
 struct SweepOptions {
     std::string case_path;
-    std::string fills;      // "10 in,20 in"
-    std::string range;      // "10 in:500 in:10 in"
+    std::string fills; // "10 in,20 in"
+    std::string range; // "10 in:500 in:10 in"
     bool table_rows = false;
     std::vector<int> orders = {1};
     int modes = 5;
     std::string preset = "medium";
     int element_order = 0;
-    int jobs = 0;           // 0: every core
+    int jobs = 0; // 0: every core
     bool quiet = false;
     std::string format = "csv";
-    std::string columns;    // comma-separated subset, in order
+    std::string columns; // comma-separated subset, in order
     std::string output;
 };
 

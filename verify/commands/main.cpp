@@ -5,8 +5,8 @@
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
 
 int main(int argc, char** argv) {
     using namespace slosh;
@@ -17,13 +17,16 @@ int main(int argc, char** argv) {
     verify::ModesOptions mo;
     auto* modes = app.add_subcommand("modes", "slosh frequencies and mode shapes at fill levels");
     modes->add_option("--case", mo.case_path, "tank case file (TOML)");
-    modes->add_option("--contour", mo.contour_path, "plain contour file ('unit <u>' then 'r z' rows)");
+    modes->add_option("--contour", mo.contour_path,
+                      "plain contour file ('unit <u>' then 'r z' rows)");
     modes->add_option("--fill", mo.fills, "fill height with unit, e.g. \"1.2 m\" (repeatable)");
     modes->add_option("--orders", mo.orders, "azimuthal orders m, e.g. 0,1,2")->delimiter(',');
     modes->add_option("--modes", mo.modes, "modes per order");
     modes->add_option("--preset", mo.preset, "discretisation: coarse, medium, fine");
-    modes->add_option("--element-order", mo.element_order, "Lagrange element order 1..4 (overrides preset)");
-    modes->add_option("--mesh-size", mo.mesh_size, "element size at the free surface, relative to its radius");
+    modes->add_option("--element-order", mo.element_order,
+                      "Lagrange element order 1..4 (overrides preset)");
+    modes->add_option("--mesh-size", mo.mesh_size,
+                      "element size at the free surface, relative to its radius");
     modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
     modes->add_option("--format", mo.format, "table or json");
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
@@ -38,21 +41,34 @@ int main(int argc, char** argv) {
     bench->add_option("--element-orders", bo.element_orders, "element orders")->delimiter(',');
     bench->add_option("--sizes", bo.sizes, "relative surface element sizes")->delimiter(',');
     bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)");
-    bench->add_option("--sweep-case", bo.sweep_case, "time a full table sweep of this case instead");
+    bench
+        ->add_option("--orderings", bo.orderings,
+                     "CHOLMOD orderings to compare: amd, metis, nesdis, auto")
+        ->delimiter(',');
+    bench
+        ->add_option("--factorizations", bo.factorizations,
+                     "CHOLMOD factor kinds: simplicial, supernodal")
+        ->delimiter(',');
+    bench->add_option("--threads", bo.threads, "threads of the stiffness assembly");
+    bench->add_option("--sweep-case", bo.sweep_case,
+                      "time a full table sweep of this case instead");
     bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark");
 
     verify::CasesOptions co;
-    auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
+    auto* cases =
+        app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
     cases->add_option("--dir", co.dir, "folder of case files");
     cases->add_option("--show", co.show, "describe this case file");
 
     verify::SweepOptions so;
     auto* sweep = app.add_subcommand("sweep", "mechanical analog over fill levels (CSV or JSON)");
     sweep->add_option("--case", so.case_path, "tank case file")->required();
-    sweep->add_option("--fills", so.fills, "fill heights with unit, comma-separated: \"10 in,20 in\"");
+    sweep->add_option("--fills", so.fills,
+                      "fill heights with unit, comma-separated: \"10 in,20 in\"");
     sweep->add_option("--range", so.range, "\"<from>:<to>:<step>\" each with unit");
     sweep->add_flag("--table-rows", so.table_rows, "every kept row of the case's table");
-    sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")->delimiter(',');
+    sweep->add_option("--orders", so.orders, "azimuthal orders (m = 1 always solved)")
+        ->delimiter(',');
     sweep->add_option("--modes", so.modes, "modes per order");
     sweep->add_option("--preset", so.preset, "coarse, medium, fine");
     sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4");
@@ -63,15 +79,18 @@ int main(int argc, char** argv) {
     sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
 
     verify::CheckTableOptions cto;
-    auto* check = app.add_subcommand("check-table", "validate a slosh parameter table against its own columns");
+    auto* check = app.add_subcommand("check-table",
+                                     "validate a slosh parameter table against its own columns");
     check->add_option("--table", cto.table, "tables/<name>.csv")->required();
     check->add_option("--format", cto.format, "text, csv or json");
     check->add_option("-o,--output", cto.output, "write the findings to this file");
 
     verify::CompareOptions cmo;
-    auto* compare = app.add_subcommand("compare", "FEM against the equivalent cylinder, the table and the Bessel series");
+    auto* compare = app.add_subcommand(
+        "compare", "FEM against the equivalent cylinder, the table and the Bessel series");
     compare->add_option("--case", cmo.case_path, "tank case file")->required();
-    compare->add_option("--fills", cmo.fills, "fill heights with unit, comma-separated (default: the case's)");
+    compare->add_option("--fills", cmo.fills,
+                        "fill heights with unit, comma-separated (default: the case's)");
     compare->add_option("--range", cmo.range, "\"<from>:<to>:<step>\" each with unit");
     compare->add_flag("--table-rows", cmo.table_rows, "every kept row of the case's table");
     compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine");
@@ -81,7 +100,8 @@ int main(int argc, char** argv) {
     compare->add_option("-o,--output", cmo.output, "output file");
 
     verify::LayersOptions lo;
-    auto* layers = app.add_subcommand("layers", "lateral force distribution over propellant layers (FEM and Ritz)");
+    auto* layers = app.add_subcommand(
+        "layers", "lateral force distribution over propellant layers (FEM and Ritz)");
     layers->add_option("--case", lo.case_path, "tank case file")->required();
     layers->add_option("--fill", lo.fill, "fill height with unit")->required();
     layers->add_option("--layers", lo.layers, "number of equal-height layers");
@@ -91,7 +111,8 @@ int main(int argc, char** argv) {
     layers->add_option("-o,--output", lo.output, "output file");
 
     verify::ReportCommandOptions ro;
-    auto* report = app.add_subcommand("report", "verification report of a case (HTML, Markdown, figures, data)");
+    auto* report = app.add_subcommand(
+        "report", "verification report of a case (HTML, Markdown, figures, data)");
     report->add_option("--case", ro.case_path, "tank case file")->required();
     report->add_option("-o,--output", ro.output_dir, "output folder")->required();
     report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine");
@@ -100,7 +121,8 @@ int main(int argc, char** argv) {
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");
 
     verify::ExportVtkOptions eo;
-    auto* vtk = app.add_subcommand("export-vtk", "mode shapes revolved into 3-D (.vtu for ParaView)");
+    auto* vtk =
+        app.add_subcommand("export-vtk", "mode shapes revolved into 3-D (.vtu for ParaView)");
     vtk->add_option("--case", eo.case_path, "tank case file")->required();
     vtk->add_option("--fill", eo.fill, "fill height with unit")->required();
     vtk->add_option("-o,--output", eo.output, "output .vtu file")->required();
@@ -115,15 +137,24 @@ int main(int argc, char** argv) {
         return app.exit(e);
     }
     try {
-        if (*modes) return verify::run_modes(mo, std::cout);
-        if (*bench) return verify::run_bench(bo, std::cout);
-        if (*cases) return verify::run_cases(co, std::cout);
-        if (*sweep) return verify::run_sweep_command(so, std::cout);
-        if (*check) return verify::run_check_table(cto, std::cout);
-        if (*compare) return verify::run_compare(cmo, std::cout);
-        if (*layers) return verify::run_layers(lo, std::cout);
-        if (*report) return verify::run_report(ro, std::cout);
-        if (*vtk) return verify::run_export_vtk(eo, std::cout);
+        if (*modes)
+            return verify::run_modes(mo, std::cout);
+        if (*bench)
+            return verify::run_bench(bo, std::cout);
+        if (*cases)
+            return verify::run_cases(co, std::cout);
+        if (*sweep)
+            return verify::run_sweep_command(so, std::cout);
+        if (*check)
+            return verify::run_check_table(cto, std::cout);
+        if (*compare)
+            return verify::run_compare(cmo, std::cout);
+        if (*layers)
+            return verify::run_layers(lo, std::cout);
+        if (*report)
+            return verify::run_report(ro, std::cout);
+        if (*vtk)
+            return verify::run_export_vtk(eo, std::cout);
     } catch (const verify::InputError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return 2;

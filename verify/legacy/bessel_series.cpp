@@ -22,7 +22,8 @@ struct Basis {
     std::vector<double> e;
     int size() const { return shallow + deep; }
     // Values and (r, z) derivatives of every function at (r, z).
-    void eval(double r, double z, Eigen::VectorXd& f, Eigen::VectorXd& fr, Eigen::VectorXd& fz) const {
+    void eval(double r, double z, Eigen::VectorXd& f, Eigen::VectorXd& fr,
+              Eigen::VectorXd& fz) const {
         const double R = r / a, Z = (z - h) / a;
         for (int j = 1; j <= shallow; ++j) {
             const int k = 2 * j - 1;
@@ -31,43 +32,64 @@ struct Basis {
             fz[j - 1] = 0;
         }
         for (int j = 1; j <= deep; ++j) {
-            const double ej = e[j - 1], x = ej * R, ex = std::exp(ej * Z);
-            const double J1 = std::cyl_bessel_j(1.0, x);
-            const double dJ1 = 0.5 * (std::cyl_bessel_j(0.0, x) - std::cyl_bessel_j(2.0, x));
-            f[shallow + j - 1] = J1 * ex;
-            fr[shallow + j - 1] = ej / a * dJ1 * ex;
-            fz[shallow + j - 1] = ej / a * J1 * ex;
+            const double ej = e[j - 1], ex = std::exp(ej * Z);
+            const BesselJ1 J1 = bessel_j1_with_derivative(ej * R);
+            f[shallow + j - 1] = J1.value * ex;
+            fr[shallow + j - 1] = ej / a * J1.derivative * ex;
+            fz[shallow + j - 1] = ej / a * J1.value * ex;
         }
     }
 };
 
-// Integral over the boundary edges of `tag` of g(r, z, dr, dz) dt on the isoparametric edges.
-template <class G> void edges(const fem::FunctionSpace& V, mesh::BoundaryTag tag, G g) {
+// The basis at the quadrature points of the boundary edges of one tag, evaluated once and used
+// by the surface mass and by the analog integrals of every mode.
+struct EdgeValues {
+    std::vector<double> r, dr, w; // position, d r/dt, rule weight
+    Eigen::MatrixXd f;            // basis values, one row per point
+};
+
+EdgeValues edge_values(const fem::FunctionSpace& V, mesh::BoundaryTag tag, const Basis& b) {
     const fem::LineRule rule = fem::gauss_legendre(V.order() + 6);
+    EdgeValues v;
+    std::vector<std::pair<double, double>> at;
     for (const auto& e : V.boundary()) {
-        if (e.tag != tag) continue;
+        if (e.tag != tag)
+            continue;
         for (std::size_t q = 0; q < rule.x.size(); ++q) {
             const fem::EdgePoint p = V.edge_point(e, rule.x[q]);
-            g(p.r, p.z, p.dr, p.dz, rule.w[q]);
+            v.r.push_back(p.r), v.dr.push_back(p.dr), v.w.push_back(rule.w[q]);
+            at.emplace_back(p.r, p.z);
         }
     }
+    const int n = b.size();
+    v.f.resize(static_cast<Eigen::Index>(at.size()), n);
+    Eigen::VectorXd f(n), fr(n), fz(n);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+        b.eval(at[i].first, at[i].second, f, fr, fz);
+        v.f.row(static_cast<Eigen::Index>(i)) = f.transpose();
+    }
+    return v;
 }
 
 } // namespace
 
-double bessel_series_mode(const Eigen::VectorXd& c, const BesselSeriesOptions& o, double h, double a, double r,
-                          double z) {
+double bessel_series_mode(const Eigen::VectorXd& c, const BesselSeriesOptions& o, double h,
+                          double a, double r, double z) {
     Basis b{o.shallow, o.deep, a, h, {}};
-    for (int j = 1; j <= o.deep; ++j) b.e.push_back(bessel_derivative_root(1, j));
+    for (int j = 1; j <= o.deep; ++j)
+        b.e.push_back(bessel_derivative_root(1, j));
     Eigen::VectorXd f(b.size()), fr(b.size()), fz(b.size());
     b.eval(r, z, f, fr, fz);
     return f.dot(c);
 }
 
-BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a, double rho, const BesselSeriesOptions& o) {
-    if (o.shallow < 0 || o.deep < 0 || o.shallow + o.deep < 1) throw std::invalid_argument("bessel series: empty basis");
+BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a, double rho,
+                                 const BesselSeriesOptions& o) {
+    if (o.shallow < 0 || o.deep < 0 || o.shallow + o.deep < 1)
+        throw std::invalid_argument("bessel series: empty basis");
     Basis b{o.shallow, o.deep, a, h, {}};
-    for (int j = 1; j <= o.deep; ++j) b.e.push_back(bessel_derivative_root(1, j));
+    for (int j = 1; j <= o.deep; ++j)
+        b.e.push_back(bessel_derivative_root(1, j));
     const int n = b.size();
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), S = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd f(n), fr(n), fz(n);
@@ -76,22 +98,27 @@ BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a
         for (const auto& ep : fem::element_points(V, e, 1)) {
             b.eval(ep.r, ep.z, f, fr, fz);
             const double w = ep.weight * ep.r;
-            K.noalias() += w * (fr * fr.transpose() + fz * fz.transpose() + f * f.transpose() / (ep.r * ep.r));
+            K.noalias() +=
+                w * (fr * fr.transpose() + fz * fz.transpose() + f * f.transpose() / (ep.r * ep.r));
         }
-    edges(V, mesh::BoundaryTag::free_surface, [&](double r, double z, double dr, double, double w) {
-        b.eval(r, z, f, fr, fz);
-        S.noalias() += w * std::abs(dr) * r * f * f.transpose();
-    });
+    const EdgeValues surface = edge_values(V, mesh::BoundaryTag::free_surface, b);
+    const EdgeValues wall = edge_values(V, mesh::BoundaryTag::wall, b);
+    for (std::size_t i = 0; i < surface.r.size(); ++i) {
+        const auto fi = surface.f.row(static_cast<Eigen::Index>(i)).transpose();
+        S.noalias() += surface.w[i] * std::abs(surface.dr[i]) * surface.r[i] * fi * fi.transpose();
+    }
     // The basis is nearly dependent on F (odd powers approximate J_1), so S is nearly singular,
     // but K is positive definite (for m = 1 no function of the basis has zero energy): solve
     // S c = mu K c, mu = 1/kappa, whose largest mu are the lowest kappa. Near-null directions of
     // S only produce mu near 0 (kappa near infinity), never a spurious low mode.
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ge(S, K);
-    if (ge.info() != Eigen::Success) throw std::runtime_error("bessel series: the Ritz stiffness is not positive definite");
+    if (ge.info() != Eigen::Success)
+        throw std::runtime_error("bessel series: the Ritz stiffness is not positive definite");
     BesselSeriesResult res;
     const Eigen::VectorXd mu = ge.eigenvalues();
     constexpr double rank_tolerance = 1e-13;
-    for (int i = 0; i < n; ++i) res.rank += mu[i] > rank_tolerance * mu[n - 1];
+    for (int i = 0; i < n; ++i)
+        res.rank += mu[i] > rank_tolerance * mu[n - 1];
     const int modes = std::min(o.modes, res.rank);
     for (int k = 0; k < modes; ++k) {
         BesselSeriesMode m;
@@ -99,16 +126,17 @@ BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a
         m.coefficients = ge.eigenvectors().col(n - 1 - k);
         // The analog integrals of physics.md section 3 for Psi = sum c_j f_j.
         double X = 0, N = 0, Bw = 0;
-        edges(V, mesh::BoundaryTag::free_surface, [&](double r, double z, double dr, double, double w) {
-            b.eval(r, z, f, fr, fz);
-            const double psi = f.dot(m.coefficients);
+        const Eigen::VectorXd psi_surface = surface.f * m.coefficients,
+                              psi_wall = wall.f * m.coefficients;
+        for (std::size_t i = 0; i < surface.r.size(); ++i) {
+            const double w = surface.w[i], r = surface.r[i], dr = surface.dr[i];
+            const double psi = psi_surface[static_cast<Eigen::Index>(i)];
             X += w * std::abs(dr) * r * r * psi;
             N += w * std::abs(dr) * r * psi * psi;
-        });
-        edges(V, mesh::BoundaryTag::wall, [&](double r, double z, double dr, double, double w) {
-            b.eval(r, z, f, fr, fz);
-            Bw += -w * r * r * dr * f.dot(m.coefficients);
-        });
+        }
+        for (std::size_t i = 0; i < wall.r.size(); ++i)
+            Bw += -wall.w[i] * wall.r[i] * wall.r[i] * wall.dr[i] *
+                  psi_wall[static_cast<Eigen::Index>(i)];
         X *= pi, N *= pi, Bw *= pi;
         m.mass = rho * m.kappa * X * X / N;
         m.depth = 2.0 / m.kappa * (1.0 + Bw / X);

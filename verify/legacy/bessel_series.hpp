@@ -20,23 +20,24 @@ struct BesselSeriesOptions {
 };
 
 struct BesselSeriesMode {
-    double kappa;             // 1/m, an upper bound of the exact value
+    double kappa; // 1/m, an upper bound of the exact value
     Eigen::VectorXd coefficients;
-    double mass;              // kg
-    double depth;             // m below the surface
+    double mass;  // kg
+    double depth; // m below the surface
 };
 
 struct BesselSeriesResult {
     std::vector<BesselSeriesMode> modes;
-    int rank = 0;             // basis functions independent on the free surface
+    int rank = 0; // basis functions independent on the free surface
 };
 
 /// Evaluates a Ritz mode at (r, z).
-double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o, double fill_height,
-                          double surface_radius, double r, double z);
+double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o,
+                          double fill_height, double surface_radius, double r, double z);
 
 /// Solves on the liquid section meshed by V (its quadrature and boundary only).
-BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height, double surface_radius,
-                                 double density, const BesselSeriesOptions& o = {});
+BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height,
+                                 double surface_radius, double density,
+                                 const BesselSeriesOptions& o = {});
 
 } // namespace slosh::verify

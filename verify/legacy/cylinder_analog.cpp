@@ -14,11 +14,8 @@ constexpr double pi = std::numbers::pi;
 // error below 1e-12 there).
 double root(int n) {
     constexpr int exact_roots = 100;
-    static double cache[exact_roots + 1] = {};
-    if (n <= exact_roots) {
-        if (cache[n] == 0) cache[n] = bessel_derivative_root(1, n);
-        return cache[n];
-    }
+    if (n <= exact_roots)
+        return bessel_derivative_root(1, n); // kept by bessel_derivative_root
     const double b = (n - 0.25) * pi, mu = 4.0, b8 = 8 * b;
     return b - (mu + 3) / b8 - 4 * (7 * mu * mu + 82 * mu - 9) / (3 * b8 * b8 * b8);
 }
@@ -49,24 +46,27 @@ CylinderImpulsive cylinder_impulsive(double R, double h) {
     const double zg = h / 2;
     c.height = (zg - sum_mz) / c.mass_fraction;
 
-    // Pitch about z_r = z_G: Omega = r (z - z_r) + sum_n J1(k_n r) F_n(z), where r = sum c_n J1(k_n r)
-    // (Dini series, J1'(k_n R) = 0), F_n'' = k_n^2 F_n, F_n'(0) = -2 c_n (bottom: dOmega/dn = r),
-    // F_n(h) = -(h - z_r) c_n (Omega = 0 on F). F_n = A e^{-kz} + C e^{-k(h-z)} keeps it finite.
-    // I_imp = rho pi [ int_wall Omega (z - z_r) R dz + int_bottom Omega r^2 dr ].
+    // Pitch about z_r = z_G: Omega = r (z - z_r) + sum_n J1(k_n r) F_n(z), where r = sum c_n J1(k_n
+    // r) (Dini series, J1'(k_n R) = 0), F_n'' = k_n^2 F_n, F_n'(0) = -2 c_n (bottom: dOmega/dn =
+    // r), F_n(h) = -(h - z_r) c_n (Omega = 0 on F). F_n = A e^{-kz} + C e^{-k(h-z)} keeps it
+    // finite. I_imp = rho pi [ int_wall Omega (z - z_r) R dz + int_bottom Omega r^2 dr ].
     const double zr = zg;
     double wall = R * R * (std::pow(h - zr, 3) + std::pow(zr, 3)) / 3; // R^2 int (z - z_r)^2 dz
     double bottom = -zr * std::pow(R, 4) / 4;                          // int (-r z_r) r^2 dr
     for (int n = 1; n <= series_terms; ++n) {
         const double k = root(n) / R, kR = root(n);
-        const double J1 = std::cyl_bessel_j(1.0, kR), J2 = std::cyl_bessel_j(2.0, kR);
+        // J_2 by the recurrence J_2 = 2 J_1 / x - J_0 (Abramowitz and Stegun 9.1.27), stable
+        // upwards for x above the order (kR > 1.8 here).
+        const double J0 = bessel_j0(kR), J1 = bessel_j1(kR), J2 = 2 * J1 / kR - J0;
         const double norm = 0.5 * R * R * (1 - 1 / (kR * kR)) * J1 * J1; // int r J1^2 dr
-        const double r2J1 = R * R * J2 / k;                               // int r^2 J1 dr
+        const double r2J1 = R * R * J2 / k;                              // int r^2 J1 dr
         const double cn = r2J1 / norm;
         const double E = std::exp(-k * h);
         const double C = (-(h - zr) * cn - 2 * cn * E / k) / (1 + E * E);
         const double A = 2 * cn / k + C * E;
-        const double I1 = -(h - zr) * E / k - zr / k + (1 - E) / (k * k);   // int (z - z_r) e^{-kz}
-        const double I2 = (h - zr) / k + zr * E / k - (1 - E) / (k * k);    // int (z - z_r) e^{-k(h-z)}
+        const double I1 = -(h - zr) * E / k - zr / k + (1 - E) / (k * k); // int (z - z_r) e^{-kz}
+        const double I2 =
+            (h - zr) / k + zr * E / k - (1 - E) / (k * k); // int (z - z_r) e^{-k(h-z)}
         wall += R * J1 * (A * I1 + C * I2);
         bottom += (A + C * E) * r2J1;
     }

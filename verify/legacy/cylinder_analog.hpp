@@ -9,10 +9,10 @@ double cylinder_slosh_mass_fraction(int n, double radius, double depth);
 double cylinder_slosh_depth(int n, double radius, double depth);
 
 struct CylinderImpulsive {
-    double mass_fraction;     // m_imp / M = 1 - sum over all modes of m_n / M
-    double height;            // z_imp (bottom at z = 0)
-    double pitch_inertia;     // I_imp about the liquid centre of mass, / (rho R^5)
-    double fixed_inertia;     // I_0 = I_imp - m_imp (z_imp - z_G)^2, / (rho R^5)
+    double mass_fraction; // m_imp / M = 1 - sum over all modes of m_n / M
+    double height;        // z_imp (bottom at z = 0)
+    double pitch_inertia; // I_imp about the liquid centre of mass, / (rho R^5)
+    double fixed_inertia; // I_0 = I_imp - m_imp (z_imp - z_G)^2, / (rho R^5)
 };
 
 /// The infinite-frequency (impulsive) analog of the cylinder from its series solutions.
