@@ -120,6 +120,15 @@ int run(int argc, char** argv) {
         ->check(relative_size);
     bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)")
         ->check(positive_count);
+    bench
+        ->add_option("--orderings", bo.orderings,
+                     "CHOLMOD orderings to compare: amd, metis, nesdis, auto")
+        ->delimiter(',');
+    bench
+        ->add_option("--factorizations", bo.factorizations,
+                     "CHOLMOD factor kinds: simplicial, supernodal")
+        ->delimiter(',');
+    bench->add_option("--threads", bo.threads, "threads of the stiffness assembly");
     bench->add_option("--sweep-case", bo.sweep_case,
                       "time a full table sweep of this case instead");
     bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark")->check(jobs_range);

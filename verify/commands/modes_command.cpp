@@ -4,6 +4,7 @@
 #include <ostream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
@@ -26,7 +27,8 @@ std::string format_row(const char* fmt, auto... args) {
 }
 
 void check_finite(double v, const std::string& what) {
-    if (!std::isfinite(v)) throw fem::NumericalError(what + " is not finite");
+    if (!std::isfinite(v))
+        throw fem::NumericalError(what + " is not finite");
 }
 
 } // namespace
@@ -34,22 +36,30 @@ void check_finite(double v, const std::string& what) {
 int run_modes(const ModesOptions& o, std::ostream& out) {
     if (o.case_path.empty() == o.contour_path.empty())
         throw InputError("give exactly one of --case FILE or --contour FILE");
-    if (o.modes < 1) throw InputError("--modes must be at least 1");
-    if (o.orders.empty()) throw InputError("--orders: give at least one azimuthal order");
+    if (o.modes < 1)
+        throw InputError("--modes must be at least 1");
+    if (o.orders.empty())
+        throw InputError("--orders: give at least one azimuthal order");
     for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
-    if (o.format != "table" && o.format != "json") throw InputError("--format must be 'table' or 'json'");
+        if (m < 0)
+            throw InputError("--orders: azimuthal orders must be >= 0");
+    if (o.format != "table" && o.format != "json")
+        throw InputError("--format must be 'table' or 'json'");
 
-    TankCase tank = o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
+    TankCase tank =
+        o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
     const std::string source = o.case_path.empty() ? o.contour_path : o.case_path;
     std::vector<NamedPath> inputs{{"--case", o.case_path}, {"--contour", o.contour_path}};
     for (const auto& in : case_inputs(tank)) inputs.push_back(in);
     check_outputs({{"-o", o.output}, {"--vtu", o.vtu}, {"--msh", o.msh}}, inputs);
     if (!o.acceleration.empty()) tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
-    for (const auto& f : o.fills) fills.push_back(parse_length(f, "--fill"));
-    if (fills.empty()) fills = tank.fills;
-    if (fills.empty()) throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
+    for (const auto& f : o.fills)
+        fills.push_back(parse_length(f, "--fill"));
+    if (fills.empty())
+        fills = tank.fills;
+    if (fills.empty())
+        throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
     if ((!o.vtu.empty() || !o.msh.empty()) && fills.size() != 1)
         throw InputError("--vtu/--msh need exactly one fill height");
 
@@ -79,6 +89,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     }
     settings.orders = o.orders;
     settings.modes = o.modes;
+    // One fill at a time, so both cores go inside the solve (results do not depend on it).
+    settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     const mesh::BoundaryLoop loop = tank.contour.close();
     const double ax = tank.axial_acceleration;
@@ -145,7 +157,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             problem.setup();
             problem.solve();
         } catch (const mesh::MeshError& e) {
-            throw mesh::MeshError("case " + tank.name + ", fill " + format_row("%.10g", h / u) + " " + un + ": " + e.what());
+            throw mesh::MeshError("case " + tank.name + ", fill " + format_row("%.10g", h / u) +
+                                  " " + un + ": " + e.what());
         } catch (const fem::NumericalError& e) {
             throw fem::NumericalError("case " + tank.name + ": " + e.what());
         }

@@ -21,20 +21,20 @@ struct BesselSeriesOptions {
 };
 
 struct BesselSeriesMode {
-    double kappa;             // 1/m, an upper bound of the exact value
+    double kappa; // 1/m, an upper bound of the exact value
     Eigen::VectorXd coefficients;
-    double mass;              // kg
-    double depth;             // m below the surface
+    double mass;  // kg
+    double depth; // m below the surface
 };
 
 struct BesselSeriesResult {
     std::vector<BesselSeriesMode> modes;
-    int rank = 0;             // basis functions independent on the free surface
+    int rank = 0; // basis functions independent on the free surface
 };
 
 /// Evaluates a Ritz mode at (r, z).
-double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o, double fill_height,
-                          double surface_radius, double r, double z);
+double bessel_series_mode(const Eigen::VectorXd& coefficients, const BesselSeriesOptions& o,
+                          double fill_height, double surface_radius, double r, double z);
 
 /// Values and (r, z) derivatives of Ritz modes (the columns of `coefficients`) at points
 /// (r, z): row k of each output is point k, column n mode n.
@@ -43,7 +43,8 @@ void bessel_series_modes_at(const Eigen::MatrixXd& coefficients, const BesselSer
                             Eigen::MatrixXd& value, Eigen::MatrixXd& d_r, Eigen::MatrixXd& d_z);
 
 /// Solves on the liquid section meshed by V (its quadrature and boundary only).
-BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height, double surface_radius,
-                                 double density, const BesselSeriesOptions& o = {});
+BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double fill_height,
+                                 double surface_radius, double density,
+                                 const BesselSeriesOptions& o = {});
 
 } // namespace slosh::verify
