@@ -33,8 +33,19 @@ double free_surface_moment(const FunctionSpace& V, const Psi& psi) {
 }
 
 std::vector<double> below(const FunctionSpace& V, const Psi& psi, const std::vector<double>& heights) {
-    const LineRule g = gauss_legendre(V.order() + 6);
     const double X = free_surface_moment(V, psi);
+    auto out = wall_integral_below(
+        V, [&](const SurfaceEdge& e, double t, const EdgePoint& p) { return p.r * psi(e, t, p.r, p.z) * p.dz; },
+        heights);
+    for (double& v : out) v *= std::numbers::pi / X;
+    return out;
+}
+
+} // namespace
+
+std::vector<double> wall_integral_below(const FunctionSpace& V, const WallIntegrand& f,
+                                        const std::vector<double>& heights) {
+    const LineRule g = gauss_legendre(V.order() + 6);
     std::vector<double> out(heights.size(), 0.0);
     for (const auto& e : V.boundary()) {
         if (e.tag != mesh::BoundaryTag::wall) continue;
@@ -45,7 +56,7 @@ std::vector<double> below(const FunctionSpace& V, const Psi& psi, const std::vec
             const double zc = heights[k];
             if (std::min(z0, z1) >= zc) continue;
             // The part of the edge below zc: z is monotone along a short wall edge, so the crossing
-            // is found by bisection; a horizontal edge (dz = 0) contributes nothing.
+            // is found by bisection.
             double a = 0, b = 1;
             if (std::max(z0, z1) > zc) {
                 double lo = 0, hi = 1;
@@ -61,17 +72,13 @@ std::vector<double> below(const FunctionSpace& V, const Psi& psi, const std::vec
             double sum = 0;
             for (std::size_t q = 0; q < g.x.size(); ++q) {
                 const double t = a + (b - a) * g.x[q];
-                double r, z, dr, dz;
-                at(V, e, t, r, z, dr, dz);
-                sum += g.w[q] * (b - a) * r * psi(e, t, r, z) * dz;
+                sum += g.w[q] * (b - a) * f(e, t, V.edge_point(e, t));
             }
-            out[k] += std::numbers::pi * sum / X;
+            out[k] += sum;
         }
     }
     return out;
 }
-
-} // namespace
 
 std::vector<double> lateral_force_below(const FunctionSpace& V, const std::function<double(double, double)>& psi,
                                         const std::vector<double>& heights) {

@@ -12,6 +12,13 @@
 
 namespace slosh::fem {
 
+/// An integrand along a wall edge at parameter t (it carries r, the normal and the field).
+using WallIntegrand = std::function<double(const SurfaceEdge& edge, double t, const EdgePoint& p)>;
+
+/// Cumulative wall integrals int_{W, z' <= heights[k]} f dt on the isoparametric wall edges.
+std::vector<double> wall_integral_below(const FunctionSpace& V, const WallIntegrand& f,
+                                        const std::vector<double>& heights);
+
 /// Cumulative wall force coefficients pi int_{W, z' <= heights[k]} r Psi dz, divided by the
 /// mode's free-surface moment X = pi int_F r^2 Psi dr (unit 1/m). `psi` evaluates the mode.
 std::vector<double> lateral_force_below(const FunctionSpace& V, const std::function<double(double, double)>& psi,

@@ -83,6 +83,9 @@ struct LayersOptions {
     std::string case_path, fill;
     int layers = 10, modes = 3;
     std::string preset = "medium", format = "text", output;
+    /// The three coefficient families (lateral, angular, slosh) for both methods.
+    bool families = false;
+    std::string about; // rotation centre of the angular family, with unit (default: centre of mass)
 };
 
 int run_layers(const LayersOptions& o, std::ostream& out);

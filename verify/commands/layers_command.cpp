@@ -3,10 +3,13 @@
 // report's eqs. 3.9-3.14: cumulative coefficient up to each layer and its per-layer difference).
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 
 #include "fem/force_distribution.hpp"
+#include "fem/propellant_matrices.hpp"
+#include "verify/legacy/lagrangian_method.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/legacy/bessel_series.hpp"
@@ -14,6 +17,117 @@
 #include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
+
+namespace {
+
+// The three coefficient families of the report's eqs. 3.9-3.13 (coupling note, section 4), per
+// layer: cumulative lateral force on the wall below each layer top per unit lateral acceleration
+// (A, kg), per unit angular acceleration about z_ref (B, kg m), slosh coordinates held, and per
+// unit a_x xi_n (C, kg/m); the force on the tank is minus the coefficient times the acceleration.
+// FEM: the wall pressure of chi_a and psi_n, with the wall moment about z_ref beside it; the
+// report's method: the layers' lateral momentum (rigid part rho pi int W r^2 dz by the divergence
+// theorem) and the Ritz modes' wall pressure.
+std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshProblem& p, double h,
+                     const std::vector<double>& tops) {
+    const double a = p.region().surface_radius(), zg = p.region().centroid_z();
+    const double z_ref = o.about.empty() ? zg : parse_length(o.about, "--about");
+    const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"), fem::rigid_rotation(z_ref, "angular")};
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : p.modes()) kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const fem::PropellantInput in{tank.density, tank.axial_acceleration, h, p.region().volume(), zg, zg};
+    const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in);
+    const auto R = lagrangian_method(p.space(), h, a, tank.density, tank.axial_acceleration, shapes, o.modes);
+    const double rho = tank.density, pi = std::numbers::pi;
+    const auto& V = p.space();
+    auto nodal = [&](const Eigen::VectorXd& u) {
+        return [&V, &u](const fem::SurfaceEdge& e, double t) { return V.edge_point(e, t).value(e, u, V.order()); };
+    };
+    BesselSeriesOptions bo;
+    auto ritz = [&, bo](int n) {
+        const Eigen::VectorXd c = R.coefficients.col(n);
+        return [c, bo, h, a](const fem::SurfaceEdge&, double, double r, double z) {
+            return bessel_series_mode(c, bo, h, a, r, z);
+        };
+    };
+    struct Row {
+        std::string family, coordinate, unit, moment_unit;
+        std::vector<double> fem, moment, report;
+    };
+    std::vector<Row> rows;
+    // rho pi int r u dz below each top, and the moment rho pi int u r ((z - z_ref) dz + r dr).
+    auto force_of = [&](auto u) {
+        return fem::wall_integral_below(
+            V, [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) { return rho * pi * q.r * u(e, t) * q.dz; },
+            tops);
+    };
+    auto moment_of = [&](auto u) {
+        return fem::wall_integral_below(
+            V,
+            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) {
+                return rho * pi * u(e, t) * q.r * ((q.z - z_ref) * q.dz + q.r * q.dr);
+            },
+            tops);
+    };
+    auto rigid = [&](const fem::DeflectionShape& s) {
+        return fem::wall_integral_below(
+            V, [&](const fem::SurfaceEdge&, double, const fem::EdgePoint& q) { return rho * pi * s.W(q.z) * q.r * q.r * q.dz; },
+            tops);
+    };
+    rows.push_back({"A", "lateral", "kg", "kg m", force_of(nodal(P.chi[0])), moment_of(nodal(P.chi[0])), rigid(shapes[0])});
+    rows.push_back({"B", "angular", "kg m", "kg m^2", force_of(nodal(P.chi[1])), moment_of(nodal(P.chi[1])), rigid(shapes[1])});
+    for (int n = 0; n < o.modes; ++n) {
+        rows.push_back({"C", "xi_" + std::to_string(n + 1), "kg/m", "kg", force_of(nodal(P.psi[n])),
+                        moment_of(nodal(P.psi[n])), {}});
+    }
+    // The report's slosh family: the Ritz modes' wall pressure.
+    for (int n = 0; n < o.modes; ++n) {
+        const auto f = ritz(n);
+        rows[2 + n].report = fem::wall_integral_below(
+            V,
+            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) { return rho * pi * q.r * f(e, t, q.r, q.z) * q.dz; },
+            tops);
+    }
+    std::ostringstream t;
+    char b[512];
+    const double u = tank.length_unit;
+    const std::string& un = tank.length_unit_name;
+    if (o.format == "text") {
+        t << "slosh layers --families: " << tank.name << ", fill " << o.fill << ", " << o.layers << " layers from the lowest point\n";
+        std::snprintf(b, sizeof b, "rotation about z_ref = %.9g %s; slosh coordinates xi_n = elevation at the contact line (m)\n",
+                      z_ref / u, un.c_str());
+        t << b;
+        t << "coefficients of the report's eqs. 3.9-3.13: force on the wall below the layer top = -(coefficient) x (lateral\n"
+             "acceleration | angular acceleration | a_x xi_n), slosh coordinates held; FEM wall pressure (exact potential flow)\n"
+             "and the report's method (layers following the beam, Ritz modes); FEM moment about z_ref beside it\n";
+        for (const auto& r : rows) {
+            std::snprintf(b, sizeof b, "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s\n", r.family.c_str(),
+                          r.coordinate.c_str(), r.unit.c_str(), r.moment_unit.c_str(), ("top [" + un + "]").c_str(),
+                          "FEM cum", "FEM layer", "FEM moment cum", "report cum", "report layer");
+            t << b;
+            for (int k = 0; k < o.layers; ++k) {
+                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g\n", tops[k] / u, r.fem[k],
+                              r.fem[k] - (k ? r.fem[k - 1] : 0.0), r.moment[k], r.report[k],
+                              r.report[k] - (k ? r.report[k - 1] : 0.0));
+                t << b;
+            }
+        }
+    } else {
+        t << "family,coordinate,layer,top_" << un
+          << ",unit,fem_cumulative,fem_layer,fem_moment_cumulative,moment_unit,report_cumulative,report_layer\n";
+        for (const auto& r : rows)
+            for (int k = 0; k < o.layers; ++k) {
+                std::snprintf(b, sizeof b, "%s,%s,%d,%.10g,%s,%.12g,%.12g,%.12g,%s,%.12g,%.12g\n", r.family.c_str(),
+                              r.coordinate.c_str(), k + 1, tops[k] / u, r.unit.c_str(), r.fem[k],
+                              r.fem[k] - (k ? r.fem[k - 1] : 0.0), r.moment[k], r.moment_unit.c_str(), r.report[k],
+                              r.report[k] - (k ? r.report[k - 1] : 0.0));
+                t << b;
+            }
+    }
+    return t.str();
+}
+
+} // namespace
 
 int run_layers(const LayersOptions& o, std::ostream& out) {
     if (o.case_path.empty() || o.fill.empty()) throw InputError("layers: --case FILE and --fill \"<value> <unit>\" are required");
@@ -38,6 +152,12 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     for (const auto& v : p.space().nodes()) zmin = std::min(zmin, v[1]);
     std::vector<double> tops;
     for (int k = 1; k <= o.layers; ++k) tops.push_back(zmin + (h - zmin) * k / o.layers);
+    if (o.families) {
+        const std::string text = families(o, tank, p, h, tops);
+        if (o.output.empty()) out << text;
+        else write_file_atomic(o.output, text);
+        return 0;
+    }
     std::vector<std::vector<double>> fem_c, ritz_c;
     for (int n = 0; n < o.modes; ++n) {
         fem_c.push_back(fem::lateral_force_below(p.space(), p.modes()[n].psi, tops));

@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
     layers->add_option("--preset", lo.preset, "coarse, medium, fine");
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("-o,--output", lo.output, "output file");
+    layers->add_flag("--families", lo.families, "the three coefficient families (lateral, angular, slosh), FEM and report's method");
+    layers->add_option("--about", lo.about, "rotation centre of the angular family, with unit (default: centre of mass)");
 
     verify::LagrangeOptions lgo;
     auto* lagrange = app.add_subcommand("lagrange", "propellant mass and stiffness matrices in the vehicle's coordinates");

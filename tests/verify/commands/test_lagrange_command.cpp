@@ -106,3 +106,62 @@ TEST(LagrangeCommand, BadShapesFailInOneLineAndWriteNothing) {
         EXPECT_FALSE(std::filesystem::exists(out)) << path;
     }
 }
+
+// slosh layers --families: summed over all layers, each family's layer forces give the total
+// lateral force (and the FEM's wall moments the total moment) of the same coordinate that slosh
+// lagrange reports, for both methods (same case, fill, preset and so the same mesh).
+TEST(LagrangeCommand, LayerForcesSumToTheTotalForceAndMoment) {
+    const TempFile shapes("length_unit = \"m\"\n[[shape]]\ntype = \"translation\"\nname = \"y\"\n"
+                          "[[shape]]\ntype = \"rotation\"\nabout = 0.5\nname = \"pitch\"\n");
+    const auto lr =
+        run_slosh("lagrange " + cylinder + " --shapes " + shapes.path + " --format json");
+    ASSERT_EQ(lr.status, 0) << lr.err;
+    const auto j = nlohmann::json::parse(lr.out);
+    std::map<std::string, std::pair<double, double>> A; // fem, report
+    for (const auto& e : j["entries"])
+        if (e["matrix"] == "A")
+            A[std::string(e["row"]) + " " + std::string(e["column"])] = {e["fem"],
+                                                                         e["report_method"]};
+    const auto fr =
+        run_slosh("layers --case cases/cylinder-flat.toml --fill \"1 m\" --preset coarse --modes 2 "
+                  "--layers 7 --families --format csv --about \"0.5 m\"");
+    ASSERT_EQ(fr.status, 0) << fr.err;
+    std::stringstream in(fr.out);
+    std::string line;
+    std::getline(in, line);
+    ASSERT_EQ(line, "family,coordinate,layer,top_m,unit,fem_cumulative,fem_layer,fem_moment_"
+                    "cumulative,moment_unit,"
+                    "report_cumulative,report_layer");
+    std::map<std::string, double> fem_sum, report_sum, fem_last, moment_last, report_last;
+    while (std::getline(in, line)) {
+        const auto f = split(line);
+        ASSERT_EQ(f.size(), 11u) << line;
+        fem_sum[f[1]] += std::stod(f[6]);
+        report_sum[f[1]] += std::stod(f[10]);
+        fem_last[f[1]] = std::stod(f[5]);
+        moment_last[f[1]] = std::stod(f[7]);
+        report_last[f[1]] = std::stod(f[9]);
+    }
+    auto near = [](double a, double b, const std::string& what) {
+        EXPECT_NEAR(a, b, 1e-8 * (std::abs(b) + 1)) << what;
+    };
+    // Coordinate of each family in lagrange's labels, and its scale: the slosh family is per unit
+    // a_x xi_n, kappa_n times the A_qx column.
+    const std::vector<std::tuple<std::string, std::string, double, double>> families = {
+        {"lateral", "y", 1.0, 1.0},
+        {"angular", "pitch", 1.0, 1.0},
+        {"xi_1", "xi_1", j["kappa_per_m"][0]["fem"], j["kappa_per_m"][0]["report_method"]},
+        {"xi_2", "xi_2", j["kappa_per_m"][1]["fem"], j["kappa_per_m"][1]["report_method"]}};
+    for (const auto& [family, label, kf, kr] : families) {
+        near(fem_sum[family], fem_last[family], family + ": layers sum to the cumulative");
+        near(report_sum[family], report_last[family],
+             family + ": report layers sum to the cumulative");
+        const bool slosh = family.rfind("xi", 0) == 0;
+        const auto force = A.at("y " + label);
+        const auto moment =
+            slosh ? A.at("pitch " + label) : (label == "y" ? A.at("y pitch") : A.at("pitch pitch"));
+        near(fem_last[family], kf * force.first, family + ": FEM total force");
+        near(moment_last[family], kf * moment.first, family + ": FEM total moment");
+        near(report_last[family], kr * force.second, family + ": report's total force");
+    }
+}
