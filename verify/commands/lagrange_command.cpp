@@ -174,11 +174,11 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         t << b;
         // Entries the report's method does not have, and relative differences of zero entries,
         // print as "-".
-        auto number = [](double v, const char* f) {
+        auto number = [](double v, const char* format) {
             char x[64];
             if (std::isnan(v))
                 return std::string("-");
-            std::snprintf(x, sizeof x, f, v + 0.0); // + 0.0: no "-0"
+            std::snprintf(x, sizeof x, format, v + 0.0); // + 0.0: no "-0"
             return std::string(x);
         };
         for (const auto& e : entries) {

@@ -9,12 +9,12 @@
 
 #include "fem/force_distribution.hpp"
 #include "fem/propellant_matrices.hpp"
-#include "verify/legacy/lagrangian_method.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/legacy/bessel_series.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/legacy/bessel_series.hpp"
+#include "verify/legacy/lagrangian_method.hpp"
+#include "verify/report/atomic_file.hpp"
 
 namespace slosh::verify {
 
@@ -31,17 +31,23 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
                      const std::vector<double>& tops) {
     const double a = p.region().surface_radius(), zg = p.region().centroid_z();
     const double z_ref = o.about.empty() ? zg : parse_length(o.about, "--about");
-    const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"), fem::rigid_rotation(z_ref, "angular")};
+    const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"),
+                                                   fem::rigid_rotation(z_ref, "angular")};
     std::vector<double> kappa;
     std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes()) kappa.push_back(m.kappa), psi.push_back(&m.psi);
-    const fem::PropellantInput in{tank.density, tank.axial_acceleration, h, p.region().volume(), zg, zg};
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const fem::PropellantInput in{
+        tank.density, tank.axial_acceleration, h, p.region().volume(), zg, zg};
     const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in);
-    const auto R = lagrangian_method(p.space(), h, a, tank.density, tank.axial_acceleration, shapes, o.modes);
+    const auto R =
+        lagrangian_method(p.space(), h, a, tank.density, tank.axial_acceleration, shapes, o.modes);
     const double rho = tank.density, pi = std::numbers::pi;
     const auto& V = p.space();
     auto nodal = [&](const Eigen::VectorXd& u) {
-        return [&V, &u](const fem::SurfaceEdge& e, double t) { return V.edge_point(e, t).value(e, u, V.order()); };
+        return [&V, &u](const fem::SurfaceEdge& e, double t) {
+            return V.edge_point(e, t).value(e, u, V.order());
+        };
     };
     BesselSeriesOptions bo;
     auto ritz = [&, bo](int n) {
@@ -58,7 +64,10 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     // rho pi int r u dz below each top, and the moment rho pi int u r ((z - z_ref) dz + r dr).
     auto force_of = [&](auto u) {
         return fem::wall_integral_below(
-            V, [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) { return rho * pi * q.r * u(e, t) * q.dz; },
+            V,
+            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) {
+                return rho * pi * q.r * u(e, t) * q.dz;
+            },
             tops);
     };
     auto moment_of = [&](auto u) {
@@ -71,21 +80,33 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     };
     auto rigid = [&](const fem::DeflectionShape& s) {
         return fem::wall_integral_below(
-            V, [&](const fem::SurfaceEdge&, double, const fem::EdgePoint& q) { return rho * pi * s.W(q.z) * q.r * q.r * q.dz; },
+            V,
+            [&](const fem::SurfaceEdge&, double, const fem::EdgePoint& q) {
+                return rho * pi * s.W(q.z) * q.r * q.r * q.dz;
+            },
             tops);
     };
-    rows.push_back({"A", "lateral", "kg", "kg m", force_of(nodal(P.chi[0])), moment_of(nodal(P.chi[0])), rigid(shapes[0])});
-    rows.push_back({"B", "angular", "kg m", "kg m^2", force_of(nodal(P.chi[1])), moment_of(nodal(P.chi[1])), rigid(shapes[1])});
+    rows.push_back({"A", "lateral", "kg", "kg m", force_of(nodal(P.chi[0])),
+                    moment_of(nodal(P.chi[0])), rigid(shapes[0])});
+    rows.push_back({"B", "angular", "kg m", "kg m^2", force_of(nodal(P.chi[1])),
+                    moment_of(nodal(P.chi[1])), rigid(shapes[1])});
     for (int n = 0; n < o.modes; ++n) {
-        rows.push_back({"C", "xi_" + std::to_string(n + 1), "kg/m", "kg", force_of(nodal(P.psi[n])),
-                        moment_of(nodal(P.psi[n])), {}});
+        rows.push_back({"C",
+                        "xi_" + std::to_string(n + 1),
+                        "kg/m",
+                        "kg",
+                        force_of(nodal(P.psi[n])),
+                        moment_of(nodal(P.psi[n])),
+                        {}});
     }
     // The report's slosh family: the Ritz modes' wall pressure.
     for (int n = 0; n < o.modes; ++n) {
         const auto f = ritz(n);
         rows[2 + n].report = fem::wall_integral_below(
             V,
-            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) { return rho * pi * q.r * f(e, t, q.r, q.z) * q.dz; },
+            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) {
+                return rho * pi * q.r * f(e, t, q.r, q.z) * q.dz;
+            },
             tops);
     }
     std::ostringstream t;
@@ -93,33 +114,43 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     const double u = tank.length_unit;
     const std::string& un = tank.length_unit_name;
     if (o.format == "text") {
-        t << "slosh layers --families: " << tank.name << ", fill " << o.fill << ", " << o.layers << " layers from the lowest point\n";
-        std::snprintf(b, sizeof b, "rotation about z_ref = %.9g %s; slosh coordinates xi_n = elevation at the contact line (m)\n",
+        t << "slosh layers --families: " << tank.name << ", fill " << o.fill << ", " << o.layers
+          << " layers from the lowest point\n";
+        std::snprintf(b, sizeof b,
+                      "rotation about z_ref = %.9g %s; slosh coordinates xi_n = elevation at the "
+                      "contact line (m)\n",
                       z_ref / u, un.c_str());
         t << b;
-        t << "coefficients of the report's eqs. 3.9-3.13: force on the wall below the layer top = -(coefficient) x (lateral\n"
-             "acceleration | angular acceleration | a_x xi_n), slosh coordinates held; FEM wall pressure (exact potential flow)\n"
-             "and the report's method (layers following the beam, Ritz modes); FEM moment about z_ref beside it\n";
+        t << "coefficients of the report's eqs. 3.9-3.13: force on the wall below the layer top = "
+             "-(coefficient) x (lateral\n"
+             "acceleration | angular acceleration | a_x xi_n), slosh coordinates held; FEM wall "
+             "pressure (exact potential flow)\n"
+             "and the report's method (layers following the beam, Ritz modes); FEM moment about "
+             "z_ref beside it\n";
         for (const auto& r : rows) {
-            std::snprintf(b, sizeof b, "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s\n", r.family.c_str(),
-                          r.coordinate.c_str(), r.unit.c_str(), r.moment_unit.c_str(), ("top [" + un + "]").c_str(),
-                          "FEM cum", "FEM layer", "FEM moment cum", "report cum", "report layer");
+            std::snprintf(b, sizeof b,
+                          "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s\n",
+                          r.family.c_str(), r.coordinate.c_str(), r.unit.c_str(),
+                          r.moment_unit.c_str(), ("top [" + un + "]").c_str(), "FEM cum",
+                          "FEM layer", "FEM moment cum", "report cum", "report layer");
             t << b;
             for (int k = 0; k < o.layers; ++k) {
-                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g\n", tops[k] / u, r.fem[k],
-                              r.fem[k] - (k ? r.fem[k - 1] : 0.0), r.moment[k], r.report[k],
-                              r.report[k] - (k ? r.report[k - 1] : 0.0));
+                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g\n",
+                              tops[k] / u, r.fem[k], r.fem[k] - (k ? r.fem[k - 1] : 0.0),
+                              r.moment[k], r.report[k], r.report[k] - (k ? r.report[k - 1] : 0.0));
                 t << b;
             }
         }
     } else {
         t << "family,coordinate,layer,top_" << un
-          << ",unit,fem_cumulative,fem_layer,fem_moment_cumulative,moment_unit,report_cumulative,report_layer\n";
+          << ",unit,fem_cumulative,fem_layer,fem_moment_cumulative,moment_unit,report_cumulative,"
+             "report_layer\n";
         for (const auto& r : rows)
             for (int k = 0; k < o.layers; ++k) {
-                std::snprintf(b, sizeof b, "%s,%s,%d,%.10g,%s,%.12g,%.12g,%.12g,%s,%.12g,%.12g\n", r.family.c_str(),
-                              r.coordinate.c_str(), k + 1, tops[k] / u, r.unit.c_str(), r.fem[k],
-                              r.fem[k] - (k ? r.fem[k - 1] : 0.0), r.moment[k], r.moment_unit.c_str(), r.report[k],
+                std::snprintf(b, sizeof b, "%s,%s,%d,%.10g,%s,%.12g,%.12g,%.12g,%s,%.12g,%.12g\n",
+                              r.family.c_str(), r.coordinate.c_str(), k + 1, tops[k] / u,
+                              r.unit.c_str(), r.fem[k], r.fem[k] - (k ? r.fem[k - 1] : 0.0),
+                              r.moment[k], r.moment_unit.c_str(), r.report[k],
                               r.report[k] - (k ? r.report[k - 1] : 0.0));
                 t << b;
             }
@@ -130,10 +161,14 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
 } // namespace
 
 int run_layers(const LayersOptions& o, std::ostream& out) {
-    if (o.case_path.empty() || o.fill.empty()) throw InputError("layers: --case FILE and --fill \"<value> <unit>\" are required");
-    if (o.layers < 1 || o.layers > 1000) throw InputError("--layers must be 1..1000");
-    if (o.modes < 1 || o.modes > 10) throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
-    if (o.format != "text" && o.format != "csv") throw InputError("--format must be text or csv");
+    if (o.case_path.empty() || o.fill.empty())
+        throw InputError("layers: --case FILE and --fill \"<value> <unit>\" are required");
+    if (o.layers < 1 || o.layers > 1000)
+        throw InputError("--layers must be 1..1000");
+    if (o.modes < 1 || o.modes > 10)
+        throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
+    if (o.format != "text" && o.format != "csv")
+        throw InputError("--format must be text or csv");
     const TankCase tank = load_case(o.case_path);
     const double h = parse_length(o.fill, "--fill");
     const auto loop = tank.contour.close();
@@ -149,13 +184,17 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     const auto ritz = bessel_series(p.space(), h, a, tank.density, bo);
     // Layers of equal height from the lowest point of the liquid to the surface.
     double zmin = h;
-    for (const auto& v : p.space().nodes()) zmin = std::min(zmin, v[1]);
+    for (const auto& v : p.space().nodes())
+        zmin = std::min(zmin, v[1]);
     std::vector<double> tops;
-    for (int k = 1; k <= o.layers; ++k) tops.push_back(zmin + (h - zmin) * k / o.layers);
+    for (int k = 1; k <= o.layers; ++k)
+        tops.push_back(zmin + (h - zmin) * k / o.layers);
     if (o.families) {
         const std::string text = families(o, tank, p, h, tops);
-        if (o.output.empty()) out << text;
-        else write_file_atomic(o.output, text);
+        if (o.output.empty())
+            out << text;
+        else
+            write_file_atomic(o.output, text);
         return 0;
     }
     std::vector<std::vector<double>> fem_c, ritz_c;
@@ -164,7 +203,8 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
         if (n < static_cast<int>(ritz.modes.size())) {
             const Eigen::VectorXd c = ritz.modes[n].coefficients;
             ritz_c.push_back(fem::lateral_force_below(
-                p.space(), [&](double r, double z) { return bessel_series_mode(c, bo, h, a, r, z); }, tops));
+                p.space(),
+                [&](double r, double z) { return bessel_series_mode(c, bo, h, a, r, z); }, tops));
         }
     }
     const double u = tank.length_unit;
@@ -172,38 +212,48 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     std::ostringstream t;
     char b[256];
     if (o.format == "text") {
-        t << "slosh layers: " << tank.name << ", fill " << o.fill << ", " << o.layers << " layers from the lowest point\n";
-        t << "coefficient C_n(z) = pi int_{W below z} r Psi_n dz / X_n [1/m] (cumulative, eq. 3.9 form) and its\n"
-             "layer share C_n(z_m) - C_n(z_m-1) (eq. 3.14); FEM from the wall pressure, Ritz from the Bessel series\n";
+        t << "slosh layers: " << tank.name << ", fill " << o.fill << ", " << o.layers
+          << " layers from the lowest point\n";
+        t << "coefficient C_n(z) = pi int_{W below z} r Psi_n dz / X_n [1/m] (cumulative, eq. 3.9 "
+             "form) and its\n"
+             "layer share C_n(z_m) - C_n(z_m-1) (eq. 3.14); FEM from the wall pressure, Ritz from "
+             "the Bessel series\n";
         for (int n = 0; n < o.modes; ++n) {
-            std::snprintf(b, sizeof b, "\nmode %d: FEM lambda %.6f, Bessel-series lambda %.6f\n", n + 1,
-                          std::sqrt(p.modes()[n].kappa * a),
-                          n < static_cast<int>(ritz.modes.size()) ? std::sqrt(ritz.modes[n].kappa * a) : NAN);
+            std::snprintf(
+                b, sizeof b, "\nmode %d: FEM lambda %.6f, Bessel-series lambda %.6f\n", n + 1,
+                std::sqrt(p.modes()[n].kappa * a),
+                n < static_cast<int>(ritz.modes.size()) ? std::sqrt(ritz.modes[n].kappa * a) : NAN);
             t << b;
-            std::snprintf(b, sizeof b, "%14s %16s %16s %16s %16s\n", ("top [" + un + "]").c_str(), "FEM cum [1/m]",
-                          "FEM layer [1/m]", "Ritz cum [1/m]", "Ritz layer [1/m]");
+            std::snprintf(b, sizeof b, "%14s %16s %16s %16s %16s\n", ("top [" + un + "]").c_str(),
+                          "FEM cum [1/m]", "FEM layer [1/m]", "Ritz cum [1/m]", "Ritz layer [1/m]");
             t << b;
             for (int k = 0; k < o.layers; ++k) {
                 const double f = fem_c[n][k], fp = k ? fem_c[n][k - 1] : 0.0;
                 const bool has = n < static_cast<int>(ritz_c.size());
-                const double r = has ? ritz_c[n][k] : NAN, rp = has ? (k ? ritz_c[n][k - 1] : 0.0) : NAN;
-                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g\n", tops[k] / u, f, f - fp, r, r - rp);
+                const double r = has ? ritz_c[n][k] : NAN,
+                             rp = has ? (k ? ritz_c[n][k - 1] : 0.0) : NAN;
+                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g\n", tops[k] / u, f,
+                              f - fp, r, r - rp);
                 t << b;
             }
         }
     } else {
-        t << "mode,layer,top_" << un << ",fem_cumulative_per_m,fem_layer_per_m,ritz_cumulative_per_m,ritz_layer_per_m\n";
+        t << "mode,layer,top_" << un
+          << ",fem_cumulative_per_m,fem_layer_per_m,ritz_cumulative_per_m,ritz_layer_per_m\n";
         for (int n = 0; n < o.modes; ++n)
             for (int k = 0; k < o.layers; ++k) {
                 const bool has = n < static_cast<int>(ritz_c.size());
-                std::snprintf(b, sizeof b, "%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g\n", n + 1, k + 1, tops[k] / u, fem_c[n][k],
-                              fem_c[n][k] - (k ? fem_c[n][k - 1] : 0.0), has ? ritz_c[n][k] : NAN,
+                std::snprintf(b, sizeof b, "%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g\n", n + 1, k + 1,
+                              tops[k] / u, fem_c[n][k], fem_c[n][k] - (k ? fem_c[n][k - 1] : 0.0),
+                              has ? ritz_c[n][k] : NAN,
                               has ? ritz_c[n][k] - (k ? ritz_c[n][k - 1] : 0.0) : NAN);
                 t << b;
             }
     }
-    if (o.output.empty()) out << t.str();
-    else write_file_atomic(o.output, t.str());
+    if (o.output.empty())
+        out << t.str();
+    else
+        write_file_atomic(o.output, t.str());
     return 0;
 }
 
