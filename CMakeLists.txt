@@ -84,6 +84,7 @@ add_library(slosh_verify
   verify/report/sweep.cpp
   verify/report/mode_damping.cpp
   verify/report/error_estimate.cpp
+  verify/report/damping_section.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
   verify/commands/compare_command.cpp

@@ -65,6 +65,7 @@ TankCase load_case(const std::string& path) {
         if (fill->get("heights")) c.fills = numbers(*fill, "heights", path, "fill", u);
     }
     c.table = text(root, "table", path, "");
+    c.damping_table = text(root, "damping_table", path, "");
     if (const toml::node* nb = root.get("baffle")) {
         const toml::array* baffles = nb->as_array();
         if (!baffles)

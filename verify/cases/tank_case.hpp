@@ -30,6 +30,7 @@ struct TankCase {
     double axial_acceleration = standard_gravity; // m/s^2
     std::vector<double> fills;             // metres
     std::string table;                     // published table to compare with (path), if any
+    std::string damping_table;             // published damping table (path), if any
     /// For a wall read from a tanking table: the rows used and those left out, with reasons.
     std::vector<TableContour> table_walls;
     std::vector<std::string> table_files;

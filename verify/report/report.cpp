@@ -30,10 +30,12 @@
 #include "verify/report/run_process.hpp"
 #include "verify/report/row_assessment.hpp"
 #include "verify/report/tank_regions.hpp"
+#include "verify/cases/tank_case.hpp"
 #include "verify/commands/fill_selection.hpp"
+#include "verify/report/comparison.hpp"
+#include "verify/report/damping_section.hpp"
 #include "verify/report/sweep.hpp"
 #include "verify/tables/table_check.hpp"
-#include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
 
@@ -1149,6 +1151,8 @@ private:
             h << "<p>The case names no published table.</p>\n";
             md << "The case names no published table.\n";
         }
+        if (const auto d = damping_section(m_tank, m_settings.problem); !d.html.empty())
+            h << d.html, md << d.markdown;
         h << "<h2>9. Data</h2>\n<p>Beside this file: <code>data/sweep.csv</code>, <code>data/sweep.json</code>, <code>data/comparison.csv</code>, "
              "<code>data/convergence.csv</code>, <code>data/surface_modes.csv</code>, <code>data/potential_m1_n1.dat</code>, "
              "<code>data/mesh_edges.dat</code>, <code>data/contour.dat</code>"

@@ -1,0 +1,139 @@
+#include "verify/report/damping_section.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "verify/report/mode_damping.hpp"
+#include "verify/tables/damping_table_check.hpp"
+
+namespace slosh::verify {
+
+namespace {
+
+constexpr double inch = 0.0254, percent = 100.0;
+// Miles's relation as quoted (NASA SP-106, chapter 4; issue 16): delta = 2.83 exp(-4.6 d/R)
+// alpha^(3/2), the same constants as verify::miles_ring_baffle_decrement.
+constexpr double miles_coefficient = 2.83, miles_decay = 4.6;
+
+std::string f(const char* fmt, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, v);
+    return b;
+}
+
+// The width that makes Miles's amplitude-free relation give the rise `rise` (damping ratio) at
+// depth d below the surface in a tank of radius R: alpha = (w/R)(2 - w/R) solved for w. Returns
+// 0 when the rise would need alpha > 1 (more than the whole cross-section).
+double inferred_width(double rise, double d, double R) {
+    const double alpha = std::pow(
+        rise * 2 * std::numbers::pi * std::exp(miles_decay * d / R) / miles_coefficient, 2.0 / 3.0);
+    if (!(alpha > 0) || alpha >= 1)
+        return 0;
+    return R * (1 - std::sqrt(1 - alpha));
+}
+
+} // namespace
+
+ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& settings) {
+    ReportSection out;
+    if (tank.damping_table.empty())
+        return out;
+    const std::string path = (std::filesystem::path(tank.path).parent_path() / tank.damping_table)
+                                 .lexically_normal()
+                                 .string();
+    const DampingTableCheck c = check_damping_table(path);
+    std::ostringstream h, md;
+    const std::string title = std::filesystem::path(path).filename().string();
+    h << "<h2>8b. Damping</h2>\n<p>The damping table " << title << " (" << c.title
+      << ", NSTS 08209 3.3.1.3, linear in height) beside the damping slosh computes for the first "
+         "lateral "
+         "mode from the drag of ring baffles in the FEM mode's own velocity (docs/theory.md, "
+         "\"Damping\"). "
+         "The baffles are <b>inferred</b> from the table: a baffle wherever the damping rises "
+         "(height: "
+         "midway between the two rows), its width from the size of the rise by Miles's "
+         "amplitude-free "
+         "relation. The document gives neither the baffles' positions nor their widths, and no "
+         "propellant viscosity: the Stokes-layer part is not included.</p>\n";
+    md << "## 8b. Damping\n\nDamping table " << title
+       << " beside the tool's baffle damping with baffles "
+       << "inferred from the table (heights from its rises, widths from Miles's relation): "
+          "labelled inferred.\n\n";
+
+    TankCase inferred = tank;
+    inferred.baffles.clear();
+    inferred.kinematic_viscosity = 0;
+    h << "<table><tr><th>inferred baffle</th><th>height [in]</th><th>between rows "
+         "[in]</th><th>tank radius [in]</th>"
+         "<th>inferred width [in]</th><th>table decay [1/in]</th><th>4.6/R [1/in]</th></tr>\n";
+    md << "| inferred baffle | height [in] | tank radius [in] | inferred width [in] |\n| --- | --- "
+          "| --- | --- |\n";
+    for (std::size_t k = 0; k < c.baffles.size(); ++k) {
+        const auto& b = c.baffles[k];
+        const double before = c.damping_ratio_at(b.below_in),
+                     after = c.damping_ratio_at(b.above_in);
+        const double w = inferred_width(after - before, b.above_in - b.height_in, b.radius_in);
+        std::string decay = "", miles = "";
+        for (const auto& fit : c.fits)
+            if (fit.baffle == static_cast<int>(k))
+                decay = f("%.5f", fit.decay_per_in), miles = f("%.5f", fit.miles_per_in);
+        const std::string label = "inferred " + std::to_string(k + 1);
+        h << "<tr><td>" << label << "</td><td>" << f("%.1f", b.height_in) << "</td><td>"
+          << f("%.1f", b.below_in) << " .. " << f("%.1f", b.above_in) << "</td><td>"
+          << f("%.2f", b.radius_in) << (b.radius_gap ? "?" : "") << "</td><td>"
+          << (w > 0 ? f("%.2f", w) : "not inferable") << "</td><td>" << decay << "</td><td>"
+          << miles << "</td></tr>\n";
+        md << "| " << label << " | " << f("%.1f", b.height_in) << " | " << f("%.2f", b.radius_in)
+           << " | " << (w > 0 ? f("%.2f", w) : "not inferable") << " |\n";
+        if (w > 0) {
+            BaffleSpec s;
+            s.height = b.height_in * inch;
+            s.width = w * inch;
+            s.label = label;
+            inferred.baffles.push_back(s);
+        }
+    }
+    h << "</table>\n";
+
+    fem::ProblemSettings ps = settings;
+    ps.orders = {1};
+    ps.modes = 1;
+    const mesh::BoundaryLoop loop = inferred.contour.close();
+    h << "<table><tr><th>surface height [in]</th><th>table damping [%]</th><th>slosh baffle "
+         "damping [%]</th>"
+         "<th>slosh / table [-]</th></tr>\n";
+    md << "\n| surface height [in] | table damping [%] | slosh baffle damping [%] |\n| --- | --- | "
+          "--- |\n";
+    std::string skipped;
+    for (std::size_t i = 0; i < c.height_in.size(); ++i) {
+        const double hin = c.height_in[i], table = c.damping_percent[i];
+        double tool = 0;
+        try {
+            fem::SloshProblem p(loop, hin * inch, ps);
+            p.solve();
+            tool = mode_damping(inferred, p, hin * inch, 0.0).at(0).total() * percent;
+        } catch (const std::exception& e) {
+            // Heights the tank does not hold (the table's added ends) are listed, never silent.
+            skipped += (skipped.empty() ? "" : "; ") + f("%.1f in", hin) + ": " + e.what();
+            continue;
+        }
+        h << "<tr><td>" << f("%.1f", hin) << "</td><td>" << f("%.2f", table) << "</td><td>"
+          << f("%.3f", tool) << "</td><td>" << (table > 0 ? f("%.3f", tool / table) : "")
+          << "</td></tr>\n";
+        md << "| " << f("%.1f", hin) << " | " << f("%.2f", table) << " | " << f("%.3f", tool)
+           << " |\n";
+    }
+    h << "</table>\n";
+    if (!skipped.empty()) {
+        h << "<p>Not computed: " << skipped << ".</p>\n";
+        md << "\nNot computed: " << skipped << ".\n";
+    }
+    out.html = h.str();
+    out.markdown = md.str() + "\n";
+    return out;
+}
+
+} // namespace slosh::verify
