@@ -65,5 +65,22 @@ run() { echo '```'; echo "\$ $*"; "$@" 2>&1; echo '```'; echo; }
     echo '```'
     echo
   done
+  echo "## 9. Damping"
+  echo
+  echo "Stokes-layer damping: the FEM wall integral of the exact Bessel mode against its closed form"
+  echo "(1e-8), the FEM mode's (1e-5), the ratio to Stephens's and Mikishev's cylinder correlations"
+  echo "over h/R 0.2..3 and to Mikishev's sphere relation at the five standard fills; ring baffles"
+  echo "against Miles's relation at depths 0.05 R .. R (docs/theory.md, \"Damping\"):"
+  echo
+  run $tests --gtest_brief=0 --gtest_filter='Damping.*'
+  echo "The NSTS 08209 damping tables: baffle rises, decay constants against 4.6/R, rows flagged:"
+  echo
+  for t in four-baffle-lo2 lwt-lh2 three-baffle-lo2 slwt-lh2; do
+    echo '```'
+    echo "\$ $slosh check-table --table tables/$t-damping.csv | sed -n '1,/^findings/p'"
+    $slosh check-table --table tables/$t-damping.csv | sed -n '1,/^findings/p'
+    echo '```'
+    echo
+  done
 } > docs/verification.md
 echo "wrote docs/verification.md"
