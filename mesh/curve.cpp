@@ -117,7 +117,8 @@ MonotoneCubic make_table(std::vector<double> z, std::vector<double> r) {
 
 TabulatedCurve::TabulatedCurve(std::vector<double> z, std::vector<double> r)
     : m_r_of_z(make_table(z, r)), m_z0(z.front()), m_z1(z.back()), m_rows(z.size()) {
-    for (std::size_t k = 1; k + 1 < z.size(); ++k) m_row_t.push_back((z[k] - m_z0) / (m_z1 - m_z0));
+    for (std::size_t k = 1; k + 1 < z.size(); ++k)
+        m_row_t.push_back((z[k] - m_z0) / (m_z1 - m_z0));
 }
 
 Point TabulatedCurve::point(double t) const {
@@ -144,7 +145,8 @@ std::vector<double> ReversedCurve::level_crossings(double h) const {
 
 std::vector<double> ReversedCurve::breakpoints() const {
     auto t = m_c->breakpoints();
-    for (double& v : t) v = 1.0 - v;
+    for (double& v : t)
+        v = 1.0 - v;
     return unique_sorted(t);
 }
 
@@ -152,7 +154,8 @@ std::vector<double> SubCurve::breakpoints() const {
     std::vector<double> s;
     const double lo = std::min(m_t0, m_t1), hi = std::max(m_t0, m_t1);
     for (double t : m_c->breakpoints())
-        if (t > lo && t < hi) s.push_back((t - m_t0) / (m_t1 - m_t0));
+        if (t > lo && t < hi)
+            s.push_back((t - m_t0) / (m_t1 - m_t0));
     return unique_sorted(s);
 }
 

@@ -91,7 +91,7 @@ public:
     int sampling_hint() const override { return 8 * static_cast<int>(m_rows); }
     std::vector<double> breakpoints() const override { return m_row_t; }
 
-private:
+  private:
     double z_of(double t) const { return m_z0 + t * (m_z1 - m_z0); }
     MonotoneCubic m_r_of_z;
     double m_z0, m_z1;
@@ -110,7 +110,7 @@ public:
     int sampling_hint() const override { return m_c->sampling_hint(); }
     std::vector<double> breakpoints() const override;
 
-private:
+  private:
     CurvePtr m_c;
 };
 
@@ -127,7 +127,7 @@ public:
     int sampling_hint() const override { return m_c->sampling_hint(); }
     std::vector<double> breakpoints() const override;
 
-private:
+  private:
     CurvePtr m_c;
     double m_t0, m_t1;
 };

@@ -93,13 +93,16 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size, dou
     };
     while (static_cast<int>(t.size()) < max_stations) {
         double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
-        while (dt > 1e-9 && !sagitta_ok(s, std::min(hi, s + dt))) dt *= 0.5;
-        if (s + dt >= hi) break;
+        while (dt > 1e-9 && !sagitta_ok(s, std::min(hi, s + dt)))
+            dt *= 0.5;
+        if (s + dt >= hi)
+            break;
         s += dt;
         t.push_back(s);
     }
     // Merge a short last gap into its neighbour, then end at hi.
-    if (t.size() > 1 && hi - t.back() < 0.5 * (t.back() - t[t.size() - 2])) t.pop_back();
+    if (t.size() > 1 && hi - t.back() < 0.5 * (t.back() - t[t.size() - 2]))
+        t.pop_back();
     t.push_back(hi);
     return t;
 }
@@ -111,7 +114,8 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
     constexpr double same_station = 1e-6;
     std::vector<double> at = {0.0};
     for (double b : c.breakpoints())
-        if (b - at.back() > same_station && 1.0 - b > same_station) at.push_back(b);
+        if (b - at.back() > same_station && 1.0 - b > same_station)
+            at.push_back(b);
     at.push_back(1.0);
     std::vector<double> t = {0.0};
     for (std::size_t k = 0; k + 1 < at.size(); ++k) {

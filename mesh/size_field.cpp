@@ -9,6 +9,10 @@ namespace {
 constexpr double far_depth = 3.0;    // in free-surface radii
 constexpr double far_growth = 1.5;   // below 1.84 (see SizeField::operator())
 constexpr double max_exponent = 30.0;
+// Graded neighbourhood of a wall corner, in free-surface radii: a fixed neighbourhood keeps the
+// graded rate (Babuska-Kellogg-Pitkaranta); a quarter of a keeps its cost at a few times that of
+// the ungraded mesh (a whole a made the lip tank's mesh ten times larger).
+constexpr double corner_reach = 0.25;
 } // namespace
 
 SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
@@ -44,24 +48,29 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
         for (std::size_t i = 0; i < n; ++i) {
             const auto& in = loop[i];
             const auto& out = loop[(i + 1) % n];
-            if (in.tag == BoundaryTag::axis || out.tag == BoundaryTag::axis) continue;
-            const bool contact = in.tag == BoundaryTag::free_surface || out.tag == BoundaryTag::free_surface;
-            if (in.tag == BoundaryTag::free_surface && out.tag == BoundaryTag::free_surface) continue;
+            if (in.tag == BoundaryTag::axis || out.tag == BoundaryTag::axis)
+                continue;
+            const bool contact =
+                in.tag == BoundaryTag::free_surface || out.tag == BoundaryTag::free_surface;
+            if (in.tag == BoundaryTag::free_surface && out.tag == BoundaryTag::free_surface)
+                continue;
             const Point p = in.curve->end();
             const Point d_in = in.curve->derivative(1.0), d_out = out.curve->derivative(0.0);
             // The loop is counter-clockwise (liquid on the left): the interior angle is pi minus
             // the turning angle from the incoming to the outgoing direction.
-            const double turn = std::atan2(d_in.r * d_out.z - d_in.z * d_out.r, d_in.r * d_out.r + d_in.z * d_out.z);
+            const double turn = std::atan2(d_in.r * d_out.z - d_in.z * d_out.r,
+                                           d_in.r * d_out.r + d_in.z * d_out.z);
             const double alpha = pi - turn;
             const double lambda = pi / alpha;
             constexpr double integer_exponent = 1e-6;
             const double mu = std::abs(lambda - std::round(lambda)) < integer_exponent
                                   ? 1.0
                                   : std::min(1.0, lambda / std::max(1, o.element_order));
-            m_contacts.push_back({p, alpha, 1.0 - mu, 0.0, contact});
+            m_contacts.push_back({p, alpha, 1.0 - mu, 0.0, contact ? a : corner_reach * a, contact});
         }
     }
-    for (auto& c : m_contacts) c.base = smooth_size(c.p);
+    for (auto& c : m_contacts)
+        c.base = smooth_size(c.p);
 }
 
 double SizeField::smooth_size(Point p) const {
@@ -80,8 +89,8 @@ double SizeField::operator()(Point p) const {
     for (const auto& c : m_contacts) {
         if (c.exponent <= 1e-12) continue;
         const double rho = distance(p, c.p);
-        if (rho >= m_reach) continue;
-        s = std::min(s, std::max(m_min, c.base * std::pow(rho / m_reach, c.exponent)));
+        if (rho >= c.reach) continue;
+        s = std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
     }
     return m_scale * s;
 }

@@ -31,6 +31,7 @@ struct ContactPoint {
     double angle;    // interior angle of the liquid section at the point (rad, 0..2 pi)
     double exponent; // size ~ rho^exponent near the point (0: no grading)
     double base;     // the size the grading starts from at distance `reach` (m)
+    double reach;    // radius of the graded neighbourhood (m)
     bool contact;    // a contact line (else a wall corner)
 };
 
@@ -42,10 +43,10 @@ public:
     const std::vector<ContactPoint>& contacts() const { return m_contacts; }
 
 private:
-    double smooth_size(Point p) const;
-    double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
-    int m_order;
-    std::vector<ContactPoint> m_contacts;
+  double smooth_size(Point p) const;
+  double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
+  int m_order;
+  std::vector<ContactPoint> m_contacts;
 };
 
 } // namespace slosh::mesh

@@ -39,6 +39,11 @@ run() { echo '```'; echo "\$ $*"; "$@" 2>&1; echo '```'; echo; }
   echo "## 5. Error estimates"
   echo
   run $tests --gtest_brief=1 --gtest_filter='Sweep.ErrorEstimatesBoundTheTrueErrorOnTheCylinder'
+  echo "Coverage of the three-mesh estimates (docs/theory.md, \"Error estimates\") over the verification"
+  echo "tanks, against exact values or a much finer P4 run, at the default settings and with --tol 1e-6;"
+  echo "then the observed orders at a re-entrant corner and on the LWT LO2 table wall:"
+  echo
+  run $tests --gtest_brief=1 --gtest_filter='SlowErrorCoverage.*:ErrorCoverage.*'
   echo "## 6. Sweep benchmark"
   echo
   echo "Every row of the LWT LO2 table, m = 1, 5 modes, analog and error estimate (target: under 10 s):"

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <iostream>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -39,7 +39,8 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("--preset: ") + e.what());
     }
-    if (o.tolerance != 0) request_tolerance(s, o.tolerance, 0);
+    if (o.tolerance != 0)
+        request_tolerance(s, o.tolerance, 0);
     s.problem.orders = {1};
     s.problem.modes = std::max(3, o.modes);
     s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

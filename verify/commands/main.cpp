@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
     modes->add_option("--modes", mo.modes, "modes per order");
     modes->add_option("--preset", mo.preset, "discretisation: coarse, medium, fine");
     modes->add_option("--element-order", mo.element_order, "Lagrange element order 1..4 (overrides preset)");
-    modes->add_option("--tol", mo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
+    modes->add_option("--tol", mo.tolerance,
+                      "relative accuracy: refine until every value's error estimate is below it "
+                      "(P4 unless --element-order)");
     modes->add_option("--mesh-size", mo.mesh_size, "element size at the free surface, relative to its radius");
     modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
     modes->add_option("--format", mo.format, "table or json");
@@ -57,7 +59,9 @@ int main(int argc, char** argv) {
     sweep->add_option("--modes", so.modes, "modes per order");
     sweep->add_option("--preset", so.preset, "coarse, medium, fine");
     sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4");
-    sweep->add_option("--tol", so.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
+    sweep->add_option("--tol", so.tolerance,
+                      "relative accuracy: refine until every value's error estimate is below it "
+                      "(P4 unless --element-order)");
     sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)");
     sweep->add_flag("-q,--quiet", so.quiet, "no progress on the terminal");
     sweep->add_option("--format", so.format, "csv or json");
@@ -77,7 +81,9 @@ int main(int argc, char** argv) {
     compare->add_option("--range", cmo.range, "\"<from>:<to>:<step>\" each with unit");
     compare->add_flag("--table-rows", cmo.table_rows, "every kept row of the case's table");
     compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine");
-    compare->add_option("--tol", cmo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
+    compare->add_option(
+        "--tol", cmo.tolerance,
+        "relative accuracy: refine until every value's error estimate is below it (P4)");
     compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)");
     compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
     compare->add_option("--format", cmo.format, "text, csv or json");
@@ -98,7 +104,9 @@ int main(int argc, char** argv) {
     report->add_option("--case", ro.case_path, "tank case file")->required();
     report->add_option("-o,--output", ro.output_dir, "output folder")->required();
     report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine");
-    report->add_option("--tol", ro.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
+    report->add_option(
+        "--tol", ro.tolerance,
+        "relative accuracy: refine until every value's error estimate is below it (P4)");
     report->add_option("--modes", ro.modes, "m = 1 modes in the analog");
     report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)");
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");

@@ -1,16 +1,16 @@
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <iostream>
 #include <sstream>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/report/atomic_file.hpp"
 #include "verify/report/sweep.hpp"
 
 namespace slosh::verify {
@@ -77,11 +77,14 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration_m_per_s2"] = ax;
-    json["element_order"] = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
-    if (o.tolerance != 0) json["tolerance"] = o.tolerance;
+    json["element_order"] =
+        o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    if (o.tolerance != 0)
+        json["tolerance"] = o.tolerance;
     std::ostringstream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
-    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    const int element_order =
+        o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
     table << format_row("axial acceleration %.6g m/s^2, P%d elements\n", ax, element_order);
 
     std::vector<std::string> files; // (path, content) written only after every fill succeeded
@@ -103,10 +106,12 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             for (std::size_t k = 0; k < r[0].kappa.size(); ++k)
                 worst = std::max(worst, 0.5 * r[0].kappa[k].error / r[0].kappa[k].value);
             const std::string shortfall = tolerance_shortfall(tank, ss, r);
-            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest lambda estimate %.2e relative)\n",
+            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest "
+                                                      "lambda estimate %.2e relative)\n",
                                                       o.tolerance, worst)
                                          : shortfall;
-            if (!shortfall.empty()) std::cerr << shortfall;
+            if (!shortfall.empty())
+                std::cerr << shortfall;
         }
         fem::SloshProblem problem(loop, h, at);
         try {
@@ -120,12 +125,14 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         const double a = problem.region().surface_radius();
         const double V = problem.region().volume();
         table << "\n"
-              << format_row("fill h = %.6g %s (%.6g m), free-surface radius a = %.6g m, liquid volume %.6g m^3\n",
+              << format_row("fill h = %.6g %s (%.6g m), free-surface radius a = %.6g m, liquid "
+                            "volume %.6g m^3\n",
                             h / u, un.c_str(), h, a, V)
-              << format_row("mesh: %zu triangles, %d unknowns\n", problem.triangulation().triangles.size(),
-                            problem.space().size())
+              << format_row("mesh: %zu triangles, %d unknowns\n",
+                            problem.triangulation().triangles.size(), problem.space().size())
               << accuracy
-              << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n";
+              << "   m   n        kappa [1/m]    lambda [-]  omega [rad/s]         f [Hz]  "
+                 "residual [-]\n";
         nlohmann::ordered_json jf;
         jf["fill_height_m"] = h;
         jf["fill_height"] = {{"value", h / u}, {"unit", un}};
@@ -134,7 +141,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
-        if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
+        if (o.tolerance != 0)
+            jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
         for (const auto& md : problem.modes()) {
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
             const double f = omega / (2.0 * M_PI);
@@ -152,7 +160,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         }
         json["fills"].push_back(jf);
         if (!o.msh.empty())
-            pending.emplace_back(o.msh, mesh::gmsh_text(problem.triangulation(), at.element_order == 1 ? 1 : 2));
+            pending.emplace_back(
+                o.msh, mesh::gmsh_text(problem.triangulation(), at.element_order == 1 ? 1 : 2));
         if (!o.vtu.empty()) {
             std::map<std::string, std::vector<double>> data;
             const int nv = problem.space().vertex_count();

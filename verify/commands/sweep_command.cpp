@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -161,7 +161,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
             throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
         s.problem.element_order = o.element_order;
     }
-    if (o.tolerance != 0) request_tolerance(s, o.tolerance, o.element_order);
+    if (o.tolerance != 0)
+        request_tolerance(s, o.tolerance, o.element_order);
     s.problem.orders = o.orders;
     for (int m : o.orders)
         if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");

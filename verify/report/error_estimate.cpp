@@ -24,21 +24,26 @@ constexpr double residual_factor = 10.0;
 
 std::string to_string(EstimateRule rule) {
     switch (rule) {
-    case EstimateRule::asymptotic: return "asymptotic";
-    case EstimateRule::preasymptotic: return "preasymptotic";
-    case EstimateRule::oscillatory: return "oscillatory";
-    case EstimateRule::round_off: return "round-off";
+    case EstimateRule::asymptotic:
+        return "asymptotic";
+    case EstimateRule::preasymptotic:
+        return "preasymptotic";
+    case EstimateRule::oscillatory:
+        return "oscillatory";
+    case EstimateRule::round_off:
+        return "round-off";
     }
     return "?";
 }
 
 double round_off_floor(double value, double relative_residual) {
-    const double rel = std::max(floor_ulps * std::numeric_limits<double>::epsilon(), residual_factor * relative_residual);
+    const double rel = std::max(floor_ulps * std::numeric_limits<double>::epsilon(),
+                                residual_factor * relative_residual);
     return rel * std::abs(value);
 }
 
-ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double ratio, double theoretical_order,
-                               double floor) {
+ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double ratio,
+                               double theoretical_order, double floor) {
     const double e21 = fine - medium, e32 = medium - coarse;
     ErrorEstimate out;
     out.observed_order = std::numeric_limits<double>::quiet_NaN();

@@ -8,10 +8,10 @@ namespace slosh::verify {
 
 /// Which rule produced an estimate (docs/theory.md states each one).
 enum class EstimateRule {
-    asymptotic,   // monotone, observed order near the theoretical one: GCI, Fs = 1.25
+    asymptotic,    // monotone, observed order near the theoretical one: GCI, Fs = 1.25
     preasymptotic, // monotone, observed order away from the theory: GCI, Fs = 3, smaller order
-    oscillatory,  // differences change sign: a multiple of the larger difference
-    round_off,    // the differences are at the round-off floor
+    oscillatory,   // differences change sign: a multiple of the larger difference
+    round_off,     // the differences are at the round-off floor
 };
 
 std::string to_string(EstimateRule rule);
@@ -26,8 +26,8 @@ struct ErrorEstimate {
 /// coarser than the previous, for a value whose theoretical order of convergence in the mesh
 /// size is `theoretical_order`. `floor` (same unit as the value) is the smallest error the
 /// arithmetic can claim; the estimate is never below it.
-ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double ratio, double theoretical_order,
-                               double floor);
+ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double ratio,
+                               double theoretical_order, double floor);
 
 /// Round-off floor of a value: a fixed multiple of the machine epsilon, or the solver's relative
 /// residual times a factor when that is larger, relative to |value|.

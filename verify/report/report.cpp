@@ -145,7 +145,8 @@ private:
                           m_fills.end());
         }
         m_settings.problem = fem::preset(m_o.preset);
-        if (m_o.tolerance != 0) request_tolerance(m_settings, m_o.tolerance, 0);
+        if (m_o.tolerance != 0)
+            request_tolerance(m_settings, m_o.tolerance, 0);
         m_settings.problem.orders = {0, 1, 2};
         m_settings.problem.modes = m_o.modes;
         m_settings.jobs = m_o.jobs > 0 ? m_o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -180,13 +181,17 @@ private:
 
     // The accuracy the sweep ran with, and how its error estimates were made.
     std::string tolerance_statement() const {
-        std::string t = "error estimates from three meshes each " + g(m_settings.coarsening) +
-                        " times coarser than the next (observed order, grid convergence index; docs/theory.md)";
+        std::string t =
+            "error estimates from three meshes each " + g(m_settings.coarsening) +
+            " times coarser than the next (observed order, grid convergence index; docs/theory.md)";
         if (m_settings.tolerance > 0) {
             int short_fills = 0;
-            for (const auto& r : m_results) short_fills += !r.short_of.empty();
-            t += "; tolerance " + g(m_settings.tolerance) + " relative requested on every lambda and the first slosh "
-                 "mass and depth, reached at " + std::to_string(m_results.size() - short_fills) + " of " +
+            for (const auto& r : m_results)
+                short_fills += !r.short_of.empty();
+            t += "; tolerance " + g(m_settings.tolerance) +
+                 " relative requested on every lambda and the first slosh "
+                 "mass and depth, reached at " +
+                 std::to_string(m_results.size() - short_fills) + " of " +
                  std::to_string(m_results.size()) + " fills";
         } else {
             t += "; no tolerance requested (preset " + m_o.preset + " as it is)";
@@ -504,14 +509,17 @@ private:
             md << "Published table `" << table_path() << "`:\n\n```\n" << slurp(meta) << "```\n\n";
         }
         h << "<p>Software: " << escape(mesh::cgal_version() + ", " + fem::library_versions()) << ".</p>\n";
-        h << "<p>Settings: preset " << m_o.preset << " (Lagrange P" << m_settings.problem.element_order << ", free-surface element size "
-          << g(m_settings.problem.mesh.surface_size) << " a, global " << g(m_settings.problem.mesh.global_size)
-          << " a), orders m = 0, 1, 2, " << m_o.modes << " modes each; " << tolerance_statement() << "; "
-          << m_fills.size() << " fill levels.</p>\n";
-        md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << g(m_tank.density) << " kg/m^3, axial acceleration "
-           << g(m_tank.axial_acceleration) << " m/s^2. Software: " << mesh::cgal_version() << ", " << fem::library_versions()
-           << ". Preset " << m_o.preset << ", P" << m_settings.problem.element_order << ", " << tolerance_statement() << ", "
-           << m_fills.size() << " fills.\n\n";
+        h << "<p>Settings: preset " << m_o.preset << " (Lagrange P"
+          << m_settings.problem.element_order << ", free-surface element size "
+          << g(m_settings.problem.mesh.surface_size) << " a, global "
+          << g(m_settings.problem.mesh.global_size) << " a), orders m = 0, 1, 2, " << m_o.modes
+          << " modes each; " << tolerance_statement() << "; " << m_fills.size()
+          << " fill levels.</p>\n";
+        md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << g(m_tank.density)
+           << " kg/m^3, axial acceleration " << g(m_tank.axial_acceleration)
+           << " m/s^2. Software: " << mesh::cgal_version() << ", " << fem::library_versions()
+           << ". Preset " << m_o.preset << ", P" << m_settings.problem.element_order << ", "
+           << tolerance_statement() << ", " << m_fills.size() << " fills.\n\n";
         figure(h, md, "contour");
 
         h << "<h2>3. Mesh and mode shapes</h2>\n";

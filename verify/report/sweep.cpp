@@ -33,7 +33,8 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
     s.radius = p.region().surface_radius();
     s.unknowns = p.space().size();
     s.residual = 0;
-    for (const auto& m : s.modes) s.residual = std::max(s.residual, m.residual);
+    for (const auto& m : s.modes)
+        s.residual = std::max(s.residual, m.residual);
     s.analog = p.analog(tank.density, tank.axial_acceleration);
     if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
@@ -43,10 +44,14 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
 // Theoretical orders of convergence in the mesh size for elements of order p: 2p for the
 // eigenvalues (Babuska-Osborn) and for the analog's values, which are eigenvector and energy
 // functionals (masses, depths, inertias: docs/theory.md, "Error estimates").
-double theoretical_order(int element_order) { return 2.0 * element_order; }
+double theoretical_order(int element_order) {
+    return 2.0 * element_order;
+}
 
-Estimate estimate_of(double fine, double medium, double coarse, double ratio, double order, double residual) {
-    const ErrorEstimate e = three_mesh_error(fine, medium, coarse, ratio, order, round_off_floor(fine, residual));
+Estimate estimate_of(double fine, double medium, double coarse, double ratio, double order,
+                     double residual) {
+    const ErrorEstimate e =
+        three_mesh_error(fine, medium, coarse, ratio, order, round_off_floor(fine, residual));
     return {fine, e.error, e.observed_order, e.rule};
 }
 
@@ -68,12 +73,15 @@ FillResult estimate(const Solved* levels[3], double ratio, int element_order) {
         r.kappa.push_back(est(f.modes[k].kappa, m.modes[k].kappa, c.modes[k].kappa));
     r.analog = f.analog;
     for (std::size_t k = 0; k < f.analog.modes.size(); ++k) {
-        r.slosh_mass.push_back(est(f.analog.modes[k].mass, m.analog.modes[k].mass, c.analog.modes[k].mass));
-        r.slosh_depth.push_back(est(f.analog.modes[k].depth, m.analog.modes[k].depth, c.analog.modes[k].depth));
+        r.slosh_mass.push_back(
+            est(f.analog.modes[k].mass, m.analog.modes[k].mass, c.analog.modes[k].mass));
+        r.slosh_depth.push_back(
+            est(f.analog.modes[k].depth, m.analog.modes[k].depth, c.analog.modes[k].depth));
     }
     r.fixed_mass = est(f.analog.fixed_mass, m.analog.fixed_mass, c.analog.fixed_mass);
     r.fixed_height = est(f.analog.fixed_height, m.analog.fixed_height, c.analog.fixed_height);
-    r.impulsive_mass = est(f.analog.impulsive_mass, m.analog.impulsive_mass, c.analog.impulsive_mass);
+    r.impulsive_mass =
+        est(f.analog.impulsive_mass, m.analog.impulsive_mass, c.analog.impulsive_mass);
     r.fixed_inertia = est(f.analog.fixed_inertia, m.analog.fixed_inertia, c.analog.fixed_inertia);
     return r;
 }
@@ -100,8 +108,9 @@ std::vector<std::string> values_short_of(const FillResult& r, double tolerance) 
 // One fill: three meshes each `coarsening` times finer than the last, the finest reported; with
 // a tolerance, one more mesh a step (the two previous ones reused) until every requested value
 // meets it or the next mesh would exceed the cost limit.
-FillResult solve_fill(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& settings,
-                      const TankCase& tank, const SweepSettings& s) {
+FillResult solve_fill(const mesh::BoundaryLoop& loop, double h,
+                      const fem::ProblemSettings& settings, const TankCase& tank,
+                      const SweepSettings& s) {
     const double ratio = s.coarsening;
     auto at_scale = [&](double scale, bool ritz) {
         fem::ProblemSettings ps = settings;
@@ -115,14 +124,17 @@ FillResult solve_fill(const mesh::BoundaryLoop& loop, double h, const fem::Probl
     double scale = 1.0;
     levels.push_back(at_scale(scale, s.bessel_series));
     for (;;) {
-        const Solved* last[3] = {&levels[levels.size() - 3], &levels[levels.size() - 2], &levels.back()};
+        const Solved* last[3] = {&levels[levels.size() - 3], &levels[levels.size() - 2],
+                                 &levels.back()};
         FillResult r = estimate(last, ratio, settings.element_order);
         r.fill_height = h;
         r.mesh_scale = scale;
-        if (!(s.tolerance > 0)) return r;
+        if (!(s.tolerance > 0))
+            return r;
         r.short_of = values_short_of(r, s.tolerance);
         const double next_unknowns = levels.back().unknowns * ratio * ratio;
-        if (r.short_of.empty() || next_unknowns > s.max_unknowns) return r;
+        if (r.short_of.empty() || next_unknowns > s.max_unknowns)
+            return r;
         scale /= ratio;
         levels.erase(levels.begin()); // only the last three are needed
         levels.push_back(at_scale(scale, s.bessel_series));
@@ -134,23 +146,29 @@ FillResult solve_fill(const mesh::BoundaryLoop& loop, double h, const fem::Probl
 void request_tolerance(SweepSettings& s, double relative, int element_order) {
     // Above 1 % the three-mesh estimate's own assumptions (asymptotic range) are not met.
     constexpr double loosest = 1e-2;
-    if (!(relative > 0.0) || !(relative <= loosest)) throw InputError("--tol must be in (0, 0.01] (relative)");
+    if (!(relative > 0.0) || !(relative <= loosest))
+        throw InputError("--tol must be in (0, 0.01] (relative)");
     s.tolerance = relative;
     // P4 by default: the cheapest per digit on every verification tank (docs/theory.md).
     s.problem.element_order = element_order != 0 ? element_order : fem::max_order;
     s.problem.mesh.element_order = s.problem.element_order;
 }
 
-std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s, const std::vector<FillResult>& results) {
+std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
+                                const std::vector<FillResult>& results) {
     std::string out;
     for (const auto& r : results) {
-        if (r.short_of.empty()) continue;
+        if (r.short_of.empty())
+            continue;
         char b[256];
-        std::snprintf(b, sizeof b, "fill %.10g %s: tolerance %.3g not reached at the cost limit (%d unknowns, next mesh over %d):",
-                      r.fill_height / tank.length_unit, tank.length_unit_name.c_str(), s.tolerance, r.unknowns,
-                      s.max_unknowns);
+        std::snprintf(b, sizeof b,
+                      "fill %.10g %s: tolerance %.3g not reached at the cost limit (%d unknowns, "
+                      "next mesh over %d):",
+                      r.fill_height / tank.length_unit, tank.length_unit_name.c_str(), s.tolerance,
+                      r.unknowns, s.max_unknowns);
         out += b;
-        for (std::size_t k = 0; k < r.short_of.size(); ++k) out += (k ? ", " : " ") + r.short_of[k];
+        for (std::size_t k = 0; k < r.short_of.size(); ++k)
+            out += (k ? ", " : " ") + r.short_of[k];
         out += "\n";
     }
     return out;
@@ -164,7 +182,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
     fem::ProblemSettings fine = s.problem;
     bool has_m1 = false;
     for (int m : fine.orders) has_m1 |= m == 1;
-    if (!has_m1) fine.orders.push_back(1);
+    if (!has_m1)
+        fine.orders.push_back(1);
     std::vector<FillResult> out(fills.size());
     std::vector<std::exception_ptr> errors(fills.size());
     std::atomic<std::size_t> next{0}, done{0};

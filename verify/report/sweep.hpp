@@ -8,9 +8,9 @@
 
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/cases/tank_case.hpp"
 #include "verify/legacy/bessel_series.hpp"
 #include "verify/report/error_estimate.hpp"
-#include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
 
@@ -45,7 +45,7 @@ struct FillResult {
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;
-    double mesh_scale = 1;  // of the reported (finest) mesh, relative to the settings' sizes
+    double mesh_scale = 1; // of the reported (finest) mesh, relative to the settings' sizes
     int element_order = 0;
     /// With a tolerance: the requested values whose estimate did not reach it (name and
     /// relative estimate reached), empty when all did.
@@ -73,7 +73,8 @@ void request_tolerance(SweepSettings& s, double relative, int element_order);
 
 /// One line per fill whose requested values did not all reach the tolerance (empty when all
 /// did): the fill in the case's unit, the cost limit, and each value with what it reached.
-std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s, const std::vector<FillResult>& results);
+std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
+                                const std::vector<FillResult>& results);
 
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
