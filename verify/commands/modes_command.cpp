@@ -1,8 +1,8 @@
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -147,10 +147,12 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             for (std::size_t k = 0; k < r[0].kappa.size(); ++k)
                 worst = std::max(worst, 0.5 * r[0].kappa[k].error / r[0].kappa[k].value);
             const std::string shortfall = tolerance_shortfall(tank, ss, r);
-            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest lambda estimate %.2e relative)\n",
+            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest "
+                                                      "lambda estimate %.2e relative)\n",
                                                       o.tolerance, worst)
                                          : shortfall;
-            if (!shortfall.empty()) std::cerr << shortfall;
+            if (!shortfall.empty())
+                std::cerr << shortfall;
         }
         fem::SloshProblem problem(loop, h, at);
         try {

@@ -159,7 +159,8 @@ private:
                           m_fills.end());
         }
         m_settings.problem = fem::preset(m_o.preset);
-        if (m_o.tolerance != 0) request_tolerance(m_settings, m_o.tolerance, 0);
+        if (m_o.tolerance != 0)
+            request_tolerance(m_settings, m_o.tolerance, 0);
         m_settings.problem.orders = {0, 1, 2};
         m_settings.problem.modes = m_o.modes;
         m_settings.jobs = m_o.jobs > 0 ? m_o.jobs : default_jobs();
@@ -181,13 +182,17 @@ private:
 
     // The accuracy the sweep ran with, and how its error estimates were made.
     std::string tolerance_statement() const {
-        std::string t = "error estimates from three meshes each " + g(m_settings.coarsening) +
-                        " times coarser than the next (observed order, grid convergence index; docs/theory.md)";
+        std::string t =
+            "error estimates from three meshes each " + g(m_settings.coarsening) +
+            " times coarser than the next (observed order, grid convergence index; docs/theory.md)";
         if (m_settings.tolerance > 0) {
             int short_fills = 0;
-            for (const auto& r : m_results) short_fills += !r.short_of.empty();
-            t += "; tolerance " + g(m_settings.tolerance) + " relative requested on every lambda and the first slosh "
-                 "mass and depth, reached at " + std::to_string(m_results.size() - short_fills) + " of " +
+            for (const auto& r : m_results)
+                short_fills += !r.short_of.empty();
+            t += "; tolerance " + g(m_settings.tolerance) +
+                 " relative requested on every lambda and the first slosh "
+                 "mass and depth, reached at " +
+                 std::to_string(m_results.size() - short_fills) + " of " +
                  std::to_string(m_results.size()) + " fills";
         } else {
             t += "; no tolerance requested (preset " + m_o.preset + " as it is)";
