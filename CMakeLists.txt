@@ -65,6 +65,9 @@ add_library(slosh_verify
   verify/legacy/bessel.cpp
   verify/legacy/cylinder_analog.cpp
   verify/cases/units.cpp
+  verify/cases/input_file.cpp
+  verify/cases/toml_file.cpp
+  verify/cases/nearest_name.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
@@ -76,6 +79,7 @@ add_library(slosh_verify
   verify/report/sweep.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
+  verify/commands/order_check.cpp
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
   verify/commands/layers_command.cpp

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fem/cholmod_quiet.hpp"
 #include "fem/lagrange_triangle.hpp"
 #include "fem/quadrature.hpp"
 
@@ -55,9 +56,13 @@ public:
         for (int i : V.axis_dofs()) m_free[i] = -1;
         int n = 0;
         for (int& f : m_free) f = f == 0 ? n++ : -1;
+        silence_cholmod(m_chol);
         m_chol.compute(restrict_to(K, m_free, n));
         if (m_chol.info() != Eigen::Success)
-            throw std::runtime_error("impulsive problem: factorization failed");
+            throw std::runtime_error(
+                cholmod_out_of_memory(m_chol)
+                    ? "impulsive problem: out of memory in the Cholesky factorization"
+                    : "impulsive problem: factorization failed");
         m_n = n;
     }
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const {

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+
+#include "fem/cholmod_quiet.hpp"
 
 namespace slosh::fem {
 
@@ -23,6 +26,13 @@ std::string to_string(EigenStatus s) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Residuals and tolerances span many decades: %g, never %f (which prints 1e-9 as 0.000000).
+std::string sci(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return b;
+}
+
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -109,6 +119,7 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     const auto t0 = Clock::now();
     SparseMatrix A = Kf - sigma * Sf;
     Eigen::CholmodSimplicialLLT<SparseMatrix> chol;
+    silence_cholmod(chol);
     chol.compute(A);
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
     std::vector<int> surface_of(n_free, -1);
@@ -119,7 +130,11 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     if (chol.info() != Eigen::Success || sllt.info() != Eigen::Success) {
         res.status = EigenStatus::factorization_failed;
         res.message = chol.info() != Eigen::Success
-                          ? "Cholesky factorization of K - sigma S failed (matrix not positive definite)"
+                          ? (cholmod_out_of_memory(chol)
+                                 ? "out of memory in the Cholesky factorization of K - sigma S (" +
+                                       std::to_string(n_free) + " unknowns): use a coarser mesh"
+                                 : "Cholesky factorization of K - sigma S failed (matrix not "
+                                   "positive definite)")
                           : "Cholesky factorization of the free-surface mass failed";
         return res;
     }
@@ -142,8 +157,9 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     res.operations = static_cast<int>(eigs.num_operations());
     if (eigs.info() != Spectra::CompInfo::Successful) {
         res.status = EigenStatus::not_converged;
-        res.message = "Lanczos iteration did not converge: " + std::to_string(eigs.num_iterations()) +
-                      " restarts, tolerance " + std::to_string(o.tolerance);
+        res.message =
+            "Lanczos iteration did not converge: " + std::to_string(eigs.num_iterations()) +
+            " restarts, tolerance " + sci(o.tolerance);
         res.solve_seconds = seconds_since(t1);
         return res;
     }
@@ -183,12 +199,14 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
         }
         if (!(res.kappa[k] > 0)) {
             res.status = EigenStatus::not_converged;
-            res.message = "non-positive eigenvalue " + std::to_string(res.kappa[k]) + " at mode " + std::to_string(k + 1);
+            res.message = "non-positive eigenvalue " + sci(res.kappa[k]) + " 1/m at mode " +
+                          std::to_string(k + 1);
             return res;
         }
         if (res.residuals[k] > residual_limit) {
             res.status = EigenStatus::not_converged;
-            res.message = "mode " + std::to_string(k + 1) + " has relative residual " + std::to_string(res.residuals[k]);
+            res.message = "mode " + std::to_string(k + 1) + " has relative residual " +
+                          sci(res.residuals[k]) + " (limit " + sci(residual_limit) + ")";
             return res;
         }
     }
@@ -196,7 +214,7 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S, const std
     res.orthogonality = (G - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff();
     if (res.orthogonality > orthogonality_limit) {
         res.status = EigenStatus::not_converged;
-        res.message = "loss of S-orthogonality between modes: " + std::to_string(res.orthogonality);
+        res.message = "loss of S-orthogonality between modes: " + sci(res.orthogonality);
         return res;
     }
     res.status = EigenStatus::converged;

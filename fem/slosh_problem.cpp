@@ -1,6 +1,9 @@
 #include "fem/slosh_problem.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "mesh/mesher.hpp"
@@ -12,7 +15,21 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+// m surface_size at which the first mode of order m of the flat-bottom cylinder (depth = radius)
+// reaches a relative error of 1e-3 in kappa, measured per element order p = 2, 3, 4 with the
+// coarse, medium and fine presets (errors 5e-4 at m = 10 for p = 2, 1.5e-3 at m = 60 for p = 3,
+// 9e-4 at m = 160 for p = 4). P1 never reaches 1e-3 on these meshes; its limit keeps the error
+// within three times its m = 1 error (1.7e-2 at m = 5 with size 0.1).
+constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0, 6.4};
+
 } // namespace
+
+int max_resolved_order(const ProblemSettings& s) {
+    const int p = std::clamp(s.element_order, 1, max_order);
+    const double size = s.mesh.surface_size * s.mesh.scale;
+    return static_cast<int>(
+        std::floor(resolved_layer_fraction[static_cast<std::size_t>(p - 1)] / size));
+}
 
 SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings)
     : m_tank(std::move(tank)), m_fill(fill_height), m_settings(std::move(settings)) {
@@ -21,6 +38,11 @@ SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemS
     if (m_settings.modes < 1) throw std::invalid_argument("number of modes must be at least 1");
     for (int m : m_settings.orders)
         if (m < 0) throw std::invalid_argument("azimuthal orders must be >= 0");
+    const int m_max = max_resolved_order(m_settings);
+    for (int m : m_settings.orders)
+        if (m > m_max)
+            throw std::invalid_argument("azimuthal order " + std::to_string(m) + " is above " +
+                                        std::to_string(m_max) + ", the highest this mesh resolves");
     m_settings.mesh.element_order = m_settings.element_order;
 }
 

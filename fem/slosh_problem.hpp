@@ -41,6 +41,13 @@ struct Timings {
     double meshing = 0, assembly = 0, factorization = 0, eigensolution = 0;
 };
 
+/// Largest azimuthal order m the settings resolve. A mode of order m lives within about a/m
+/// of the wall (it behaves like (r/a)^m across the free surface), so the surface elements, of
+/// size surface_size a, must stay below a fraction of a/m that depends on the element order:
+/// m surface_size <= resolved_layer_fraction(p), measured on the flat-bottom cylinder (see the
+/// test SloshProblem.HighestResolvedOrderIsAccurate).
+int max_resolved_order(const ProblemSettings& s);
+
 class SloshProblem {
 public:
     SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings);

@@ -11,11 +11,32 @@ namespace {
 // -this is negative (roundoff in user data such as 1e-15 is accepted).
 constexpr double relative_geometry_tolerance = 1e-9;
 
+// Accepted tank sizes and coordinates, in metres. Meshing works in absolute coordinates: CGAL's
+// exact predicates overflow (SIGFPE) for coordinates near 1e140 and its refinement never ends for
+// tanks of 1e154 m or 1e-150 m, so the range is bounded far inside what double precision holds,
+// and wide enough for any propellant tank (a millimetre model to a kilometre).
+constexpr double min_tank_size = 1e-6;
+constexpr double max_coordinate = 1e6;
+
 std::string fmt_point(Point p) {
     std::ostringstream os;
     os.precision(10);
     os << "(r=" << p.r << " m, z=" << p.z << " m)";
     return os.str();
+}
+
+std::string fmt_length(double v) {
+    std::ostringstream os;
+    os.precision(6);
+    os << v << " m";
+    return os.str();
+}
+
+// Pieces of the polyline the checks run on: a straight segment is its own polyline (16 pieces
+// each made a 1e5-point contour 1.6e6 edges); a curve gets at least 16.
+int check_pieces(const Curve& c) {
+    constexpr int min_curve_pieces = 16;
+    return c.kind() == "line" ? 1 : std::max(min_curve_pieces, c.sampling_hint());
 }
 
 double cross(Point a, Point b) { return a.r * b.z - a.z * b.r; }
@@ -64,7 +85,7 @@ BoundaryLoop Contour::close() const {
     std::vector<std::vector<Point>> polylines;
     double extent = 0.0;
     for (std::size_t i = 0; i < m_segments.size(); ++i) {
-        auto p = sample(*m_segments[i], std::max(16, m_segments[i]->sampling_hint()));
+        auto p = sample(*m_segments[i], check_pieces(*m_segments[i]));
         for (const Point& q : p) {
             if (!std::isfinite(q.r) || !std::isfinite(q.z))
                 throw ContourError(name(i) + ": non-finite coordinate");
@@ -78,8 +99,17 @@ BoundaryLoop Contour::close() const {
     double rmax = 0.0;
     for (const auto& p : polylines)
         for (const Point& q : p) rmax = std::max(rmax, q.r);
+    if (extent > max_coordinate)
+        throw ContourError("coordinates up to " + fmt_length(extent) +
+                           " are outside the accepted range: every "
+                           "coordinate must lie within " +
+                           fmt_length(max_coordinate) + " of the origin");
     const double L = std::max({rmax, zmax - zmin, extent * 1e-6});
     if (!(L > 0.0)) throw ContourError("contour has zero extent");
+    if (L < min_tank_size)
+        throw ContourError("tank size " + fmt_length(L) +
+                           " is below the accepted range: the tank must be at least " +
+                           fmt_length(min_tank_size) + " across");
     const double tol = relative_geometry_tolerance * L;
 
     for (std::size_t i = 0; i < m_segments.size(); ++i) {
@@ -128,23 +158,41 @@ BoundaryLoop Contour::close() const {
     };
     std::vector<Edge> edges;
     for (std::size_t i = 0; i < loop.curves.size(); ++i) {
-        const auto p = sample(*loop.curves[i].curve, std::max(16, loop.curves[i].curve->sampling_hint()));
+        const auto p = sample(*loop.curves[i].curve, check_pieces(*loop.curves[i].curve));
         for (std::size_t k = 0; k + 1 < p.size(); ++k) edges.push_back({p[k], p[k + 1], i});
     }
+    // Sort and prune: edges in order of their lowest z; an edge can only meet those whose lowest
+    // z is not above its highest z (plus the touching tolerance). O(n log n) for walls that rise
+    // or fall steadily, where the pairwise test took 17 s at 1e4 points.
     const std::size_t ne = edges.size();
-    for (std::size_t i = 0; i < ne; ++i) {
-        const double ri0 = std::min(edges[i].a.r, edges[i].b.r), ri1 = std::max(edges[i].a.r, edges[i].b.r);
-        const double zi0 = std::min(edges[i].a.z, edges[i].b.z), zi1 = std::max(edges[i].a.z, edges[i].b.z);
-        for (std::size_t j = i + 2; j < ne; ++j) {
-            if (i == 0 && j == ne - 1) continue;
+    auto zlo = [&](std::size_t k) { return std::min(edges[k].a.z, edges[k].b.z); };
+    auto zhi = [&](std::size_t k) { return std::max(edges[k].a.z, edges[k].b.z); };
+    std::vector<std::size_t> by_z(ne);
+    for (std::size_t k = 0; k < ne; ++k)
+        by_z[k] = k;
+    std::sort(by_z.begin(), by_z.end(),
+              [&](std::size_t p, std::size_t q) { return zlo(p) < zlo(q); });
+    auto adjacent = [ne](std::size_t p, std::size_t q) {
+        const std::size_t d = p > q ? p - q : q - p;
+        return d <= 1 || d == ne - 1;
+    };
+    for (std::size_t u = 0; u < ne; ++u) {
+        const std::size_t i = by_z[u];
+        const double top = zhi(i) + tol;
+        const double ri0 = std::min(edges[i].a.r, edges[i].b.r) - tol,
+                     ri1 = std::max(edges[i].a.r, edges[i].b.r) + tol;
+        for (std::size_t v = u + 1; v < ne && zlo(by_z[v]) <= top; ++v) {
+            const std::size_t j = by_z[v];
             const auto& e = edges[j];
-            if (std::max(e.a.r, e.b.r) < ri0 || std::min(e.a.r, e.b.r) > ri1 ||
-                std::max(e.a.z, e.b.z) < zi0 || std::min(e.a.z, e.b.z) > zi1)
+            if (adjacent(i, j) || std::max(e.a.r, e.b.r) < ri0 || std::min(e.a.r, e.b.r) > ri1)
                 continue;
-            if (segments_intersect(edges[i].a, edges[i].b, e.a, e.b, tol))
-                throw ContourError("contour crosses or touches itself: " + loop_names[edges[i].curve] +
-                                   " and " + loop_names[e.curve] + " intersect near " +
-                                   fmt_point(0.5 * (e.a + e.b)));
+            if (segments_intersect(edges[i].a, edges[i].b, e.a, e.b, tol)) {
+                const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+                const auto& near = edges[hi];
+                throw ContourError("contour crosses or touches itself: " +
+                                   loop_names[edges[lo].curve] + " and " + loop_names[near.curve] +
+                                   " intersect near " + fmt_point(0.5 * (near.a + near.b)));
+            }
         }
     }
 

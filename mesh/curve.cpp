@@ -105,7 +105,11 @@ std::shared_ptr<EllipticalArc> EllipticalArc::through(Point c, double a, double 
 
 namespace {
 MonotoneCubic make_table(std::vector<double> z, std::vector<double> r) {
-    if (z.size() != r.size() || z.size() < 2)
+    if (z.size() != r.size())
+        throw std::invalid_argument("table contour: 'z' has " + std::to_string(z.size()) +
+                                    " values and 'r' has " + std::to_string(r.size()) +
+                                    "; they must pair up row by row");
+    if (z.size() < 2)
         throw std::invalid_argument("table contour needs at least two (z, r) rows");
     if (z.front() > z.back()) {
         std::reverse(z.begin(), z.end());

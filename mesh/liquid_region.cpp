@@ -83,8 +83,15 @@ LiquidRegion clip(const BoundaryLoop& loop, double h) {
     std::vector<Part> parts;
     for (const auto& lc : loop.curves) {
         std::vector<double> cuts = {0.0};
-        for (double t : lc.curve->level_crossings(h))
-            if (t > 1e-12 && t < 1.0 - 1e-12) cuts.push_back(t);
+        // A crossing within the tolerance of an end of the curve is that end: cutting there would
+        // leave a part too short to tell from a horizontal wall (a fill 1e-9 m beside the tangent
+        // point of a hemispherical bottom and its cylinder).
+        const Point start = lc.curve->start(), end = lc.curve->end();
+        for (double t : lc.curve->level_crossings(h)) {
+            const Point q = lc.curve->point(t);
+            if (t > 1e-12 && t < 1.0 - 1e-12 && distance(q, start) > tol && distance(q, end) > tol)
+                cuts.push_back(t);
+        }
         cuts.push_back(1.0);
         for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
             const double t0 = cuts[k], t1 = cuts[k + 1];

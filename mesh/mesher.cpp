@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -74,6 +75,14 @@ private:
     const SizeField* m_size;
 };
 
+// Sizes and counts in messages span many decades: %g, never %f ("0.000000 m") or an integer
+// cast (which overflows for an infinite estimate).
+std::string short_g(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
 // Parameters along a piece at which to place boundary vertices, spaced by the size field.
 std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
     std::vector<double> t = {0.0};
@@ -115,32 +124,82 @@ double projection(Point p, const Chord& c) {
     return ((p.r - c.a.r) * d.r + (p.z - c.a.z) * d.z) / (d.r * d.r + d.z * d.z);
 }
 
+// The chords bucketed on a uniform grid (cells of the mean chord length, each chord in every
+// cell its padded box touches): a boundary edge's owner is sought among the chords near its
+// mid-point, not among all of them (quadratic: minutes for a thin layer's 4e4 chords).
+class ChordGrid {
+  public:
+    ChordGrid(const std::vector<Chord>& chords, double pad) : m_pad(pad) {
+        double total = 0;
+        for (const auto& c : chords)
+            total += distance(c.a, c.b);
+        m_cell = std::max(total / static_cast<double>(std::max<std::size_t>(1, chords.size())),
+                          4.0 * pad);
+        for (std::size_t i = 0; i < chords.size(); ++i) {
+            const auto& c = chords[i];
+            const long r0 = cell(std::min(c.a.r, c.b.r) - pad),
+                       r1 = cell(std::max(c.a.r, c.b.r) + pad);
+            const long z0 = cell(std::min(c.a.z, c.b.z) - pad),
+                       z1 = cell(std::max(c.a.z, c.b.z) + pad);
+            for (long r = r0; r <= r1; ++r)
+                for (long z = z0; z <= z1; ++z)
+                    m_cells[{r, z}].push_back(i);
+        }
+    }
+    const std::vector<std::size_t>& near(Point p) const {
+        static const std::vector<std::size_t> none;
+        const auto it = m_cells.find({cell(p.r), cell(p.z)});
+        return it == m_cells.end() ? none : it->second;
+    }
+
+  private:
+    long cell(double x) const { return static_cast<long>(std::floor(x / m_cell)); }
+    double m_pad, m_cell = 1;
+    std::map<std::pair<long, long>, std::vector<std::size_t>> m_cells;
+};
+
 } // namespace
 
 TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     const SizeField size(region, options);
     // Refuse meshes no run could finish (a fill a hair above the bottom makes a liquid layer far
-    // thinner than its free surface is wide): estimate the element count from the section's area
-    // and the size at the surface, which bounds the size everywhere but at graded corners.
+    // thinner than its free surface is wide): estimate the element count as the integral of
+    // 1/size^2 over the section, with the size taken at each depth on the vertical through the
+    // middle of a free-surface interval (away from the graded contact lines). By Green's theorem
+    // the integral of f(z) over the section is the contour integral of r f(z) dz.
     {
-        double area = 0;
+        const auto& fs = region.free_surface.front();
+        const double r_mid = 0.5 * (fs.first + fs.second);
+        double area = 0, cells = 0;
         for (const auto& loop : region.loops)
             for (const auto& piece : loop) {
                 constexpr int samples = 64;
                 for (int k = 0; k < samples; ++k) {
                     const Point a = piece.curve->point(double(k) / samples), b = piece.curve->point(double(k + 1) / samples);
-                    area += 0.5 * (a.r * b.z - a.z * b.r);
+                    const double s = size(Point{r_mid, 0.5 * (a.z + b.z)});
+                    area += 0.5 * (a.r + b.r) * (b.z - a.z);
+                    cells += 0.5 * (a.r + b.r) * (b.z - a.z) / (s * s);
                 }
             }
-        // At the middle of a free-surface interval: away from the graded contact lines.
-        const auto& fs = region.free_surface.front();
-        const double h = size(Point{0.5 * (fs.first + fs.second), region.fill_height});
-        constexpr double max_triangles = 5e6;
-        const double estimate = 2.0 * area / (h * h);
-        if (!(estimate < max_triangles))
-            throw MeshError("the liquid section would need about " + std::to_string(static_cast<long long>(estimate)) +
-                            " triangles (element size " + std::to_string(h) + " m over " + std::to_string(area) +
-                            " m^2): the fill is too close to the bottom or the top of the tank for its free surface");
+        const double h = size(Point{r_mid, region.fill_height});
+        // CGAL's triangles per size^2 under this field (its longest edges stay below the size):
+        // 23,595 triangles for the 1e-3 m layer of the flat-bottom cylinder (area / h^2 = 4000).
+        constexpr double triangles_per_size_squared = 6.0;
+        const double triangles = triangles_per_size_squared * std::abs(cells);
+        area = std::abs(area);
+        // Degree-p Lagrange triangles carry about p^2/2 unknowns each (2.3 measured at p = 2). The
+        // 1e-4 m layer at P3 (1.1e6 unknowns by this estimate) took more than 450 MB and a minute
+        // and did not converge; no sensible discretisation of a tank needs a million unknowns.
+        constexpr double max_unknowns = 1e6;
+        const int p = std::max(1, options.element_order);
+        const double unknowns = triangles * p * p / 2.0;
+        if (!(unknowns < max_unknowns))
+            throw MeshError("the liquid section would need about " + short_g(triangles) +
+                            " triangles and " + short_g(unknowns) + " unknowns (element size " +
+                            short_g(h) + " m over " + short_g(area) + " m^2, limit " +
+                            short_g(max_unknowns) +
+                            " unknowns): the fill is too close to the bottom or the top of the "
+                            "tank for its free surface");
     }
     CDT cdt;
     std::vector<Chord> chords;
@@ -152,7 +211,11 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
                 pts.push_back({loop[i].curve->point(t[k]), {i, t[k]}});
         }
         std::vector<CDT::Vertex_handle> vh;
-        for (const auto& p : pts) vh.push_back(cdt.insert(CPoint(p.first.r, p.first.z)));
+        // Each station is located from the previous one: without the hint CGAL walks from an
+        // arbitrary face, quadratic in the stations (minutes for a thin layer's 4e4 stations).
+        for (const auto& p : pts)
+            vh.push_back(vh.empty() ? cdt.insert(CPoint(p.first.r, p.first.z))
+                                    : cdt.insert(CPoint(p.first.r, p.first.z), vh.back()->face()));
         for (std::size_t k = 0; k < pts.size(); ++k) {
             const std::size_t kn = (k + 1) % pts.size();
             const std::size_t piece = pts[k].second.first;
@@ -185,6 +248,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     // Boundary edges: find the original chord each constrained edge lies on; its parameters give
     // the true-curve positions of the edge's ends and of its mid-point.
     const double L = region.length_scale;
+    const ChordGrid grid(chords, 1e-8 * L);
     std::vector<std::pair<bool, Point>> snapped(mesh.vertices.size(), {false, {}});
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (!f->is_in_domain()) continue;
@@ -196,7 +260,8 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
             const Point m = 0.5 * (p0 + p1);
             const Chord* owner = nullptr;
             double best = 1e300;
-            for (const auto& c : chords) {
+            for (const std::size_t ci : grid.near(m)) {
+                const Chord& c = chords[ci];
                 const double s = projection(m, c);
                 if (s < -1e-9 || s > 1.0 + 1e-9) continue;
                 const double d = distance(m, c.a + s * (c.b - c.a));
@@ -234,7 +299,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     for (const auto& t : mesh.triangles) {
         const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
         const double area2 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-        const std::string where = "near (r=" + std::to_string(a[0]) + " m, z=" + std::to_string(a[1]) + " m)";
+        const std::string where = "near (r=" + short_g(a[0]) + " m, z=" + short_g(a[1]) + " m)";
         if (!std::isfinite(area2)) throw MeshError("non-finite vertex " + where);
         if (!(area2 > 0.0))
             throw MeshError("inverted element " + where + " after placing vertices on the wall; use a smaller mesh size");

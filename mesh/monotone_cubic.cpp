@@ -9,7 +9,10 @@ namespace slosh::mesh {
 MonotoneCubic::MonotoneCubic(std::vector<double> x, std::vector<double> y)
     : m_x(std::move(x)), m_y(std::move(y)) {
     const std::size_t n = m_x.size();
-    if (n < 2 || m_y.size() != n)
+    if (m_y.size() != n)
+        throw std::invalid_argument("monotone cubic: " + std::to_string(n) + " abscissae but " +
+                                    std::to_string(m_y.size()) + " values");
+    if (n < 2)
         throw std::invalid_argument("monotone cubic needs at least two (x, y) pairs");
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(m_x[i]) || !std::isfinite(m_y[i]))

@@ -109,3 +109,56 @@ TEST(Contour, AcceptsAClosedToroidalContour) {
     for (const auto& lc : loop.curves) EXPECT_EQ(lc.tag, BoundaryTag::wall);
     EXPECT_NEAR(loop.r_max, 2.5, 1e-12);
 }
+
+namespace {
+Contour square(double side) {
+    Contour c;
+    c.add(std::make_shared<LineSegment>(Point{0, 0}, Point{side, 0}));
+    c.add(std::make_shared<LineSegment>(Point{side, 0}, Point{side, side}));
+    c.add(std::make_shared<LineSegment>(Point{side, side}, Point{0, side}));
+    return c;
+}
+} // namespace
+
+// Sides of 1e140 m (and 1e145 to 1e153) crashed CGAL's exact arithmetic with SIGFPE, 1e154 m and
+// 1e-150 m refined for ever: the accepted range is stated in the message.
+TEST(Contour, RefusesTanksOutsideTheAcceptedSizeRange) {
+    for (double side : {1e140, 1e145, 1e150, 1e153, 1e154, 1e308, 2e6}) {
+        const std::string e = error_of(square(side));
+        EXPECT_NE(e.find("outside the accepted range"), std::string::npos) << side << ": " << e;
+        EXPECT_NE(e.find("1e+06 m"), std::string::npos) << e;
+    }
+    for (double side : {1e-150, 1e-7}) {
+        const std::string e = error_of(square(side));
+        EXPECT_NE(e.find("below the accepted range"), std::string::npos) << side << ": " << e;
+        EXPECT_NE(e.find("1e-06 m"), std::string::npos) << e;
+    }
+    for (double side : {1e-5, 1.0, 1e5})
+        EXPECT_EQ(error_of(square(side)), "") << side;
+}
+
+// A polyline wall of 1e5 points (the pairwise test took minutes): it closes, and a crossing at
+// its far end is still found, as is a touching point.
+TEST(Contour, LongPolylinesAreCheckedForCrossings) {
+    constexpr int points = 100000;
+    auto wall = [](bool crossing) {
+        Contour c;
+        c.add(std::make_shared<LineSegment>(Point{0, 0}, Point{1, 0}));
+        Point prev{1, 0};
+        for (int k = 1; k <= points; ++k) {
+            const double z = static_cast<double>(k) / points;
+            const Point p{1.0 + 0.01 * std::sin(40 * z), z};
+            c.add(std::make_shared<LineSegment>(prev, p));
+            prev = p;
+        }
+        if (crossing) { // back down through the wall and the bottom
+            c.add(std::make_shared<LineSegment>(prev, Point{0.5, -0.5}));
+            c.add(std::make_shared<LineSegment>(Point{0.5, -0.5}, Point{0, 1}));
+        } else {
+            c.add(std::make_shared<LineSegment>(prev, Point{0, 1}));
+        }
+        return c;
+    };
+    EXPECT_EQ(error_of(wall(false)), "");
+    EXPECT_NE(error_of(wall(true)).find("crosses or touches itself"), std::string::npos);
+}

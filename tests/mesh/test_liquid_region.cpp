@@ -60,3 +60,20 @@ TEST(LiquidRegion, RejectsFillsOutsideTheTank) {
     EXPECT_THROW(clip(loop, 3.0), ContourError);
     EXPECT_THROW(clip(loop, NAN), ContourError);
 }
+
+// Fills 1e-9 m either side of the tangent point of the hemisphere and the cylinder were "on a
+// horizontal wall". The volume is the hemisphere's 2 pi/3 up to the geometric tolerance: a
+// crossing within 1e-9 L (L = 4 m) of the joint is the joint, which moves the volume by at most
+// 2 pi r 1e-9 L = 2.6e-8 m^3.
+TEST(LiquidRegion, FillsBesideATangentJointAreNotOnAWall) {
+    Contour c;
+    c.add(EllipticalArc::through({0, 1}, 1, 1, {0, 0}, {1, 1}, true));
+    c.add(std::make_shared<LineSegment>(Point{1, 1}, Point{1, 4}));
+    c.add(std::make_shared<LineSegment>(Point{1, 4}, Point{0, 4}));
+    const auto loop = c.close();
+    for (double dh : {-1e-9, 1e-9}) {
+        const auto g = clip(loop, 1.0 + dh);
+        EXPECT_NEAR(g.volume(), 2 * pi / 3, 2 * pi * 4e-9) << dh;
+        EXPECT_NEAR(g.surface_radius(), 1.0, 1e-9) << dh;
+    }
+}

@@ -1,9 +1,13 @@
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
+#include "verify/cases/nearest_name.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/toml_file.hpp"
 
 namespace slosh::verify {
 
@@ -59,6 +63,65 @@ std::string text(const toml::table& t, const char* key, const std::string& path,
     return *s;
 }
 
+// Every key a case file may hold, per table (docs/case-format.md); anything else is a
+// misspelling that would otherwise be ignored silently (a misspelt axial_acceleration runs at 1
+// g0).
+const std::vector<std::string> root_keys = {
+    "name",  "description", "length_unit", "axial_acceleration",
+    "table", "liquid",      "fill",        "segment"};
+const std::vector<std::string> liquid_keys = {"name", "density"};
+const std::vector<std::string> fill_keys = {"heights"};
+std::vector<std::string> segment_keys(const std::string& type, bool from_file) {
+    std::vector<std::string> k = {"type", "from", "label"};
+    auto add = [&k](std::initializer_list<const char*> more) {
+        k.insert(k.end(), more.begin(), more.end());
+    };
+    if (type == "line")
+        add({"to"});
+    if (type == "arc")
+        add({"center", "to", "direction"});
+    if (type == "ellipse")
+        add({"center", "semi_axes", "to", "direction"});
+    if (type == "table" && from_file)
+        add({"file", "z_column", "r_column", "volume_column", "volume_unit", "corrections"});
+    if (type == "table" && !from_file)
+        add({"z", "r"});
+    return k;
+}
+
+void check_keys(const toml::table& t, const std::vector<std::string>& known,
+                const std::string& path, const std::string& what) {
+    for (const auto& [key, value] : t) {
+        const std::string k(key.str());
+        if (std::find(known.begin(), known.end(), k) != known.end())
+            continue;
+        const auto line =
+            key.source().begin.line ? key.source().begin.line : value.source().begin.line;
+        throw InputError(path + ":" + std::to_string(line) + ": unknown key '" + k + "' in " +
+                         what + " (did you mean '" + nearest_name(k, known) + "'?)");
+    }
+}
+
+// "a string", "an integer": the TOML type of a node with its article, for messages.
+std::string type_name(const toml::node& n) {
+    std::ostringstream os;
+    os << n.type();
+    const std::string t = os.str();
+    return (std::string("aeiou").find(t.empty() ? 'x' : t[0]) != std::string::npos ? "an " : "a ") +
+           t;
+}
+
+// The sub-table `key` of `t`, or null when absent; any other type is an error.
+const toml::table* sub_table(const toml::table& t, const char* key, const std::string& path) {
+    const toml::node* n = t.get(key);
+    if (!n)
+        return nullptr;
+    if (const toml::table* s = n->as_table())
+        return s;
+    throw InputError(at(path, *n) + ": '" + key + "' must be a table [" + key + "], not " +
+                     type_name(*n));
+}
+
 bool ccw_of(const toml::table& t, const std::string& path, const std::string& what) {
     const std::string d = text(t, "direction", path, "ccw");
     if (d == "ccw") return true;
@@ -69,14 +132,8 @@ bool ccw_of(const toml::table& t, const std::string& path, const std::string& wh
 } // namespace
 
 TankCase load_case(const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        const auto& s = e.source();
-        if (s.begin.line == 0) throw InputError(path + ": " + std::string(e.description()));
-        throw InputError(path + ":" + std::to_string(s.begin.line) + ": " + std::string(e.description()));
-    }
+    const toml::table root = parse_toml_file(path);
+    check_keys(root, root_keys, path, "the case");
     TankCase c;
     c.path = path;
     c.name = text(root, "name", path, "", true);
@@ -84,7 +141,8 @@ TankCase load_case(const std::string& path) {
     c.length_unit_name = text(root, "length_unit", path, "", true);
     c.length_unit = length_unit(c.length_unit_name, path + ": length_unit");
     const double u = c.length_unit;
-    if (const toml::table* liquid = root["liquid"].as_table()) {
+    if (const toml::table* liquid = sub_table(root, "liquid", path)) {
+        check_keys(*liquid, liquid_keys, path, "[liquid]");
         c.liquid = text(*liquid, "name", path, c.liquid);
         if (liquid->get("density"))
             c.density = parse_density(text(*liquid, "density", path, ""), at(path, *liquid->get("density")) + ": liquid.density");
@@ -92,12 +150,27 @@ TankCase load_case(const std::string& path) {
     if (root.get("axial_acceleration"))
         c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),
                                                   at(path, *root.get("axial_acceleration")) + ": axial_acceleration");
-    if (const toml::table* fill = root["fill"].as_table()) {
+    if (const toml::table* fill = sub_table(root, "fill", path)) {
+        check_keys(*fill, fill_keys, path, "[fill]");
         if (fill->get("heights")) c.fills = numbers(*fill, "heights", path, "fill", u);
     }
     c.table = text(root, "table", path, "");
+    if (!c.table.empty()) {
+        // Resolved as the report resolves it: relative to the case file.
+        const auto resolved =
+            (std::filesystem::path(path).parent_path() / c.table).lexically_normal();
+        if (!std::filesystem::is_regular_file(resolved))
+            throw InputError(at(path, *root.get("table")) + ": table '" + c.table +
+                             "' not found (looked for " + resolved.string() +
+                             ", relative to the case file)");
+    }
 
-    const toml::array* segs = root["segment"].as_array();
+    const toml::node* seg_node = root.get("segment");
+    const toml::array* segs = seg_node ? seg_node->as_array() : nullptr;
+    if (seg_node && !segs)
+        throw InputError(at(path, *seg_node) +
+                         ": 'segment' must be an array of tables [[segment]], not " +
+                         type_name(*seg_node));
     if (!segs || segs->empty()) throw InputError(path + ": no [[segment]] tables: the contour is empty");
     mesh::Point cursor{};
     for (std::size_t i = 0; i < segs->size(); ++i) {
@@ -106,6 +179,9 @@ TankCase load_case(const std::string& path) {
         if (!s) throw InputError(at(path, *segs->get(i)) + ": " + what + " must be a table");
         const std::string where = at(path, *s) + ": " + what;
         const std::string type = text(*s, "type", where, "", true);
+        if (type == "line" || type == "arc" || type == "ellipse" || type == "table")
+            check_keys(*s, segment_keys(type, s->get("file") != nullptr), path,
+                       what + " (type '" + type + "')");
         const std::string label = text(*s, "label", where, "");
         mesh::Point from = cursor;
         if (s->get("from")) from = point(*s, "from", path, what, u);

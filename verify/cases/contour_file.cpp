@@ -1,13 +1,12 @@
-#include <fstream>
 #include <sstream>
 
+#include "verify/cases/input_file.hpp"
 #include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
 
 TankCase load_contour_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file");
+    std::istringstream in(read_input_file(path));
     TankCase c;
     c.path = path;
     c.name = path;

@@ -1,6 +1,7 @@
 #include "verify/cases/units.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <map>
 
@@ -10,18 +11,40 @@ namespace {
 constexpr double inch = 0.0254, foot = 0.3048, pound = 0.45359237;
 constexpr double slug = pound * standard_gravity / foot; // lbf s^2 / ft
 
+constexpr const char* blanks = " \t";
+
+// The number at the start of `text` (after blanks and an optional '+'); `used` is the number of
+// characters read. from_chars reads no locale, no hexadecimal and no leading blanks.
+NumberStatus read_prefix(const std::string& text, double& value, std::size_t& used) {
+    std::size_t b = text.find_first_not_of(blanks);
+    if (b == std::string::npos)
+        return NumberStatus::not_a_number;
+    if (text[b] == '+' && b + 1 < text.size() && text[b + 1] != '-')
+        ++b;
+    double v = 0;
+    const auto [end, ec] = std::from_chars(text.data() + b, text.data() + text.size(), v);
+    if (ec == std::errc::result_out_of_range)
+        return NumberStatus::out_of_range;
+    if (ec != std::errc())
+        return NumberStatus::not_a_number;
+    used = static_cast<std::size_t>(end - text.data());
+    if (!std::isfinite(v))
+        return NumberStatus::not_finite;
+    value = v;
+    return NumberStatus::ok;
+}
+
 std::pair<double, std::string> split(const std::string& text, const std::string& field) {
     std::size_t pos = 0;
     double v = 0;
-    try {
-        v = std::stod(text, &pos);
-    } catch (const std::exception&) {
+    const NumberStatus s = read_prefix(text, v, pos);
+    if (s == NumberStatus::not_a_number)
         throw InputError(field + ": '" + text + "' does not start with a number");
-    }
-    if (!std::isfinite(v)) throw InputError(field + ": '" + text + "' is not a finite number");
+    if (s != NumberStatus::ok)
+        throw InputError(field + ": '" + text + "' " + describe(s));
     std::string unit = text.substr(pos);
-    const auto b = unit.find_first_not_of(" \t");
-    unit = b == std::string::npos ? "" : unit.substr(b, unit.find_last_not_of(" \t") - b + 1);
+    const auto b = unit.find_first_not_of(blanks);
+    unit = b == std::string::npos ? "" : unit.substr(b, unit.find_last_not_of(blanks) - b + 1);
     if (unit.empty()) throw InputError(field + ": '" + text + "' has no unit");
     return {v, unit};
 }
@@ -38,17 +61,37 @@ double lookup(const std::map<std::string, double>& table, const std::string& uni
 }
 } // namespace
 
-double parse_number(const std::string& text, const std::string& field) {
+NumberStatus read_number(const std::string& text, double& value) {
     std::size_t pos = 0;
     double v = 0;
-    try {
-        v = std::stod(text, &pos);
-    } catch (const std::exception&) {
-        throw InputError(field + ": '" + text + "' is not a number");
+    const NumberStatus s = read_prefix(text, v, pos);
+    if (s != NumberStatus::ok)
+        return s;
+    if (text.find_first_not_of(blanks, pos) != std::string::npos)
+        return NumberStatus::not_a_number;
+    value = v;
+    return NumberStatus::ok;
+}
+
+std::string describe(NumberStatus s) {
+    switch (s) {
+    case NumberStatus::ok:
+        return "is a number";
+    case NumberStatus::not_a_number:
+        return "is not a number";
+    case NumberStatus::out_of_range:
+        return "is out of range (double precision reaches magnitudes from about 5e-324 to 1.8e308)";
+    case NumberStatus::not_finite:
+        return "is not a finite number";
     }
-    if (text.find_first_not_of(" \t", pos) != std::string::npos)
-        throw InputError(field + ": '" + text + "' is not a number");
-    if (!std::isfinite(v)) throw InputError(field + ": '" + text + "' is not a finite number");
+    return "is not a number";
+}
+
+double parse_number(const std::string& text, const std::string& field) {
+    double v = 0;
+    const NumberStatus s = read_number(text, v);
+    if (s != NumberStatus::ok)
+        throw InputError(field + ": '" + text + "' " + describe(s));
     return v;
 }
 

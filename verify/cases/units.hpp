@@ -1,5 +1,6 @@
 #pragma once
 // Quantities with units on input ("1.5 m", "39.37 in", "9.80665 m/s^2"); SI internally.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,16 @@ double parse_density(const std::string& text, const std::string& field);      //
 
 /// Parses a finite number; throws InputError naming `field`.
 double parse_number(const std::string& text, const std::string& field);
+
+enum class NumberStatus { ok, not_a_number, out_of_range, not_finite };
+
+/// Reads the whole of `text` (blanks around it allowed, a leading '+' too) as one number,
+/// strictly: "4.67abc", "4,67" and "" are not numbers, "1e400" is out of range, "inf" and "nan"
+/// are not finite. `value` is set only for ok.
+NumberStatus read_number(const std::string& text, double& value);
+
+/// The problem in words for a status other than ok, e.g. "is not a number".
+std::string describe(NumberStatus s);
 
 inline constexpr double standard_gravity = 9.80665; // m/s^2, = 32.174 ft/s^2 (NSTS 08209 g0)
 

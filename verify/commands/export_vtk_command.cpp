@@ -8,6 +8,7 @@
 #include "verify/report/atomic_file.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/order_check.hpp"
 
 namespace slosh::verify {
 
@@ -18,6 +19,7 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
     const TankCase tank = load_case(o.case_path);
     const double h = parse_length(o.fill, "--fill");
     auto s = fem::preset(o.preset);
+    check_orders(o.orders, s, "--orders");
     s.orders = o.orders;
     s.modes = o.modes;
     fem::SloshProblem p(tank.contour.close(), h, s);

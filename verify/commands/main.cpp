@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
@@ -135,6 +136,11 @@ int main(int argc, char** argv) {
         return 3;
     } catch (const fem::NumericalError& e) {
         std::cerr << "slosh: error: numerical failure: " << e.what() << "\n";
+        return 4;
+    } catch (const std::bad_alloc&) {
+        const std::string command = app.get_subcommands().empty() ? "slosh" : app.get_subcommands().front()->get_name();
+        std::cerr << "slosh: error: out of memory while running '" << command
+                  << "' (the mesh or its matrices did not fit: use a coarser --preset or a fill further from the bottom)\n";
         return 4;
     } catch (const std::exception& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";

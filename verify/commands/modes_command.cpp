@@ -9,6 +9,7 @@
 #include "mesh/mesher.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/cases/tank_case.hpp"
 
 namespace slosh::verify {
@@ -31,9 +32,6 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if (o.case_path.empty() == o.contour_path.empty())
         throw InputError("give exactly one of --case FILE or --contour FILE");
     if (o.modes < 1) throw InputError("--modes must be at least 1");
-    if (o.orders.empty()) throw InputError("--orders: give at least one azimuthal order");
-    for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
     if (o.format != "table" && o.format != "json") throw InputError("--format must be 'table' or 'json'");
 
     TankCase tank = o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
@@ -63,6 +61,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         settings.mesh.global_size *= o.mesh_size / settings.mesh.surface_size;
         settings.mesh.surface_size = o.mesh_size;
     }
+    check_orders(o.orders, settings, "--orders");
     settings.orders = o.orders;
     settings.modes = o.modes;
 

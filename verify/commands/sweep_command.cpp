@@ -13,6 +13,7 @@
 #include "mesh/mesher.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
 
@@ -160,9 +161,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
             throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
         s.problem.element_order = o.element_order;
     }
+    check_orders(o.orders, s.problem, "--orders");
     s.problem.orders = o.orders;
-    for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
     s.problem.modes = o.modes;
     s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);

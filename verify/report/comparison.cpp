@@ -22,15 +22,23 @@ public:
         const std::size_t ih = t.column("surface_height_in"), im = t.column("slosh_mass_slug"),
                           ix = t.column("slosh_xcg_from_surface_in"), il = t.column("lambda_fcs"),
                           ig = t.column("lambda_gnc"), is = t.column("status");
-        for (const auto& r : t.rows) {
-            if (r[is] != "ok") continue;
-            const double h = std::stod(r[ih]) * in;
+        // Rows check-table reports as unreadable are left out here too.
+        for (std::size_t i = 0; i < t.rows.size(); ++i) {
+            if (t.rows[i][is] != "ok")
+                continue;
+            double h = 0, mass = 0, xcg = 0, fcs = 0, gnc = 0;
+            std::string why;
+            if (!t.number(i, ih, h, why) || !t.number(i, im, mass, why) ||
+                !t.number(i, ix, xcg, why) || !t.number(i, il, fcs, why) ||
+                !t.number(i, ig, gnc, why))
+                continue;
+            h *= in;
             if (!m_h.empty() && !(h > m_h.back())) continue;
             m_h.push_back(h);
-            m_mass.push_back(std::stod(r[im]) * slug);
-            m_xcg.push_back(std::stod(r[ix]) * in);
-            m_fcs.push_back(std::stod(r[il]));
-            m_gnc.push_back(std::stod(r[ig]));
+            m_mass.push_back(mass * slug);
+            m_xcg.push_back(xcg * in);
+            m_fcs.push_back(fcs);
+            m_gnc.push_back(gnc);
         }
     }
     Triple at(double h, double* gnc) const {

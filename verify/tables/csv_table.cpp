@@ -1,8 +1,6 @@
 #include "verify/tables/csv_table.hpp"
 
-#include <fstream>
-#include <sstream>
-
+#include "verify/cases/input_file.hpp"
 #include "verify/cases/units.hpp"
 
 namespace slosh::verify {
@@ -15,12 +13,26 @@ std::size_t CsvTable::column(const std::string& name) const {
     throw InputError(path + ": no column '" + name + "' (columns: " + known + ")");
 }
 
+bool CsvTable::number(std::size_t row, std::size_t col, double& value, std::string& why) const {
+    const std::string& text = rows.at(row).at(col);
+    const NumberStatus s = read_number(text, value);
+    if (s == NumberStatus::ok)
+        return true;
+    why = "line " + std::to_string(lines.at(row)) + ", column '" + header.at(col) + "': '" + text +
+          "' " + describe(s);
+    return false;
+}
+
+double CsvTable::number(std::size_t row, std::size_t col) const {
+    double v = 0;
+    std::string why;
+    if (!number(row, col, v, why))
+        throw InputError(path + ": " + why);
+    return v;
+}
+
 CsvTable read_csv(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
+    const std::string text = read_input_file(path);
     CsvTable t;
     t.path = path;
     std::vector<std::string> record;

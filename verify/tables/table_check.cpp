@@ -7,9 +7,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "verify/cases/toml_file.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
 #include "verify/tables/table_contour.hpp"
-#include "verify/cases/units.hpp"
 
 namespace slosh::verify {
 
@@ -48,9 +49,9 @@ TableCheck check_table(const std::string& csv_path) {
     const fs::path meta_path = fs::path(csv_path).replace_extension(".meta.toml");
     toml::table meta;
     try {
-        meta = toml::parse_file(meta_path.string());
-    } catch (const std::exception& e) {
-        throw InputError(meta_path.string() + ": cannot read the table's metadata (" + e.what() + ")");
+        meta = parse_toml_file(meta_path.string());
+    } catch (const InputError& e) {
+        throw InputError(std::string("cannot read the table's metadata: ") + e.what());
     }
     out.title = meta["title"].value_or(std::string{});
     out.density = meta["density_lb_per_ft3"].value_or(0.0);
@@ -79,8 +80,28 @@ TableCheck check_table(const std::string& csv_path) {
                                     "transcription status '" + f[is] + "'" + (f[in].empty() ? "" : ": " + f[in])});
             continue;
         }
-        Row r{row, t.lines[i], std::stod(f[iv]), std::stod(f[ih]), std::stod(f[ir]), std::stod(f[im]),
-              std::stod(f[ix]), std::stod(f[ig]), std::stod(f[il])};
+        Row r{row, t.lines[i], 0, 0, 0, 0, 0, 0, 0};
+        // Every field whole and finite: "4.67abc", "4,67", inf and NaN are findings, not numbers.
+        const std::pair<std::size_t, double*> fields[] = {
+            {iv, &r.v}, {ih, &r.h}, {ir, &r.r}, {im, &r.m}, {ix, &r.x}, {ig, &r.lg}, {il, &r.lf}};
+        std::string why;
+        std::size_t bad = t.header.size();
+        for (const auto& [col, value] : fields)
+            if (!t.number(i, col, *value, why)) {
+                bad = col;
+                break;
+            }
+        if (bad < t.header.size()) {
+            out.findings.push_back({"unreadable", row, t.lines[i], t.header[bad], 0, 0, 0, 0,
+                                    why + "; row not checked"});
+            continue;
+        }
+        if (!(r.r > 0)) {
+            out.findings.push_back({"unreadable", row, t.lines[i], "surface_radius_in", r.r, 0, 0,
+                                    0,
+                                    "radius " + fmt(r.r) + " in is not positive; row not checked"});
+            continue;
+        }
         if (!(r.v > last_v) || !(r.h > last_h)) {
             out.findings.push_back({"non-monotone", row, t.lines[i], !(r.v > last_v) ? "fluid_volume_ft3" : "surface_height_in",
                                     0, 0, 0, 0, "not above the previous readable row (volume " + fmt(last_v) + ", height " + fmt(last_h) + ")"});

@@ -10,7 +10,8 @@
 namespace slosh::verify {
 
 struct Finding {
-    std::string kind;    // garbled, non-monotone, out-of-tolerance, systematic, volume-contour, note
+    std::string kind;    // garbled, unreadable, non-monotone, out-of-tolerance, systematic,
+                         // volume-contour, note
     int row = 0;         // 0 for table-wide findings
     int line = 0;        // line of the CSV file
     std::string column;

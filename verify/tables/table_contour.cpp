@@ -10,17 +10,6 @@
 namespace slosh::verify {
 
 namespace {
-bool parse(const std::string& s, double& v) {
-    if (s.empty()) return false;
-    try {
-        std::size_t pos = 0;
-        v = std::stod(s, &pos);
-        return pos == s.size() && std::isfinite(v);
-    } catch (const std::exception&) {
-        return false;
-    }
-}
-
 std::string num(double v) {
     std::ostringstream os;
     os.precision(8);
@@ -46,8 +35,14 @@ TableContour contour_from_table(const CsvTable& t, const TableColumns& c) {
         const std::string stem = std::filesystem::path(t.path).stem().string();
         const std::size_t kt = k.column("table"), kr = k.column("row"), kp = k.column("proposed"),
                           ke = k.column("evidence");
-        for (const auto& f : k.rows) {
+        for (std::size_t j = 0; j < k.rows.size(); ++j) {
+            const auto& f = k.rows[j];
             if (f[kt] != stem) continue;
+            const double row = k.number(j, kr);
+            if (row < 1 || row != std::floor(row) || row > static_cast<double>(t.rows.size()))
+                throw InputError(k.path + ":" + std::to_string(k.lines[j]) + ": column 'row': '" +
+                                 f[kr] + "' is not a row number of " + t.path + " (1.." +
+                                 std::to_string(t.rows.size()) + ")");
             std::vector<std::string> fields;
             std::string cur;
             for (std::size_t q = 0; q <= f[kp].size(); ++q) {
@@ -57,7 +52,7 @@ TableContour contour_from_table(const CsvTable& t, const TableColumns& c) {
                     cur.clear();
                 } else cur += f[kp][q];
             }
-            fixes[std::stoi(f[kr])] = {fields, f[ke]};
+            fixes[static_cast<int>(row)] = {fields, f[ke]};
         }
     }
     struct Row {
@@ -84,9 +79,21 @@ TableContour contour_from_table(const CsvTable& t, const TableColumns& c) {
                     (inote < f.size() && !f[inote].empty() ? ": " + f[inote] : ""));
             continue;
         }
-        double z, r, v = 0;
-        if (!parse(f[iz], z) || !parse(f[ir], r) || (with_volume && !parse(f[iv], v))) {
-            exclude("not a number in " + c.z + ", " + c.r + (with_volume ? ", " + c.volume : ""));
+        double z = 0, r = 0, v = 0;
+        std::string why;
+        bool readable = true;
+        for (const auto& [col, value] : {std::pair{iz, &z}, std::pair{ir, &r}, std::pair{iv, &v}}) {
+            if (col == iv && !with_volume)
+                continue;
+            const NumberStatus st = read_number(f[col], *value);
+            if (st != NumberStatus::ok) {
+                why = "column '" + t.header[col] + "': '" + f[col] + "' " + describe(st);
+                readable = false;
+                break;
+            }
+        }
+        if (!readable) {
+            exclude(why);
             continue;
         }
         if (!(r > 0)) {

@@ -2,7 +2,12 @@
 // its tolerances wherever it raises no flag, and the findings of all four tables are pinned.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
 
 #include "verify/tables/csv_table.hpp"
@@ -86,4 +91,62 @@ TEST(TableCheck, SystematicFactorRevealsTheDensityActuallyUsed) {
     EXPECT_NEAR(check_table(tables + "slwt-lo2-slosh.csv").implied_density, 71.19, 0.005);
     EXPECT_NEAR(check_table(tables + "slwt-lh2-slosh.csv").implied_density, 4.414, 0.0005);
     EXPECT_EQ(check_table(tables + "lwt-lo2-slosh.csv").implied_density, 71.19);
+}
+
+namespace {
+// A copy of the LWT LO2 table with some fields replaced, and its metadata beside it.
+struct EditedTable {
+    std::string csv, meta;
+    EditedTable(const std::map<std::pair<int, std::string>, std::string>& edits,
+                const std::string& tag) {
+        CsvTable t = read_csv(tables + "lwt-lo2-slosh.csv");
+        const auto dir = std::filesystem::temp_directory_path();
+        csv = (dir / ("slosh_strict_" + std::to_string(::getpid()) + "_" + tag + ".csv")).string();
+        meta = std::filesystem::path(csv).replace_extension(".meta.toml").string();
+        std::filesystem::copy_file(tables + "lwt-lo2-slosh.meta.toml", meta,
+                                   std::filesystem::copy_options::overwrite_existing);
+        std::ofstream out(csv);
+        auto line = [&out](const std::vector<std::string>& fields) {
+            for (std::size_t k = 0; k < fields.size(); ++k) {
+                const bool quote = fields[k].find_first_of(",\"") != std::string::npos;
+                out << (k ? "," : "") << (quote ? "\"" + fields[k] + "\"" : fields[k]);
+            }
+            out << "\n";
+        };
+        line(t.header);
+        for (std::size_t i = 0; i < t.rows.size(); ++i) {
+            auto f = t.rows[i];
+            for (const auto& [key, value] : edits)
+                if (key.first == static_cast<int>(i) + 1)
+                    f[t.column(key.second)] = value;
+            line(f);
+        }
+    }
+    ~EditedTable() {
+        std::filesystem::remove(csv);
+        std::filesystem::remove(meta);
+    }
+};
+} // namespace
+
+// "4.67abc" read as 4.67, a quoted "4,67" as 4, one inf volume gave 114 non-monotone findings,
+// NaN, zero and negative radii were not flagged: every such field is now one "unreadable"
+// finding naming its row and column, and the rest of the table is checked as before.
+TEST(TableCheck, FieldsAreReadWholeAndBadOnesFlaggedWithRowAndColumn) {
+    const std::map<std::pair<int, std::string>, std::string> edits = {
+        {{20, "fluid_volume_ft3"}, "4.67abc"}, {{30, "surface_radius_in"}, "4,67"},
+        {{40, "fluid_volume_ft3"}, "inf"},     {{50, "surface_radius_in"}, "nan"},
+        {{60, "surface_radius_in"}, "0"},      {{70, "surface_radius_in"}, "-1"}};
+    const EditedTable clean({}, "clean"), edited(edits, "edited");
+    const TableCheck before = check_table(clean.csv), after = check_table(edited.csv);
+    std::map<int, std::string> unreadable;
+    for (const auto& f : after.findings)
+        if (f.kind == "unreadable")
+            unreadable[f.row] = f.column;
+    ASSERT_EQ(unreadable.size(), edits.size());
+    for (const auto& [key, value] : edits)
+        EXPECT_EQ(unreadable[key.first], key.second) << "row " << key.first;
+    EXPECT_EQ(after.checked, before.checked - static_cast<int>(edits.size()));
+    EXPECT_EQ(after.count("non-monotone"), before.count("non-monotone"));
+    EXPECT_EQ(before.count("unreadable"), 0);
 }

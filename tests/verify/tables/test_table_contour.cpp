@@ -54,7 +54,7 @@ TEST(TableContour, LeavesOutBadRowsWithReasons) {
     EXPECT_TRUE(excluded(t, 4, "not above the previous kept row"));
     EXPECT_TRUE(excluded(t, 6, "jumps away from its neighbours"));
     EXPECT_TRUE(excluded(t, 8, "not positive"));
-    EXPECT_TRUE(excluded(t, 10, "not a number"));
+    EXPECT_TRUE(excluded(t, 10, "'nan' is not a finite number"));
     EXPECT_EQ(t.excluded.size(), 5u);
     EXPECT_EQ(t.z.size(), 6u);
     EXPECT_FALSE(t.gaps.empty());

@@ -1,0 +1,33 @@
+// The highest azimuthal order a preset accepts is still accurate, and the next one is refused:
+// `--orders 1000` returned kappa with a relative error of 1.85 and a residual of 2e-16.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "../support.hpp"
+#include "fem/slosh_problem.hpp"
+#include "verify/legacy/bessel.hpp"
+
+using namespace slosh;
+
+// Exact: kappa_m1 R = e_m1 tanh(e_m1 h / R) of the flat-bottom cylinder, h = R. The limit is set
+// for a relative error of 1e-3 with element orders 2 to 4 (resolved_layer_fraction).
+TEST(SloshProblem, HighestResolvedOrderIsAccurateAndTheNextIsRefused) {
+    const double R = 1.0, h = 1.0;
+    for (const char* name : {"coarse", "medium", "fine"}) {
+        auto s = fem::preset(name);
+        const int m_max = fem::max_resolved_order(s);
+        EXPECT_GE(m_max, 10) << name; // every preset serves the orders the report uses, and more
+        s.orders = {m_max};
+        s.modes = 1;
+        fem::SloshProblem p(test::cylinder_loop(R, 4.0), h, s);
+        p.solve();
+        const double exact = verify::cylinder_kappa(m_max, 1, R, h);
+        EXPECT_LT(std::abs(p.modes().front().kappa / exact - 1.0), 1e-3)
+            << name << " m = " << m_max;
+        s.orders = {m_max + 1};
+        EXPECT_THROW(fem::SloshProblem(test::cylinder_loop(R, 4.0), h, s), std::invalid_argument)
+            << name;
+    }
+}

@@ -1,0 +1,14 @@
+#pragma once
+// The azimuthal orders a command was asked for, checked against what its mesh resolves.
+#include <vector>
+
+#include "fem/slosh_problem.hpp"
+
+namespace slosh::verify {
+
+/// Throws InputError naming `option` for an empty list, a negative order, or an order above
+/// fem::max_resolved_order(settings) (the message gives the limit and why).
+void check_orders(const std::vector<int>& orders, const fem::ProblemSettings& settings,
+                  const char* option);
+
+} // namespace slosh::verify
