@@ -71,6 +71,9 @@ add_library(slosh_verify
   verify/legacy/cylinder_damping.cpp
   verify/legacy/damping_correlations.cpp
   verify/cases/units.cpp
+  verify/cases/input_file.cpp
+  verify/cases/toml_file.cpp
+  verify/cases/nearest_name.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
@@ -87,6 +90,7 @@ add_library(slosh_verify
   verify/report/damping_section.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
+  verify/commands/order_check.cpp
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
   verify/report/tank_regions.cpp

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fem/cholmod_quiet.hpp"
 #include "fem/lagrange_triangle.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/wall_problem.hpp"

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "fem/cholmod_quiet.hpp"
 #include "fem/quadrature.hpp"
 
 namespace slosh::fem {
@@ -31,9 +32,12 @@ ConstrainedSolver::ConstrainedSolver(const SparseMatrix& K, const std::vector<in
     int n = 0;
     for (int& f : m_free)
         f = f == 0 ? n++ : -1;
+    silence_cholmod(m_chol);
     m_chol.compute(restrict_to(K, m_free, n));
     if (m_chol.info() != Eigen::Success)
-        throw std::runtime_error(what + ": factorization failed");
+        throw std::runtime_error(what + (cholmod_out_of_memory(m_chol)
+                                             ? ": out of memory in the Cholesky factorization"
+                                             : ": factorization failed"));
     m_n = n;
 }
 

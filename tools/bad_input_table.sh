@@ -24,6 +24,18 @@ base='name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\n
 printf "$base"'[[baffle]]\nheight = 0.5\nwidth = 0.1\ninner_radius = 0.9\n' > "$tmp/baffle-both.toml"
 printf "$base"'[[baffle]]\nheight = 0.5\ninner_radius = 1.5\nlabel = "ring 1"\n' > "$tmp/baffle-outside.toml"
 printf "$base"'[liquid]\nkinematic_viscosity = "1e-6"\n' > "$tmp/viscosity.toml"
+# issue 12, part B: crashes and hangs, silent wrong output, messages
+square() { printf 'name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\nto = [%s, 0]\n[[segment]]\ntype = "line"\nto = [%s, %s]\n[[segment]]\ntype = "line"\nto = [0, %s]\n' "$1" "$1" "$1" "$1"; }
+square 1e140 > "$tmp/side-1e140.toml"
+square 1e-150 > "$tmp/side-1e-150.toml"
+square 1e308 > "$tmp/side-1e308.toml"
+{ printf 'name = "x"\nlength_unit = "m"\n['; for ((k = 1; k < 50000; ++k)); do printf 'a.'; done; printf 'a]\n'; } > "$tmp/deep.toml"
+awk 'BEGIN { print "unit m"; print "0 0"; for (k = 0; k <= 100000; ++k) printf "%.9f %.9f\n", 1 + 0.01 * sin(40 * k / 100000), k / 100000; print "0.5 -0.5"; print "0 1" }' > "$tmp/long-crossing.txt"
+sed 's/^length_unit = "m"/length_unit = "m"\naxial_acceleraton = "3 g0"/' cases/cylinder-flat.toml > "$tmp/misspelt.toml"
+sed 's/^density = /densty = /' cases/cylinder-flat.toml > "$tmp/densty.toml"
+printf 'name = "x"\nlength_unit = "m"\nliquid = "water"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\nto = [1, 0]\n[[segment]]\ntype = "line"\nto = [1, 1]\n' > "$tmp/liquid-string.toml"
+sed 's/^length_unit = "m"/length_unit = "m"\ntable = "nonexistent.csv"/' cases/cylinder-flat.toml > "$tmp/no-table.toml"
+printf 'name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "table"\nz = [0, 1, 2]\nr = [1, 1]\n' > "$tmp/unequal.toml"
 cases=(
   "fill above the tank|modes --case cases/cylinder-flat.toml --fill '5 m'"
   "fill below the tank|modes --case cases/cylinder-flat.toml --fill '-1 m'"
@@ -56,6 +68,23 @@ cases=(
   "baffle with both width and inner radius|modes --case $tmp/baffle-both.toml --fill '1 m'"
   "baffle beyond the wall|modes --case $tmp/baffle-outside.toml --fill '1 m'"
   "viscosity without unit|modes --case $tmp/viscosity.toml --fill '1 m'"
+  "square tank of side 1e140 m (CGAL overflow)|modes --case $tmp/side-1e140.toml --fill '5e139 m'"
+  "square tank of side 1e-150 m (endless refinement)|modes --case $tmp/side-1e-150.toml --fill '5e-151 m'"
+  "tank of side 1e308 m|modes --case $tmp/side-1e308.toml --fill '0.5 m'"
+  "50,000-level dotted table header|modes --case $tmp/deep.toml --fill '1 m'"
+  "self-crossing contour of 100,000 points|modes --contour $tmp/long-crossing.txt --fill '0.5 m'"
+  "fill 1e-6 m above a flat bottom|modes --case cases/cylinder-flat.toml --fill '1e-6 m'"
+  "contour from a device|modes --contour /dev/zero --fill '1 m'"
+  "directory as a table|check-table --table tables"
+  "misspelt case key|modes --case $tmp/misspelt.toml --fill '1 m'"
+  "misspelt liquid key|modes --case $tmp/densty.toml --fill '1 m'"
+  "liquid given as a string|modes --case $tmp/liquid-string.toml --fill '0.5 m'"
+  "missing referenced table (modes)|modes --case $tmp/no-table.toml --fill '1 m'"
+  "missing referenced table (sweep)|sweep --case $tmp/no-table.toml --fills '1 m'"
+  "unequal z and r arrays|modes --case $tmp/unequal.toml --fill '0.5 m'"
+  "azimuthal order the mesh cannot resolve|modes --case cases/cylinder-flat.toml --fill '1 m' --orders 1000"
+  "denormal fill|modes --case cases/cylinder-flat.toml --fill '1e-320 m'"
+  "number out of range|modes --case cases/cylinder-flat.toml --fill '1e400 m'"
 )
 # Outputs, exit codes and limits (issue 12): commands run whole, as written. (A worker thread
 # that cannot be created exits with 6; it needs an address-space limit, which the sanitizer

@@ -9,6 +9,7 @@
 #include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/commands/order_check.hpp"
 
 namespace slosh::verify {
 
@@ -20,6 +21,7 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
     check_outputs({{"-o", o.output}}, case_inputs(tank));
     const double h = parse_length(o.fill, "--fill");
     auto s = fem::preset(o.preset);
+    check_orders(o.orders, s, "--orders");
     s.orders = o.orders;
     s.modes = o.modes;
     fem::SloshProblem p(tank.contour.close(), h, s);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <new>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
@@ -283,6 +284,13 @@ int run(int argc, char** argv) {
         return verify::exit_code::output;
     } catch (const verify::ResourceError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
+        return verify::exit_code::resources;
+    } catch (const std::bad_alloc&) {
+        const std::string command =
+            app.get_subcommands().empty() ? "slosh" : app.get_subcommands().front()->get_name();
+        std::cerr << "slosh: error: out of memory while running '" << command
+                  << "' (the mesh or its matrices did not fit: use a coarser --preset or a fill "
+                     "further from the bottom)\n";
         return verify::exit_code::resources;
     } catch (const std::exception& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";

@@ -12,6 +12,7 @@
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/report/mode_damping.hpp"
 #include "verify/report/sweep.hpp"
@@ -87,6 +88,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         settings.mesh.global_size *= o.mesh_size / settings.mesh.surface_size;
         settings.mesh.surface_size = o.mesh_size;
     }
+    check_orders(o.orders, settings, "--orders");
     settings.orders = o.orders;
     settings.modes = o.modes;
     // One fill at a time, so both cores go inside the solve (results do not depend on it).

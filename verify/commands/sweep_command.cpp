@@ -16,6 +16,7 @@
 #include "verify/report/output_paths.hpp"
 #include "verify/report/column_names.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
 
@@ -181,9 +182,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     }
     if (o.tolerance != 0)
         request_tolerance(s, o.tolerance, o.element_order);
+    check_orders(o.orders, s.problem, "--orders");
     s.problem.orders = o.orders;
-    for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
     s.problem.modes = o.modes;
     s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);

@@ -29,20 +29,27 @@ public:
                           ir = t.column("surface_radius_in");
         const Tolerances tol;
         double wall_moment = 0; // int r dz over the readable rows below, in^2 (trapezoids)
-        for (const auto& r : t.rows) {
+        // Rows check-table reports as unreadable are left out here too.
+        for (std::size_t i = 0; i < t.rows.size(); ++i) {
+            const auto& r = t.rows[i];
             if (r[is] != "ok") continue;
-            const double h = std::stod(r[ih]) * in;
+            double h = 0, mass = 0, xcg = 0, fcs = 0, gnc = 0, radius_in = 0, volume_ft3 = 0;
+            std::string why;
+            if (!t.number(i, ih, h, why) || !t.number(i, im, mass, why) || !t.number(i, ix, xcg, why) ||
+                !t.number(i, il, fcs, why) || !t.number(i, ig, gnc, why) || !t.number(i, ir, radius_in, why) ||
+                !t.number(i, iv, volume_ft3, why))
+                continue;
+            h *= in;
             if (!m_h.empty() && !(h > m_h.back())) continue;
-            const double radius_in = std::stod(r[ir]);
             if (!m_h.empty()) wall_moment += 0.5 * (radius_in + m_radius_in.back()) * (h - m_h.back()) / in;
             m_radius_in.push_back(radius_in);
             const double dv_in3 = 2 * M_PI * tol.radius * wall_moment + M_PI * radius_in * radius_in * tol.height;
-            m_ref.push_back({std::stoi(r[irow]), std::stoi(r[iline]), std::stod(r[iv]) * ft3, dv_in3 * in * in * in});
+            m_ref.push_back({std::stoi(r[irow]), std::stoi(r[iline]), volume_ft3 * ft3, dv_in3 * in * in * in});
             m_h.push_back(h);
-            m_mass.push_back(std::stod(r[im]) * slug);
-            m_xcg.push_back(std::stod(r[ix]) * in);
-            m_fcs.push_back(std::stod(r[il]));
-            m_gnc.push_back(std::stod(r[ig]));
+            m_mass.push_back(mass * slug);
+            m_xcg.push_back(xcg * in);
+            m_fcs.push_back(fcs);
+            m_gnc.push_back(gnc);
         }
     }
     Triple at(double h, double* gnc) const {
