@@ -67,11 +67,10 @@ std::string damping_report(const DampingTableCheck& c, const std::string& format
         s << "(? : radius interpolated across unreadable rows of the slosh table)\n";
         write_findings(s, c.findings);
     } else if (format == "csv") {
-        s << "kind,row,line,column,table_value,recomputed,difference,tolerance,reason\n";
-        for (const auto& f : c.findings)
-            s << f.kind << "," << f.row << "," << f.line << "," << f.column << ","
-              << num(f.table_value) << "," << num(f.recomputed) << "," << num(f.difference) << ","
-              << num(f.tolerance) << "," << csv_field(f.reason) << "\n";
+        // The parameter tables' findings format: one column scheme for every CSV the tool writes.
+        TableCheck findings;
+        findings.findings = c.findings;
+        s << findings_csv(findings);
     } else {
         nlohmann::ordered_json j;
         j["table"] = c.table;
