@@ -57,6 +57,10 @@ add_library(slosh_fem
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp
+  fem/wall_problem.cpp
+  fem/deflection_shape.cpp
+  fem/propellant_matrices.cpp
+  fem/damping.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
@@ -67,24 +71,39 @@ target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
 add_library(slosh_verify
   verify/legacy/bessel.cpp
   verify/legacy/cylinder_analog.cpp
+  verify/legacy/cylinder_damping.cpp
+  verify/legacy/damping_correlations.cpp
   verify/cases/units.cpp
   verify/cases/unit_system.cpp
   verify/cases/fill_level.cpp
   verify/cases/data_dir.cpp
+  verify/cases/input_file.cpp
+  verify/cases/toml_file.cpp
+  verify/cases/nearest_name.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
   verify/commands/cases_command.cpp
   verify/legacy/equivalent_cylinder.cpp
   verify/legacy/bessel_series.cpp
+  verify/legacy/lagrangian_method.cpp
   verify/tables/table_check.cpp
+  verify/tables/damping_table_check.cpp
   verify/commands/check_table_command.cpp
   verify/report/sweep.cpp
+  verify/report/mode_damping.cpp
+  verify/report/error_estimate.cpp
+  verify/report/damping_section.cpp
   verify/commands/sweep_command.cpp
   verify/commands/fill_selection.cpp
+  verify/commands/order_check.cpp
   verify/commands/compare_command.cpp
   verify/report/comparison.cpp
+  verify/report/tank_regions.cpp
+  verify/report/column_names.cpp
+  verify/report/row_assessment.cpp
   verify/commands/layers_command.cpp
+  verify/commands/lagrange_command.cpp
   verify/report/report.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
@@ -93,7 +112,12 @@ add_library(slosh_verify
   verify/report/flight_profile.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
+  verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
+  verify/report/temporaries.cpp
+  verify/report/run_process.cpp
+  verify/report/output_paths.cpp
+  verify/report/report_folder.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

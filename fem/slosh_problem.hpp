@@ -18,7 +18,7 @@ namespace slosh::fem {
 
 /// An eigen-solution that did not succeed (reported, never silent).
 class NumericalError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -28,6 +28,8 @@ struct ProblemSettings {
     std::vector<int> orders = {1};
     int modes = 5;
     EigenOptions eigen;
+    /// Threads inside one solve (stiffness assembly, the orders m); results do not depend on it.
+    int threads = 1;
 };
 
 struct Mode {
@@ -41,8 +43,15 @@ struct Timings {
     double meshing = 0, assembly = 0, factorization = 0, eigensolution = 0;
 };
 
+/// Largest azimuthal order m the settings resolve. A mode of order m lives within about a/m
+/// of the wall (it behaves like (r/a)^m across the free surface), so the surface elements, of
+/// size surface_size a, must stay below a fraction of a/m that depends on the element order:
+/// m surface_size <= resolved_layer_fraction(p), measured on the flat-bottom cylinder (see the
+/// test SloshProblem.HighestResolvedOrderIsAccurate).
+int max_resolved_order(const ProblemSettings& s);
+
 class SloshProblem {
-public:
+  public:
     SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings);
 
     void setup();
@@ -60,7 +69,7 @@ public:
     /// The lateral mechanical analog from the m = 1 modes solved (m = 1 must be among the orders).
     MechanicalAnalog analog(double density, double axial_acceleration);
 
-private:
+  private:
     std::string fill_text() const;
     mesh::BoundaryLoop m_tank;
     double m_fill;

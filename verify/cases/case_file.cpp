@@ -1,27 +1,22 @@
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "verify/cases/fill_level.hpp"
+#include "verify/cases/nearest_name.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/toml_fields.hpp"
+#include "verify/cases/toml_file.hpp"
 
 namespace slosh::verify {
 
 namespace {
 
-std::string at(const std::string& path, const toml::node& n) {
-    const auto& s = n.source();
-    return path + ":" + std::to_string(s.begin.line);
-}
+using namespace toml_fields;
 
-double number(const toml::node& n, const std::string& where) {
-    if (auto v = n.value<double>()) {
-        if (!std::isfinite(*v)) throw InputError(where + ": value is not finite");
-        return *v;
-    }
-    throw InputError(where + ": expected a number");
-}
 
 mesh::Point point(const toml::table& t, const char* key, const std::string& path,
                   const std::string& what, double unit) {
@@ -34,30 +29,65 @@ mesh::Point point(const toml::table& t, const char* key, const std::string& path
             number(*a->get(1), at(path, *n) + ": " + what + ": " + key + "[1]") * unit};
 }
 
-std::vector<double> numbers(const toml::table& t, const char* key, const std::string& path,
-                            const std::string& what, double unit) {
-    const toml::node* n = t.get(key);
-    if (!n) throw InputError(at(path, t) + ": " + what + ": missing field '" + key + "'");
-    const toml::array* a = n->as_array();
-    if (!a || a->empty())
-        throw InputError(at(path, *n) + ": " + what + ": '" + key + "' must be a non-empty array");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < a->size(); ++i)
-        v.push_back(number(*a->get(i), at(path, *n) + ": " + what + ": " + key + "[" +
-                                           std::to_string(i) + "]") * unit);
-    return v;
+// Every key a case file may hold, per table (docs/case-format.md); anything else is a
+// misspelling that would otherwise be ignored silently (a misspelt axial_acceleration runs at 1
+// g0).
+const std::vector<std::string> root_keys = {
+    "name",  "description", "length_unit", "axial_acceleration", "table",
+    "damping_table", "liquid", "fill", "segment", "baffle", "station"};
+const std::vector<std::string> station_keys = {"origin", "direction"};
+const std::vector<std::string> liquid_keys = {"name", "density", "kinematic_viscosity"};
+const std::vector<std::string> baffle_keys = {"height", "width", "inner_radius", "label"};
+const std::vector<std::string> fill_keys = {"heights", "levels"};
+std::vector<std::string> segment_keys(const std::string& type, bool from_file) {
+    std::vector<std::string> k = {"type", "from", "label"};
+    auto add = [&k](std::initializer_list<const char*> more) {
+        k.insert(k.end(), more.begin(), more.end());
+    };
+    if (type == "line")
+        add({"to"});
+    if (type == "arc")
+        add({"center", "to", "direction"});
+    if (type == "ellipse")
+        add({"center", "semi_axes", "to", "direction"});
+    if (type == "table" && from_file)
+        add({"file", "z_column", "r_column", "volume_column", "volume_unit", "corrections"});
+    if (type == "table" && !from_file)
+        add({"z", "r"});
+    return k;
 }
 
-std::string text(const toml::table& t, const char* key, const std::string& path, const std::string& fallback,
-                 bool required = false) {
-    const toml::node* n = t.get(key);
-    if (!n) {
-        if (required) throw InputError(path + ": missing field '" + std::string(key) + "'");
-        return fallback;
+void check_keys(const toml::table& t, const std::vector<std::string>& known,
+                const std::string& path, const std::string& what) {
+    for (const auto& [key, value] : t) {
+        const std::string k(key.str());
+        if (std::find(known.begin(), known.end(), k) != known.end())
+            continue;
+        const auto line =
+            key.source().begin.line ? key.source().begin.line : value.source().begin.line;
+        throw InputError(path + ":" + std::to_string(line) + ": unknown key '" + k + "' in " +
+                         what + " (did you mean '" + nearest_name(k, known) + "'?)");
     }
-    auto s = n->value<std::string>();
-    if (!s) throw InputError(at(path, *n) + ": '" + key + "' must be a string");
-    return *s;
+}
+
+// "a string", "an integer": the TOML type of a node with its article, for messages.
+std::string type_name(const toml::node& n) {
+    std::ostringstream os;
+    os << n.type();
+    const std::string t = os.str();
+    return (std::string("aeiou").find(t.empty() ? 'x' : t[0]) != std::string::npos ? "an " : "a ") +
+           t;
+}
+
+// The sub-table `key` of `t`, or null when absent; any other type is an error.
+const toml::table* sub_table(const toml::table& t, const char* key, const std::string& path) {
+    const toml::node* n = t.get(key);
+    if (!n)
+        return nullptr;
+    if (const toml::table* s = n->as_table())
+        return s;
+    throw InputError(at(path, *n) + ": '" + key + "' must be a table [" + key + "], not " +
+                     type_name(*n));
 }
 
 bool ccw_of(const toml::table& t, const std::string& path, const std::string& what) {
@@ -104,14 +134,8 @@ void read_station(TankCase& c, const toml::table& t, const std::string& path) {
 } // namespace
 
 TankCase load_case(const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        const auto& s = e.source();
-        if (s.begin.line == 0) throw InputError(path + ": " + std::string(e.description()));
-        throw InputError(path + ":" + std::to_string(s.begin.line) + ": " + std::string(e.description()));
-    }
+    const toml::table root = parse_toml_file(path);
+    check_keys(root, root_keys, path, "the case");
     TankCase c;
     c.path = path;
     c.name = text(root, "name", path, "", true);
@@ -119,22 +143,79 @@ TankCase load_case(const std::string& path) {
     c.length_unit_name = text(root, "length_unit", path, "", true);
     c.length_unit = length_unit(c.length_unit_name, path + ": length_unit");
     const double u = c.length_unit;
-    if (const toml::table* liquid = root["liquid"].as_table()) {
+    if (const toml::table* liquid = sub_table(root, "liquid", path)) {
+        check_keys(*liquid, liquid_keys, path, "[liquid]");
         c.liquid = text(*liquid, "name", path, c.liquid);
         if (liquid->get("density"))
             c.density = parse_density(text(*liquid, "density", path, ""), at(path, *liquid->get("density")) + ": liquid.density");
+        if (liquid->get("kinematic_viscosity"))
+            c.kinematic_viscosity = parse_kinematic_viscosity(
+                text(*liquid, "kinematic_viscosity", path, ""),
+                at(path, *liquid->get("kinematic_viscosity")) + ": liquid.kinematic_viscosity");
     }
     if (root.get("axial_acceleration"))
         c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),
                                                   at(path, *root.get("axial_acceleration")) + ": axial_acceleration");
-    const toml::table* fill = root["fill"].as_table();
-    if (fill && fill->get("heights"))
-        c.fills = numbers(*fill, "heights", path, "fill", u);
+    const toml::table* fill = sub_table(root, "fill", path);
+    if (fill) {
+        check_keys(*fill, fill_keys, path, "[fill]");
+        if (fill->get("heights")) c.fills = numbers(*fill, "heights", path, "fill", u);
+    }
     c.table = text(root, "table", path, "");
-    if (const toml::table* station = root["station"].as_table())
+    c.damping_table = text(root, "damping_table", path, "");
+    if (const toml::table* station = sub_table(root, "station", path)) {
+        check_keys(*station, station_keys, path, "[station]");
         read_station(c, *station, path);
+    }
+    if (const toml::node* nb = root.get("baffle")) {
+        const toml::array* baffles = nb->as_array();
+        if (!baffles)
+            throw InputError(at(path, *nb) + ": 'baffle' must be an array of tables ([[baffle]])");
+        for (std::size_t i = 0; i < baffles->size(); ++i) {
+            const toml::table* b = baffles->get(i)->as_table();
+            const std::string what = "baffle " + std::to_string(i + 1);
+            if (!b)
+                throw InputError(at(path, *baffles->get(i)) + ": " + what + " must be a table");
+            check_keys(*b, baffle_keys, path, what);
+            const std::string where = at(path, *b) + ": " + what;
+            BaffleSpec spec;
+            spec.line = static_cast<int>(b->source().begin.line);
+            spec.label = text(*b, "label", where, "");
+            const toml::node* height = b->get("height");
+            if (!height)
+                throw InputError(where + ": missing field 'height'");
+            spec.height = number(*height, where + ": height") * u;
+            const toml::node* width = b->get("width");
+            const toml::node* inner = b->get("inner_radius");
+            if (!width == !inner)
+                throw InputError(where + ": give exactly one of 'width' and 'inner_radius'");
+            if (width)
+                spec.width = number(*width, where + ": width") * u;
+            if (inner)
+                spec.inner_radius = number(*inner, where + ": inner_radius") * u;
+            if (width && !(spec.width > 0))
+                throw InputError(where + ": width must be positive");
+            if (inner && !(spec.inner_radius >= 0))
+                throw InputError(where + ": inner_radius must not be negative");
+            c.baffles.push_back(spec);
+        }
+    }
+    if (!c.table.empty()) {
+        // Resolved as the report resolves it: relative to the case file.
+        const auto resolved =
+            (std::filesystem::path(path).parent_path() / c.table).lexically_normal();
+        if (!std::filesystem::is_regular_file(resolved))
+            throw InputError(at(path, *root.get("table")) + ": table '" + c.table +
+                             "' not found (looked for " + resolved.string() +
+                             ", relative to the case file)");
+    }
 
-    const toml::array* segs = root["segment"].as_array();
+    const toml::node* seg_node = root.get("segment");
+    const toml::array* segs = seg_node ? seg_node->as_array() : nullptr;
+    if (seg_node && !segs)
+        throw InputError(at(path, *seg_node) +
+                         ": 'segment' must be an array of tables [[segment]], not " +
+                         type_name(*seg_node));
     if (!segs || segs->empty()) throw InputError(path + ": no [[segment]] tables: the contour is empty");
     mesh::Point cursor{};
     for (std::size_t i = 0; i < segs->size(); ++i) {
@@ -143,6 +224,9 @@ TankCase load_case(const std::string& path) {
         if (!s) throw InputError(at(path, *segs->get(i)) + ": " + what + " must be a table");
         const std::string where = at(path, *s) + ": " + what;
         const std::string type = text(*s, "type", where, "", true);
+        if (type == "line" || type == "arc" || type == "ellipse" || type == "table")
+            check_keys(*s, segment_keys(type, s->get("file") != nullptr), path,
+                       what + " (type '" + type + "')");
         const std::string label = text(*s, "label", where, "");
         mesh::Point from = cursor;
         if (s->get("from")) from = point(*s, "from", path, what, u);

@@ -1,35 +1,133 @@
 // slosh check-table: the validation findings of a slosh parameter table.
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
-#include "verify/report/atomic_file.hpp"
-#include "verify/commands/commands.hpp"
-#include "verify/tables/table_check.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
+#include "verify/tables/damping_table_check.hpp"
+#include "verify/tables/table_check.hpp"
 
 namespace slosh::verify {
 
 namespace {
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
 std::string num(double v) {
     char b[64];
     std::snprintf(b, sizeof b, "%.10g", v);
     return b;
 }
+void write_findings(std::ostringstream& s, const std::vector<Finding>& findings) {
+    std::map<std::string, int> counts;
+    for (const auto& f : findings)
+        ++counts[f.kind];
+    s << "findings:";
+    for (const auto& [k, n] : counts)
+        s << " " << k << " " << n << ";";
+    s << (counts.empty() ? " none\n" : "\n");
+    for (const auto& f : findings) {
+        s << "  [" << f.kind << "]";
+        if (f.row)
+            s << " row " << f.row << " (line " << f.line << ")";
+        if (!f.column.empty())
+            s << " " << f.column;
+        s << ": " << f.reason << "\n";
+    }
+}
+
+std::string damping_report(const DampingTableCheck& c, const std::string& format) {
+    std::ostringstream s;
+    if (format == "text") {
+        s << "slosh check-table: " << c.table << " (" << c.title << ")\n";
+        s << c.rows << " rows, " << c.kept
+          << " readable in increasing height; damping ratio in percent against "
+          << "surface height, linear between rows (NSTS 08209 3.3.1.3); tank radius from "
+          << c.radius_table << "\n";
+        s << "inferred baffles (the damping rises as the surface passes one):\n";
+        s << "  height [in]  between [in]       radius [in]  decay [1/in]  4.6/R [1/in]  ratio "
+             "[-]\n";
+        for (std::size_t k = 0; k < c.baffles.size(); ++k) {
+            const auto& b = c.baffles[k];
+            char line[256];
+            std::snprintf(line, sizeof line, "  %11.1f  %6.1f..%-8.1f %10.2f%s", b.height_in,
+                          b.below_in, b.above_in, b.radius_in, b.radius_gap ? "?" : " ");
+            s << line;
+            for (const auto& f : c.fits)
+                if (f.baffle == static_cast<int>(k)) {
+                    std::snprintf(line, sizeof line, "  %12.5f  %12.5f  %9.3f", f.decay_per_in,
+                                  f.miles_per_in, f.decay_per_in / f.miles_per_in);
+                    s << line;
+                }
+            s << "\n";
+        }
+        s << "(? : radius interpolated across unreadable rows of the slosh table)\n";
+        write_findings(s, c.findings);
+    } else if (format == "csv") {
+        // The parameter tables' findings format: one column scheme for every CSV the tool writes.
+        TableCheck findings;
+        findings.findings = c.findings;
+        s << findings_csv(findings);
+    } else {
+        nlohmann::ordered_json j;
+        j["table"] = c.table;
+        j["title"] = c.title;
+        j["kind"] = "damping";
+        j["rows"] = c.rows;
+        j["readable_rows"] = c.kept;
+        j["radius_table"] = c.radius_table;
+        j["floor_damping_percent"] = c.floor_percent;
+        j["baffles"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < c.baffles.size(); ++k) {
+            const auto& b = c.baffles[k];
+            nlohmann::ordered_json jb = {{"height_in", b.height_in},
+                                         {"below_in", b.below_in},
+                                         {"above_in", b.above_in},
+                                         {"radius_in", b.radius_in},
+                                         {"radius_interpolated_across_gap", b.radius_gap},
+                                         {"row", b.row},
+                                         {"line", b.line}};
+            for (const auto& f : c.fits)
+                if (f.baffle == static_cast<int>(k)) {
+                    jb["decay_per_in"] = f.decay_per_in;
+                    jb["miles_decay_per_in"] = f.miles_per_in;
+                    jb["fit_rows"] = f.rows;
+                }
+            j["baffles"].push_back(jb);
+        }
+        j["findings"] = nlohmann::json::array();
+        for (const auto& f : c.findings)
+            j["findings"].push_back({{"kind", f.kind},
+                                     {"row", f.row},
+                                     {"line", f.line},
+                                     {"column", f.column},
+                                     {"reason", f.reason}});
+        s << j.dump(1) << "\n";
+    }
+    return s.str();
+}
+
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json json_count(int v) { return v > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
 } // namespace
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out) {
     if (o.table.empty()) throw InputError("check-table: --table FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be 'text', 'csv' or 'json'");
+    check_outputs({{"-o", o.output}}, {{"--table", o.table}});
+    if (is_damping_table(o.table)) {
+        const std::string text =
+            damping_report(check_damping_table(o.table, o.radius_table), o.format);
+        if (o.output.empty())
+            out << text;
+        else
+            write_file_atomic(o.output, text);
+        return 0;
+    }
     const TableCheck c = check_table(o.table);
     std::ostringstream s;
     if (o.format == "text") {
@@ -50,10 +148,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
             s << ": " << f.reason << "\n";
         }
     } else if (o.format == "csv") {
-        s << "kind,row,line,column,table_value,recomputed,difference,tolerance,reason\n";
-        for (const auto& f : c.findings)
-            s << f.kind << "," << f.row << "," << f.line << "," << f.column << "," << num(f.table_value) << ","
-              << num(f.recomputed) << "," << num(f.difference) << "," << num(f.tolerance) << "," << csv_field(f.reason) << "\n";
+        s << findings_csv(c);
     } else {
         nlohmann::ordered_json j;
         j["table"] = c.table;
@@ -64,9 +159,10 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
         j["implied_density_lb_per_ft3"] = c.implied_density;
         j["findings"] = nlohmann::json::array();
         for (const auto& f : c.findings)
-            j["findings"].push_back({{"kind", f.kind}, {"row", f.row}, {"line", f.line}, {"column", f.column},
-                                     {"table_value", f.table_value}, {"recomputed", f.recomputed},
-                                     {"difference", f.difference}, {"tolerance", f.tolerance}, {"reason", f.reason}});
+            j["findings"].push_back({{"kind", f.kind}, {"row", json_count(f.row)}, {"line", json_count(f.line)},
+                                     {"column", f.column}, {"unit", finding_unit(f)}, {"table_value", json_number(f.table_value)},
+                                     {"recomputed", json_number(f.recomputed)}, {"difference", json_number(f.difference)},
+                                     {"tolerance", json_number(f.tolerance)}, {"reason", f.reason}});
         s << j.dump(1) << "\n";
     }
     if (o.output.empty()) out << s.str();

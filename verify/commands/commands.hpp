@@ -15,11 +15,13 @@ struct ModesOptions {
     std::string preset = "medium";
     int element_order = 0;  // 0: from the preset
     double mesh_size = 0;   // relative surface size; 0: from the preset
+    double tolerance = 0;   // relative accuracy asked for (--tol); 0: the preset as it is
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
     std::string units;                 // si or us; empty: the case's own
     std::string vtk_format = "binary"; // ascii or binary (.vtu)
+    std::string wave_amplitude; // at the wall, with unit; empty: the amplitude-free baffle form
 };
 
 int run_modes(const ModesOptions& o, std::ostream& out);
@@ -31,6 +33,11 @@ struct BenchOptions {
     std::vector<int> element_orders = {2, 3, 4};
     std::vector<double> sizes = {0.2, 0.1, 0.05};
     int repeats = 3;
+    /// CHOLMOD fill-reducing orderings and factor kinds to compare (amd, metis, nesdis, auto;
+    /// simplicial, supernodal), and threads of the stiffness assembly.
+    std::vector<std::string> orderings = {"amd"};
+    std::vector<std::string> factorizations = {"simplicial"};
+    int threads = 1;
     /// When set: time a full sweep over every kept row of this case's table instead.
     std::string sweep_case;
     int jobs = 0;
@@ -48,18 +55,19 @@ int run_cases(const CasesOptions& o, std::ostream& out);
 
 struct SweepOptions {
     std::string case_path;
-    std::string fills;      // "10 in,20 in"
-    std::string range;      // "10 in:500 in:10 in"
+    std::string fills; // "10 in,20 in"
+    std::string range; // "10 in:500 in:10 in"
     bool table_rows = false;
     std::string accelerations; // "1 g0,3 g0": the sweep at each, in turn (default: the case's)
     std::vector<int> orders = {1};
     int modes = 5;
     std::string preset = "medium";
     int element_order = 0;
+    double tolerance = 0;   // --tol
     int jobs = 0;           // 0: every core
     bool quiet = false;
     std::string format = "csv";
-    std::string columns;    // comma-separated subset, in order
+    std::string columns; // comma-separated subset, in order
     std::string output;
 };
 
@@ -67,6 +75,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out);
 
 struct CheckTableOptions {
     std::string table, format = "text", output;
+    std::string radius_table; // damping tables: the slosh table giving the tank radius
 };
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out);
@@ -76,6 +85,7 @@ struct CompareOptions {
     bool table_rows = false;
     int modes = 3;
     std::string preset = "medium";
+    double tolerance = 0; // --tol
     int jobs = 0;
     bool quiet = false;
     std::string format = "text", output;
@@ -88,14 +98,26 @@ struct LayersOptions {
     int layers = 10, modes = 3;
     std::string preset = "medium", format = "text", output;
     std::string units; // si or us; empty: the case's own
+    /// The three coefficient families (lateral, angular, slosh) for both methods.
+    bool families = false;
+    std::string about; // rotation centre of the angular family, with unit (default: centre of mass)
 };
 
 int run_layers(const LayersOptions& o, std::ostream& out);
 
+struct LagrangeOptions {
+    std::string case_path, fill, shapes_path;
+    int modes = 3;
+    std::string preset = "medium", format = "table", output;
+};
+
+int run_lagrange(const LagrangeOptions& o, std::ostream& out);
+
 struct ReportCommandOptions {
     std::string case_path, output_dir, preset = "medium";
+    double tolerance = 0; // --tol
     int modes = 5, jobs = 0;
-    bool quiet = false;
+    bool quiet = false, force = false;
 };
 
 int run_report(const ReportCommandOptions& o, std::ostream& out);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/report/comparison.hpp"
 #include "verify/tables/csv_table.hpp"
@@ -23,13 +25,14 @@
 namespace slosh::verify {
 
 namespace {
-constexpr double in = 0.0254, ft3 = 0.028316846592, slug = 14.593902937206364;
+constexpr double in = 0.0254, slug = 14.593902937206364;
 } // namespace
 
 int run_compare(const CompareOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("compare: --case FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json") throw InputError("--format must be text, csv or json");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, true});
     const bool has_table = !tank.table.empty();
     SweepSettings s;
@@ -38,18 +41,21 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("--preset: ") + e.what());
     }
+    if (o.tolerance != 0)
+        request_tolerance(s, o.tolerance, 0);
     s.problem.orders = {1};
     s.problem.modes = std::max(3, o.modes);
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
     s.bessel_series = true;
     const auto results = run_sweep(tank, fills, s);
+    std::cerr << tolerance_shortfall(tank, s, results);
 
     const std::vector<ComparisonRow> rows = compare_fills(tank, results);
 
     const bool imperial = tank.length_unit_name == "in" || tank.length_unit_name == "ft";
-    const double L = imperial ? in : 1.0, Mu = imperial ? slug : 1.0, Vu = imperial ? ft3 : 1.0;
-    const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg", vu = imperial ? "ft3" : "m3";
+    const double L = imperial ? in : 1.0, Mu = imperial ? slug : 1.0;
+    const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg";
     struct Quantity {
         const char* name;
         std::function<double(const Triple&)> get;
@@ -100,47 +106,18 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
             }
         }
     } else {
-        std::vector<std::string> names = {"surface_height_" + lu, "fluid_volume_" + vu, "surface_radius_" + lu};
-        for (const auto& q : quantities) {
-            const std::string un = q.unit_name == "-" ? "" : "_" + q.unit_name;
-            names.push_back(std::string("fem_") + q.name + un);
-            names.push_back(std::string("fem_") + q.name + "_error" + un);
-            for (const auto& m : methods) {
-                names.push_back(std::string(m.name) + "_" + q.name + un);
-                names.push_back(std::string(m.name) + "_" + q.name + "_diff_percent");
-            }
-        }
-        names.push_back("table_lambda_gnc");
-        auto values = [&](const ComparisonRow& r) {
-            std::vector<double> v = {r.h / L, r.volume / Vu, r.radius / L};
-            for (const auto& q : quantities) {
-                const double f = q.get(r.fem);
-                v.push_back(f / q.unit);
-                v.push_back(q.get(r.fem_error) / q.unit);
-                for (const auto& m : methods) {
-                    v.push_back(q.get(m.get(r)) / q.unit);
-                    v.push_back(percent(q.get(m.get(r)), f));
-                }
-            }
-            v.push_back(r.table_gnc);
-            return v;
-        };
+        const auto columns = comparison_columns(tank);
         if (o.format == "csv") {
-            for (std::size_t k = 0; k < names.size(); ++k) text << (k ? "," : "") << names[k];
-            text << "\n";
-            for (const auto& r : rows) {
-                const auto v = values(r);
-                for (std::size_t k = 0; k < v.size(); ++k) text << (k ? "," : "") << (std::isfinite(v[k]) ? short_number(v[k], 10) : "");
-                text << "\n";
-            }
+            text << comparison_csv(columns, rows);
         } else {
             nlohmann::ordered_json j;
             j["case"] = tank.name;
             for (const auto& r : rows) {
                 nlohmann::ordered_json row;
-                const auto v = values(r);
-                for (std::size_t k = 0; k < v.size(); ++k)
-                    row[names[k]] = std::isfinite(v[k]) ? nlohmann::ordered_json(v[k]) : nlohmann::ordered_json(nullptr);
+                for (const auto& c : columns) {
+                    const double v = c.value(r);
+                    row[c.name] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+                }
                 j["rows"].push_back(row);
             }
             for (const auto& m : methods)

@@ -9,7 +9,9 @@
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/commands/mode_fields.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
 
 namespace slosh::verify {
 
@@ -24,9 +26,11 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
         throw InputError(std::string("--vtk-format: ") + e.what());
     }
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
     const UnitSystem system = unit_system(o.units, tank, "--units");
     const double h = select_fill(tank, o.fill, "--fill");
     auto s = fem::preset(o.preset);
+    check_orders(o.orders, s, "--orders");
     s.orders = o.orders;
     s.modes = o.modes;
     fem::SloshProblem p(tank.contour.close(), h, s);

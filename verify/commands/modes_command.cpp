@@ -1,8 +1,10 @@
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
+#include <thread>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
@@ -11,7 +13,11 @@
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/commands/mode_fields.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/mode_damping.hpp"
+#include "verify/report/output_paths.hpp"
+#include "verify/report/sweep.hpp"
 
 namespace slosh::verify {
 
@@ -24,7 +30,8 @@ std::string format_row(const char* fmt, auto... args) {
 }
 
 void check_finite(double v, const std::string& what) {
-    if (!std::isfinite(v)) throw fem::NumericalError(what + " is not finite");
+    if (!std::isfinite(v))
+        throw fem::NumericalError(what + " is not finite");
 }
 
 } // namespace
@@ -32,14 +39,22 @@ void check_finite(double v, const std::string& what) {
 int run_modes(const ModesOptions& o, std::ostream& out) {
     if (o.case_path.empty() == o.contour_path.empty())
         throw InputError("give exactly one of --case FILE or --contour FILE");
-    if (o.modes < 1) throw InputError("--modes must be at least 1");
-    if (o.orders.empty()) throw InputError("--orders: give at least one azimuthal order");
+    if (o.modes < 1)
+        throw InputError("--modes must be at least 1");
+    if (o.orders.empty())
+        throw InputError("--orders: give at least one azimuthal order");
     for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
-    if (o.format != "table" && o.format != "json") throw InputError("--format must be 'table' or 'json'");
+        if (m < 0)
+            throw InputError("--orders: azimuthal orders must be >= 0");
+    if (o.format != "table" && o.format != "json")
+        throw InputError("--format must be 'table' or 'json'");
 
-    TankCase tank = o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
+    TankCase tank =
+        o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
     const std::string source = o.case_path.empty() ? o.contour_path : o.case_path;
+    std::vector<NamedPath> inputs{{"--case", o.case_path}, {"--contour", o.contour_path}};
+    for (const auto& in : case_inputs(tank)) inputs.push_back(in);
+    check_outputs({{"-o", o.output}, {"--vtu", o.vtu}, {"--msh", o.msh}}, inputs);
     if (!o.acceleration.empty()) tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
     std::vector<std::string> given; // the fill as the user wrote it, when not a height
@@ -55,6 +70,13 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if (fills.empty()) throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
     if ((!o.vtu.empty() || !o.msh.empty()) && fills.size() != 1)
         throw InputError("--vtu/--msh need exactly one fill height");
+
+    const double amplitude =
+        o.wave_amplitude.empty() ? 0.0 : parse_length(o.wave_amplitude, "--wave-amplitude");
+    if (!o.wave_amplitude.empty() && !(amplitude > 0))
+        throw InputError("--wave-amplitude must be positive");
+    const std::string method = damping_method(tank);
+    const bool damping = method != "none";
 
     fem::ProblemSettings settings;
     try {
@@ -73,8 +95,11 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         settings.mesh.global_size *= o.mesh_size / settings.mesh.surface_size;
         settings.mesh.surface_size = o.mesh_size;
     }
+    check_orders(o.orders, settings, "--orders");
     settings.orders = o.orders;
     settings.modes = o.modes;
+    // One fill at a time, so both cores go inside the solve (results do not depend on it).
+    settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     const UnitSystem system = unit_system(o.units, tank, "--units");
     mesh::VtkEncoding encoding;
@@ -93,24 +118,71 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration_m_per_s2"] = ax;
-    json["element_order"] = settings.element_order;
+    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    json["element_order"] = element_order;
+    if (o.tolerance != 0) json["tolerance"] = o.tolerance;
+    json["damping_method"] = method;
+    if (tank.kinematic_viscosity > 0)
+        json["kinematic_viscosity_m2_per_s"] = tank.kinematic_viscosity;
+    if (!tank.baffles.empty()) {
+        json["wave_amplitude_m"] = amplitude; // 0: the amplitude-free form of Miles's relation
+        for (const auto& b : tank.baffles)
+            json["baffles"].push_back({{"height_m", b.height},
+                                       {"width_m", b.width},
+                                       {"inner_radius_m", b.inner_radius},
+                                       {"label", b.label}});
+    }
     std::ostringstream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
     const DisplayUnit &L = system.length, &Vu = system.volume, &Mu = system.mass,
                       &Au = system.acceleration;
     table << format_row("axial acceleration %.6g %s, P%d elements\n", Au.from_si(ax),
-                        Au.symbol.c_str(), settings.element_order);
+                        Au.symbol.c_str(), element_order);
 
-    std::vector<std::string> files; // (path, content) written only after every fill succeeded
-    std::vector<std::pair<std::string, std::string>> pending;
+    if (damping) {
+        table << "damping: " << method;
+        if (tank.kinematic_viscosity > 0)
+            table << format_row(", kinematic viscosity %.6g m^2/s", tank.kinematic_viscosity);
+        if (!tank.baffles.empty())
+            table << format_row(", %zu ring baffle(s), ", tank.baffles.size())
+                  << (amplitude > 0 ? format_row("wave amplitude %.6g m at the wall", amplitude)
+                                    : std::string("amplitude-free Miles form"));
+        table << "\n";
+    }
+
+    OutputFiles outputs; // written together, only after every fill succeeded
     for (std::size_t i = 0; i < fills.size(); ++i) {
         const double h = fills[i];
-        fem::SloshProblem problem(loop, h, settings);
+        // With a tolerance: the sweep's estimator finds the mesh and order that meet it (or
+        // stops at its cost limit), and that discretisation is solved and printed.
+        std::string accuracy;
+        fem::ProblemSettings at = settings;
+        if (o.tolerance != 0) {
+            SweepSettings ss;
+            ss.problem = settings;
+            request_tolerance(ss, o.tolerance, o.element_order);
+            ss.jobs = 1;
+            const auto r = run_sweep(tank, {h}, ss);
+            at = ss.problem;
+            at.mesh.scale *= r[0].mesh_scale;
+            double worst = 0;
+            for (std::size_t k = 0; k < r[0].kappa.size(); ++k)
+                worst = std::max(worst, 0.5 * r[0].kappa[k].error / r[0].kappa[k].value);
+            const std::string shortfall = tolerance_shortfall(tank, ss, r);
+            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest "
+                                                      "lambda estimate %.2e relative)\n",
+                                                      o.tolerance, worst)
+                                         : shortfall;
+            if (!shortfall.empty())
+                std::cerr << shortfall;
+        }
+        fem::SloshProblem problem(loop, h, at);
         try {
             problem.setup();
             problem.solve();
         } catch (const mesh::MeshError& e) {
-            throw mesh::MeshError("case " + tank.name + ", fill " + format_row("%.10g", h / u) + " " + un + ": " + e.what());
+            throw mesh::MeshError("case " + tank.name + ", fill " + format_row("%.10g", h / u) +
+                                  " " + un + ": " + e.what());
         } catch (const fem::NumericalError& e) {
             throw fem::NumericalError("case " + tank.name + ": " + e.what());
         }
@@ -129,9 +201,13 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                                    : std::string())
               << format_row("mesh: %zu triangles, %d unknowns\n",
                             problem.triangulation().triangles.size(), problem.space().size())
-              << format_row(
-                     "   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]\n",
-                     ("kappa [1/" + L.symbol + "]").c_str());
+              << accuracy
+              << format_row("   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]",
+                            ("kappa [1/" + L.symbol + "]").c_str())
+              << (damping ? "  zeta_wall [-]  zeta_baffles [-]" : "") << "\n";
+        const std::vector<ModeDamping> zeta =
+            damping ? mode_damping(tank, problem, h, amplitude)
+                    : std::vector<ModeDamping>(problem.modes().size());
         nlohmann::ordered_json jf;
         jf["fill_height_m"] = h;
         jf["fill_height"] = {{"value", h / u}, {"unit", un}};
@@ -144,40 +220,50 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
-        for (const auto& md : problem.modes()) {
+        if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
+        for (std::size_t k = 0; k < problem.modes().size(); ++k) {
+            const auto& md = problem.modes()[k];
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
             const double f = omega / (2.0 * M_PI);
             for (double v : {md.kappa, lambda, omega, f, md.residual})
                 check_finite(v, "mode m=" + std::to_string(md.m) + " n=" + std::to_string(md.n));
             // kappa has the unit 1/length: per output unit it is kappa times the unit's length.
-            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e\n", md.m, md.n,
-                                md.kappa * L.si, lambda, omega, f, md.residual);
-            jf["modes"].push_back({{"m", md.m},
-                                   {"n", md.n},
-                                   {"kappa_per_m", md.kappa},
-                                   {"lambda", lambda},
-                                   {"omega_rad_per_s", omega},
-                                   {"frequency_hz", f},
-                                   {"residual", md.residual}});
+            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e", md.m, md.n,
+                                md.kappa * L.si, lambda, omega, f, md.residual)
+                  << (damping ? format_row(" %14.6e %17.6e", zeta[k].wall, zeta[k].baffles) : "")
+                  << "\n";
+            nlohmann::ordered_json jm = {{"m", md.m},
+                                         {"n", md.n},
+                                         {"kappa_per_m", md.kappa},
+                                         {"lambda", lambda},
+                                         {"omega_rad_per_s", omega},
+                                         {"frequency_hz", f},
+                                         {"residual", md.residual}};
+            if (damping) {
+                jm["damping_ratio_wall"] = zeta[k].wall;
+                jm["damping_ratio_baffles"] = zeta[k].baffles;
+                jm["damping_ratio"] = zeta[k].total();
+            }
+            jf["modes"].push_back(jm);
         }
         json["fills"].push_back(jf);
         // Mesh files carry every node of the element order solved, in the output length unit.
         const mesh::NodalMesh nodal = problem.space().nodal_mesh();
         if (!o.msh.empty())
-            pending.emplace_back(o.msh, mesh::gmsh_text(nodal, system.length.si));
+            outputs.add(o.msh, mesh::gmsh_text(nodal, system.length.si));
         if (!o.vtu.empty()) {
             mesh::VtuGrid grid = mesh::meridian_grid(nodal, system.length.si);
             const ModeFields f = mode_fields(problem, ax, system.length, problem.space().size());
             for (const auto& pf : f.point)
                 grid.point_data.emplace_back(pf.name, pf.values);
             grid.field_data = f.field;
-            pending.emplace_back(o.vtu, mesh::vtu_text(grid, encoding));
+            outputs.add(o.vtu, mesh::vtu_text(grid, encoding));
         }
     }
     const std::string text = o.format == "json" ? json.dump(2) + "\n" : table.str();
-    for (const auto& [path, content] : pending) write_file_atomic(path, content);
+    if (!o.output.empty()) outputs.add(o.output, text);
+    outputs.commit();
     if (o.output.empty()) out << text;
-    else write_file_atomic(o.output, text);
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -12,7 +13,11 @@
 
 #include "mesh/mesher.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/report/atomic_file.hpp"
+#include "verify/report/output_paths.hpp"
+#include "verify/report/column_names.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/sweep.hpp"
@@ -41,12 +46,8 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s, const st
     const double L = u.L, V = u.V, M = u.M, I = u.I;
     auto mode1 = [](const FillResult& r, int n) -> const fem::SloshMass& { return r.analog.modes.at(n); };
     auto lambda = [](const FillResult& r, int m, int n, bool err) {
-        for (std::size_t k = 0; k < r.modes.size(); ++k)
-            if (r.modes[k].m == m && r.modes[k].n == n) {
-                const double kap = r.kappa[k].value, a = r.surface_radius;
-                return err ? 0.5 * std::sqrt(a / kap) * r.kappa[k].error : std::sqrt(kap * a);
-            }
-        return std::numeric_limits<double>::quiet_NaN();
+        const Estimate e = lambda_of(r, m, n);
+        return err ? e.error : e.value;
     };
     // NSTS 08209 order first.
     c.push_back({"fluid_volume_" + u.volume, [V](const FillResult& r) { return r.volume / V; }});
@@ -107,8 +108,9 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
     const Units u = units_for(tank);
     std::ostringstream text;
     if (format == "csv") {
-        for (std::size_t k = 0; k < cols.size(); ++k) text << (k ? "," : "") << cols[k].name;
-        text << "\n";
+        std::vector<std::string> names;
+        for (const auto& c : cols) names.push_back(c.name);
+        text << csv_header(names);
         for (const auto& r : results) {
             for (std::size_t k = 0; k < cols.size(); ++k) {
                 const double v = cols[k].value(r);
@@ -139,7 +141,25 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
 }
 
 std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders) {
-    return columns_for(units_for(tank), s, orders);
+    std::vector<Column> c = columns_for(units_for(tank), s, orders);
+    if (damping_method(tank) == "none")
+        return c;
+    // The first lateral mode's damping (dimensionless; docs/theory.md, "Damping").
+    auto first = [](const FillResult& r) {
+        for (std::size_t k = 0; k < r.modes.size(); ++k)
+            if (r.modes[k].m == 1 && r.modes[k].n == 1)
+                return k;
+        throw fem::NumericalError("no m = 1 mode for the damping columns");
+    };
+    c.push_back(
+        {"damping_ratio_wall", [=](const FillResult& r) { return r.damping.at(first(r)).wall; }});
+    c.push_back({"damping_ratio_baffles",
+                 [=](const FillResult& r) { return r.damping.at(first(r)).baffles; }});
+    c.push_back(
+        {"damping_ratio", [=](const FillResult& r) { return r.damping_ratio.at(first(r)).value; }});
+    c.push_back({"damping_ratio_error",
+                 [=](const FillResult& r) { return r.damping_ratio.at(first(r)).error; }});
+    return c;
 }
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out) {
@@ -147,6 +167,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
     if (o.modes < 1) throw InputError("--modes must be at least 1");
     const TankCase tank = load_case(o.case_path);
+    check_outputs({{"-o", o.output}}, case_inputs(tank));
 
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, false});
 
@@ -161,15 +182,15 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
             throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
         s.problem.element_order = o.element_order;
     }
+    if (o.tolerance != 0)
+        request_tolerance(s, o.tolerance, o.element_order);
+    check_orders(o.orders, s.problem, "--orders");
     s.problem.orders = o.orders;
-    for (int m : o.orders)
-        if (m < 0) throw InputError("--orders: azimuthal orders must be >= 0");
     s.problem.modes = o.modes;
-    s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.jobs = o.jobs > 0 ? o.jobs : default_jobs();
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
 
-    const Units u = units_for(tank);
-    auto cols = columns_for(u, s, o.orders);
+    auto cols = sweep_columns(tank, s, o.orders);
     if (!o.columns.empty()) {
         std::vector<Column> chosen;
         std::stringstream ss(o.columns);
@@ -214,6 +235,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         throw fem::NumericalError("case " + tank.name + ": " + e.what());
     }
 
+    std::cerr << tolerance_shortfall(tank, s, results);
     const std::string text = format_sweep(tank, s, o.orders, results, o.format, cols);
     if (o.output.empty()) out << text;
     else write_file_atomic(o.output, text);

@@ -9,13 +9,18 @@ double cylinder_slosh_mass_fraction(int n, double radius, double depth);
 double cylinder_slosh_depth(int n, double radius, double depth);
 
 struct CylinderImpulsive {
-    double mass_fraction;     // m_imp / M = 1 - sum over all modes of m_n / M
-    double height;            // z_imp (bottom at z = 0)
-    double pitch_inertia;     // I_imp about the liquid centre of mass, / (rho R^5)
-    double fixed_inertia;     // I_0 = I_imp - m_imp (z_imp - z_G)^2, / (rho R^5)
+    double mass_fraction; // m_imp / M = 1 - sum over all modes of m_n / M
+    double height;        // z_imp (bottom at z = 0)
+    double pitch_inertia; // I_imp about the liquid centre of mass, / (rho R^5)
+    double fixed_inertia; // I_0 = I_imp - m_imp (z_imp - z_G)^2, / (rho R^5)
 };
 
 /// The infinite-frequency (impulsive) analog of the cylinder from its series solutions.
 CylinderImpulsive cylinder_impulsive(double radius, double depth);
+
+/// The rigid-lid (closed, full) cylinder's pitch inertia about the liquid centre of mass,
+/// / (rho R^5): the potential-flow liquid of a flat-bottom cylinder whose surface cannot move
+/// (docs/theory.md, "Cylinder closed form of the rigid-lid pitch inertia").
+double cylinder_rigid_lid_pitch_inertia(double radius, double depth);
 
 } // namespace slosh::verify

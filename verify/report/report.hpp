@@ -10,9 +10,12 @@ namespace slosh::verify {
 struct ReportOptions {
     std::string case_path, output_dir;
     std::string preset = "medium";
+    double tolerance = 0; // relative accuracy asked for (--tol); 0: the preset as it is
     int modes = 5;
     int jobs = 0;
     bool progress = false;
+    /// Write into a non-empty folder that is not a previous report (its other files untouched).
+    bool force = false;
 };
 
 /// Builds the report in a staging folder and moves it to output_dir only when complete.

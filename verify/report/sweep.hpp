@@ -1,22 +1,46 @@
 #pragma once
 // Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
-// analog, and estimate the discretisation error of every quantity from a second, coarser mesh.
+// analog, and estimate the discretisation error of every quantity from three systematically
+// refined meshes (refining further, when a tolerance is asked for, until it is met).
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
-#include "verify/legacy/bessel_series.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/legacy/bessel_series.hpp"
+#include "verify/report/error_estimate.hpp"
+#include "verify/cases/tank_case.hpp"
+#include "verify/legacy/bessel_series.hpp"
+#include "verify/report/mode_damping.hpp"
 
 namespace slosh::verify {
 
+/// The most worker threads a sweep starts (-j): far above any core count slosh runs on, low
+/// enough that the thread stacks fit in a few GiB of address space.
+inline constexpr int max_jobs = 256;
+
+/// Threads when -j is not given: one per core, at most max_jobs.
+int default_jobs();
+
+/// The system refused a resource (a worker thread); the message says which and what to do.
+class ResourceError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
 struct SweepSettings {
     fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
-    /// The error estimate's second mesh is coarser by this factor in every size.
+    /// The error estimate's meshes are each coarser by this factor in every size than the next.
     double coarsening = 1.5;
-    int jobs = 1;
+    /// Relative accuracy asked for (0: none, the preset is used as it is). Every lambda and the
+    /// first m = 1 slosh mass and depth are refined until their estimates are below it.
+    double tolerance = 0;
+    /// Cost limit of a tolerance run: no mesh with more unknowns than this is solved.
+    int max_unknowns = 2000000;
+    int jobs = 1; // 1..max_jobs
     bool progress = false;
     /// Also run the Bessel-series Ritz method on each fine mesh.
     bool bessel_series = false;
@@ -25,6 +49,8 @@ struct SweepSettings {
 /// A value and its estimated discretisation error (same unit).
 struct Estimate {
     double value = 0, error = 0;
+    double observed_order = 0; // from the three meshes (NaN where not defined)
+    EstimateRule rule = EstimateRule::round_off;
 };
 
 struct FillResult {
@@ -37,13 +63,17 @@ struct FillResult {
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;
+    double mesh_scale = 1; // of the reported (finest) mesh, relative to the settings' sizes
+    int element_order = 0;
+    /// With a tolerance: the requested values whose estimate did not reach it (name and
+    /// relative estimate reached), empty when all did.
+    std::vector<std::string> short_of;
     std::vector<BesselSeriesMode> bessel; // when requested
+    /// Per mode (same order as modes), fine mesh, when the case has a viscosity or baffles
+    /// (baffles in the amplitude-free form); `damping_ratio` with its error estimate.
+    std::vector<ModeDamping> damping;
+    std::vector<Estimate> damping_ratio;
 };
-
-/// Richardson estimate of the error of `fine`, from `coarse` on a mesh `ratio` times coarser,
-/// for a quantity converging at `order`, with the two-grid safety factor 3 of Roache's grid
-/// convergence index: 3 |fine - coarse| / (ratio^order - 1).
-double richardson_error(double fine, double coarse, double ratio, double order);
 
 /// A named output column of a sweep (the unit is in the name).
 struct SweepColumn {
@@ -59,7 +89,26 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
                          const std::vector<FillResult>& results, const std::string& format,
                          const std::vector<SweepColumn>& columns);
 
-/// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it.
+/// Asks `s` for relative accuracy `relative` (the command-line option `--tol`): P4 elements
+/// unless `element_order` (non-zero) says otherwise. Throws InputError outside (0, 0.01].
+void request_tolerance(SweepSettings& s, double relative, int element_order);
+
+/// One line per fill whose requested values did not all reach the tolerance (empty when all
+/// did): the fill in the case's unit, the cost limit, and each value with what it reached.
+std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
+                                const std::vector<FillResult>& results);
+
+/// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it,
+/// and ResourceError (after the started workers finished) when a worker thread cannot be created.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
+
+} // namespace slosh::verify
+
+namespace slosh::verify {
+
+/// The frequency factor lambda = sqrt(kappa a) of mode (m, n) of a fill and its error estimate
+/// (from the same mode's kappa error: d lambda = (a / 4 kappa)^(1/2) d kappa); NaN when the
+/// sweep did not solve that mode.
+Estimate lambda_of(const FillResult& r, int m, int n);
 
 } // namespace slosh::verify

@@ -8,6 +8,7 @@
 #include "../cli_support.hpp"
 #include "verify/legacy/bessel.hpp"
 #include "verify/legacy/cylinder_analog.hpp"
+#include "verify/legacy/cylinder_damping.hpp"
 #include "verify/report/sweep.hpp"
 
 using namespace slosh;
@@ -15,7 +16,8 @@ using namespace slosh;
 // On the flat-bottom cylinder the exact values are known: the Richardson estimate must cover
 // the true error of lambda, the slosh mass and its depth (and not be vacuous).
 TEST(Sweep, ErrorEstimatesBoundTheTrueErrorOnTheCylinder) {
-    const auto tank = verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml");
+    const auto tank =
+        verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml");
     verify::SweepSettings s;
     s.problem = fem::preset("coarse"); // large errors, so the estimate is tested where it matters
     s.problem.orders = {1};
@@ -38,18 +40,22 @@ TEST(Sweep, ErrorEstimatesBoundTheTrueErrorOnTheCylinder) {
             const double err = std::abs(x.value - x.truth);
             std::printf("h = %.2f m %-12s error %.2e, estimate %.2e\n", h, x.name, err, x.estimate);
             EXPECT_LE(err, x.estimate) << x.name << " at h = " << h;
-            EXPECT_LE(x.estimate, 1e-3 * std::abs(x.truth)) << x.name << " estimate too pessimistic";
+            EXPECT_LE(x.estimate, 1e-3 * std::abs(x.truth))
+                << x.name << " estimate too pessimistic";
         }
     }
 }
 
 namespace {
-std::string tmp(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+std::string tmp(const std::string& name) {
+    return (std::filesystem::temp_directory_path() / name).string();
+}
 } // namespace
 
 TEST(Sweep, OutputIsBitIdenticalAcrossRunsAndThreadCounts) {
     const std::string a = tmp("slosh_sweep_a.csv"), b = tmp("slosh_sweep_b.csv");
-    const std::string args = "sweep --case cases/sphere.toml --range '-0.8 m:0.8 m:0.4 m' --modes 3 --preset coarse";
+    const std::string args =
+        "sweep --case cases/sphere.toml --range '-0.8 m:0.8 m:0.4 m' --modes 3 --preset coarse";
     ASSERT_EQ(test::run_slosh(args + " -j 1 -o " + a).status, 0);
     ASSERT_EQ(test::run_slosh(args + " -j 2 -o " + b).status, 0);
     const std::string ta = test::slurp(a), tb = test::slurp(b);
@@ -61,7 +67,8 @@ TEST(Sweep, OutputIsBitIdenticalAcrossRunsAndThreadCounts) {
 }
 
 TEST(Sweep, ExternalTankColumnsLineUpWithTheTable) {
-    const auto r = test::run_slosh("sweep --case cases/et-lwt-lo2.toml --fills '100 in,200 in' --modes 2 --preset coarse");
+    const auto r = test::run_slosh(
+        "sweep --case cases/et-lwt-lo2.toml --fills '100 in,200 in' --modes 2 --preset coarse");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.rfind("fluid_volume_ft3,surface_height_in,surface_radius_in,slosh_mass_slug,"
                           "slosh_xcg_from_surface_in,lambda,",
@@ -71,7 +78,8 @@ TEST(Sweep, ExternalTankColumnsLineUpWithTheTable) {
 }
 
 TEST(Sweep, JsonCarriesUnits) {
-    const auto r = test::run_slosh("sweep --case cases/cone-45.toml --fills '1 m' --modes 2 --preset coarse --format json");
+    const auto r = test::run_slosh(
+        "sweep --case cases/cone-45.toml --fills '1 m' --modes 2 --preset coarse --format json");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"units\""), std::string::npos);
     EXPECT_NE(r.out.find("\"slosh_mass_kg\""), std::string::npos);
@@ -92,10 +100,47 @@ TEST(Sweep, BadInputLeavesNoFile) {
         {"--fills '1 parsec'", "unknown fill unit 'parsec'"},
     };
     for (const auto& c : cases) {
-        const auto r = test::run_slosh("sweep --case cases/cylinder-flat.toml --preset coarse " + c.args + " -o " + out);
+        const auto r = test::run_slosh("sweep --case cases/cylinder-flat.toml --preset coarse " +
+                                       c.args + " -o " + out);
         EXPECT_NE(r.status, 0) << c.args;
         EXPECT_EQ(test::lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
         EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
     }
+}
+
+// The damping columns: present only for a case with a viscosity or baffles; the Stokes-layer
+// column's error estimate covers its true error against the cylinder's closed form.
+TEST(Sweep, DampingColumnsOfTheBaffledCylinder) {
+    const auto tank =
+        verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-baffled.toml");
+    verify::SweepSettings s;
+    s.problem = fem::preset("coarse");
+    s.problem.modes = 1;
+    const auto results = verify::run_sweep(tank, {1.8, 3.0}, s);
+    const auto cols = verify::sweep_columns(tank, s, {1});
+    auto value = [&](const std::string& name, std::size_t i) {
+        for (const auto& c : cols)
+            if (c.name == name)
+                return c.value(results[i]);
+        ADD_FAILURE() << "no column " << name;
+        return 0.0;
+    };
+    const double R = 1.0, nu = 1.0e-6;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const double h = results[i].fill_height;
+        const double omega = std::sqrt(verify::cylinder_kappa(1, 1, R, h) * 9.80665);
+        const double wall =
+            0.5 * std::sqrt(nu / (2 * omega)) * verify::cylinder_wall_factor(1, 1, R, h);
+        EXPECT_LE(std::abs(value("damping_ratio_wall", i) - wall), value("damping_ratio_error", i))
+            << h;
+        EXPECT_DOUBLE_EQ(value("damping_ratio", i),
+                         value("damping_ratio_wall", i) + value("damping_ratio_baffles", i));
+    }
+    EXPECT_EQ(value("damping_ratio_baffles", 0), 0.0); // both baffles above 1.8 m
+    EXPECT_GT(value("damping_ratio_baffles", 1), 0.0);
+    const auto plain =
+        verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml");
+    for (const auto& c : verify::sweep_columns(plain, s, {1}))
+        EXPECT_EQ(c.name.find("damping"), std::string::npos);
 }
