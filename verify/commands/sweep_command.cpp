@@ -213,7 +213,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         std::stringstream ss(o.accelerations);
         for (std::string item; std::getline(ss, item, ',');)
             accelerations.push_back(parse_acceleration(item, "--accel"));
-        const bool imperial = u.mass == "slug";
+        const bool imperial = units_for(tank).mass == "slug";
         const DisplayUnit unit = imperial ? us_units().acceleration : si_units().acceleration;
         cols.insert(cols.begin(),
                     {imperial ? "axial_acceleration_ft_per_s2" : "axial_acceleration_m_per_s2",
