@@ -108,7 +108,6 @@ add_library(slosh_verify
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
   verify/commands/mode_fields.cpp
-  verify/report/run_program.cpp
   verify/report/flight_profile.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp

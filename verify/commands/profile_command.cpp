@@ -15,7 +15,7 @@
 #include "verify/commands/commands.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/flight_profile.hpp"
-#include "verify/report/run_program.hpp"
+#include "verify/report/run_process.hpp"
 
 namespace slosh::verify {
 
@@ -189,7 +189,7 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         write_file_atomic((dir / script).string(), gp.str());
         const std::string log = (dir / (stem.string() + ".log")).string();
         fs::remove(log);
-        if (run_program({"gnuplot", script}, dir.string(), log) != 0 || !fs::exists(png))
+        if (!run_process({"gnuplot", script}, dir, log).succeeded() || !fs::exists(png))
             throw std::runtime_error("profile: gnuplot failed on " + (dir / script).string() +
                                      " (see " + log + ")");
         fs::remove(log);
