@@ -7,7 +7,10 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSLOSH_SANITIZE=ON >/dev/nu
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Test suites named Slow* (coverage sweeps over many cases, already run by the README's test
-# command) are left out here: under the sanitizers they cost minutes and exercise no code path the
-# other tests do not.
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '(^|/)Slow' 
+# Left out here, because the README's test command runs them and under the sanitizers they cost
+# many minutes without reaching code the other tests do not: test suites named Slow* (coverage
+# sweeps over many tanks) and the four end-to-end runs of whole reports and of every user-guide
+# command (the report code runs under the sanitizers in Report.NoLegendEntryForAbsentData and
+# HostileOutputs.ReportFolderNameNeverReachesAShell).
+heavy='(^|/)Slow|UserGuide\.EveryCommandRuns|Report\.(EveryImageLoadsInChromium|IsCompleteAndSelfContained|ReachesAVerdictAReviewerCanSign)$'
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$heavy"
