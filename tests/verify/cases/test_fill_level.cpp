@@ -33,7 +33,11 @@ void expect_round_trip(const std::string& case_file,
               with(v * tank.density, "kg"), with(us.mass.from_si(v * tank.density), "slug"),
               with(v * tank.density / 0.45359237, "lb"), with(100.0 * v / capacity, "%")}) {
             const double back = fill_height(tank, loop, parse_fill(text, "test"), "test");
-            EXPECT_NEAR(back, h, 1e-9 * std::abs(h)) << case_file << " " << text;
+            // clip() takes a level within 1e-9 of the loop's length scale of a curve's end for that
+            // end (a fill at a dome's tangent point), so the volume there, and the height found
+            // back from it, are defined to that tolerance beside the 1e-9 relative of the solver.
+            const double clip_tolerance = 1e-9 * loop.length_scale;
+            EXPECT_NEAR(back, h, 1e-9 * std::abs(h) + clip_tolerance) << case_file << " " << text;
         }
     }
 }
