@@ -21,7 +21,8 @@ double seconds_since(Clock::time_point t0) {
 // coarse, medium and fine presets (errors 5e-4 at m = 10 for p = 2, 1.5e-3 at m = 60 for p = 3,
 // 9e-4 at m = 160 for p = 4). P1 never reaches 1e-3 on these meshes; its limit keeps the error
 // within three times its m = 1 error (1.7e-2 at m = 5 with size 0.1).
-constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0, 6.4};
+// Order 5 (only for error estimates, on a P4 mesh) claims no more than P4.
+constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0, 6.4, 6.4};
 
 } // namespace
 
@@ -57,6 +58,24 @@ void SloshProblem::setup() {
     m_space = std::make_unique<FunctionSpace>(m_mesh, m_settings.element_order);
     m_S = surface_mass(*m_space);
     m_timings.assembly += seconds_since(t1);
+}
+
+SloshProblem SloshProblem::with_element_order(int element_order) const {
+    if (!m_space)
+        throw std::logic_error("SloshProblem::with_element_order: set up the problem first");
+    if (element_order < 1 || element_order > max_order)
+        throw std::invalid_argument("element order must be 1.." + std::to_string(max_order));
+    // Constructed with this problem's settings (checked already: the orders m it resolves are
+    // a claim about this order), then given the other element order.
+    SloshProblem out(m_tank, m_fill, m_settings);
+    out.m_settings.element_order = element_order;
+    out.m_region = m_region;
+    out.m_mesh = m_mesh;
+    const auto t0 = Clock::now();
+    out.m_space = std::make_unique<FunctionSpace>(out.m_mesh, element_order);
+    out.m_S = surface_mass(*out.m_space);
+    out.m_timings.assembly = seconds_since(t0);
+    return out;
 }
 
 const SparseMatrix& SloshProblem::stiffness_of(int m) {

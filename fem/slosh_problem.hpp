@@ -56,6 +56,10 @@ class SloshProblem {
 
     void setup();
     void solve();
+    /// The same problem on this problem's mesh (set up) with Lagrange elements of another order:
+    /// the p-hierarchy of one mesh that the error estimates compare (docs/theory.md, "Error
+    /// estimates"). The mesh keeps the grading made for this problem's order.
+    SloshProblem with_element_order(int element_order) const;
 
     const mesh::LiquidRegion& region() const { return m_region; }
     const mesh::TriMesh& triangulation() const { return m_mesh; }

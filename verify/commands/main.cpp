@@ -47,7 +47,7 @@ CLI::Validator at_least(double low, bool open = false,
 const CLI::Validator positive_count = at_least(1);
 const CLI::Validator azimuthal_order = at_least(0);
 const CLI::Validator relative_size = at_least(0, true, 1);
-const CLI::Validator element_order_range = at_least(1, false, fem::max_order);
+const CLI::Validator element_order_range = at_least(1, false, fem::max_element_order);
 const CLI::Validator jobs_range = at_least(1, false, verify::max_jobs);
 const CLI::Validator known_preset(
     [](std::string& name) -> std::string {

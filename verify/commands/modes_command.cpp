@@ -85,8 +85,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         throw InputError(std::string("--preset: ") + e.what());
     }
     if (o.element_order != 0) {
-        if (o.element_order < 1 || o.element_order > fem::max_order)
-            throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
+        if (o.element_order < 1 || o.element_order > fem::max_element_order)
+            throw InputError("--element-order must be 1.." + std::to_string(fem::max_element_order));
         settings.element_order = o.element_order;
     }
     if (o.mesh_size != 0) {
@@ -118,7 +118,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration_m_per_s2"] = ax;
-    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_order : settings.element_order;
+    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_element_order : settings.element_order;
     json["element_order"] = element_order;
     if (o.tolerance != 0) json["tolerance"] = o.tolerance;
     json["damping_method"] = method;

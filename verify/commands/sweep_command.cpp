@@ -178,8 +178,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
         throw InputError(std::string("--preset: ") + e.what());
     }
     if (o.element_order) {
-        if (o.element_order < 1 || o.element_order > fem::max_order)
-            throw InputError("--element-order must be 1.." + std::to_string(fem::max_order));
+        if (o.element_order < 1 || o.element_order > fem::max_element_order)
+            throw InputError("--element-order must be 1.." + std::to_string(fem::max_element_order));
         s.problem.element_order = o.element_order;
     }
     if (o.tolerance != 0)

@@ -19,7 +19,7 @@ const char* const unit_suffixes[] = {
 // A frequency factor's errors, bands, differences and tolerances are dimensionless too.
 const std::regex dimensionless(
     "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
-    "^observed_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$");
+    "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$");
 // Long formats: the unit is in the row ("unit" column): the convergence study, table findings.
 const std::regex row_unit(
     "^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|difference|tolerance)$");

@@ -20,7 +20,55 @@ constexpr double smallest_order = 0.5;
 // noise in every functional (measured: docs/verification.md, "Error estimates").
 constexpr double floor_ulps = 512.0;
 constexpr double residual_factor = 10.0;
+// Element-order hierarchy. Below this contraction one more order is a far better solution and
+// Q_p - Q_p+1 is Q_p's error up to the geometric tail; above it the saturation assumption is not
+// established (a singularity the mesh does not resolve, a preasymptotic analog value).
+constexpr double largest_contraction = 0.5;
+// Even a "converging" hierarchy with a contraction near one says little: the tail bound uses at
+// most this contraction (a factor 4 on the difference), with the conservative safety factor.
+constexpr double capped_contraction = 0.75;
+// Safety factor of the hierarchy's asymptotic rule. The ratio of true error to the tail estimate
+// |Q_p - Q_p+1| / (1 - |rho|) was measured from 0.60 (a lip whose corner the P_p+1 solution on the
+// P_p-graded mesh resolves little better) to 1.3 over the verification tanks of the coverage test
+// (docs/verification.md, "Error estimates"): a factor 2 bounds the worst with a margin.
+constexpr double hierarchy_safety = 2.0;
+
 } // namespace
+
+ErrorEstimate hierarchical_error(double lower, double value, double higher, double floor) {
+    const double d_high = value - higher, d_low = lower - value;
+    ErrorEstimate out;
+    out.observed_order = std::numeric_limits<double>::quiet_NaN();
+    out.observed_ratio = std::numeric_limits<double>::quiet_NaN();
+    const bool has_lower = std::isfinite(lower);
+    if (std::abs(d_high) <= floor && (!has_lower || std::abs(d_low) <= floor)) {
+        out.error = floor;
+        out.rule = EstimateRule::round_off;
+        return out;
+    }
+    if (has_lower && std::abs(d_low) > floor) {
+        const double rho = d_high / d_low;
+        out.observed_ratio = rho;
+        if (std::abs(rho) <= largest_contraction) {
+            // Errors e_p+1 = rho e_p: e_p = d_high / (1 - rho) for rho of either sign; the
+            // larger |1 - rho| is not trusted, so the tail is bounded with |rho|.
+            out.rule = EstimateRule::asymptotic;
+            out.error = hierarchy_safety * std::abs(d_high) / (1.0 - std::abs(rho));
+        } else {
+            // No contraction (or one too weak to trust): the larger difference, with the
+            // conservative factor and the capped tail.
+            out.rule = EstimateRule::preasymptotic;
+            out.error = conservative_safety * std::max(std::abs(d_high), std::abs(d_low)) /
+                        (1.0 - capped_contraction);
+        }
+    } else {
+        // p = 1, or the lower difference at round-off: the difference alone, conservatively.
+        out.rule = EstimateRule::preasymptotic;
+        out.error = conservative_safety * std::abs(d_high);
+    }
+    out.error = std::max(out.error, floor);
+    return out;
+}
 
 std::string to_string(EstimateRule rule) {
     switch (rule) {
@@ -47,6 +95,7 @@ ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double
     const double e21 = fine - medium, e32 = medium - coarse;
     ErrorEstimate out;
     out.observed_order = std::numeric_limits<double>::quiet_NaN();
+    out.observed_ratio = std::numeric_limits<double>::quiet_NaN();
     if (std::abs(e21) <= floor && std::abs(e32) <= floor) {
         out.error = floor;
         out.rule = EstimateRule::round_off;

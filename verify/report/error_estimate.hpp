@@ -1,7 +1,8 @@
 #pragma once
-// Discretisation error of a value from three systematically refined discretisations: the
-// observed order of convergence, Roache's grid convergence index when that order is consistent,
-// a conservative bound when it is not, and a round-off floor (docs/theory.md, "Error estimates").
+// Discretisation error of a value from three systematically refined discretisations: element
+// orders p - 1, p, p + 1 on one mesh (the estimate every solution carries), or three meshes of one
+// order (the convergence studies); a stated rule for each behaviour of the differences and a
+// round-off floor (docs/theory.md, "Error estimates").
 #include <string>
 
 namespace slosh::verify {
@@ -18,9 +19,19 @@ std::string to_string(EstimateRule rule);
 
 struct ErrorEstimate {
     double error = 0;
-    double observed_order = 0; // NaN where the differences do not define one
+    double observed_order = 0; // three meshes: the order in h; NaN where not defined
+    /// Element-order hierarchy: the observed contraction (Q_p - Q_p+1) / (Q_p-1 - Q_p), the ratio
+    /// by which one more order reduces the error; NaN where not defined.
+    double observed_ratio = 0;
     EstimateRule rule = EstimateRule::round_off;
 };
+
+/// The estimate for `value`, solved with elements of order p, from the same mesh's solutions of
+/// order p + 1 (`higher`) and p - 1 (`lower`; NaN when p = 1). The saturation assumption (one
+/// more order reduces the error by a factor the p - 1, p, p + 1 differences measure) is checked,
+/// and a conservative bound replaces it where the contraction is not established. `floor` as
+/// for three_mesh_error.
+ErrorEstimate hierarchical_error(double lower, double value, double higher, double floor);
 
 /// The estimate for `fine` from `medium` and `coarse`, each on a discretisation `ratio` times
 /// coarser than the previous, for a value whose theoretical order of convergence in the mesh

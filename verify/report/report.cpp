@@ -182,9 +182,10 @@ private:
 
     // The accuracy the sweep ran with, and how its error estimates were made.
     std::string tolerance_statement() const {
-        std::string t =
-            "error estimates from three meshes each " + g(m_settings.coarsening) +
-            " times coarser than the next (observed order, grid convergence index; docs/theory.md)";
+        const int p = m_settings.problem.element_order;
+        std::string t = "error estimates from elements of order " + std::to_string(p - 1) + ", " + std::to_string(p) +
+                        " and " + std::to_string(p + 1) + " on each fill's mesh, the order-" + std::to_string(p) +
+                        " values reported (observed contraction, docs/theory.md \"Error estimates\")";
         if (m_settings.tolerance > 0) {
             int short_fills = 0;
             for (const auto& r : m_results)
@@ -200,36 +201,102 @@ private:
         return t;
     }
 
-    // Three meshes at the representative fill: observed order and Richardson error per quantity.
+    // The convergence study at one fill: three meshes, six quantities.
+    struct Conv {
+        std::string name, unit;
+        double q1, q2, q3, order, error;
+    };
+    struct Level {
+        double scale;
+        int unknowns;
+        std::vector<double> q;
+    };
+    struct ConvFill {
+        double fill = 0, theory = 0;
+        std::string region;
+        std::vector<Level> levels;
+        std::vector<Conv> conv;
+    };
+
+    // A sentence on the observed orders of a study fill against the theory.
+    std::string order_sentence(const ConvFill& cf) const {
+        // Non-nested meshes scatter observed orders: within a quarter of the theory counts as
+        // the theory (the band of the three-mesh rule, docs/theory.md).
+        constexpr double band = 0.25;
+        std::string below, noisy;
+        for (const auto& c : cf.conv) {
+            if (!std::isfinite(c.order))
+                noisy += (noisy.empty() ? "" : ", ") + c.name;
+            else if (c.order < (1 - band) * cf.theory)
+                below += (below.empty() ? "" : ", ") + c.name;
+        }
+        std::string s;
+        if (below.empty() && noisy.empty())
+            s = "Every observed order is at or above the theory (within 25 %).";
+        if (!below.empty())
+            s += "Below the theory: " + below + ". The three meshes are made anew, not nested, so observed orders scatter" +
+                 std::string(m_tank.table_walls.empty() ? ""
+                                                        : "; the tabulated wall is only once differentiable at its rows, "
+                                                          "which lowers the rate") +
+                 "; the error bars do not assume the rate.";
+        if (!noisy.empty())
+            s += std::string(s.empty() ? "" : " ") + "No order (differences of changing sign or at round-off): " + noisy + ".";
+        return s;
+    }
+
+    // The fills of the convergence study: one per region of the contour the table covers (the
+    // middle fill of each of bottom dome, barrel and top), where the rates may differ.
+    std::vector<double> convergence_fills() const {
+        std::map<int, std::vector<double>> by_region;
+        for (double h : m_fills) {
+            const TankRegion r = m_regions->at(h);
+            const int key = r == TankRegion::aft_dome ? 0 : r == TankRegion::barrel ? 1 : 2;
+            by_region[key].push_back(h);
+        }
+        std::vector<double> out;
+        for (const auto& [key, fills] : by_region)
+            out.push_back(fills[fills.size() / 2]);
+        return out;
+    }
+
+    // Three meshes at each study fill: the observed order in h of each quantity beside the
+    // theory (2p, docs/theory.md "Error estimates") and the Richardson error of the finest.
     void convergence() {
         const char* names[] = {"lambda_1", "slosh_mass_1", "slosh_xcg_1", "lambda_5", "fixed_mass", "fixed_inertia"};
-        for (double scale : {1.0, 1 / 1.5, 1 / 2.25}) {
-            auto s = fem::preset(m_o.preset);
-            s.orders = {1};
-            s.modes = m_o.modes;
-            s.mesh.scale = scale;
-            fem::SloshProblem p(m_loop, m_rep, s);
-            p.setup();
-            p.solve();
-            const auto a = p.analog(m_tank.density, m_tank.axial_acceleration);
-            const double rad = p.region().surface_radius();
-            m_levels.push_back({scale, p.space().size(),
-                                {std::sqrt(a.modes.front().kappa * rad), a.modes[0].mass / m_u.M, a.modes[0].depth / m_u.L,
-                                 std::sqrt(a.modes.back().kappa * rad), a.fixed_mass / m_u.M, a.fixed_inertia / m_u.I}});
-        }
-        std::ostringstream c;
-        c << "quantity,unit,coarse,medium,fine,observed_order,richardson_error_of_fine\n";
         const char* units[] = {"-", "mass", "length", "-", "mass", "inertia"};
-        for (std::size_t i = 0; i < 6; ++i) {
-            const double q1 = m_levels[0].q[i], q2 = m_levels[1].q[i], q3 = m_levels[2].q[i];
-            const double d1 = std::abs(q2 - q1), d2 = std::abs(q3 - q2);
-            const double order = d2 > 0 && d1 > 0 ? std::log(d1 / d2) / std::log(1.5) : NAN;
-            const double err = std::isfinite(order) && order > 0 ? d2 / (std::pow(1.5, order) - 1) : d2;
-            const std::string unit = std::string(units[i]) == "mass" ? m_u.m : std::string(units[i]) == "length" ? m_u.l
-                                   : std::string(units[i]) == "inertia" ? m_u.i : "-";
-            c << names[i] << "," << unit << "," << g(q1, 12) << "," << g(q2, 12) << "," << g(q3, 12) << "," << g(order, 3)
-              << "," << g(err, 3) << "\n";
-            m_conv.push_back({names[i], unit, q1, q2, q3, order, err});
+        std::ostringstream c;
+        c << "fill_height_" << m_u.l << ",region,quantity,unit,coarse,medium,fine,observed_order,"
+             "theoretical_order,richardson_error_of_fine\n";
+        for (double h : convergence_fills()) {
+            ConvFill cf;
+            cf.fill = h;
+            cf.region = region_name(m_regions->at(h));
+            auto s = fem::preset(m_o.preset);
+            cf.theory = 2.0 * s.element_order;
+            for (double scale : {1.0, 1 / 1.5, 1 / 2.25}) {
+                s.orders = {1};
+                s.modes = m_o.modes;
+                s.mesh.scale = scale;
+                fem::SloshProblem p(m_loop, h, s);
+                p.setup();
+                p.solve();
+                const auto a = p.analog(m_tank.density, m_tank.axial_acceleration);
+                const double rad = p.region().surface_radius();
+                cf.levels.push_back({scale, p.space().size(),
+                                     {std::sqrt(a.modes.front().kappa * rad), a.modes[0].mass / m_u.M, a.modes[0].depth / m_u.L,
+                                      std::sqrt(a.modes.back().kappa * rad), a.fixed_mass / m_u.M, a.fixed_inertia / m_u.I}});
+            }
+            for (std::size_t i = 0; i < 6; ++i) {
+                const double q1 = cf.levels[0].q[i], q2 = cf.levels[1].q[i], q3 = cf.levels[2].q[i];
+                const auto e = three_mesh_error(q3, q2, q1, 1.5, cf.theory, round_off_floor(q3));
+                const std::string unit = std::string(units[i]) == "mass" ? m_u.m : std::string(units[i]) == "length" ? m_u.l
+                                       : std::string(units[i]) == "inertia" ? m_u.i : "-";
+                c << g(h / m_u.L, 10) << "," << cf.region << "," << names[i] << "," << unit << "," << g(q1, 12) << ","
+                  << g(q2, 12) << "," << g(q3, 12) << "," << g(e.observed_order, 3) << "," << g(cf.theory, 2) << ","
+                  << g(e.error, 3) << "\n";
+                cf.conv.push_back({names[i], unit, q1, q2, q3, e.observed_order, e.error});
+            }
+            m_conv_fills.push_back(std::move(cf));
         }
         spit(m_stage / "data" / "convergence.csv", c.str());
     }
@@ -540,10 +607,6 @@ private:
         return s;
     }
 
-    struct Conv {
-        std::string name, unit;
-        double q1, q2, q3, order, error;
-    };
 
     // ---- The table's columns under review, in report units ----
     struct TableColumnSpec {
@@ -1127,19 +1190,33 @@ private:
         md << "## 6. Higher modes and the full analog\n\n";
         for (const char* f : {"higher_modes", "analog", "analog_inertia"}) figure(h, md, f);
 
-        h << "<h2>7. Convergence study</h2>\n<p>At h = " << g(m_rep / m_u.L) << " " << L << " on three meshes, each 1.5 times finer ("
-          << m_levels[0].unknowns << ", " << m_levels[1].unknowns << ", " << m_levels[2].unknowns
-          << " unknowns): observed order and the Richardson error of the finest value.</p>\n"
-             "<table><tr><th>quantity</th><th>unit</th><th>coarse</th><th>medium</th><th>fine</th><th>observed order</th><th>error of fine</th></tr>\n";
-        md << "## 7. Convergence study\n\n| quantity | unit | coarse | medium | fine | observed order | error of fine |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-        for (const auto& c : m_conv) {
-            h << "<tr><td>" << c.name << "</td><td>" << escape(c.unit) << "</td><td>" << g(c.q1, 10) << "</td><td>" << g(c.q2, 10)
-              << "</td><td>" << g(c.q3, 10) << "</td><td>" << g(c.order, 3) << "</td><td>" << g(c.error, 2) << "</td></tr>\n";
-            md << "| " << c.name << " | " << c.unit << " | " << g(c.q1, 10) << " | " << g(c.q2, 10) << " | " << g(c.q3, 10) << " | "
-               << g(c.order, 3) << " | " << g(c.error, 2) << " |\n";
+        h << "<h2>7. Convergence study</h2>\n<p>The error bars of this report come from elements of order p - 1, p and p + 1 "
+             "on each fill's mesh (docs/theory.md, \"Error estimates\"). Independently of them, at one fill of each region "
+             "of the tank the preset is solved on three meshes, each 1.5 times finer in every size, to show the observed "
+             "order of convergence in the mesh size beside the theory (2p for eigenvalues and the analog's values on a mesh "
+             "graded into the corners).</p>\n";
+        md << "## 7. Convergence study\n\nError bars: elements of order p - 1, p, p + 1 on each fill's mesh. Below: three "
+              "meshes each 1.5 times finer at one fill per region, observed order in the mesh size beside the theory 2p.\n\n";
+        for (const auto& cf : m_conv_fills) {
+            h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>" << cf.levels[0].unknowns << ", "
+              << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2)
+              << ". " << escape(order_sentence(cf)) << "</p>\n"
+              << "<table><tr><th>quantity</th><th>unit</th><th>coarse</th><th>medium</th><th>fine</th><th>observed order</th><th>"
+                 "theory</th><th>error of fine</th></tr>\n";
+            md << "### h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")\n\n" << cf.levels[0].unknowns << ", "
+               << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2)
+               << ". " << order_sentence(cf) << "\n\n| quantity | unit | coarse | medium | fine | observed order | theory | "
+               << "error of fine |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+            for (const auto& c : cf.conv) {
+                h << "<tr><td>" << c.name << "</td><td>" << escape(c.unit) << "</td><td>" << g(c.q1, 10) << "</td><td>" << g(c.q2, 10)
+                  << "</td><td>" << g(c.q3, 10) << "</td><td>" << g(c.order, 3) << "</td><td>" << g(cf.theory, 2) << "</td><td>"
+                  << g(c.error, 2) << "</td></tr>\n";
+                md << "| " << c.name << " | " << c.unit << " | " << g(c.q1, 10) << " | " << g(c.q2, 10) << " | " << g(c.q3, 10)
+                   << " | " << g(c.order, 3) << " | " << g(cf.theory, 2) << " | " << g(c.error, 2) << " |\n";
+            }
+            h << "</table>\n";
+            md << "\n";
         }
-        h << "</table>\n";
-        md << "\n";
 
         h << "<h2>8. Table validation</h2>\n";
         md << "## 8. Table validation\n\n";
@@ -1223,13 +1300,7 @@ private:
     double m_rep = 0;
     std::size_t m_rep_triangles = 0;
     int m_rep_unknowns = 0;
-    struct Level {
-        double scale;
-        int unknowns;
-        std::vector<double> q;
-    };
-    std::vector<Level> m_levels;
-    std::vector<Conv> m_conv;
+    std::vector<ConvFill> m_conv_fills;
     std::vector<std::tuple<int, int, double>> m_mode_list;
     TableCheck m_findings;
     bool m_check_done = false;

@@ -29,10 +29,7 @@ struct Solved {
     std::vector<ModeDamping> damping;
 };
 
-Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& ps, const TankCase& tank,
-                 bool ritz) {
-    fem::SloshProblem p(loop, h, ps);
-    p.setup();
+Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz) {
     p.solve();
     Solved s;
     s.modes = p.modes();
@@ -50,38 +47,60 @@ Solved solve_one(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSet
     return s;
 }
 
-// Theoretical orders of convergence in the mesh size for elements of order p: 2p for the
-// eigenvalues (Babuska-Osborn) and for the analog's values, which are eigenvector and energy
-// functionals (masses, depths, inertias: docs/theory.md, "Error estimates").
-double theoretical_order(int element_order) {
-    return 2.0 * element_order;
+// One mesh solved with elements of order p - 1 (when p > 1), p and p + 1: the p solution is
+// reported, the other two give its error estimate (docs/theory.md, "Error estimates").
+struct Hierarchy {
+    Solved lower, value, higher;
+    bool has_lower = false;
+};
+
+Hierarchy solve_hierarchy(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& ps,
+                          const TankCase& tank, bool ritz) {
+    fem::SloshProblem p(loop, h, ps);
+    p.setup();
+    Hierarchy out;
+    {
+        auto higher = p.with_element_order(ps.element_order + 1);
+        out.higher = solve_one(higher, h, tank, false);
+    }
+    if (ps.element_order > 1) {
+        auto lower = p.with_element_order(ps.element_order - 1);
+        out.lower = solve_one(lower, h, tank, false);
+        out.has_lower = true;
+    }
+    out.value = solve_one(p, h, tank, ritz); // last: its Bessel series and mesh are kept
+    return out;
 }
 
-Estimate estimate_of(double fine, double medium, double coarse, double ratio, double order,
-                     double residual) {
-    const ErrorEstimate e =
-        three_mesh_error(fine, medium, coarse, ratio, order, round_off_floor(fine, residual));
-    return {fine, e.error, e.observed_order, e.rule};
+Estimate estimate_of(double lower, double value, double higher, double residual) {
+    const ErrorEstimate e = hierarchical_error(lower, value, higher, round_off_floor(value, residual));
+    return {value, e.error, e.observed_order, e.rule, e.observed_ratio};
 }
 
-// The estimates of every value of the finest of three solutions (levels[2] finest).
-FillResult estimate(const Solved* levels[3], double ratio, int element_order) {
-    const Solved &f = *levels[2], &m = *levels[1], &c = *levels[0];
-    const double q = theoretical_order(element_order);
-    const double res = std::max({f.residual, m.residual, c.residual});
+// The estimates of every value of the hierarchy's order-p solution.
+FillResult estimate(const Hierarchy& hierarchy, int element_order) {
+    const Solved &f = hierarchy.higher, &m = hierarchy.value;
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    // Without a lower order the estimator uses the higher difference alone (p = 1); the
+    // placeholder solution is then the value itself, whose values are replaced by NaN below.
+    const Solved& c = hierarchy.has_lower ? hierarchy.lower : hierarchy.value;
+    const double low = hierarchy.has_lower ? 1.0 : none;
+    const double res = std::max({f.residual, m.residual, hierarchy.has_lower ? c.residual : 0.0});
     FillResult r;
-    r.volume = f.volume;
-    r.surface_radius = f.radius;
-    r.liquid_mass = f.analog.liquid_mass;
-    r.unknowns = f.unknowns;
-    r.modes = f.modes;
-    r.bessel = f.bessel;
+    r.volume = m.volume;
+    r.surface_radius = m.radius;
+    r.liquid_mass = m.analog.liquid_mass;
+    r.unknowns = m.unknowns;
+    r.estimate_unknowns = m.unknowns + f.unknowns + (hierarchy.has_lower ? c.unknowns : 0);
+    r.modes = m.modes;
+    r.bessel = m.bessel;
     r.element_order = element_order;
-    auto est = [&](double a, double b, double cc) { return estimate_of(a, b, cc, ratio, q, res); };
-    for (std::size_t k = 0; k < f.modes.size(); ++k)
+    // est(higher, value, lower): the arguments in the order of the other solutions' layout.
+    auto est = [&](double a, double b, double cc) { return estimate_of(low * cc, b, a, res); };
+    for (std::size_t k = 0; k < m.modes.size(); ++k)
         r.kappa.push_back(est(f.modes[k].kappa, m.modes[k].kappa, c.modes[k].kappa));
-    r.analog = f.analog;
-    for (std::size_t k = 0; k < f.analog.modes.size(); ++k) {
+    r.analog = m.analog;
+    for (std::size_t k = 0; k < m.analog.modes.size(); ++k) {
         r.slosh_mass.push_back(
             est(f.analog.modes[k].mass, m.analog.modes[k].mass, c.analog.modes[k].mass));
         r.slosh_depth.push_back(
@@ -92,8 +111,8 @@ FillResult estimate(const Solved* levels[3], double ratio, int element_order) {
     r.impulsive_mass =
         est(f.analog.impulsive_mass, m.analog.impulsive_mass, c.analog.impulsive_mass);
     r.fixed_inertia = est(f.analog.fixed_inertia, m.analog.fixed_inertia, c.analog.fixed_inertia);
-    r.damping = f.damping;
-    for (std::size_t k = 0; k < f.damping.size(); ++k)
+    r.damping = m.damping;
+    for (std::size_t k = 0; k < m.damping.size(); ++k)
         r.damping_ratio.push_back(est(f.damping[k].total(), m.damping[k].total(), c.damping[k].total()));
     return r;
 }
@@ -117,40 +136,27 @@ std::vector<std::string> values_short_of(const FillResult& r, double tolerance) 
     return out;
 }
 
-// One fill: three meshes each `coarsening` times finer than the last, the finest reported; with
-// a tolerance, one more mesh a step (the two previous ones reused) until every requested value
-// meets it or the next mesh would exceed the cost limit.
+// One fill: the element-order hierarchy on the settings' mesh; with a tolerance, a mesh
+// `coarsening` times finer in every size a step until every requested value meets it or the next
+// mesh's order p + 1 solution would exceed the cost limit.
 FillResult solve_fill(const mesh::BoundaryLoop& loop, double h,
                       const fem::ProblemSettings& settings, const TankCase& tank,
                       const SweepSettings& s) {
     const double ratio = s.coarsening;
-    auto at_scale = [&](double scale, bool ritz) {
+    for (double scale = 1.0;; scale /= ratio) {
         fem::ProblemSettings ps = settings;
         ps.mesh.scale *= scale;
-        return solve_one(loop, h, ps, tank, ritz);
-    };
-    // Bessel series only on the mesh that may be reported.
-    std::vector<Solved> levels;
-    levels.push_back(at_scale(ratio * ratio, false));
-    levels.push_back(at_scale(ratio, false));
-    double scale = 1.0;
-    levels.push_back(at_scale(scale, s.bessel_series));
-    for (;;) {
-        const Solved* last[3] = {&levels[levels.size() - 3], &levels[levels.size() - 2],
-                                 &levels.back()};
-        FillResult r = estimate(last, ratio, settings.element_order);
+        const Hierarchy hierarchy = solve_hierarchy(loop, h, ps, tank, s.bessel_series);
+        FillResult r = estimate(hierarchy, settings.element_order);
         r.fill_height = h;
         r.axial_acceleration = tank.axial_acceleration;
         r.mesh_scale = scale;
         if (!(s.tolerance > 0))
             return r;
         r.short_of = values_short_of(r, s.tolerance);
-        const double next_unknowns = levels.back().unknowns * ratio * ratio;
+        const double next_unknowns = hierarchy.higher.unknowns * ratio * ratio;
         if (r.short_of.empty() || next_unknowns > s.max_unknowns)
             return r;
-        scale /= ratio;
-        levels.erase(levels.begin()); // only the last three are needed
-        levels.push_back(at_scale(scale, s.bessel_series));
     }
 }
 
@@ -163,7 +169,7 @@ void request_tolerance(SweepSettings& s, double relative, int element_order) {
         throw InputError("--tol must be in (0, 0.01] (relative)");
     s.tolerance = relative;
     // P4 by default: the cheapest per digit on every verification tank (docs/theory.md).
-    s.problem.element_order = element_order != 0 ? element_order : fem::max_order;
+    s.problem.element_order = element_order != 0 ? element_order : fem::max_element_order;
     s.problem.mesh.element_order = s.problem.element_order;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Fill sweeps: at each fill level, remesh, solve every requested m, build the m = 1 mechanical
-// analog, and estimate the discretisation error of every quantity from three systematically
-// refined meshes (refining further, when a tolerance is asked for, until it is met).
+// analog, and estimate the discretisation error of every quantity from element orders p - 1, p
+// and p + 1 on the same mesh (refining the mesh, when a tolerance is asked for, until it is met).
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -33,7 +33,7 @@ class ResourceError : public std::runtime_error {
 
 struct SweepSettings {
     fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
-    /// The error estimate's meshes are each coarser by this factor in every size than the next.
+    /// A tolerance run's meshes are each finer by this factor in every size than the last.
     double coarsening = 1.5;
     /// Relative accuracy asked for (0: none, the preset is used as it is). Every lambda and the
     /// first m = 1 slosh mass and depth are refined until their estimates are below it.
@@ -49,8 +49,9 @@ struct SweepSettings {
 /// A value and its estimated discretisation error (same unit).
 struct Estimate {
     double value = 0, error = 0;
-    double observed_order = 0; // from the three meshes (NaN where not defined)
+    double observed_order = 0; // three meshes: order in h (NaN where not defined)
     EstimateRule rule = EstimateRule::round_off;
+    double observed_ratio = 0; // element-order hierarchy: error contraction p -> p + 1 (or NaN)
 };
 
 struct FillResult {
@@ -62,7 +63,8 @@ struct FillResult {
     // Error estimates of the analog (same layout as analog.modes).
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
-    int unknowns = 0;
+    int unknowns = 0;          // of the reported solution
+    int estimate_unknowns = 0; // of all solutions its error estimate solved
     double mesh_scale = 1; // of the reported (finest) mesh, relative to the settings' sizes
     int element_order = 0;
     /// With a tolerance: the requested values whose estimate did not reach it (name and

@@ -24,21 +24,19 @@ using namespace slosh;
 namespace {
 
 constexpr int lambdas = 3;
-// The target of issue 10 is an estimate that bounds the true error for 95 % of the values and
-// is never more than 100 times it. Today's three-mesh estimator does not reach it (measured on
-// these 199 values: 75.9 % bounded at the default settings, 73.9 % with --tol 1e-6; the worst
-// overestimate 249 at LWT LO2 h = 2.54 m, lambda m=1 n=2; the worst underestimates, 842 times,
-// are the slosh depths on the tabulated LWT LO2 wall: docs/verification.md). Until it does, the
-// test prints the table and holds the estimator to what it measured, so that no change makes
-// the error bars worse unnoticed; the issue stays open.
-constexpr double target_bounded = 0.95, target_overestimate = 100.0;
-constexpr double required_bounded = 0.70;      // measured 0.759 and 0.739
-constexpr double largest_overestimate = 300.0; // measured 80.6 and 249
+// The claim an error bar makes: it bounds the true error for at least 95 % of the values and is
+// never more than 100 times it (above the round-off floor and the truth's own uncertainty).
+constexpr double required_bounded = 0.95, largest_overestimate = 100.0;
 constexpr double requested_tolerance = 1e-6;
+// The truth's own error is bounded by this fraction of its P4 - P5 difference on the truth mesh:
+// the P5 solution's error is the P4 one times the contraction, below 1/2 wherever the estimator's
+// asymptotic rule holds (docs/theory.md, "Error estimates").
+constexpr double truth_contraction = 0.5;
 
 struct Value {
     std::string name;
     double value, estimate, truth;
+    double truth_uncertainty = 0; // bound on the truth's own error (0 for exact values)
 };
 
 struct Tank {
@@ -47,33 +45,41 @@ struct Tank {
     std::vector<int> orders;   // m solved (1 always)
 };
 
-// Truth runs: P4 on a mesh twice finer than the fine preset in every size (about four times its
-// unknowns); their own error is checked against the exact values where they exist.
+// Truth runs: P5 on a mesh of the fine preset (P4 grading) 1/0.6 times finer in every size, a
+// solution no sweep computes; their own error is checked against the exact values where they
+// exist, and bounded from the P4 solution on the same mesh elsewhere.
 fem::ProblemSettings truth_settings() {
     auto s = fem::preset("fine");
-    s.mesh.scale = 0.5;
+    s.mesh.scale = 0.6;
     return s;
 }
 
-// A truth: one solution on the truth mesh (no estimate needed), or the exact values alone.
+// A truth: the P5 solution on the truth mesh with the P4 one as the "error" of each value (the
+// P4 - P5 difference), or the exact values alone.
 verify::FillResult truth_of(const verify::TankCase& tank, double h, const fem::ProblemSettings& s,
                             bool solve) {
     verify::FillResult t;
     t.fill_height = h;
     if (!solve)
         return t;
-    fem::SloshProblem p(tank.contour.close(), h, s);
-    p.setup();
+    fem::SloshProblem p4(tank.contour.close(), h, s);
+    p4.setup();
+    auto p = p4.with_element_order(fem::max_order);
+    p4.solve();
     p.solve();
     t.modes = p.modes();
     t.surface_radius = p.region().surface_radius();
     t.analog = p.analog(tank.density, tank.axial_acceleration);
+    const auto a4 = p4.analog(tank.density, tank.axial_acceleration);
     t.liquid_mass = t.analog.liquid_mass;
     t.unknowns = p.space().size();
-    for (const auto& md : t.modes)
-        t.kappa.push_back({md.kappa, 0.0});
-    for (const auto& sm : t.analog.modes)
-        t.slosh_mass.push_back({sm.mass, 0.0}), t.slosh_depth.push_back({sm.depth, 0.0});
+    for (std::size_t k = 0; k < t.modes.size(); ++k)
+        t.kappa.push_back({t.modes[k].kappa, std::abs(t.modes[k].kappa - p4.modes()[k].kappa)});
+    for (std::size_t k = 0; k < t.analog.modes.size(); ++k) {
+        const auto &sm = t.analog.modes[k], &s4 = a4.modes[k];
+        t.slosh_mass.push_back({sm.mass, std::abs(sm.mass - s4.mass)});
+        t.slosh_depth.push_back({sm.depth, std::abs(sm.depth - s4.depth)});
+    }
     return t;
 }
 
@@ -84,16 +90,26 @@ using ExactFn =
 std::vector<Value> values_of(const std::string& tank, const verify::FillResult& r,
                              const verify::FillResult& t, const std::vector<int>& orders,
                              const ExactFn& exact) {
-    // truth vector: lambda (m, n) for every order, then m_1/M, d_1.
+    // truth vector: lambda (m, n) for every order, then m_1/M, d_1; with the uncertainties.
     std::vector<double> truth(r.modes.size() + 2, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> unsure(truth.size(), 0.0);
     if (!t.modes.empty()) {
-        for (std::size_t k = 0; k < t.modes.size(); ++k)
+        for (std::size_t k = 0; k < t.modes.size(); ++k) {
             truth[k] = std::sqrt(t.modes[k].kappa * t.surface_radius);
+            unsure[k] = truth_contraction * 0.5 * truth[k] * t.kappa[k].error / t.kappa[k].value;
+        }
         truth[r.modes.size()] = t.analog.modes[0].mass / t.liquid_mass;
+        unsure[r.modes.size()] = truth_contraction * t.slosh_mass[0].error / t.liquid_mass;
         truth[r.modes.size() + 1] = t.analog.modes[0].depth;
+        unsure[r.modes.size() + 1] = truth_contraction * t.slosh_depth[0].error;
     }
-    if (exact)
+    if (exact) {
+        const std::vector<double> solved = truth;
         exact(r.fill_height, t.modes.empty() ? r : t, truth);
+        for (std::size_t k = 0; k < truth.size(); ++k)
+            if (truth[k] != solved[k])
+                unsure[k] = 0.0; // an exact value
+    }
     std::vector<Value> out;
     char at[96];
     std::snprintf(at, sizeof at, "%s h=%.4g", tank.c_str(), r.fill_height);
@@ -101,19 +117,22 @@ std::vector<Value> values_of(const std::string& tank, const verify::FillResult& 
         const double kap = r.kappa[k].value, a = r.surface_radius;
         out.push_back({std::string(at) + " lambda m=" + std::to_string(r.modes[k].m) +
                            " n=" + std::to_string(r.modes[k].n),
-                       std::sqrt(kap * a), 0.5 * std::sqrt(a / kap) * r.kappa[k].error, truth[k]});
+                       std::sqrt(kap * a), 0.5 * std::sqrt(a / kap) * r.kappa[k].error, truth[k],
+                       unsure[k]});
     }
     const double M = r.liquid_mass;
+    const std::size_t im = r.modes.size(), id = im + 1;
     out.push_back({std::string(at) + " m_1/M", r.slosh_mass[0].value / M, r.slosh_mass[0].error / M,
-                   truth[r.modes.size()]});
+                   truth[im], unsure[im]});
     out.push_back({std::string(at) + " d_1 [m]", r.slosh_depth[0].value, r.slosh_depth[0].error,
-                   truth[r.modes.size() + 1]});
+                   truth[id], unsure[id]});
     (void)orders;
     return out;
 }
 
 struct Coverage {
     int total = 0, bounded = 0;
+    int undecided = 0; // true error below the round-off floor or the truth's uncertainty
     double worst_under = 0, worst_over = 0; // true / estimate, estimate / true (above the floor)
     std::string under_at, over_at;
     double worst_lambda = 0;
@@ -126,7 +145,8 @@ Coverage tally(const std::vector<Value>& values) {
         const double err = std::abs(v.value - v.truth);
         // Truth runs carry their own round-off and discretisation error: below this the true
         // error is not known and the value counts as bounded by any estimate at least as large.
-        const double floor = verify::round_off_floor(v.truth);
+        const double floor = std::max(verify::round_off_floor(v.truth), v.truth_uncertainty);
+        c.undecided += err <= floor;
         ++c.total;
         const bool ok = err <= std::max(v.estimate, floor);
         c.bounded += ok;
@@ -142,17 +162,18 @@ Coverage tally(const std::vector<Value>& values) {
 }
 
 void print(const char* title, const std::vector<Value>& values, const Coverage& c) {
-    std::printf("\n%s\n%-44s %16s %10s %10s %8s\n", title, "value", "computed", "true err",
-                "estimate", "bounded");
+    std::printf("\n%s\n%-44s %16s %10s %10s %10s %8s\n", title, "value", "computed", "true err",
+                "estimate", "truth unc", "bounded");
     for (const auto& v : values) {
         const double err = std::abs(v.value - v.truth);
-        std::printf("%-44s %16.10g %10.2e %10.2e %8s\n", v.name.c_str(), v.value, err, v.estimate,
-                    err <= std::max(v.estimate, verify::round_off_floor(v.truth)) ? "yes" : "NO");
+        const double floor = std::max(verify::round_off_floor(v.truth), v.truth_uncertainty);
+        std::printf("%-44s %16.10g %10.2e %10.2e %10.2e %8s\n", v.name.c_str(), v.value, err,
+                    v.estimate, v.truth_uncertainty, err <= std::max(v.estimate, floor) ? "yes" : "NO");
     }
-    std::printf("%s: bounded %d of %d (%.1f %%); worst true/estimate %.3g (%s); worst "
-                "estimate/true %.3g (%s); "
-                "worst lambda relative error %.2e (%s)\n",
-                title, c.bounded, c.total, 100.0 * c.bounded / c.total, c.worst_under,
+    std::printf("%s: bounded %d of %d (%.1f %%; %d with a true error below the round-off floor or "
+                "the truth's uncertainty); worst true/estimate %.3g (%s); worst estimate/true %.3g "
+                "(%s); worst lambda relative error %.2e (%s)\n",
+                title, c.bounded, c.total, 100.0 * c.bounded / c.total, c.undecided, c.worst_under,
                 c.under_at.c_str(), c.worst_over, c.over_at.c_str(), c.worst_lambda,
                 c.lambda_at.c_str());
 }
@@ -252,12 +273,6 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
                                         std::pair{"--tol 1e-6", &at_tolerance}}) {
         const Coverage c = tally(*values);
         print(title, *values, c);
-        std::fprintf(stderr, "%s: issue 10 target %s (%.0f %% bounded, at most %.0f times over)\n",
-                     title,
-                     c.bounded >= target_bounded * c.total && c.worst_over <= target_overestimate
-                         ? "met"
-                         : "NOT met",
-                     100 * target_bounded, target_overestimate);
         EXPECT_GE(c.bounded, required_bounded * c.total) << title;
         EXPECT_LE(c.worst_over, largest_overestimate) << title << ": " << c.over_at;
     }

@@ -65,3 +65,63 @@ TEST(ErrorEstimate, NoEstimateBelowTheRoundOffFloor) {
     // A solver residual above the epsilon floor raises it.
     EXPECT_GT(round_off_floor(v, 1e-11), floor);
 }
+
+// The element-order hierarchy: Q_k = Q + e rho^k for orders p - 1, p, p + 1 (a geometric
+// p-convergence with contraction rho), whose error at p is known exactly.
+namespace {
+struct Hierarchy {
+    double lower, value, higher, truth;
+};
+Hierarchy geometric(double truth, double error_at_p, double rho) {
+    return {truth + error_at_p / rho, truth + error_at_p, truth + error_at_p * rho, truth};
+}
+} // namespace
+
+TEST(HierarchicalError, GeometricContractionIsMeasuredAndTheErrorBoundedWithItsFactor) {
+    for (double rho : {0.01, 0.2, -0.3, 0.5}) {
+        const auto s = geometric(1.5, 2e-7, rho);
+        const auto e = hierarchical_error(s.lower, s.value, s.higher, 0.0);
+        EXPECT_EQ(e.rule, EstimateRule::asymptotic) << rho;
+        // the differences of values near 1.5 carry round-off of about 1e-16 / 2e-7 relative
+        EXPECT_NEAR(e.observed_ratio, rho, 1e-8) << rho;
+        const double err = std::abs(s.value - s.truth);
+        EXPECT_GE(e.error, err) << rho;
+        // The tail d / (1 - |rho|) is exact for rho > 0 and larger for rho < 0; the factor 2
+        // is all that is added, so the estimate is never more than 2 (1 + |rho|) / (1 - |rho|)
+        // times the error.
+        EXPECT_LE(e.error / err, 2.0 * (1 + std::abs(rho)) / (1 - std::abs(rho)) + 1e-6) << rho;
+        EXPECT_TRUE(std::isnan(e.observed_order));
+    }
+}
+
+TEST(HierarchicalError, WeakContractionGivesTheConservativeBound) {
+    // One more order gains little (an unresolved singularity): rho = 0.9. The estimate must
+    // still bound the error, which the tail of a contraction of 0.9 makes 10 times the
+    // difference.
+    const auto s = geometric(2.0, 1e-6, 0.9);
+    const auto e = hierarchical_error(s.lower, s.value, s.higher, 0.0);
+    EXPECT_EQ(e.rule, EstimateRule::preasymptotic);
+    EXPECT_GE(e.error, 0.9 * std::abs(s.value - s.truth)); // 12 d / 0.9-ish: within 10 %
+    // Growing differences (no convergence at all): the larger one, conservatively.
+    const auto g = hierarchical_error(1.0 + 1e-8, 1.0, 1.0 - 1e-6, 0.0);
+    EXPECT_EQ(g.rule, EstimateRule::preasymptotic);
+    EXPECT_GE(g.error, 1e-6);
+}
+
+TEST(HierarchicalError, FirstOrderUsesTheHigherDifferenceAloneConservatively) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto e = hierarchical_error(nan, 1.0 + 1e-4, 1.0 + 1e-5, 0.0);
+    EXPECT_EQ(e.rule, EstimateRule::preasymptotic);
+    EXPECT_NEAR(e.error, 3.0 * 9e-5, 1e-15);
+    EXPECT_TRUE(std::isnan(e.observed_ratio));
+}
+
+TEST(HierarchicalError, NoEstimateBelowTheRoundOffFloor) {
+    const double v = 0.7, floor = round_off_floor(v);
+    const auto e = hierarchical_error(v * (1 + 2e-16), v, v * (1 - 1e-16), floor);
+    EXPECT_EQ(e.rule, EstimateRule::round_off);
+    EXPECT_EQ(e.error, floor);
+    // A real difference above the floor is never replaced by it.
+    const auto s = geometric(v, 1e-9, 0.1);
+    EXPECT_GT(hierarchical_error(s.lower, s.value, s.higher, floor).error, floor);
+}
