@@ -113,6 +113,7 @@ add_library(slosh_verify
   verify/cases/case_file.cpp
   verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
+  verify/report/nastran_bulk.cpp
   verify/report/temporaries.cpp
   verify/report/run_process.cpp
   verify/report/output_paths.cpp

@@ -109,6 +109,7 @@ struct LagrangeOptions {
     std::string case_path, fill, shapes_path;
     int modes = 3;
     std::string preset = "medium", format = "table", output;
+    std::string nastran, nastran_analog; // bulk data files: DMIG; CONM2/CELAS2
 };
 
 int run_lagrange(const LagrangeOptions& o, std::ostream& out);

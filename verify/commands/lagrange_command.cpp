@@ -16,19 +16,24 @@
 #include "verify/report/error_estimate.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/nastran_bulk.hpp"
+#include "verify/report/output_paths.hpp"
 #include "verify/report/sweep.hpp"
 
 namespace slosh::verify {
 
 namespace {
 
-// The error estimate's second mesh is coarser by this factor (as for every sweep output).
+// Each of the error estimate's meshes is coarser than the last by this factor (as for every
+// sweep output).
 constexpr double coarsening = 1.5;
 constexpr int max_ritz_modes = 10;
 
 struct Solved {
     fem::PropellantMatrices P;
+    fem::MechanicalAnalog analog;
     double zmin = 0, surface_radius = 0, centroid_z = 0;
+    double residual = 0; // largest relative eigen-residual of the modes
     int unknowns = 0;
 };
 
@@ -52,8 +57,10 @@ Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSetting
                 std::to_string(h / shapes.length_unit) + " " + shapes.length_unit_name + ")");
     std::vector<double> kappa;
     std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
+    for (const auto& m : p.modes()) {
         kappa.push_back(m.kappa), psi.push_back(&m.psi);
+        out.residual = std::max(out.residual, m.residual);
+    }
     const double z0 =
         std::isnan(shapes.weight_reference_z) ? out.centroid_z : shapes.weight_reference_z;
     const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
@@ -61,6 +68,7 @@ Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSetting
     try {
         out.P =
             fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in);
+        out.analog = p.analog(tank.density, tank.axial_acceleration);
         if (report)
             *report = lagrangian_method(p.space(), h, out.surface_radius, tank.density,
                                         tank.axial_acceleration, shapes.shapes, s.modes);
@@ -89,6 +97,11 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     if (o.format != "table" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be table, csv or json");
     const TankCase tank = load_case(o.case_path);
+    auto inputs = case_inputs(tank);
+    inputs.push_back({"--shapes", o.shapes_path});
+    check_outputs(
+        {{"-o", o.output}, {"--nastran", o.nastran}, {"--nastran-analog", o.nastran_analog}},
+        inputs);
     const ShapeSet shapes = load_shapes(o.shapes_path);
     const double h = parse_length(o.fill, "--fill");
     const auto loop = tank.contour.close();
@@ -100,17 +113,26 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     }
     fine.orders = {1};
     fine.modes = o.modes;
-    fem::ProblemSettings coarse = fine;
-    coarse.mesh.scale *= coarsening;
+    // Three meshes, each `coarsening` times coarser than the last (as every sweep output).
+    fem::ProblemSettings medium = fine, coarse = fine;
+    medium.mesh.scale *= coarsening;
+    coarse.mesh.scale *= coarsening * coarsening;
     LagrangianMethod R;
     const Solved f = solve(loop, h, fine, tank, shapes, &R);
+    const Solved m = solve(loop, h, medium, tank, shapes, nullptr);
     const Solved c = solve(loop, h, coarse, tank, shapes, nullptr);
     const fem::PropellantMatrices& P = f.P;
-    // Matrix entries converge at least like size^p (the conservative rate of the analog's
-    // functionals: the rigid-lid and impulsive problems have corner singularities).
-    const double rate = fine.element_order;
-    const Eigen::MatrixXd A = P.A(), Ac = c.P.A(), B = P.B(false), Bc = c.P.B(false);
+    // The matrix entries are energy functionals of the rigid-lid and mode fields, as the
+    // analog's values: theoretical order 2p, the observed order decides (docs/theory.md, "Error
+    // estimates"); the round-off floor counts the modes' eigen-residuals.
+    const double rate = 2.0 * fine.element_order;
+    const double residual = std::max({f.residual, m.residual, c.residual});
+    const Eigen::MatrixXd A = P.A(), Am = m.P.A(), Ac = c.P.A();
+    const Eigen::MatrixXd B = P.B(false), Bm = m.P.B(false), Bc = c.P.B(false);
     const Eigen::MatrixXd RA = R.A(), RB = R.B();
+    auto error = [&](double fv, double mv, double cv) {
+        return three_mesh_error(fv, mv, cv, coarsening, rate, round_off_floor(fv, residual));
+    };
     const auto labels = P.labels(), units = P.units();
     const int n = static_cast<int>(labels.size()), nq = P.q_count();
     const double z0 =
@@ -120,23 +142,23 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         std::string matrix;
         int i, j;
         std::string unit;
-        double fem, error, report;
+        double fem;
+        ErrorEstimate error;
+        double report;
     };
     std::vector<Entry> entries;
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
             entries.push_back({"A", i, j, entry_unit(false, units[i], units[j]), A(i, j),
-                               two_mesh_error(A(i, j), Ac(i, j), coarsening, rate), RA(i, j)});
+                               error(A(i, j), Am(i, j), Ac(i, j)), RA(i, j)});
             if (i >= nq && j >= nq)
                 entries.push_back({"B", i, j, entry_unit(true, units[i], units[j]), B(i, j),
-                                   two_mesh_error(B(i, j), Bc(i, j), coarsening, rate),
-                                   RB(i, j)});
+                                   error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)});
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
             entries.push_back({"B_g", i, j, entry_unit(true, units[i], units[j]), P.B_g(i, j),
-                               two_mesh_error(P.B_g(i, j), c.P.B_g(i, j), coarsening, rate),
-                               NAN});
+                               error(P.B_g(i, j), m.P.B_g(i, j), c.P.B_g(i, j)), NAN});
 
     std::ostringstream t;
     char b[512];
@@ -161,6 +183,8 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                       P.liquid_mass, f.surface_radius, f.centroid_z, z0, tank.axial_acceleration,
                       f.unknowns, fine.element_order);
         t << b << conventions
+          << "\nFEM error: three-mesh estimate (meshes 1.5 and 2.25 times coarser; docs/theory.md, "
+             "\"Error estimates\")."
           << "\n\nslosh modes (Ritz basis error = report's method against the FEM):\n";
         for (int k = 0; k < P.x_count(); ++k) {
             std::snprintf(
@@ -187,7 +211,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n",
                           e.matrix.c_str(), labels[e.i].c_str(), labels[e.j].c_str(),
                           e.unit.c_str(), number(e.fem, "%.10g").c_str(),
-                          number(e.error, "%.2e").c_str(), number(e.report, "%.10g").c_str(),
+                          number(e.error.error, "%.2e").c_str(), number(e.report, "%.10g").c_str(),
                           number(d, "%.10g").c_str(),
                           number(e.fem != 0 ? d / std::abs(e.fem) : NAN, "%.2e").c_str());
             t << b;
@@ -206,7 +230,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (const auto& e : entries) {
             std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(),
                           labels[e.i].c_str(), labels[e.j].c_str(), e.unit.c_str(), e.fem + 0.0,
-                          e.error);
+                          e.error.error);
             t << b;
             if (!std::isnan(e.report)) {
                 std::snprintf(b, sizeof b, "%.12g,%.12g", e.report + 0.0, e.report - e.fem + 0.0);
@@ -233,7 +257,8 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (const auto& e : entries) {
             nlohmann::ordered_json je{{"matrix", e.matrix},    {"row", labels[e.i]},
                                       {"column", labels[e.j]}, {"unit", e.unit},
-                                      {"fem", e.fem},          {"fem_error", e.error}};
+                                      {"fem", e.fem},          {"fem_error", e.error.error},
+                                      {"fem_error_rule", to_string(e.error.rule)}};
             if (!std::isnan(e.report))
                 je["report_method"] = e.report;
             j["entries"].push_back(je);
@@ -241,12 +266,54 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (const auto& nt : R.named)
             j["named_terms"].push_back(
                 {{"name", nt.name}, {"equation", nt.where}, {"value", nt.value}});
+        const fem::MechanicalAnalog& an = f.analog;
+        j["analog"] = {{"fixed_mass_kg", an.fixed_mass},
+                       {"fixed_height_m", an.fixed_height},
+                       {"fixed_inertia_kg_m2", an.fixed_inertia}};
+        for (const auto& s : an.modes)
+            j["analog"]["modes"].push_back(
+                {{"n", s.n},
+                 {"mass_kg", s.mass},
+                 {"spring_N_per_m", s.spring},
+                 {"height_m", s.height}});
         t << j.dump(2) << "\n";
+    }
+    OutputFiles files; // written together, only when everything succeeded
+    if (!o.nastran.empty() || !o.nastran_analog.empty()) {
+        const NastranIds ids;
+        char run[160];
+        std::snprintf(run, sizeof run,
+                      " (%.10g m), %d unknowns (order %d); liquid mass %.10g kg, a_x %.10g m/s^2.",
+                      h, f.unknowns, fine.element_order, P.liquid_mass, tank.axial_acceleration);
+        const std::vector<std::string> header = {"slosh lagrange: case " + tank.name + ", shapes " +
+                                                 o.shapes_path + ", preset " + o.preset +
+                                                 ", fill " + o.fill + run};
+        try {
+            if (!o.nastran.empty()) {
+                NastranMatrices nm;
+                nm.header = header;
+                nm.header.push_back(conventions);
+                nm.labels = labels;
+                nm.units = units;
+                nm.dofs = nastran_dofs(shapes.shapes, P.x_count(), ids);
+                nm.A = A;
+                nm.B = B;
+                nm.B_g = P.B_g;
+                files.add(o.nastran, nastran_matrices(nm, ids));
+            }
+            if (!o.nastran_analog.empty())
+                files.add(o.nastran_analog,
+                          nastran_analog(f.analog, tank_grid_height(shapes.shapes, z0), header,
+                                         ids));
+        } catch (const std::runtime_error& e) {
+            throw fem::NumericalError(e.what());
+        }
     }
     if (o.output.empty())
         out << t.str();
     else
-        write_file_atomic(o.output, t.str());
+        files.add(o.output, t.str());
+    files.commit();
     return 0;
 }
 

@@ -9,6 +9,7 @@
 
 #include "fem/force_distribution.hpp"
 #include "fem/propellant_matrices.hpp"
+#include "fem/quadrature.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
@@ -18,7 +19,6 @@
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/output_paths.hpp"
-#include "verify/report/atomic_file.hpp"
 
 namespace slosh::verify {
 
@@ -31,6 +31,35 @@ namespace {
 // FEM: the wall pressure of chi_a and psi_n, with the wall moment about z_ref beside it; the
 // report's method: the layers' lateral momentum (rigid part rho pi int W r^2 dz by the divergence
 // theorem) and the Ritz modes' wall pressure.
+// Gauss points across a layer's cut: the Ritz functions J_1(j r) e^{j z} of the ten-function
+// basis oscillate at most a few times across the radius.
+constexpr int cut_points = 32;
+// Bisection steps for the wall's radius at a height: 2^-60 of an edge's parameter range.
+constexpr int bisection_steps = 60;
+
+// The liquid's section radius at height z below the free surface: the largest radius where a
+// wall edge crosses z.
+double section_radius(const fem::FunctionSpace& V, double z) {
+    double R = 0;
+    for (const auto& e : V.boundary()) {
+        if (e.tag != mesh::BoundaryTag::wall)
+            continue;
+        double t0 = 0, t1 = 1;
+        double z0 = V.edge_point(e, t0).z, z1 = V.edge_point(e, t1).z;
+        if ((z0 - z) * (z1 - z) > 0)
+            continue;
+        for (int k = 0; k < bisection_steps; ++k) {
+            const double tm = 0.5 * (t0 + t1), zm = V.edge_point(e, tm).z;
+            if ((z0 - z) * (zm - z) <= 0)
+                t1 = tm, z1 = zm;
+            else
+                t0 = tm, z0 = zm;
+        }
+        R = std::max(R, V.edge_point(e, 0.5 * (t0 + t1)).r);
+    }
+    return R;
+}
+
 std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshProblem& p, double h,
                      const std::vector<double>& tops) {
     const double a = p.region().surface_radius(), zg = p.region().centroid_z();
@@ -62,7 +91,7 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     };
     struct Row {
         std::string family, coordinate, unit, moment_unit;
-        std::vector<double> fem, moment, report;
+        std::vector<double> fem, moment, report, report_moment;
     };
     std::vector<Row> rows;
     // rho pi int r u dz below each top, and the moment rho pi int u r ((z - z_ref) dz + r dr).
@@ -90,10 +119,24 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
             },
             tops);
     };
+    // The report's moments: the layers' share of A[angular][a] (eq. A.1 with the layer velocity
+    // of eq. 3.2), rho pi int (2 (z - z_ref) W_a + r^2 Theta^c_a) r dr dz below each top, as the
+    // wall integral rho pi int ((z - z_ref) W_a r^2 + Theta^c_a r^4 / 4) dz (Green's theorem in
+    // r: the cuts, the surface and the axis have dz = 0 or r = 0).
+    auto rigid_moment = [&](const fem::DeflectionShape& s) {
+        return fem::wall_integral_below(
+            V,
+            [&](const fem::SurfaceEdge&, double, const fem::EdgePoint& q) {
+                const double r2 = q.r * q.r;
+                return rho * pi * ((q.z - z_ref) * s.W(q.z) * r2 + s.layer_rotation * r2 * r2 / 4) *
+                       q.dz;
+            },
+            tops);
+    };
     rows.push_back({"A", "lateral", "kg", "kg m", force_of(nodal(P.chi[0])),
-                    moment_of(nodal(P.chi[0])), rigid(shapes[0])});
+                    moment_of(nodal(P.chi[0])), rigid(shapes[0]), rigid_moment(shapes[0])});
     rows.push_back({"B", "angular", "kg m", "kg m^2", force_of(nodal(P.chi[1])),
-                    moment_of(nodal(P.chi[1])), rigid(shapes[1])});
+                    moment_of(nodal(P.chi[1])), rigid(shapes[1]), rigid_moment(shapes[1])});
     for (int n = 0; n < o.modes; ++n) {
         rows.push_back({"C",
                         "xi_" + std::to_string(n + 1),
@@ -101,9 +144,18 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
                         "kg",
                         force_of(nodal(P.psi[n])),
                         moment_of(nodal(P.psi[n])),
+                        {},
                         {}});
     }
-    // The report's slosh family: the Ritz modes' wall pressure.
+    // The report's slosh family: the Ritz modes' wall pressure, and as moment the layers' share
+    // of kappa_n A[angular][xi_n], rho pi int [(z - z_ref)(psi_r + psi/r) - r psi_z] r dr dz
+    // below each top: by Green's theorem the wall moment of the pressure minus
+    // rho pi int_0^R r^2 psi dr across the top (the layer's cut, or the free surface above h),
+    // R the section's radius there (the section a disc about the axis, as the report's layers).
+    const fem::LineRule cut_rule = fem::gauss_legendre(cut_points);
+    std::vector<double> cut_radius;
+    for (double top : tops)
+        cut_radius.push_back(top >= h ? a : section_radius(V, top));
     for (int n = 0; n < o.modes; ++n) {
         const auto f = ritz(n);
         rows[2 + n].report = fem::wall_integral_below(
@@ -112,6 +164,21 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
                 return rho * pi * q.r * f(e, t, q.r, q.z) * q.dz;
             },
             tops);
+        rows[2 + n].report_moment = fem::wall_integral_below(
+            V,
+            [&](const fem::SurfaceEdge& e, double t, const fem::EdgePoint& q) {
+                return rho * pi * f(e, t, q.r, q.z) * q.r * ((q.z - z_ref) * q.dz + q.r * q.dr);
+            },
+            tops);
+        for (std::size_t k = 0; k < tops.size(); ++k) {
+            const double z = std::min(tops[k], h), radius = cut_radius[k];
+            double cut = 0;
+            for (std::size_t g = 0; g < cut_rule.x.size(); ++g) {
+                const double r = radius * cut_rule.x[g];
+                cut += cut_rule.w[g] * radius * r * r * f(V.boundary().front(), 0.0, r, z);
+            }
+            rows[2 + n].report_moment[k] -= rho * pi * cut;
+        }
     }
     std::ostringstream t;
     char b[512];
@@ -129,33 +196,36 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
              "-(coefficient) x (lateral\n"
              "acceleration | angular acceleration | a_x xi_n), slosh coordinates held; FEM wall "
              "pressure (exact potential flow)\n"
-             "and the report's method (layers following the beam, Ritz modes); FEM moment about "
-             "z_ref beside it\n";
+             "and the report's method (layers following the beam, Ritz modes); the moments about "
+             "z_ref of both beside them\n";
         for (const auto& r : rows) {
             std::snprintf(b, sizeof b,
-                          "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s\n",
+                          "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s %16s\n",
                           r.family.c_str(), r.coordinate.c_str(), r.unit.c_str(),
                           r.moment_unit.c_str(), ("top [" + un + "]").c_str(), "FEM cum",
-                          "FEM layer", "FEM moment cum", "report cum", "report layer");
+                          "FEM layer", "FEM moment cum", "report cum", "report layer",
+                          "report moment cum");
             t << b;
             for (int k = 0; k < o.layers; ++k) {
-                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g\n",
+                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g %16.9g\n",
                               tops[k] / u, r.fem[k], r.fem[k] - (k ? r.fem[k - 1] : 0.0),
-                              r.moment[k], r.report[k], r.report[k] - (k ? r.report[k - 1] : 0.0));
+                              r.moment[k], r.report[k], r.report[k] - (k ? r.report[k - 1] : 0.0),
+                              r.report_moment[k]);
                 t << b;
             }
         }
     } else {
         t << "family,coordinate,layer,top_" << un
           << ",unit,fem_cumulative,fem_layer,fem_moment_cumulative,moment_unit,report_cumulative,"
-             "report_layer\n";
+             "report_layer,report_moment_cumulative\n";
         for (const auto& r : rows)
             for (int k = 0; k < o.layers; ++k) {
-                std::snprintf(b, sizeof b, "%s,%s,%d,%.10g,%s,%.12g,%.12g,%.12g,%s,%.12g,%.12g\n",
+                std::snprintf(b, sizeof b,
+                              "%s,%s,%d,%.10g,%s,%.12g,%.12g,%.12g,%s,%.12g,%.12g,%.12g\n",
                               r.family.c_str(), r.coordinate.c_str(), k + 1, tops[k] / u,
                               r.unit.c_str(), r.fem[k], r.fem[k] - (k ? r.fem[k - 1] : 0.0),
                               r.moment[k], r.moment_unit.c_str(), r.report[k],
-                              r.report[k] - (k ? r.report[k - 1] : 0.0));
+                              r.report[k] - (k ? r.report[k - 1] : 0.0), r.report_moment[k]);
                 t << b;
             }
     }

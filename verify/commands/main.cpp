@@ -216,6 +216,8 @@ int run(int argc, char** argv) {
     lagrange->add_option("--preset", lgo.preset, "coarse, medium, fine")->check(known_preset);
     lagrange->add_option("--format", lgo.format, "table, csv or json");
     lagrange->add_option("-o,--output", lgo.output, "output file");
+    lagrange->add_option("--nastran", lgo.nastran, "NASTRAN bulk data of the FEM matrices (DMIG)");
+    lagrange->add_option("--nastran-analog", lgo.nastran_analog, "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
 
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(

@@ -71,12 +71,4 @@ ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double
     return out;
 }
 
-double two_mesh_error(double fine, double coarse, double ratio, double theoretical_order) {
-    // Two unstructured meshes are not nested and give no observed order: the conservative
-    // safety factor of Roache's two-grid GCI (J. Fluids Eng. 116 (1994) 405).
-    constexpr double two_grid_safety = 3.0;
-    const double gci = two_grid_safety * std::abs(fine - coarse) / (std::pow(ratio, theoretical_order) - 1.0);
-    return std::max(gci, round_off_floor(fine));
-}
-
 } // namespace slosh::verify

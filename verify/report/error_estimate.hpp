@@ -29,10 +29,6 @@ struct ErrorEstimate {
 ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double ratio,
                                double theoretical_order, double floor);
 
-/// Two-discretisation estimate (Roache's GCI with safety factor 3, the order not measured) for
-/// outputs that solve only two meshes (`slosh lagrange`); never below the round-off floor.
-double two_mesh_error(double fine, double coarse, double ratio, double theoretical_order);
-
 /// Round-off floor of a value: a fixed multiple of the machine epsilon, or the solver's relative
 /// residual times a factor when that is larger, relative to |value|.
 double round_off_floor(double value, double relative_residual = 0.0);

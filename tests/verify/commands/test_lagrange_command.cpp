@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "../cli_support.hpp"
+#include "../report/nastran_reader.hpp"
 
 using slosh::test::run_slosh;
 using slosh::test::TempFile;
@@ -108,8 +110,8 @@ TEST(LagrangeCommand, BadShapesFailInOneLineAndWriteNothing) {
 }
 
 // slosh layers --families: summed over all layers, each family's layer forces give the total
-// lateral force (and the FEM's wall moments the total moment) of the same coordinate that slosh
-// lagrange reports, for both methods (same case, fill, preset and so the same mesh).
+// lateral force and moment of the same coordinate that slosh lagrange reports, for both methods
+// (same case, fill, preset and so the same mesh).
 TEST(LagrangeCommand, LayerForcesSumToTheTotalForceAndMoment) {
     const TempFile shapes("length_unit = \"m\"\n[[shape]]\ntype = \"translation\"\nname = \"y\"\n"
                           "[[shape]]\ntype = \"rotation\"\nabout = 0.5\nname = \"pitch\"\n");
@@ -131,16 +133,18 @@ TEST(LagrangeCommand, LayerForcesSumToTheTotalForceAndMoment) {
     std::getline(in, line);
     ASSERT_EQ(line, "family,coordinate,layer,top_m,unit,fem_cumulative,fem_layer,fem_moment_"
                     "cumulative,moment_unit,"
-                    "report_cumulative,report_layer");
-    std::map<std::string, double> fem_sum, report_sum, fem_last, moment_last, report_last;
+                    "report_cumulative,report_layer,report_moment_cumulative");
+    std::map<std::string, double> fem_sum, report_sum, fem_last, moment_last, report_last,
+        report_moment_last;
     while (std::getline(in, line)) {
         const auto f = split(line);
-        ASSERT_EQ(f.size(), 11u) << line;
+        ASSERT_EQ(f.size(), 12u) << line;
         fem_sum[f[1]] += std::stod(f[6]);
         report_sum[f[1]] += std::stod(f[10]);
         fem_last[f[1]] = std::stod(f[5]);
         moment_last[f[1]] = std::stod(f[7]);
         report_last[f[1]] = std::stod(f[9]);
+        report_moment_last[f[1]] = std::stod(f[11]);
     }
     auto near = [](double a, double b, const std::string& what) {
         EXPECT_NEAR(a, b, 1e-8 * (std::abs(b) + 1)) << what;
@@ -163,5 +167,92 @@ TEST(LagrangeCommand, LayerForcesSumToTheTotalForceAndMoment) {
         near(fem_last[family], kf * force.first, family + ": FEM total force");
         near(moment_last[family], kf * moment.first, family + ": FEM total moment");
         near(report_last[family], kr * force.second, family + ": report's total force");
+        near(report_moment_last[family], kr * moment.second, family + ": report's total moment");
     }
+}
+
+// --nastran and --nastran-analog: the strict fixed-field reader parses both files, the DMIG
+// terms on the degrees of freedom the header names reproduce the matrices of the JSON output
+// (same run) to the 10 printed digits, and the CONM2/CELAS2 cards the analog.
+TEST(LagrangeCommand, NastranBulkDataReproducesTheMatrices) {
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string tag = std::to_string(::getpid());
+    const std::string json = (dir / ("slosh_lagrange_" + tag + ".json")).string(),
+                      dmig = (dir / ("slosh_lagrange_" + tag + ".bdf")).string(),
+                      analog = (dir / ("slosh_lagrange_analog_" + tag + ".bdf")).string();
+    const auto r = run_slosh("lagrange " + cylinder +
+                             " --shapes cases/shapes/rigid-body.toml --format json -o " + json +
+                             " --nastran " + dmig + " --nastran-analog " + analog);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slosh::test::slurp(json));
+    const auto bulk = slosh::test::read_bulk(slosh::test::slurp(dmig));
+    // "$ coordinate  1 y    m    GRID 1000 component 1"
+    std::map<std::string, std::pair<int, int>> dof;
+    const std::regex coordinate(R"( coordinate +[0-9]+ (\S+) +(m|rad) +(?:GRID ([0-9]+) component )"
+                                R"(([1-6])|SPOINT ([0-9]+)))");
+    for (const auto& line : bulk.comments) {
+        std::smatch m;
+        if (std::regex_match(line, m, coordinate))
+            dof[m[1]] = m[3].matched ? std::make_pair(std::stoi(m[3]), std::stoi(m[4]))
+                                     : std::make_pair(std::stoi(m[5]), 0);
+    }
+    ASSERT_EQ(dof.size(), j["coordinates"].size());
+    EXPECT_EQ(dof.at("y"), std::make_pair(1000, 1));
+    EXPECT_EQ(dof.at("pitch"), std::make_pair(1000, 5));
+    const auto matrices = slosh::test::read_dmig(bulk);
+    const std::map<std::string, std::string> names = {
+        {"A", "MLIQ"}, {"B", "KLIQ"}, {"B_g", "KGLIQ"}};
+    std::map<std::string, std::size_t> seen;
+    for (const auto& e : j["entries"]) {
+        const auto& d = matrices.at(names.at(e["matrix"]));
+        const auto row = dof.at(e["row"]), col = dof.at(e["column"]);
+        const double v = e["fem"];
+        const auto it = d.terms.find({row, col});
+        if (v == 0.0) {
+            EXPECT_EQ(it, d.terms.end());
+            continue;
+        }
+        ASSERT_NE(it, d.terms.end()) << e.dump();
+        // 16-character fields keep 10 significant digits.
+        EXPECT_NEAR(it->second, v, 5e-10 * std::abs(v)) << e.dump();
+        ++seen[e["matrix"]];
+    }
+    for (const auto& [m, name] : names)
+        EXPECT_EQ(matrices.at(name).terms.size(), seen[m]) << name << ": terms not in the JSON";
+
+    const auto cards = slosh::test::read_bulk(slosh::test::slurp(analog)).cards;
+    double mass = 0;
+    std::vector<double> springs;
+    for (const auto& c : cards) {
+        if (c.name == "CONM2")
+            mass += slosh::test::bulk_real(c, 3);
+        if (c.name == "CELAS2")
+            springs.push_back(slosh::test::bulk_real(c, 1));
+    }
+    const auto& a = j["analog"];
+    double expected_mass = a["fixed_mass_kg"];
+    ASSERT_EQ(springs.size(), 2 * a["modes"].size());
+    for (std::size_t k = 0; k < a["modes"].size(); ++k) {
+        expected_mass += double(a["modes"][k]["mass_kg"]);
+        const double spring = a["modes"][k]["spring_N_per_m"];
+        EXPECT_NEAR(springs[2 * k], spring, 5e-10 * spring);
+        EXPECT_NEAR(springs[2 * k + 1], spring, 5e-10 * spring);
+    }
+    // The analog's masses add up to the liquid's (the fixed mass closes the sum), each to 10
+    // digits.
+    EXPECT_NEAR(mass, expected_mass, 5e-10 * expected_mass);
+    EXPECT_NEAR(mass, double(j["liquid_mass_kg"]), 1e-9 * mass);
+    for (const auto& f : {json, dmig, analog})
+        std::filesystem::remove(f);
+}
+
+TEST(LagrangeCommand, NastranOutputOverAnInputIsRefused) {
+    const std::string shapes = std::string(SLOSH_SOURCE_DIR) + "/cases/shapes/rigid-body.toml";
+    const std::string before = slosh::test::slurp(shapes);
+    const auto r = run_slosh("lagrange " + cylinder + " --shapes cases/shapes/rigid-body.toml " +
+                             "--nastran cases/shapes/rigid-body.toml");
+    EXPECT_EQ(r.status, 5) << r.err;
+    EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--nastran"), std::string::npos) << r.err;
+    EXPECT_EQ(slosh::test::slurp(shapes), before);
 }
