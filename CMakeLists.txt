@@ -105,6 +105,7 @@ add_library(slosh_verify
   verify/commands/layers_command.cpp
   verify/commands/lagrange_command.cpp
   verify/report/report.cpp
+  verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
   verify/commands/mode_fields.cpp

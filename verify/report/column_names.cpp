@@ -20,11 +20,12 @@ const char* const unit_suffixes[] = {
 const std::regex dimensionless(
     "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
     "^observed_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$");
-// Long formats: the unit is in the row ("unit" column): the convergence study, table findings.
-const std::regex row_unit(
-    "^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|difference|tolerance)$");
-const std::regex
-    text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|([a-z_]*_)?pass)$");
+// Long formats: the unit is in the row ("unit" column): the convergence study, table findings,
+// the propellant matrices (fem, report_method).
+const std::regex row_unit("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
+                          "difference|tolerance|fem|report_method)$");
+const std::regex text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
+                      "row_coordinate|([a-z_]*_)?pass)$");
 
 bool ends_with(const std::string& s, const std::string& t) {
     return s.size() > t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;

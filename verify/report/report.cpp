@@ -34,6 +34,7 @@
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/comparison.hpp"
 #include "verify/report/damping_section.hpp"
+#include "verify/report/lagrange_section.hpp"
 #include "verify/report/sweep.hpp"
 #include "verify/tables/table_check.hpp"
 
@@ -1158,9 +1159,17 @@ private:
         }
         if (const auto d = damping_section(m_tank, m_settings.problem); !d.html.empty())
             h << d.html, md << d.markdown;
+        LagrangeSection lag;
+        try {
+            lag = lagrange_section(m_tank, m_loop, m_fills, m_settings.problem);
+        } catch (const std::runtime_error& e) {
+            throw fem::NumericalError(std::string("propellant matrices: ") + e.what());
+        }
+        spit(m_stage / "data" / "lagrange.csv", lag.csv);
+        h << lag.html, md << lag.markdown;
         h << "<h2>9. Data</h2>\n<p>Beside this file: <code>data/sweep.csv</code>, <code>data/sweep.json</code>, <code>data/comparison.csv</code>, "
              "<code>data/convergence.csv</code>, <code>data/surface_modes.csv</code>, <code>data/potential_m1_n1.dat</code>, "
-             "<code>data/mesh_edges.dat</code>, <code>data/contour.dat</code>"
+             "<code>data/mesh_edges.dat</code>, <code>data/contour.dat</code>, <code>data/lagrange.csv</code>"
           << (m_check_done ? ", <code>data/table_findings.csv</code>" : "") << "; the gnuplot scripts in <code>figures/</code>.</p>\n</body></html>\n";
         md << "\n## 9. Data\n\nSee `data/` and `figures/` beside this file.\n";
         spit(m_stage / "report.html", h.str());

@@ -181,9 +181,47 @@ void no_path_outside_the_repository() {
         for (const char* outside : {"shared/", "/work/", "/tmp/", "/home/"}) EXPECT_EQ(text->find(outside), std::string::npos) << outside;
 }
 
+// The propellant-matrices section: both methods at the fills it names, translation giving the
+// liquid mass in both (chi = r exactly; the layers' uniform velocity: the same mesh integral of
+// rho, so equal to round-off), symmetric B_xx positive, the report's method without weight
+// terms, and the paragraph on the differences.
+void propellant_matrices_section_compares_both_methods() {
+    const std::string& html = report_html();
+    const std::size_t at = html.find("<h2>8c. Propellant matrices");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_NE(html.find("What the differences mean", at), std::string::npos);
+    const auto t = slosh::verify::read_csv((report_dir / "data/lagrange.csv").string());
+    std::map<std::string, std::map<std::string, std::pair<std::string, std::string>>> by_fill;
+    for (const auto& r : t.rows)
+        by_fill[r[t.column("fill_m")]][r[t.column("matrix")] + " " + r[t.column("row_coordinate")] + " " +
+                                       r[t.column("column")]] = {r[t.column("fem")], r[t.column("report_method")]};
+    EXPECT_EQ(by_fill.size(), 3u); // quartiles and median of the report's fills
+    // Round-off of the two mesh integrals of the liquid's mass (ten-digit CSV values).
+    constexpr double same_integral = 1e-9;
+    for (const auto& [fill, e] : by_fill) {
+        SCOPED_TRACE("fill " + fill + " m");
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "Fill h = %.6g m", std::stod(fill));
+        EXPECT_NE(html.find(shown, at), std::string::npos) << shown;
+        const double fem = std::stod(e.at("A y y").first), rep = std::stod(e.at("A y y").second);
+        EXPECT_GT(fem, 0);
+        EXPECT_NEAR(rep, fem, same_integral * fem);
+        for (const char* k : {"B xi_1 xi_1", "B xi_2 xi_2", "A pitch pitch", "A xi_1 xi_1"}) {
+            EXPECT_GT(std::stod(e.at(k).first), 0) << k;
+            EXPECT_GT(std::stod(e.at(k).second), 0) << k;
+        }
+        EXPECT_TRUE(e.at("B_g pitch pitch").second.empty()); // the report's method has none
+        EXPECT_EQ(e.size(), 16u); // 10 of A, 3 of B, 3 of B_g for y, pitch, xi_1, xi_2
+    }
+}
+
 } // namespace
 
 TEST(Report, ReachesAVerdictAReviewerCanSign) {
+    {
+        SCOPED_TRACE("propellant matrices");
+        propellant_matrices_section_compares_both_methods();
+    }
     {
         SCOPED_TRACE("per-row table");
         per_row_table_traces_every_fill_to_its_source_row();

@@ -1,0 +1,236 @@
+#include "verify/report/lagrange_section.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "fem/propellant_matrices.hpp"
+#include "verify/legacy/lagrangian_method.hpp"
+#include "verify/report/column_names.hpp"
+
+namespace slosh::verify {
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, format, v + 0.0); // + 0.0: no "-0"
+    return b;
+}
+
+// Unit of an entry of A (mass) or B (stiffness) between two coordinates (m or rad), as `slosh
+// lagrange` prints it.
+std::string entry_unit(bool stiffness, bool angle_a, bool angle_b) {
+    static const char* mass[] = {"kg", "kg m", "kg m^2"};
+    static const char* spring[] = {"N/m", "N", "N m"};
+    const int angles = angle_a + angle_b;
+    return stiffness ? spring[angles] : mass[angles];
+}
+
+struct Entry {
+    std::string matrix, row, column, unit;
+    double fem, report; // report: NaN where the method has no such term
+};
+
+struct AtFill {
+    double h, mass, centroid_z, surface_radius;
+    std::vector<double> kappa_fem, kappa_ritz;
+    std::vector<Entry> entries;
+};
+
+AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
+                const fem::ProblemSettings& settings) {
+    fem::SloshProblem p(loop, h, settings);
+    p.setup();
+    p.solve();
+    AtFill out;
+    out.h = h;
+    out.centroid_z = p.region().centroid_z();
+    out.surface_radius = p.region().surface_radius();
+    const std::vector<fem::DeflectionShape> shapes = {fem::rigid_translation("y"),
+                                                      fem::rigid_rotation(out.centroid_z, "pitch")};
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
+                                  p.region().volume(), out.centroid_z,          out.centroid_z};
+    const fem::PropellantMatrices P =
+        fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in);
+    const LagrangianMethod R = lagrangian_method(p.space(), h, out.surface_radius, tank.density,
+                                                 tank.axial_acceleration, shapes, settings.modes);
+    out.mass = P.liquid_mass;
+    out.kappa_fem = P.kappa;
+    out.kappa_ritz = R.kappa;
+    const auto labels = P.labels();
+    const int n = static_cast<int>(labels.size()), nq = P.q_count();
+    const Eigen::MatrixXd A = P.A(), B = P.B(false), RA = R.A(), RB = R.B();
+    auto angle = [&](int i) { return i == 1; }; // pitch
+    for (int i = 0; i < n; ++i)
+        for (int j = i; j < n; ++j) {
+            out.entries.push_back({"A", labels[i], labels[j], entry_unit(false, angle(i), angle(j)),
+                                   A(i, j), RA(i, j)});
+            if (i >= nq)
+                out.entries.push_back({"B", labels[i], labels[j],
+                                       entry_unit(true, angle(i), angle(j)), B(i, j), RB(i, j)});
+        }
+    for (int i = 0; i < nq; ++i)
+        for (int j = i; j < nq; ++j)
+            out.entries.push_back({"B_g", labels[i], labels[j],
+                                   entry_unit(true, angle(i), angle(j)), P.B_g(i, j), NAN});
+    return out;
+}
+
+const Entry& entry(const AtFill& f, const std::string& matrix, const std::string& row,
+                   const std::string& column) {
+    for (const auto& e : f.entries)
+        if (e.matrix == matrix && e.row == row && e.column == column)
+            return e;
+    throw std::logic_error("lagrange section: no entry " + matrix + " " + row + " " + column);
+}
+
+double relative(double report, double fem) {
+    return (report - fem) / std::abs(fem);
+}
+
+} // namespace
+
+LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop& loop,
+                                 const std::vector<double>& fills,
+                                 const fem::ProblemSettings& settings) {
+    LagrangeSection s;
+    if (fills.empty())
+        return s;
+    // The quartiles and the median of the report's fills: the whole sweep would triple the
+    // report's time for a table nobody reads at 100 fills.
+    for (std::size_t k : {fills.size() / 4, fills.size() / 2, (3 * fills.size()) / 4})
+        if (s.fills.empty() || s.fills.back() != fills[k])
+            s.fills.push_back(fills[k]);
+    fem::ProblemSettings ps = settings;
+    ps.orders = {1};
+    ps.modes = lagrange_section_modes;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<AtFill> at;
+    for (double h : s.fills)
+        at.push_back(solve_at(tank, loop, h, ps));
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::ostringstream h, md, csv;
+    csv << csv_header({"fill_m", "matrix", "row_coordinate", "column", "unit", "fem",
+                       "report_method", "difference"});
+    h << "<h2>8c. Propellant matrices: exact potential flow and the Lockheed report's method</h2>\n"
+         "<p>The liquid's share of the vehicle's mass matrix A and stiffness matrix B "
+         "((omega^2 A - B) x = 0, Lockheed report eq. 2.6) for rigid translation <i>y</i> "
+         "(m) and rigid rotation <i>pitch</i> (rad) about the liquid's centre of mass, and the "
+         "first "
+      << lagrange_section_modes
+      << " slosh coordinates xi_n (free-surface elevation at the outer contact line, m). FEM: "
+         "exact potential flow (rigid-lid responses and the m = 1 modes); report's method: eqs. "
+         "3.2-3.8 and A.1-A.8, every layer moving and rotating with the beam, ten-function "
+         "Ritz modes, integrals over the same mesh. B without the weight terms; B_g (FEM) holds "
+         "them. SI units (as <code>slosh lagrange</code> and its NASTRAN output). Fills: the "
+         "quartiles and the median of the report's fills ("
+      << s.fills.size() << " of " << fills.size()
+      << ", to keep the report's time small: " << fmt("%.2g", s.seconds)
+      << " s for this section); <code>slosh lagrange</code> gives any fill and shape with "
+         "three-mesh error estimates.</p>\n";
+    md << "\n## 8c. Propellant matrices: exact potential flow and the Lockheed report's method\n\n"
+          "Rigid translation y (m), rotation pitch (rad) about the liquid's centre of mass, slosh "
+          "coordinates xi_n (elevation at the contact line, m); SI units. Fills: quartiles and "
+          "median of the report's fills ("
+       << s.fills.size() << " of " << fills.size() << ", " << fmt("%.2g", s.seconds) << " s).\n\n";
+    for (const auto& f : at) {
+        h << "<h3>Fill h = " << fmt("%.6g", f.h) << " m</h3>\n<p>Liquid mass "
+          << fmt("%.10g", f.mass) << " kg, centre of mass z = " << fmt("%.6g", f.centroid_z)
+          << " m, surface radius " << fmt("%.6g", f.surface_radius)
+          << " m; kappa_n (1/m) FEM / Ritz:";
+        for (std::size_t k = 0; k < f.kappa_fem.size(); ++k)
+            h << " " << fmt("%.8g", f.kappa_fem[k]) << " / " << fmt("%.8g", f.kappa_ritz[k]) << " ("
+              << fmt("%+.2e", relative(f.kappa_ritz[k], f.kappa_fem[k])) << ")";
+        h << ".</p>\n<table><tr><th>matrix</th><th>row</th><th>column</th><th>unit</th><th>FEM</th>"
+             "<th>report's method</th><th>difference</th><th>relative</th></tr>\n";
+        md << "### Fill h = " << fmt("%.6g", f.h)
+           << " m\n\n| matrix | row | column | unit | FEM | "
+              "report's method | difference | relative |\n| --- | --- | --- | --- | --- | --- | "
+              "--- | --- |\n";
+        for (const auto& e : f.entries) {
+            const bool has = !std::isnan(e.report);
+            const std::string rep = has ? fmt("%.10g", e.report) : "-",
+                              diff = has ? fmt("%.4g", e.report - e.fem) : "-",
+                              rel =
+                                  has && e.fem != 0 ? fmt("%+.2e", relative(e.report, e.fem)) : "-";
+            h << "<tr><td>" << e.matrix << "</td><td>" << e.row << "</td><td>" << e.column
+              << "</td><td>" << e.unit << "</td><td>" << fmt("%.10g", e.fem) << "</td><td>" << rep
+              << "</td><td>" << diff << "</td><td>" << rel << "</td></tr>\n";
+            md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << e.unit
+               << " | " << fmt("%.10g", e.fem) << " | " << rep << " | " << diff << " | " << rel
+               << " |\n";
+            csv << fmt("%.10g", f.h) << "," << e.matrix << "," << e.row << "," << e.column << ","
+                << e.unit << "," << fmt("%.12g", e.fem) << ",";
+            if (has)
+                csv << fmt("%.12g", e.report) << "," << fmt("%.12g", e.report - e.fem);
+            else
+                csv << ",";
+            csv << "\n";
+        }
+        h << "</table>\n";
+        md << "\n";
+    }
+    // What the differences mean, with this case's numbers (docs/theory.md, "The report's
+    // method": the explanation of each difference).
+    double worst_translation = 0, worst_ritz = 0, worst_slosh = 0;
+    std::string pitch_signs;
+    for (const auto& f : at) {
+        const Entry& yy = entry(f, "A", "y", "y");
+        worst_translation = std::max(worst_translation, std::abs(relative(yy.report, yy.fem)));
+        for (std::size_t k = 0; k < f.kappa_fem.size(); ++k) {
+            worst_ritz = std::max(worst_ritz, std::abs(relative(f.kappa_ritz[k], f.kappa_fem[k])));
+            const std::string xi = "xi_" + std::to_string(k + 1);
+            for (const Entry* e :
+                 {&entry(f, "A", "y", xi), &entry(f, "A", xi, xi), &entry(f, "B", xi, xi)})
+                worst_slosh = std::max(worst_slosh, std::abs(relative(e->report, e->fem)));
+        }
+        const Entry& pp = entry(f, "A", "pitch", "pitch");
+        pitch_signs += (pitch_signs.empty() ? "" : ", ") + fmt("%.6g m: ", f.h) +
+                       (pp.report > pp.fem ? "the report's higher by " : "the FEM's higher by ") +
+                       fmt("%.3g %%", 100 * std::abs(relative(pp.report, pp.fem)));
+    }
+    std::ostringstream p;
+    p << "<p><b>What the differences mean.</b> Translation: both methods give A[y][y] = the "
+         "liquid mass (largest relative difference here "
+      << fmt("%.1e", worst_translation)
+      << "), because a uniform lateral velocity of the layers is itself the potential flow. The "
+         "slosh couplings A[y][xi_n] and the slosh block A[xi][xi], B[xi][xi] differ by the "
+         "error of the ten-function Ritz basis (its kappa_n differ from the FEM's by up to "
+      << fmt("%.1e", worst_ritz) << ", these entries by up to " << fmt("%.1e", worst_slosh)
+      << " relative here). Rotation: the two methods use different slosh coordinates and "
+         "different liquids. The FEM's xi_n is the absolute elevation, so with every xi_n held "
+         "at zero the surface stays level while the tank turns and the liquid the turning walls "
+         "displace must flow sideways under the rigid lid: A[y][pitch] is not zero even about "
+         "the centre of mass, and A[pitch][pitch] carries that flow. The report's xi_n is the "
+         "elevation relative to the tank, and its layers rotate like a solid, carrying the "
+         "solid rotational inertia that the irrotational liquid does not have (the analog's I_0 "
+         "is smaller than the solid's). Which effect dominates A[pitch][pitch] depends on the "
+         "fill ("
+      << pitch_signs
+      << "); A[pitch][xi_n] differ by the free-surface term -rho X_n / kappa_n of the change of "
+         "slosh coordinate besides the Ritz error. For a vehicle model: translation and the slosh "
+         "block agree between the methods within the Ritz error; for pitch (and bending shapes) "
+         "the report's method is not the potential flow's, and the FEM values in their stated "
+         "coordinates are the ones to use (theory manual, \"Propellant matrices in the vehicle's "
+         "coordinates\", \"The report's method\").</p>\n";
+    h << p.str();
+    std::string plain = p.str();
+    for (const char* tag : {"<p>", "</p>", "<b>", "</b>"})
+        for (std::size_t pos; (pos = plain.find(tag)) != std::string::npos;)
+            plain.erase(pos, std::string(tag).size());
+    md << plain << "\n";
+    s.html = h.str();
+    s.markdown = md.str();
+    s.csv = csv.str();
+    return s;
+}
+
+} // namespace slosh::verify
