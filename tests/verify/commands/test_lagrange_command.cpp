@@ -11,6 +11,7 @@
 
 #include "../cli_support.hpp"
 #include "../report/nastran_reader.hpp"
+#include "verify/legacy/cylinder_analog.hpp"
 
 using slosh::test::run_slosh;
 using slosh::test::TempFile;
@@ -255,4 +256,39 @@ TEST(LagrangeCommand, NastranOutputOverAnInputIsRefused) {
     EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("--nastran"), std::string::npos) << r.err;
     EXPECT_EQ(slosh::test::slurp(shapes), before);
+}
+
+// The FEM entries carry the three-mesh estimator's errors (docs/theory.md, "Error estimates"):
+// the rigid-lid pitch inertia of the flat cylinder about its centre of mass (h/R = 1) has a
+// closed form (verify::cylinder_rigid_lid_pitch_inertia, 20000 terms). The coarse estimate
+// bounds it (measured: error 0.059 kg m^2, estimate 0.21 kg m^2); at medium the estimate is
+// short by a factor 6.3 (error 1.9e-3 kg m^2, estimate 3.1e-4 kg m^2, rule preasymptotic: the
+// corner singularity's rate below 2p on non-nested meshes), the estimator's known
+// under-coverage (docs/verification.md, section 5); the test holds it to a factor 10.
+// Translation's A = M exactly is at the round-off floor.
+TEST(LagrangeCommand, ErrorEstimatesBoundTheClosedFormPitchInertia) {
+    const TempFile shapes("length_unit = \"m\"\n[[shape]]\ntype = \"translation\"\nname = \"y\"\n"
+                          "[[shape]]\ntype = \"rotation\"\nabout = 0.5\nname = \"pitch\"\n");
+    const double rho = 1000, exact = rho * slosh::verify::cylinder_rigid_lid_pitch_inertia(1, 1);
+    constexpr double medium_shortfall = 10.0; // measured 6.3, see above
+    for (const char* preset : {"coarse", "medium"}) {
+        const auto r = run_slosh("lagrange --case cases/cylinder-flat.toml --fill \"1 m\" "
+                                 "--modes 2 --format json --preset " +
+                                 std::string(preset) + " --shapes " + shapes.path);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        for (const auto& e : j["entries"]) {
+            if (e["matrix"] != "A")
+                continue;
+            if (e["row"] == "pitch" && e["column"] == "pitch") {
+                const double v = e["fem"], err = e["fem_error"];
+                const double allowed = std::string(preset) == "coarse" ? 1.0 : medium_shortfall;
+                EXPECT_LE(std::abs(v - exact), allowed * err)
+                    << preset << ": " << v << " against " << exact << ", estimate " << err;
+                EXPECT_NE(e["fem_error_rule"], "round-off") << preset;
+            }
+            if (e["row"] == "y" && e["column"] == "y")
+                EXPECT_EQ(e["fem_error_rule"], "round-off") << preset;
+        }
+    }
 }
