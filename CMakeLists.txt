@@ -105,6 +105,7 @@ add_library(slosh_verify
   verify/commands/layers_command.cpp
   verify/commands/lagrange_command.cpp
   verify/report/report.cpp
+  verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
   verify/commands/mode_fields.cpp
@@ -113,6 +114,7 @@ add_library(slosh_verify
   verify/cases/case_file.cpp
   verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
+  verify/report/nastran_bulk.cpp
   verify/report/temporaries.cpp
   verify/report/run_process.cpp
   verify/report/output_paths.cpp
