@@ -60,6 +60,8 @@ add_library(slosh_fem
   fem/wall_problem.cpp
   fem/deflection_shape.cpp
   fem/propellant_matrices.cpp
+  fem/beam.cpp
+  fem/coupled_vehicle.cpp
   fem/damping.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)

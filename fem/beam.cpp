@@ -1,0 +1,211 @@
+#include "fem/beam.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+
+namespace slosh::fem {
+
+namespace {
+
+// K rigid = 0 holds to the round-off of assembly (a few ulps of the largest entry times the node
+// count); a wrong rigid motion leaves a residual of order one.
+constexpr double rigid_tolerance = 1e-8;
+// omega^2 of the complement below this fraction of the largest is a zero-energy motion (an
+// unconnected part leaves a round-off omega^2 of about machine epsilon times the largest); real
+// structures stay well above it (frequency ratios up to 3e6).
+constexpr double mechanism_tolerance = 1e-13;
+const char* const mechanism = "coupled modes: a zero-frequency motion besides the two rigid-body "
+                              "modes (an unconnected part or a missing spring)";
+
+} // namespace
+
+Eigen::Matrix4d beam_element_stiffness(double L, double EI) {
+    if (!(L > 0) || !(EI > 0))
+        throw std::invalid_argument("beam element: length and EI must be positive");
+    Eigen::Matrix4d k;
+    k << 12, 6 * L, -12, 6 * L, //
+        6 * L, 4 * L * L, -6 * L, 2 * L * L, //
+        -12, -6 * L, 12, -6 * L, //
+        6 * L, 2 * L * L, -6 * L, 4 * L * L;
+    return EI / (L * L * L) * k;
+}
+
+Eigen::Matrix4d beam_element_mass(double L, double mu, double j) {
+    if (!(L > 0) || !(mu >= 0) || !(j >= 0))
+        throw std::invalid_argument("beam element: length positive, masses not negative");
+    Eigen::Matrix4d m; // int N_i N_j dx of the Hermite cubics
+    m << 156, 22 * L, 54, -13 * L, //
+        22 * L, 4 * L * L, 13 * L, -3 * L * L, //
+        54, 13 * L, 156, -22 * L, //
+        -13 * L, -3 * L * L, -22 * L, 4 * L * L;
+    Eigen::Matrix4d r; // int N_i' N_j' dx
+    r << 36, 3 * L, -36, 3 * L, //
+        3 * L, 4 * L * L, -3 * L, -L * L, //
+        -36, -3 * L, 36, -3 * L, //
+        3 * L, -L * L, -3 * L, 4 * L * L;
+    return mu * L / 420 * m + j / (30 * L) * r;
+}
+
+int BeamStructure::add_node(double z, int beam) {
+    if (!std::isfinite(z))
+        throw std::invalid_argument("beam node: height is not finite");
+    m_z.push_back(z);
+    m_beam.push_back(beam);
+    return node_count() - 1;
+}
+
+void BeamStructure::check_node(int node, const char* what) const {
+    if (node < 0 || node >= node_count())
+        throw std::invalid_argument(std::string(what) + ": no node " + std::to_string(node));
+}
+
+void BeamStructure::add_element(int lower, int upper, double mu, double EI, double j) {
+    check_node(lower, "beam element");
+    check_node(upper, "beam element");
+    if (!(m_z[upper] > m_z[lower]))
+        throw std::invalid_argument("beam element: the upper node must be above the lower one");
+    if (!(mu >= 0) || !(EI > 0) || !(j >= 0))
+        throw std::invalid_argument("beam element: EI must be positive, masses not negative");
+    m_elements.push_back({lower, upper, m_beam[upper], mu, EI, j});
+}
+
+void BeamStructure::add_lumped_mass(int node, double mass, double inertia) {
+    check_node(node, "lumped mass");
+    if (!(mass >= 0) || !(inertia >= 0))
+        throw std::invalid_argument("lumped mass: mass and inertia must not be negative");
+    m_lumped.push_back({node, mass, inertia});
+}
+
+void BeamStructure::add_spring(int a, int b, double kt, double kr) {
+    check_node(a, "spring");
+    check_node(b, "spring");
+    if (a == b || !(kt >= 0) || !(kr >= 0))
+        throw std::invalid_argument("spring: two different nodes, stiffnesses not negative");
+    m_springs.push_back({a, b, kt, kr});
+}
+
+namespace {
+void scatter(Eigen::MatrixXd& G, const Eigen::Matrix4d& e, int lower, int upper) {
+    const int d[4] = {BeamStructure::w_dof(lower), BeamStructure::theta_dof(lower),
+                      BeamStructure::w_dof(upper), BeamStructure::theta_dof(upper)};
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k)
+            G(d[i], d[k]) += e(i, k);
+}
+void couple(Eigen::MatrixXd& G, int i, int k, double s) {
+    G(i, i) += s;
+    G(k, k) += s;
+    G(i, k) -= s;
+    G(k, i) -= s;
+}
+} // namespace
+
+Eigen::MatrixXd BeamStructure::mass() const {
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dof_count(), dof_count());
+    for (const auto& e : m_elements)
+        scatter(M,
+                beam_element_mass(m_z[e.upper] - m_z[e.lower], e.mass_per_length,
+                                  e.rotary_inertia_per_length),
+                e.lower, e.upper);
+    for (const auto& l : m_lumped) {
+        M(w_dof(l.node), w_dof(l.node)) += l.mass;
+        M(theta_dof(l.node), theta_dof(l.node)) += l.inertia;
+    }
+    return M;
+}
+
+Eigen::MatrixXd BeamStructure::stiffness() const {
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dof_count(), dof_count());
+    for (const auto& e : m_elements)
+        scatter(K, beam_element_stiffness(m_z[e.upper] - m_z[e.lower], e.bending_stiffness),
+                e.lower, e.upper);
+    for (const auto& s : m_springs) {
+        couple(K, w_dof(s.a), w_dof(s.b), s.translational);
+        couple(K, theta_dof(s.a), theta_dof(s.b), s.rotational);
+    }
+    return K;
+}
+
+Eigen::MatrixXd BeamStructure::rigid_modes(double z_ref) const {
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(dof_count(), 2);
+    for (int i = 0; i < node_count(); ++i) {
+        R(w_dof(i), 0) = 1;
+        R(w_dof(i), 1) = m_z[i] - z_ref;
+        R(theta_dof(i), 1) = 1;
+    }
+    return R;
+}
+
+ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
+                           const Eigen::MatrixXd& rigid) {
+    const Eigen::Index n = M.rows();
+    if (M.cols() != n || K.rows() != n || K.cols() != n || rigid.rows() != n ||
+        rigid.cols() >= n)
+        throw std::invalid_argument("elastic_modes: matrix sizes do not match");
+    ElasticModes out;
+    const double scale = K.norm() * rigid.norm();
+    out.rigid_residual = scale > 0 ? (K * rigid).norm() / scale : 0;
+    if (!(out.rigid_residual <= rigid_tolerance))
+        throw std::runtime_error("coupled modes: the rigid-body motions are not free (|K R| / "
+                                 "(|K| |R|) = " +
+                                 std::to_string(out.rigid_residual) + ")");
+    // Q: an orthonormal basis of the vectors M-orthogonal to the rigid motions, the last n - r
+    // columns of the full QR factor of M R.
+    const Eigen::Index r = rigid.cols();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(M * rigid);
+    const Eigen::MatrixXd Q =
+        (qr.householderQ() * Eigen::MatrixXd::Identity(n, n)).rightCols(n - r);
+    const Eigen::MatrixXd Mr = Q.transpose() * M * Q, Kr = Q.transpose() * K * Q;
+    const Eigen::MatrixXd Ms = 0.5 * (Mr + Mr.transpose()), Ks = 0.5 * (Kr + Kr.transpose());
+    if (Eigen::LLT<Eigen::MatrixXd>(Ks).info() != Eigen::Success)
+        throw std::runtime_error(mechanism);
+    // Pass 1, K y = omega^2 M y on the complement: its error is about machine epsilon times the
+    // largest omega^2, which spoils the lowest ones of a fine beam (1e-5 relative at 256
+    // elements) but gives a shift sigma of the right size for pass 2.
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> first(Ks, Ms,
+                                                                    Eigen::EigenvaluesOnly);
+    if (first.info() != Eigen::Success)
+        throw std::runtime_error("coupled modes: the dense eigensolver failed (is the mass matrix "
+                                 "positive definite?)");
+    const double sigma = first.eigenvalues()(0);
+    if (!(sigma > mechanism_tolerance * first.eigenvalues().maxCoeff()))
+        throw std::runtime_error(mechanism);
+    // Pass 2, shift-invert without mixing K: (K + sigma M) = L L^T (banded Cholesky, accurate
+    // to its entries), C = L^-1 M L^-T has eigenvalues nu = 1 / (omega^2 + sigma), the lowest
+    // modes' the largest, so they keep full relative accuracy. Rigid motions have nu = 1/sigma
+    // and z = L^T R; the elastic z are orthogonal to those (z^T L^T R = sigma x^T M R = 0), so
+    // they are projected out in z.
+    const Eigen::LLT<Eigen::MatrixXd> chol(K + sigma * M);
+    if (chol.info() != Eigen::Success)
+        throw std::runtime_error("coupled modes: K + sigma M is not positive definite (is the "
+                                 "mass matrix positive definite?)");
+    const Eigen::MatrixXd L = chol.matrixL();
+    Eigen::MatrixXd C = L.triangularView<Eigen::Lower>().solve(M);
+    C = L.triangularView<Eigen::Lower>().solve(C.transpose()).eval();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> zqr(L.transpose() * rigid);
+    const Eigen::MatrixXd P =
+        (zqr.householderQ() * Eigen::MatrixXd::Identity(n, n)).rightCols(n - r);
+    Eigen::MatrixXd Cr = P.transpose() * C * P;
+    Cr = 0.5 * (Cr + Cr.transpose()).eval();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Cr);
+    if (es.info() != Eigen::Success)
+        throw std::runtime_error("coupled modes: the dense eigensolver failed");
+    const Eigen::Index m = n - r;
+    const Eigen::VectorXd nu = es.eigenvalues(); // ascending: the highest frequency first
+    if (!(nu(0) > 0))
+        throw std::runtime_error("coupled modes: a coordinate without mass");
+    out.omega2.resize(m);
+    out.shapes.resize(n, m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+        out.omega2(k) = 1 / nu(m - 1 - k) - sigma;
+        const Eigen::VectorXd x =
+            L.transpose().triangularView<Eigen::Upper>().solve(P * es.eigenvectors().col(m - 1 - k));
+        out.shapes.col(k) = x / std::sqrt(x.dot(M * x));
+    }
+    if (!(out.omega2(0) > mechanism_tolerance * out.omega2(m - 1)))
+        throw std::runtime_error(mechanism);
+    return out;
+}
+
+} // namespace slosh::fem

@@ -1,0 +1,90 @@
+#pragma once
+// A free-free beam structure for the coupled vehicle modes (coupling note, section 5): Hermite
+// cubic Euler-Bernoulli elements with consistent mass, lumped masses with rotary inertia, and
+// translational/rotational springs between nodes. Each node carries two coordinates: the lateral
+// displacement w (m) and the section rotation theta = w' (rad), in that order.
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace slosh::fem {
+
+/// Stiffness of a uniform Hermite cubic element of length L (m) and bending stiffness EI (N m^2),
+/// coordinates (w1, theta1, w2, theta2).
+Eigen::Matrix4d beam_element_stiffness(double length, double bending_stiffness);
+
+/// Consistent mass of a uniform element: mass per length mu (kg/m) for the lateral motion and
+/// rotary inertia per length j (kg m: the section's mass moment of inertia per unit length) for
+/// the section rotation w'.
+Eigen::Matrix4d beam_element_mass(double length, double mass_per_length,
+                                  double rotary_inertia_per_length = 0);
+
+/// The dense mass M and stiffness K of a beam structure (T = qdot^T M qdot / 2, U = q^T K q / 2).
+class BeamStructure {
+  public:
+    /// A node at height z (m) on beam `beam`; returns its index. Its coordinates are
+    /// w_dof(node) and theta_dof(node).
+    int add_node(double z, int beam = 0);
+    /// A uniform element between two nodes, the lower one first. It belongs to the upper node's
+    /// beam (at a rigid joint the lower node is the top node of the beam below).
+    void add_element(int lower, int upper, double mass_per_length, double bending_stiffness,
+                     double rotary_inertia_per_length = 0);
+    /// A lumped mass (kg) with pitch inertia about its own centre (kg m^2), at a node.
+    void add_lumped_mass(int node, double mass, double pitch_inertia);
+    /// Springs between two nodes: translational (N/m) on w, rotational (N m/rad) on theta.
+    void add_spring(int a, int b, double translational, double rotational);
+
+    static int w_dof(int node) { return 2 * node; }
+    static int theta_dof(int node) { return 2 * node + 1; }
+    int node_count() const { return static_cast<int>(m_z.size()); }
+    int dof_count() const { return 2 * node_count(); }
+    double node_z(int node) const { return m_z.at(node); }
+    int node_beam(int node) const { return m_beam.at(node); }
+
+    struct Element {
+        int lower, upper, beam;
+        double mass_per_length, bending_stiffness, rotary_inertia_per_length;
+    };
+    const std::vector<Element>& elements() const { return m_elements; }
+
+    /// The assembled matrices (dof_count square).
+    Eigen::MatrixXd mass() const;
+    Eigen::MatrixXd stiffness() const;
+    /// Rigid translation (w = 1) and rotation about z_ref (w = z - z_ref, theta = 1), as two
+    /// columns: the null space of K when the structure is connected.
+    Eigen::MatrixXd rigid_modes(double z_ref) const;
+
+  private:
+    struct Lumped {
+        int node;
+        double mass, inertia;
+    };
+    struct Spring {
+        int a, b;
+        double translational, rotational;
+    };
+    void check_node(int node, const char* what) const;
+    std::vector<double> m_z;
+    std::vector<int> m_beam;
+    std::vector<Element> m_elements;
+    std::vector<Lumped> m_lumped;
+    std::vector<Spring> m_springs;
+};
+
+/// Elastic modes of the free-free problem (omega^2 M - K) x = 0 with the rigid-body motions
+/// (columns of `rigid`, K rigid = 0) projected out: the problem is solved on the M-orthogonal
+/// complement of the rigid motions, so a rigid-body mode can never appear among the elastic ones.
+struct ElasticModes {
+    Eigen::VectorXd omega2;  // (rad/s)^2, ascending, all positive
+    Eigen::MatrixXd shapes;  // columns, x^T M x = 1, x^T M rigid = 0
+    double rigid_residual = 0; // |K rigid| / (|K| |rigid|), Frobenius norms
+};
+
+/// Throws std::runtime_error when `rigid` is not in the null space of K (relative residual above
+/// rigid_tolerance) or when the complement still holds a zero or negative frequency (a mechanism:
+/// an unconnected part or a missing spring) or when the dense solver fails.
+ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
+                           const Eigen::MatrixXd& rigid);
+
+} // namespace slosh::fem

@@ -1,0 +1,190 @@
+// Hermite cubic beam structures: the uniform free-free beam's exact frequencies under refinement
+// at the theoretical rate, the rigid-body modes projected out, and the matrices' properties.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "fem/beam.hpp"
+
+using namespace slosh;
+
+namespace {
+
+// Free-free Euler-Bernoulli beam: cos(beta L) cosh(beta L) = 1 (the values of the issue, given to
+// ten significant digits, so they carry a rounding error of at most 5e-9).
+constexpr std::array<double, 4> published_beta_L = {4.730040745, 7.853204624, 10.99560784,
+                                                    14.13716549};
+constexpr double published_rounding = 5e-9;
+
+// The roots to machine precision (Newton on f = cos x cosh x - 1 from the published digits).
+double exact_beta_L(double x) {
+    for (int k = 0; k < 50; ++k) {
+        const double f = std::cos(x) * std::cosh(x) - 1;
+        const double df = -std::sin(x) * std::cosh(x) + std::cos(x) * std::sinh(x);
+        const double dx = f / df;
+        x -= dx;
+        if (std::abs(dx) < 1e-15 * x)
+            break;
+    }
+    return x;
+}
+
+fem::BeamStructure uniform_beam(int elements, double L, double mu, double EI) {
+    fem::BeamStructure b;
+    for (int i = 0; i <= elements; ++i)
+        b.add_node(L * i / elements);
+    for (int i = 0; i < elements; ++i)
+        b.add_element(i, i + 1, mu, EI);
+    return b;
+}
+
+// beta L of the elastic modes: omega = (beta L)^2 sqrt(EI / (mu L^4)).
+std::vector<double> beta_L(const fem::BeamStructure& b, double L, double mu, double EI,
+                           int count) {
+    const auto modes = fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0.3 * L));
+    std::vector<double> out;
+    for (int k = 0; k < count; ++k)
+        out.push_back(std::sqrt(std::sqrt(modes.omega2(k) * mu * std::pow(L, 4) / EI)));
+    return out;
+}
+
+} // namespace
+
+// Consistent-mass Hermite cubics: the eigenvalue error is of order h^4 (twice the energy-norm
+// order 2 of cubics for the fourth-order operator), so beta L = (omega^2)^(1/4) converges at the
+// same rate. Observed from the errors against the exact roots; asserted within 0.1 of 4 on the
+// pairs 16-32-64 elements (asymptotic, and far above round-off). Beyond 128 elements the dense
+// solution's round-off (about 1e-8 in beta L at 256 elements: the stiffness's condition number
+// grows like n^4) stops the plain values short of 1e-8 for the higher modes, so the 1e-8 is
+// asserted on the Richardson extrapolation of 64 and 128 elements at the theoretical order.
+TEST(BeamStructure, UniformFreeFreeBeamConvergesAtOrderFourToThePublishedRoots) {
+    const double L = 2.5, mu = 3.0, EI = 7.0; // arbitrary: beta L is independent of them
+    constexpr double theoretical_order = 4, order_tolerance = 0.1;
+    const std::vector<int> refinements = {4, 8, 16, 32, 64, 128};
+    std::vector<std::vector<double>> errors(refinements.size());
+    std::vector<double> finest, before;
+    for (std::size_t r = 0; r < refinements.size(); ++r) {
+        const auto b = beta_L(uniform_beam(refinements[r], L, mu, EI), L, mu, EI, 4);
+        for (int k = 0; k < 4; ++k)
+            errors[r].push_back(std::abs(b[k] - exact_beta_L(published_beta_L[k])));
+        before = finest;
+        finest = b;
+    }
+    for (int k = 0; k < 4; ++k) {
+        std::printf("mode %d: beta L exact %.12f, at %d elements %.12f; errors and observed "
+                    "orders:",
+                    k + 1, exact_beta_L(published_beta_L[k]), refinements.back(), finest[k]);
+        for (std::size_t r = 0; r < refinements.size(); ++r) {
+            std::printf(" %.2e", errors[r][k]);
+            if (r > 0)
+                std::printf(" (%.3f)", std::log2(errors[r - 1][k] / errors[r][k]));
+        }
+        const double refinement = std::pow(2.0, theoretical_order);
+        const double extrapolated = finest[k] + (finest[k] - before[k]) / (refinement - 1);
+        std::printf("\n  extrapolated from 64 and 128 elements: %.12f (published %.10g)\n",
+                    extrapolated, published_beta_L[k]);
+        for (std::size_t r = 2; r < 4; ++r) {
+            const double order = std::log2(errors[r][k] / errors[r + 1][k]);
+            EXPECT_NEAR(order, theoretical_order, order_tolerance) << "mode " << k + 1;
+        }
+        EXPECT_NEAR(exact_beta_L(published_beta_L[k]), published_beta_L[k], published_rounding);
+        EXPECT_NEAR(extrapolated, published_beta_L[k], 1e-8) << "mode " << k + 1;
+    }
+}
+
+// The rigid-body modes are projected out: without the projection the dense solver finds two
+// zero eigenvalues; with it the first reported frequency is the first elastic one, and every
+// reported shape is M-orthogonal to both rigid motions.
+TEST(BeamStructure, RigidBodyModesAreNeverReported) {
+    const double L = 1.0, mu = 1.0, EI = 1.0;
+    const auto b = uniform_beam(20, L, mu, EI);
+    const Eigen::MatrixXd M = b.mass(), K = b.stiffness();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> all(K, M);
+    ASSERT_EQ(all.info(), Eigen::Success);
+    const double first_elastic = std::pow(published_beta_L[0], 4); // omega^2 with L = mu = EI = 1
+    // Round-off zeros: machine epsilon times the largest eigenvalue (~1e8 here) at most.
+    EXPECT_LT(std::abs(all.eigenvalues()(0)), 1e-6 * first_elastic);
+    EXPECT_LT(std::abs(all.eigenvalues()(1)), 1e-6 * first_elastic);
+    const auto modes = fem::elastic_modes(M, K, b.rigid_modes(0.0));
+    EXPECT_EQ(modes.omega2.size(), b.dof_count() - 2);
+    EXPECT_NEAR(modes.omega2(0), first_elastic, 1e-5 * first_elastic); // 20 elements: h^4 error
+    EXPECT_NEAR(modes.omega2(0), all.eigenvalues()(2), 1e-10 * first_elastic);
+    const Eigen::MatrixXd R = b.rigid_modes(0.37);
+    EXPECT_LT((modes.shapes.transpose() * M * R).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT(modes.rigid_residual, 1e-12);
+    const Eigen::MatrixXd G = modes.shapes.transpose() * M * modes.shapes;
+    EXPECT_LT((G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+// Two unconnected beams have a third and fourth zero-energy motion: reported as an error, not as
+// a mode.
+TEST(BeamStructure, AMechanismIsAnErrorNotAMode) {
+    fem::BeamStructure b;
+    const int a0 = b.add_node(0, 0), a1 = b.add_node(1, 0);
+    const int c0 = b.add_node(1, 1), c1 = b.add_node(2, 1);
+    b.add_element(a0, a1, 1, 1);
+    b.add_element(c0, c1, 1, 1);
+    EXPECT_THROW(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0)),
+                 std::runtime_error);
+    b.add_spring(a1, c0, 1e3, 1e3);
+    EXPECT_NO_THROW(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0)));
+    // A wrong rigid motion (a bending shape) is refused.
+    Eigen::MatrixXd R = b.rigid_modes(0);
+    for (int i = 0; i < b.node_count(); ++i)
+        R(fem::BeamStructure::w_dof(i), 0) = b.node_z(i) * b.node_z(i);
+    EXPECT_THROW(fem::elastic_modes(b.mass(), b.stiffness(), R), std::runtime_error);
+}
+
+// Symmetry, the rigid motions in the null space of K (springs and elements), and M reproducing the
+// total mass, first moment and pitch inertia of a non-uniform beam with lumped masses (the cubics
+// represent w = 1 and w = z exactly, so the integrals are exact).
+TEST(BeamStructure, MatricesAreSymmetricWithRigidNullSpaceAndExactRigidMass) {
+    fem::BeamStructure b;
+    const std::vector<double> z = {0.0, 0.7, 1.5, 1.5, 2.6, 4.0};
+    const std::vector<int> beam = {0, 0, 0, 1, 1, 1};
+    for (std::size_t i = 0; i < z.size(); ++i)
+        b.add_node(z[i], beam[i]);
+    const std::vector<double> mu = {2.0, 3.0, 0, 1.5, 4.0}, EI = {5, 6, 0, 7, 8},
+                              j = {0.1, 0.2, 0, 0.3, 0.0};
+    for (int e : {0, 1, 3, 4})
+        b.add_element(e, e + 1, mu[e], EI[e], j[e]);
+    b.add_spring(2, 3, 1e4, 2e3); // the interstage joint
+    b.add_lumped_mass(0, 10.0, 2.0);
+    b.add_lumped_mass(5, 4.0, 0.5);
+    const Eigen::MatrixXd M = b.mass(), K = b.stiffness();
+    constexpr double roundoff = 1e-13; // relative, sums of a few dozen terms
+    EXPECT_LT((M - M.transpose()).norm(), roundoff * M.norm());
+    EXPECT_LT((K - K.transpose()).norm(), roundoff * K.norm());
+    const double z_ref = 1.1;
+    const Eigen::MatrixXd R = b.rigid_modes(z_ref);
+    EXPECT_LT((K * R).norm(), roundoff * K.norm() * R.norm());
+    double mass = 10.0 + 4.0, moment = 10.0 * (0 - z_ref) + 4.0 * (4.0 - z_ref),
+           inertia = 2.0 + 0.5 + 10.0 * z_ref * z_ref + 4.0 * std::pow(4.0 - z_ref, 2);
+    for (int e : {0, 1, 3, 4}) {
+        const double a = z[e] - z_ref, c = z[e + 1] - z_ref;
+        mass += mu[e] * (c - a);
+        moment += mu[e] * (c * c - a * a) / 2;
+        inertia += mu[e] * (c * c * c - a * a * a) / 3 + j[e] * (c - a);
+    }
+    const Eigen::MatrixXd G = R.transpose() * M * R;
+    EXPECT_NEAR(G(0, 0), mass, roundoff * mass);
+    EXPECT_NEAR(G(0, 1), moment, roundoff * inertia);
+    EXPECT_NEAR(G(1, 0), moment, roundoff * inertia);
+    EXPECT_NEAR(G(1, 1), inertia, roundoff * inertia);
+    // Positive definite mass (every coordinate carries inertia here).
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0);
+}
+
+TEST(BeamStructure, MisuseThrows) {
+    fem::BeamStructure b;
+    b.add_node(0);
+    b.add_node(1);
+    EXPECT_THROW(b.add_element(1, 0, 1, 1), std::invalid_argument);
+    EXPECT_THROW(b.add_element(0, 1, 1, 0), std::invalid_argument);
+    EXPECT_THROW(b.add_element(0, 2, 1, 1), std::invalid_argument);
+    EXPECT_THROW(b.add_lumped_mass(0, -1, 0), std::invalid_argument);
+    EXPECT_THROW(b.add_spring(0, 0, 1, 1), std::invalid_argument);
+}
