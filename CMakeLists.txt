@@ -106,6 +106,8 @@ add_library(slosh_verify
   verify/report/row_assessment.cpp
   verify/commands/layers_command.cpp
   verify/commands/lagrange_command.cpp
+  verify/commands/vehicle_model.cpp
+  verify/commands/vehicle_command.cpp
   verify/report/report.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
@@ -113,6 +115,7 @@ add_library(slosh_verify
   verify/report/flight_profile.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
+  verify/cases/vehicle_file.cpp
   verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
   verify/report/temporaries.cpp

@@ -142,4 +142,14 @@ struct ProfileOptions {
 
 int run_profile_command(const ProfileOptions& o, std::ostream& out);
 
+struct VehicleOptions {
+    std::string model;            // vehicle file (TOML)
+    std::string liquid = "fem";   // fem, analog, frozen or all
+    int modes = 10;               // elastic system modes listed
+    std::string preset = "medium", format = "table", output;
+    std::string shapes;           // mode shapes CSV, when given
+};
+
+int run_vehicle(const VehicleOptions& o, std::ostream& out);
+
 } // namespace slosh::verify

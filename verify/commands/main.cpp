@@ -217,6 +217,16 @@ int run(int argc, char** argv) {
     lagrange->add_option("--format", lgo.format, "table, csv or json");
     lagrange->add_option("-o,--output", lgo.output, "output file");
 
+    verify::VehicleOptions vo;
+    auto* vehicle = app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");
+    vehicle->add_option("--model", vo.model, "vehicle file (TOML)")->required();
+    vehicle->add_option("--liquid", vo.liquid, "fem, analog, frozen or all");
+    vehicle->add_option("--modes", vo.modes, "elastic system modes listed")->check(positive_count);
+    vehicle->add_option("--preset", vo.preset, "tank FEM: coarse, medium, fine")->check(known_preset);
+    vehicle->add_option("--format", vo.format, "table, csv or json");
+    vehicle->add_option("-o,--output", vo.output, "output file");
+    vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
+
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(
         "report", "verification report of a case (HTML, Markdown, figures, data)");
@@ -291,6 +301,8 @@ int run(int argc, char** argv) {
             return verify::run_layers(lo, std::cout);
         if (*lagrange)
             return verify::run_lagrange(lgo, std::cout);
+        if (*vehicle)
+            return verify::run_vehicle(vo, std::cout);
         if (*report)
             return verify::run_report(ro, std::cout);
         if (*vtk)

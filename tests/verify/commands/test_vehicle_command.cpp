@@ -1,0 +1,122 @@
+// slosh vehicle: the example vehicle in all three liquid representations (energy shares summing
+// to 1, deterministic output), and vehicle files read strictly (unknown keys, units, tanks off
+// their beam): exit 2, one line naming the file and line, no output written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "../cli_support.hpp"
+
+using slosh::test::lines;
+using slosh::test::run_slosh;
+using slosh::test::slurp;
+using slosh::test::TempFile;
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');)
+        out.push_back(f);
+    return out;
+}
+
+const std::string cylinder_case = std::string(SLOSH_SOURCE_DIR) + "/cases/cylinder-flat.toml";
+
+std::string vehicle(const std::string& beam_extra, const std::string& tank_z = "1.0") {
+    return "name = \"probe\"\nlength_unit = \"m\"\naxial_acceleration = \"1 g0\"\n"
+           "[[beam]]\nname = \"core\"\nz = [0.0, 10.0]\n"
+           "mass_per_length = { unit = \"kg/m\", values = [100, 100] }\n"
+           "bending_stiffness = { unit = \"N m^2\", values = [1e7, 1e7] }\n" +
+           beam_extra + "[[tank]]\ncase = \"" + cylinder_case + "\"\nbeam = \"core\"\nz = " +
+           tank_z + "\nfill = \"50 %\"\n";
+}
+
+void expect_refused(const std::string& text, const std::vector<std::string>& fragments) {
+    const TempFile v(text);
+    const TempFile out("sentinel\n", ".out");
+    const auto r = run_slosh("vehicle --preset coarse --model " + v.path + " -o " + out.path);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    for (const auto& f : fragments)
+        EXPECT_NE(r.err.find(f), std::string::npos) << "no '" << f << "' in " << r.err;
+    EXPECT_EQ(slurp(out.path), "sentinel\n");
+}
+
+} // namespace
+
+TEST(VehicleCommand, ExampleVehicleSharesSumToOneAndTheOutputIsDeterministic) {
+    const std::string args =
+        "vehicle --model cases/vehicles/example.toml --liquid all --modes 8 --preset coarse "
+        "--format csv";
+    const auto a = run_slosh(args), b = run_slosh(args);
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(a.out, b.out);
+    std::stringstream s(a.out);
+    std::string line;
+    std::getline(s, line);
+    const auto header = split(line);
+    ASSERT_EQ(header.size(), 6u + 6u) << line; // six tanks
+    int rows = 0, fem_rows = 0;
+    double previous = 0;
+    std::string previous_liquid;
+    while (std::getline(s, line)) {
+        const auto f = split(line);
+        ASSERT_EQ(f.size(), header.size()) << line;
+        double sum = 0;
+        for (std::size_t i = 5; i < f.size(); ++i)
+            sum += std::stod(f[i]);
+        // Printed with 10 significant digits per share.
+        EXPECT_NEAR(sum, 1.0, 1e-8) << line;
+        const double hz = std::stod(f[2]);
+        EXPECT_GT(hz, 0) << line; // never a rigid-body mode
+        if (f[0] == previous_liquid)
+            EXPECT_GE(hz, previous) << line;
+        previous = hz;
+        previous_liquid = f[0];
+        ++rows;
+        fem_rows += f[0] == "fem";
+    }
+    EXPECT_EQ(rows, 3 * 8);
+    EXPECT_EQ(fem_rows, 8);
+}
+
+TEST(VehicleCommand, TableShowsUnitsAndTheDifferences) {
+    const auto r = run_slosh(
+        "vehicle --model cases/vehicles/example.toml --liquid all --modes 4 --preset coarse");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* s : {"frequency (Hz)", "generalized mass (kg)", "differences from fem",
+                          "liquid: analog", "liquid: frozen", "Why they differ"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+TEST(VehicleCommand, ModeShapesCsvHasACoordinatePerRow) {
+    const TempFile shapes("", ".csv");
+    const auto r = run_slosh("vehicle --model cases/vehicles/example.toml --liquid analog "
+                             "--modes 3 --preset coarse --shapes " +
+                             shapes.path);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string csv = slurp(shapes.path);
+    EXPECT_EQ(csv.rfind("liquid,coordinate,unit,z_m,mode_1,mode_2,mode_3\n", 0), 0u) << csv;
+    EXPECT_NE(csv.find("analog,n0.w,m,0,"), std::string::npos);
+    EXPECT_NE(csv.find(".x_1,m,,"), std::string::npos); // slosh coordinates carry no height
+}
+
+TEST(VehicleCommand, VehicleFilesAreReadStrictly) {
+    expect_refused(vehicle("elemnts = 4\n"), {":9:", "unknown key 'elemnts'", "'elements'"});
+    expect_refused(vehicle("rotary_inertia = { unit = \"kg/mm\", values = [0, 0] }\n"),
+                   {"unknown rotary_inertia unit 'kg/mm'", "kg m"});
+    expect_refused(vehicle("", "9.5"), {"tank", "not within beam 'core'"});
+    expect_refused(vehicle("") + "[[mass]]\nbeam = \"cor\"\nz = 1.0\nmass = \"1 kg\"\n",
+                   {"no beam 'cor'", "did you mean 'core'"});
+    expect_refused("length_unit = \"m\"\n[[beam]]\nname = \"x\"\n",
+                   {"axial_acceleration"});
+}
+
+TEST(VehicleCommand, BadOptionsAreInputErrors) {
+    const auto r = run_slosh("vehicle --model cases/vehicles/example.toml --liquid solid");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--liquid"), std::string::npos) << r.err;
+}
