@@ -183,3 +183,51 @@ TEST(CoupledVehicle, FemAndAnalogAgreeInPureTranslation) {
         EXPECT_GT(f(k), ax * kappa[k]);
     }
 }
+
+// The same through the vehicle assembly: a cylinder tank spanning two elements of a beam,
+// attached as FEM matrices (the global Hermite shapes of the span) and as its analog, the beam
+// held to rigid translation. The w shapes of the span sum to 1 over the liquid (partition of
+// unity), so both reduce to the translation model above and agree to 1e-8.
+TEST(CoupledVehicle, SpanShapesInTranslationGiveTheAnalogFrequencies) {
+    constexpr double rho = 1000.0, ax = 9.80665, h = 2.0, offset = 1.0;
+    fem::ProblemSettings s = fem::preset("coarse");
+    s.orders = {1};
+    s.modes = 3;
+    fem::SloshProblem p(test::cylinder_loop(1.0, 3.0), h, s);
+    p.setup();
+    p.solve();
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
+    auto translation_frequencies = [&](bool fem_liquid) {
+        fem::CoupledVehicle v(beam(6, 50.0, 1.0)); // 1 m elements; EI irrelevant (held rigid)
+        const int t = v.add_tank("tank");
+        if (fem_liquid) {
+            const auto span = v.span(0, offset, offset + h, offset);
+            EXPECT_EQ(span.dofs.size(), 6u); // nodes 1..3: the liquid (z 1 m to 3 m) spans two elements
+            const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi,
+                                                    span.shapes, in);
+            v.attach_matrices(t, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+        } else {
+            v.attach_analog(t, 0, offset, p.analog(rho, ax));
+        }
+        const int nb = v.structure().dof_count(), nx = v.size() - nb;
+        Eigen::MatrixXd T = Eigen::MatrixXd::Zero(v.size(), 1 + nx);
+        T.block(0, 0, nb, 1) = v.structure().rigid_modes(0).col(0);
+        for (int n = 0; n < nx; ++n)
+            T(nb + n, 1 + n) = 1;
+        Eigen::MatrixXd R = v.rigid_modes(0).col(0);
+        Eigen::MatrixXd Rr = T.transpose() * R; // the reduced rigid translation
+        Rr(0, 0) = 1;
+        return fem::elastic_modes(T.transpose() * v.mass() * T,
+                                  T.transpose() * v.stiffness() * T, Rr)
+            .omega2;
+    };
+    const Eigen::VectorXd f = translation_frequencies(true), g = translation_frequencies(false);
+    ASSERT_EQ(f.size(), 3);
+    ASSERT_EQ(g.size(), 3);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_LT(relative(f(k), g(k)), 1e-8) << "mode " << k + 1;
+}
