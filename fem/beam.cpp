@@ -24,9 +24,9 @@ Eigen::Matrix4d beam_element_stiffness(double L, double EI) {
     if (!(L > 0) || !(EI > 0))
         throw std::invalid_argument("beam element: length and EI must be positive");
     Eigen::Matrix4d k;
-    k << 12, 6 * L, -12, 6 * L, //
+    k << 12, 6 * L, -12, 6 * L,              //
         6 * L, 4 * L * L, -6 * L, 2 * L * L, //
-        -12, -6 * L, 12, -6 * L, //
+        -12, -6 * L, 12, -6 * L,             //
         6 * L, 2 * L * L, -6 * L, 4 * L * L;
     return EI / (L * L * L) * k;
 }
@@ -34,15 +34,15 @@ Eigen::Matrix4d beam_element_stiffness(double L, double EI) {
 Eigen::Matrix4d beam_element_mass(double L, double mu, double j) {
     if (!(L > 0) || !(mu >= 0) || !(j >= 0))
         throw std::invalid_argument("beam element: length positive, masses not negative");
-    Eigen::Matrix4d m; // int N_i N_j dx of the Hermite cubics
-    m << 156, 22 * L, 54, -13 * L, //
+    Eigen::Matrix4d m;                         // int N_i N_j dx of the Hermite cubics
+    m << 156, 22 * L, 54, -13 * L,             //
         22 * L, 4 * L * L, 13 * L, -3 * L * L, //
-        54, 13 * L, 156, -22 * L, //
+        54, 13 * L, 156, -22 * L,              //
         -13 * L, -3 * L * L, -22 * L, 4 * L * L;
-    Eigen::Matrix4d r; // int N_i' N_j' dx
-    r << 36, 3 * L, -36, 3 * L, //
+    Eigen::Matrix4d r;                    // int N_i' N_j' dx
+    r << 36, 3 * L, -36, 3 * L,           //
         3 * L, 4 * L * L, -3 * L, -L * L, //
-        -36, -3 * L, 36, -3 * L, //
+        -36, -3 * L, 36, -3 * L,          //
         3 * L, -L * L, -3 * L, 4 * L * L;
     return mu * L / 420 * m + j / (30 * L) * r;
 }
@@ -140,8 +140,7 @@ Eigen::MatrixXd BeamStructure::rigid_modes(double z_ref) const {
 ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
                            const Eigen::MatrixXd& rigid) {
     const Eigen::Index n = M.rows();
-    if (M.cols() != n || K.rows() != n || K.cols() != n || rigid.rows() != n ||
-        rigid.cols() >= n)
+    if (M.cols() != n || K.rows() != n || K.cols() != n || rigid.rows() != n || rigid.cols() >= n)
         throw std::invalid_argument("elastic_modes: matrix sizes do not match");
     ElasticModes out;
     const double scale = K.norm() * rigid.norm();
@@ -163,8 +162,7 @@ ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
     // Pass 1, K y = omega^2 M y on the complement: its error is about machine epsilon times the
     // largest omega^2, which spoils the lowest ones of a fine beam (1e-5 relative at 256
     // elements) but gives a shift sigma of the right size for pass 2.
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> first(Ks, Ms,
-                                                                    Eigen::EigenvaluesOnly);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> first(Ks, Ms, Eigen::EigenvaluesOnly);
     if (first.info() != Eigen::Success)
         throw std::runtime_error("coupled modes: the dense eigensolver failed (is the mass matrix "
                                  "positive definite?)");
@@ -199,8 +197,8 @@ ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
     out.shapes.resize(n, m);
     for (Eigen::Index k = 0; k < m; ++k) {
         out.omega2(k) = 1 / nu(m - 1 - k) - sigma;
-        const Eigen::VectorXd x =
-            L.transpose().triangularView<Eigen::Upper>().solve(P * es.eigenvectors().col(m - 1 - k));
+        const Eigen::VectorXd x = L.transpose().triangularView<Eigen::Upper>().solve(
+            P * es.eigenvectors().col(m - 1 - k));
         out.shapes.col(k) = x / std::sqrt(x.dot(M * x));
     }
     if (!(out.omega2(0) > mechanism_tolerance * out.omega2(m - 1)))

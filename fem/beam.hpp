@@ -76,8 +76,8 @@ class BeamStructure {
 /// (columns of `rigid`, K rigid = 0) projected out: the problem is solved on the M-orthogonal
 /// complement of the rigid motions, so a rigid-body mode can never appear among the elastic ones.
 struct ElasticModes {
-    Eigen::VectorXd omega2;  // (rad/s)^2, ascending, all positive
-    Eigen::MatrixXd shapes;  // columns, x^T M x = 1, x^T M rigid = 0
+    Eigen::VectorXd omega2;    // (rad/s)^2, ascending, all positive
+    Eigen::MatrixXd shapes;    // columns, x^T M x = 1, x^T M rigid = 0
     double rigid_residual = 0; // |K rigid| / (|K| |rigid|), Frobenius norms
 };
 

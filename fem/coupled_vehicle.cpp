@@ -38,7 +38,8 @@ std::vector<Local> beam_elements(const BeamStructure& s, int beam) {
     std::vector<Local> out;
     for (const auto& e : s.elements())
         if (e.beam == beam)
-            out.push_back({s.node_z(e.lower), s.node_z(e.upper),
+            out.push_back({s.node_z(e.lower),
+                           s.node_z(e.upper),
                            {BeamStructure::w_dof(e.lower), BeamStructure::theta_dof(e.lower),
                             BeamStructure::w_dof(e.upper), BeamStructure::theta_dof(e.upper)}});
     std::sort(out.begin(), out.end(), [](const Local& a, const Local& b) { return a.z1 < b.z1; });
@@ -58,8 +59,7 @@ int find_element(const std::vector<Local>& els, double z) {
 } // namespace
 
 CoupledVehicle::CoupledVehicle(BeamStructure structure)
-    : m_structure(std::move(structure)), m_M(m_structure.mass()),
-      m_K(m_structure.stiffness()) {
+    : m_structure(std::move(structure)), m_M(m_structure.mass()), m_K(m_structure.stiffness()) {
     for (int i = 0; i < m_structure.node_count(); ++i) {
         m_labels.push_back("n" + std::to_string(i) + ".w");
         m_units.push_back("m");
@@ -78,8 +78,7 @@ int CoupledVehicle::add_tank(const std::string& name) {
     return tank_count() - 1;
 }
 
-int CoupledVehicle::add_coordinate(const std::string& label, const std::string& unit,
-                                   int owner) {
+int CoupledVehicle::add_coordinate(const std::string& label, const std::string& unit, int owner) {
     const int n = size();
     auto grow = [n](Eigen::MatrixXd& A) {
         A.conservativeResize(n + 1, n + 1);
@@ -218,8 +217,8 @@ void CoupledVehicle::attach_masses(int beam, const std::vector<PointMass>& point
             throw std::invalid_argument("attached mass: mass and inertia must not be negative");
         const int e = find_element(els, p.z);
         if (e < 0)
-            throw std::invalid_argument("height " + std::to_string(p.z) +
-                                        " m is not on beam " + std::to_string(beam));
+            throw std::invalid_argument("height " + std::to_string(p.z) + " m is not on beam " +
+                                        std::to_string(beam));
         double n[4], dn[4];
         hermite(els[e].z1, els[e].z2, p.z, n, dn);
         for (int i = 0; i < 4; ++i)

@@ -29,10 +29,10 @@ struct BeamSpan {
 
 /// The coordinates of one mode of the coupled system, by owner.
 struct CoupledMode {
-    double omega2 = 0;            // (rad/s)^2
-    double frequency = 0;         // Hz
-    Eigen::VectorXd shape;        // scaled so that the largest |w| over the beam nodes is 1 m
-    double generalized_mass = 0;  // kg: shape^T M shape with that scaling
+    double omega2 = 0;           // (rad/s)^2
+    double frequency = 0;        // Hz
+    Eigen::VectorXd shape;       // scaled so that the largest |w| over the beam nodes is 1 m
+    double generalized_mass = 0; // kg: shape^T M shape with that scaling
     /// Share of the mode's energy stored in the structure (bending, springs) and in each tank's
     /// slosh stiffness; they sum to 1. Potential energy is additive over the owners (no cross
     /// terms between structure and liquid in K), while the liquid's kinetic energy couples the

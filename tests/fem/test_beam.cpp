@@ -42,8 +42,7 @@ fem::BeamStructure uniform_beam(int elements, double L, double mu, double EI) {
 }
 
 // beta L of the elastic modes: omega = (beta L)^2 sqrt(EI / (mu L^4)).
-std::vector<double> beta_L(const fem::BeamStructure& b, double L, double mu, double EI,
-                           int count) {
+std::vector<double> beta_L(const fem::BeamStructure& b, double L, double mu, double EI, int count) {
     const auto modes = fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0.3 * L));
     std::vector<double> out;
     for (int k = 0; k < count; ++k)
@@ -127,8 +126,7 @@ TEST(BeamStructure, AMechanismIsAnErrorNotAMode) {
     const int c0 = b.add_node(1, 1), c1 = b.add_node(2, 1);
     b.add_element(a0, a1, 1, 1);
     b.add_element(c0, c1, 1, 1);
-    EXPECT_THROW(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0)),
-                 std::runtime_error);
+    EXPECT_THROW(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0)), std::runtime_error);
     b.add_spring(a1, c0, 1e3, 1e3);
     EXPECT_NO_THROW(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0)));
     // A wrong rigid motion (a bending shape) is refused.

@@ -46,7 +46,9 @@ fem::BeamStructure beam(int elements, double mu, double EI) {
     return b;
 }
 
-double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double relative(double a, double b) {
+    return std::abs(a - b) / std::abs(b);
+}
 
 } // namespace
 
@@ -206,9 +208,10 @@ TEST(CoupledVehicle, SpanShapesInTranslationGiveTheAnalogFrequencies) {
         const int t = v.add_tank("tank");
         if (fem_liquid) {
             const auto span = v.span(0, offset, offset + h, offset);
-            EXPECT_EQ(span.dofs.size(), 6u); // nodes 1..3: the liquid (z 1 m to 3 m) spans two elements
-            const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi,
-                                                    span.shapes, in);
+            EXPECT_EQ(span.dofs.size(),
+                      6u); // nodes 1..3: the liquid (z 1 m to 3 m) spans two elements
+            const auto P =
+                fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in);
             v.attach_matrices(t, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
         } else {
             v.attach_analog(t, 0, offset, p.analog(rho, ax));
@@ -221,8 +224,8 @@ TEST(CoupledVehicle, SpanShapesInTranslationGiveTheAnalogFrequencies) {
         Eigen::MatrixXd R = v.rigid_modes(0).col(0);
         Eigen::MatrixXd Rr = T.transpose() * R; // the reduced rigid translation
         Rr(0, 0) = 1;
-        return fem::elastic_modes(T.transpose() * v.mass() * T,
-                                  T.transpose() * v.stiffness() * T, Rr)
+        return fem::elastic_modes(T.transpose() * v.mass() * T, T.transpose() * v.stiffness() * T,
+                                  Rr)
             .omega2;
     };
     const Eigen::VectorXd f = translation_frequencies(true), g = translation_frequencies(false);

@@ -24,23 +24,20 @@ constexpr double slug = pound_force / foot;
 using UnitTable = std::map<std::string, double>;
 const UnitTable mass_per_length_units = {
     {"kg/m", 1.0}, {"lb/ft", pound / foot}, {"lb/in", pound / inch}};
-const UnitTable bending_stiffness_units = {{"N m^2", 1.0},
-                                           {"lbf in^2", pound_force * inch * inch},
-                                           {"lbf ft^2", pound_force * foot * foot}};
-const UnitTable rotary_inertia_units = {{"kg m", 1.0}, {"slug ft", slug * foot}};
+const UnitTable bending_stiffness_units = {
+    {"N m^2", 1.0}, {"lbf in^2", pound_force* inch* inch}, {"lbf ft^2", pound_force* foot* foot}};
+const UnitTable rotary_inertia_units = {{"kg m", 1.0}, {"slug ft", slug* foot}};
 const UnitTable mass_units = {{"kg", 1.0}, {"lb", pound}, {"lbm", pound}, {"slug", slug}};
 const UnitTable pitch_inertia_units = {
-    {"kg m^2", 1.0}, {"slug ft^2", slug * foot * foot}, {"lb ft^2", pound * foot * foot}};
+    {"kg m^2", 1.0}, {"slug ft^2", slug* foot* foot}, {"lb ft^2", pound* foot* foot}};
 const UnitTable spring_units = {{"N/m", 1.0}, {"lbf/in", pound_force / inch}};
-const UnitTable rotational_spring_units = {{"N m/rad", 1.0},
-                                           {"lbf in/rad", pound_force * inch}};
+const UnitTable rotational_spring_units = {{"N m/rad", 1.0}, {"lbf in/rad", pound_force* inch}};
 
-const std::vector<std::string> root_keys = {"name",  "description", "length_unit",
-                                            "axial_acceleration", "reference_z",
-                                            "beam",  "joint",       "mass",
-                                            "tank"};
-const std::vector<std::string> beam_keys = {"name", "z", "mass_per_length", "bending_stiffness",
-                                            "rotary_inertia", "elements"};
+const std::vector<std::string> root_keys = {
+    "name",  "description", "length_unit", "axial_acceleration", "reference_z", "beam",
+    "joint", "mass",        "tank"};
+const std::vector<std::string> beam_keys = {
+    "name", "z", "mass_per_length", "bending_stiffness", "rotary_inertia", "elements"};
 const std::vector<std::string> array_keys = {"unit", "values"};
 const std::vector<std::string> joint_keys = {"lower", "upper", "translational", "rotational"};
 const std::vector<std::string> mass_keys = {"name", "beam", "z", "mass", "pitch_inertia"};
@@ -49,7 +46,9 @@ const std::vector<std::string> tank_keys = {"name", "case", "beam", "z", "fill",
 // Most slosh modes a tank may keep (each one a coordinate of the coupled system).
 constexpr int max_tank_modes = 20;
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+int line_of(const toml::node& n) {
+    return static_cast<int>(n.source().begin.line);
+}
 
 void check_keys(const toml::table& t, const std::vector<std::string>& known,
                 const std::string& path, const std::string& what) {
@@ -85,8 +84,8 @@ double quantity(const std::string& text, const UnitTable& units, const std::stri
                 const std::string& what) {
     const auto space = text.find(' ');
     double v = 0;
-    const NumberStatus s =
-        space == std::string::npos ? NumberStatus::not_a_number : read_number(text.substr(0, space), v);
+    const NumberStatus s = space == std::string::npos ? NumberStatus::not_a_number
+                                                      : read_number(text.substr(0, space), v);
     if (s != NumberStatus::ok)
         throw InputError(where + ": expected \"<number> <unit>\" (" + unit_list(units) +
                          "), got '" + text + "'");
@@ -169,8 +168,8 @@ VehicleBeam read_beam(const toml::table& t, const std::string& path, double leng
     same_size(b.rotary_inertia, "rotary_inertia");
     for (std::size_t i = 0; i < b.z.size(); ++i) {
         if (!(b.mass_per_length[i] >= 0) || !(b.rotary_inertia[i] >= 0))
-            throw InputError(where + ": masses must not be negative (station " +
-                             std::to_string(i) + ")");
+            throw InputError(where + ": masses must not be negative (station " + std::to_string(i) +
+                             ")");
         if (!(b.bending_stiffness[i] > 0))
             throw InputError(where + ": bending_stiffness must be positive (station " +
                              std::to_string(i) + ")");
@@ -253,8 +252,8 @@ VehicleModel load_vehicle(const std::string& path) {
         const double z = toml_fields::number(n, at(path, n) + ": " + what + ".z") * v.length_unit;
         const auto& s = v.beams[b].z;
         if (z < s.front() || z > s.back())
-            throw InputError(at(path, n) + ": " + what + ": z is outside beam '" +
-                             v.beams[b].name + "'");
+            throw InputError(at(path, n) + ": " + what + ": z is outside beam '" + v.beams[b].name +
+                             "'");
         return z;
     };
 
@@ -306,7 +305,8 @@ VehicleModel load_vehicle(const std::string& path) {
         m.beam = v.beams[b].name;
         m.z = height_on(t, b, what);
         m.mass = quantity_field(t, "mass", mass_units, path, what, true);
-        m.pitch_inertia = quantity_field(t, "pitch_inertia", pitch_inertia_units, path, what, false);
+        m.pitch_inertia =
+            quantity_field(t, "pitch_inertia", pitch_inertia_units, path, what, false);
         if (!(m.mass >= 0) || !(m.pitch_inertia >= 0))
             throw InputError(at(path, t) + ": " + what + ": mass and inertia must not be negative");
         v.masses.push_back(m);
@@ -335,8 +335,8 @@ VehicleModel load_vehicle(const std::string& path) {
         const toml::node& f = required(t, "fill", path, what);
         const std::string where = at(path, f) + ": " + what + ".fill";
         k.fill_text = string_of(f, where);
-        k.fill_height = fill_height(k.tank, k.tank.contour.close(), parse_fill(k.fill_text, where),
-                                    where);
+        k.fill_height =
+            fill_height(k.tank, k.tank.contour.close(), parse_fill(k.fill_text, where), where);
         if (const toml::node* m = t.get("modes")) {
             const auto n = m->value<int64_t>();
             if (!n || *n < 1 || *n > max_tank_modes)

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 
@@ -110,15 +110,15 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         t << b;
         for (std::size_t i = 0; i < tanks.size(); ++i) {
             const auto& k = tanks[i];
-            std::snprintf(b, sizeof b,
-                          "tank %s: case %s, fill %s (height %.6g m), liquid mass %.6g kg, on "
-                          "beam '%s' from z %.6g m to %.6g m, %zu slosh modes (first %.6g Hz "
-                          "tank-fixed)\n",
-                          k.name.c_str(), v.tanks[i].case_path.c_str(),
-                          v.tanks[i].fill_text.c_str(), k.fill_height, k.liquid_mass,
-                          v.beams[k.beam].name.c_str(), k.z_bottom + k.offset,
-                          k.fill_height + k.offset, k.kappa.size(),
-                          std::sqrt(v.axial_acceleration * k.kappa.front()) / (2 * std::numbers::pi));
+            std::snprintf(
+                b, sizeof b,
+                "tank %s: case %s, fill %s (height %.6g m), liquid mass %.6g kg, on "
+                "beam '%s' from z %.6g m to %.6g m, %zu slosh modes (first %.6g Hz "
+                "tank-fixed)\n",
+                k.name.c_str(), v.tanks[i].case_path.c_str(), v.tanks[i].fill_text.c_str(),
+                k.fill_height, k.liquid_mass, v.beams[k.beam].name.c_str(), k.z_bottom + k.offset,
+                k.fill_height + k.offset, k.kappa.size(),
+                std::sqrt(v.axial_acceleration * k.kappa.front()) / (2 * std::numbers::pi));
             t << b;
         }
         t << conventions << "\n";
@@ -157,7 +157,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             for (std::size_t m = 0; m < f.modes.size(); ++m)
                 if (f.modes[m].structure_share > bending_share)
                     bending.push_back(m);
-            const std::size_t rows = std::min(listed, std::max(f.modes.size(), runs[2].modes.size()));
+            const std::size_t rows =
+                std::min(listed, std::max(f.modes.size(), runs[2].modes.size()));
             for (std::size_t m = 0; m < rows; ++m) {
                 std::string a1 = "-", a2 = "-", a3 = "-", z1 = "-", z2 = "-", z3 = "-";
                 if (m < f.modes.size() && m < runs[1].modes.size()) {
@@ -183,7 +184,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                  "moment of the slosh mass's weight) while the potential flow couples "
                  "inertially at the pendulum hinge, and the fixed mass's I_0 replaces the "
                  "distributed rigid-lid inertia along the span (docs/theory.md, \"Coupled "
-                 "vehicle modes\"). Frozen liquid has no slosh modes; all of its mass moves with the "
+                 "vehicle modes\"). Frozen liquid has no slosh modes; all of its mass moves with "
+                 "the "
                  "wall (above the slosh frequencies the slosh masses hardly move) and it carries "
                  "the pitch inertia of a solid, so its bending modes are lower.\n";
         }
@@ -240,7 +242,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                                           {"generalized_mass_kg", md.generalized_mass},
                                           {"structure_share", md.structure_share},
                                           {"tank_slosh_shares", md.tank_shares}};
-                jm["shape"] = std::vector<double>(md.shape.data(), md.shape.data() + md.shape.size());
+                jm["shape"] =
+                    std::vector<double>(md.shape.data(), md.shape.data() + md.shape.size());
                 jr["modes"].push_back(jm);
             }
             j["runs"].push_back(jr);

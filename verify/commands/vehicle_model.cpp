@@ -16,12 +16,13 @@ namespace {
 // station does not make a zero-length element.
 constexpr double same_node = 1e-9;
 
-// Dunavant's degree-4 rule on a triangle (positive weights summing to 1, times the area): the frozen layers' integrand r (r^2/2 + (z - z_G)^2) is a cubic,
-// integrated exactly on each straight triangle, and every point is a positive mass.
+// Dunavant's degree-4 rule on a triangle (positive weights summing to 1, times the area): the
+// frozen layers' integrand r (r^2/2 + (z - z_G)^2) is a cubic, integrated exactly on each straight
+// triangle, and every point is a positive mass.
 constexpr double rule_a = 0.445948490915965, rule_b = 0.091576213509771;
 constexpr double weight_a = 0.223381589678011, weight_b = 0.109951743655322;
 constexpr int rule_size = 6;
-constexpr double rule_points[rule_size][2] = {{rule_a, rule_a}, {1 - 2 * rule_a, rule_a},
+constexpr double rule_points[rule_size][2] = {{rule_a, rule_a},         {1 - 2 * rule_a, rule_a},
                                               {rule_a, 1 - 2 * rule_a}, {rule_b, rule_b},
                                               {1 - 2 * rule_b, rule_b}, {rule_b, 1 - 2 * rule_b}};
 constexpr double rule_weights[rule_size] = {weight_a, weight_a, weight_a,
@@ -64,7 +65,8 @@ fem::BeamStructure build_structure(const VehicleModel& v) {
         auto& h = heights[b];
         for (std::size_t i = 0; i + 1 < beam.z.size(); ++i)
             for (int k = 0; k < beam.elements_per_interval; ++k)
-                h.push_back(beam.z[i] + (beam.z[i + 1] - beam.z[i]) * k / beam.elements_per_interval);
+                h.push_back(beam.z[i] +
+                            (beam.z[i + 1] - beam.z[i]) * k / beam.elements_per_interval);
         h.push_back(beam.z.back());
         for (const auto& m : v.masses)
             if (m.beam == beam.name)
@@ -99,7 +101,7 @@ fem::BeamStructure build_structure(const VehicleModel& v) {
                 const auto& h = heights[b];
                 for (std::size_t k = 0; k < h.size(); ++k)
                     nodes[b].push_back(k == 0 && sh != shared.end() ? nodes[sh->second.first].back()
-                                                                   : s.add_node(h[k], b));
+                                                                    : s.add_node(h[k], b));
                 it = pending.erase(it);
             } else {
                 ++it;
@@ -111,9 +113,9 @@ fem::BeamStructure build_structure(const VehicleModel& v) {
     for (std::size_t b = 0; b < v.beams.size(); ++b) {
         const auto& beam = v.beams[b];
         auto at = [&beam](const std::vector<double>& f, double z) {
-            const auto i = std::min<std::size_t>(
-                std::upper_bound(beam.z.begin(), beam.z.end(), z) - beam.z.begin(),
-                beam.z.size() - 1);
+            const auto i = std::min<std::size_t>(std::upper_bound(beam.z.begin(), beam.z.end(), z) -
+                                                     beam.z.begin(),
+                                                 beam.z.size() - 1);
             const std::size_t k = std::max<std::size_t>(i, 1);
             const double t = (z - beam.z[k - 1]) / (beam.z[k] - beam.z[k - 1]);
             return f[k - 1] + t * (f[k] - f[k - 1]);
@@ -132,9 +134,10 @@ fem::BeamStructure build_structure(const VehicleModel& v) {
     for (const auto& m : v.masses) {
         const int b = v.beam_index(m.beam);
         const auto& h = heights[b];
-        const auto k = std::min_element(h.begin(), h.end(), [&m](double a, double c) {
-                           return std::abs(a - m.z) < std::abs(c - m.z);
-                       }) -
+        const auto k = std::min_element(h.begin(), h.end(),
+                                        [&m](double a, double c) {
+                                            return std::abs(a - m.z) < std::abs(c - m.z);
+                                        }) -
                        h.begin();
         s.add_lumped_mass(nodes[b][k], m.mass, m.pitch_inertia);
     }
@@ -177,8 +180,8 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
             const auto& a = mesh.vertices[tri[0]];
             const auto& b = mesh.vertices[tri[1]];
             const auto& c = mesh.vertices[tri[2]];
-            const double area = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) -
-                                               (c[0] - a[0]) * (b[1] - a[1]));
+            const double area =
+                0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
             for (int q = 0; q < rule_size; ++q) {
                 const double u = rule_points[q][0], w = rule_points[q][1];
                 const double r = a[0] + u * (b[0] - a[0]) + w * (c[0] - a[0]);
@@ -206,17 +209,16 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
         const int k = c.add_tank(t.name);
         try {
             if (kind == LiquidKind::fem) {
-                const auto span = c.span(t.beam, t.z_bottom + t.offset, t.fill_height + t.offset,
-                                         t.offset);
+                const auto span =
+                    c.span(t.beam, t.z_bottom + t.offset, t.fill_height + t.offset, t.offset);
                 std::vector<const Eigen::VectorXd*> psi;
                 for (const auto& m : t.problem->modes())
                     psi.push_back(&m.psi);
-                const fem::PropellantInput in{v.tanks[i].tank.density, v.axial_acceleration,
-                                              t.fill_height,           t.problem->region().volume(),
-                                              t.centroid_z,            t.centroid_z};
-                const auto P = fem::propellant_matrices(t.problem->space(),
-                                                        t.problem->stiffness_of(1), t.kappa, psi,
-                                                        span.shapes, in);
+                const fem::PropellantInput in{
+                    v.tanks[i].tank.density,      v.axial_acceleration, t.fill_height,
+                    t.problem->region().volume(), t.centroid_z,         t.centroid_z};
+                const auto P = fem::propellant_matrices(
+                    t.problem->space(), t.problem->stiffness_of(1), t.kappa, psi, span.shapes, in);
                 c.attach_matrices(k, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
             } else if (kind == LiquidKind::analog) {
                 c.attach_analog(k, t.beam, t.offset, t.analog);

@@ -30,8 +30,8 @@ std::string vehicle(const std::string& beam_extra, const std::string& tank_z = "
            "[[beam]]\nname = \"core\"\nz = [0.0, 10.0]\n"
            "mass_per_length = { unit = \"kg/m\", values = [100, 100] }\n"
            "bending_stiffness = { unit = \"N m^2\", values = [1e7, 1e7] }\n" +
-           beam_extra + "[[tank]]\ncase = \"" + cylinder_case + "\"\nbeam = \"core\"\nz = " +
-           tank_z + "\nfill = \"50 %\"\n";
+           beam_extra + "[[tank]]\ncase = \"" + cylinder_case +
+           "\"\nbeam = \"core\"\nz = " + tank_z + "\nfill = \"50 %\"\n";
 }
 
 void expect_refused(const std::string& text, const std::vector<std::string>& fragments) {
@@ -111,8 +111,7 @@ TEST(VehicleCommand, VehicleFilesAreReadStrictly) {
     expect_refused(vehicle("", "9.5"), {"tank", "not within beam 'core'"});
     expect_refused(vehicle("") + "[[mass]]\nbeam = \"cor\"\nz = 1.0\nmass = \"1 kg\"\n",
                    {"no beam 'cor'", "did you mean 'core'"});
-    expect_refused("length_unit = \"m\"\n[[beam]]\nname = \"x\"\n",
-                   {"axial_acceleration"});
+    expect_refused("length_unit = \"m\"\n[[beam]]\nname = \"x\"\n", {"axial_acceleration"});
 }
 
 TEST(VehicleCommand, BadOptionsAreInputErrors) {
