@@ -60,6 +60,8 @@ add_library(slosh_fem
   fem/wall_problem.cpp
   fem/deflection_shape.cpp
   fem/propellant_matrices.cpp
+  fem/beam.cpp
+  fem/coupled_vehicle.cpp
   fem/damping.cpp
   fem/slosh_problem.cpp
   fem/version.cpp)
@@ -104,6 +106,8 @@ add_library(slosh_verify
   verify/report/row_assessment.cpp
   verify/commands/layers_command.cpp
   verify/commands/lagrange_command.cpp
+  verify/commands/vehicle_model.cpp
+  verify/commands/vehicle_command.cpp
   verify/report/report.cpp
   verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp
@@ -112,6 +116,7 @@ add_library(slosh_verify
   verify/report/flight_profile.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
+  verify/cases/vehicle_file.cpp
   verify/cases/shapes_file.cpp
   verify/report/atomic_file.cpp
   verify/report/nastran_bulk.cpp

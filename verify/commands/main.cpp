@@ -219,6 +219,16 @@ int run(int argc, char** argv) {
     lagrange->add_option("--nastran", lgo.nastran, "NASTRAN bulk data of the FEM matrices (DMIG)");
     lagrange->add_option("--nastran-analog", lgo.nastran_analog, "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
 
+    verify::VehicleOptions vo;
+    auto* vehicle = app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");
+    vehicle->add_option("--model", vo.model, "vehicle file (TOML)")->required();
+    vehicle->add_option("--liquid", vo.liquid, "fem, analog, frozen or all");
+    vehicle->add_option("--modes", vo.modes, "elastic system modes listed")->check(positive_count);
+    vehicle->add_option("--preset", vo.preset, "tank FEM: coarse, medium, fine")->check(known_preset);
+    vehicle->add_option("--format", vo.format, "table, csv or json");
+    vehicle->add_option("-o,--output", vo.output, "output file");
+    vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
+
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(
         "report", "verification report of a case (HTML, Markdown, figures, data)");
@@ -293,6 +303,8 @@ int run(int argc, char** argv) {
             return verify::run_layers(lo, std::cout);
         if (*lagrange)
             return verify::run_lagrange(lgo, std::cout);
+        if (*vehicle)
+            return verify::run_vehicle(vo, std::cout);
         if (*report)
             return verify::run_report(ro, std::cout);
         if (*vtk)
