@@ -43,6 +43,9 @@ struct TankCase {
     std::vector<TableContour> table_walls;
     std::vector<std::string> table_files;
     std::vector<BaffleSpec> baffles; // ring baffles, in file order
+    /// The unit system outputs are printed in ("si" or "us", from a command's --units); empty:
+    /// the case's own (US for cases in in or ft). Not a case-file key.
+    std::string output_units;
 };
 
 /// Reads a TOML case file; throws InputError "path:line: problem".

@@ -30,10 +30,14 @@ UnitSystem unit_system(const std::string& name, const TankCase& tank, const std:
         return si_units();
     if (name == "us")
         return us_units();
+    if (name.empty() && !tank.output_units.empty())
+        return unit_system(tank.output_units, tank, field);
     if (name.empty())
         return tank.length_unit_name == "in" || tank.length_unit_name == "ft" ? us_units()
                                                                               : si_units();
     throw InputError(field + ": unknown unit system '" + name + "' (known: si, us)");
 }
+
+bool us_output(const TankCase& tank) { return unit_system("", tank, "--units").name == "us"; }
 
 } // namespace slosh::verify

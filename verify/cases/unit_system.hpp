@@ -25,8 +25,12 @@ struct UnitSystem {
 UnitSystem si_units();
 UnitSystem us_units();
 
-/// "si" or "us"; an empty name gives the case's own system (US for cases in in or ft).
-/// Throws InputError naming `field` for any other name.
+/// "si" or "us"; an empty name gives the tank's output_units when set, else the case's own
+/// system (US for cases in in or ft). Throws InputError naming `field` for any other name.
 UnitSystem unit_system(const std::string& name, const TankCase& tank, const std::string& field);
+
+/// Whether the tank's outputs are printed in US customary units (its output_units, else the
+/// case's own system).
+bool us_output(const TankCase& tank);
 
 } // namespace slosh::verify

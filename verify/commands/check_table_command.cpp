@@ -118,6 +118,10 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
     if (o.table.empty()) throw InputError("check-table: --table FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be 'text', 'csv' or 'json'");
+    // Every finding is about the table, so it is in the table's own units whatever --units says
+    // (docs/user-guide.md, "Units"); the name is still checked as on every other command.
+    if (!o.units.empty() && o.units != "si" && o.units != "us")
+        throw InputError("--units: unknown unit system '" + o.units + "' (known: si, us)");
     check_outputs({{"-o", o.output}}, {{"--table", o.table}});
     if (is_damping_table(o.table)) {
         const std::string text =

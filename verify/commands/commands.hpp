@@ -69,6 +69,7 @@ struct SweepOptions {
     std::string format = "csv";
     std::string columns; // comma-separated subset, in order
     std::string output;
+    std::string units; // si or us; empty: the case's own
 };
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out);
@@ -76,6 +77,9 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out);
 struct CheckTableOptions {
     std::string table, format = "text", output;
     std::string radius_table; // damping tables: the slosh table giving the tank radius
+    /// si or us: accepted for every command alike; the findings are about the table and keep
+    /// its units (a table is checked in the units it is printed in).
+    std::string units;
 };
 
 int run_check_table(const CheckTableOptions& o, std::ostream& out);
@@ -89,6 +93,7 @@ struct CompareOptions {
     int jobs = 0;
     bool quiet = false;
     std::string format = "text", output;
+    std::string units; // si or us; empty: the case's own
 };
 
 int run_compare(const CompareOptions& o, std::ostream& out);
@@ -118,6 +123,7 @@ struct ReportCommandOptions {
     double tolerance = 0; // --tol
     int modes = 5, jobs = 0;
     bool quiet = false, force = false;
+    std::string units; // si or us; empty: the case's own
 };
 
 int run_report(const ReportCommandOptions& o, std::ostream& out);

@@ -13,6 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "verify/cases/unit_system.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
@@ -31,7 +32,8 @@ constexpr double in = 0.0254, slug = 14.593902937206364;
 int run_compare(const CompareOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("compare: --case FILE is required");
     if (o.format != "text" && o.format != "csv" && o.format != "json") throw InputError("--format must be text, csv or json");
-    const TankCase tank = load_case(o.case_path);
+    TankCase tank = load_case(o.case_path);
+    tank.output_units = unit_system(o.units, tank, "--units").name;
     check_outputs({{"-o", o.output}}, case_inputs(tank));
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, true});
     const bool has_table = !tank.table.empty();
@@ -53,7 +55,7 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
 
     const std::vector<ComparisonRow> rows = compare_fills(tank, results);
 
-    const bool imperial = tank.length_unit_name == "in" || tank.length_unit_name == "ft";
+    const bool imperial = us_output(tank);
     const double L = imperial ? in : 1.0, Mu = imperial ? slug : 1.0;
     const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg";
     struct Quantity {

@@ -166,6 +166,7 @@ int run(int argc, char** argv) {
     sweep->add_option("--format", so.format, "csv or json");
     sweep->add_option("--columns", so.columns, "output only these columns, in this order");
     sweep->add_option("-o,--output", so.output, "output file (written only when complete)");
+    sweep->add_option("--units", so.units, "si or us columns (default: the case's own)");
 
     verify::CheckTableOptions cto;
     auto* check = app.add_subcommand(
@@ -176,6 +177,8 @@ int run(int argc, char** argv) {
     check->add_option(
         "--radius-table", cto.radius_table,
         "damping tables: the slosh table whose surface radius gives R (default: the same tank's)");
+    check->add_option("--units", cto.units,
+                      "si or us: accepted; the findings keep the table's own units");
 
     verify::CompareOptions cmo;
     auto* compare = app.add_subcommand(
@@ -192,6 +195,7 @@ int run(int argc, char** argv) {
     compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
     compare->add_option("--format", cmo.format, "text, csv or json");
     compare->add_option("-o,--output", cmo.output, "output file");
+    compare->add_option("--units", cmo.units, "si or us (default: the case's own)");
 
     verify::LayersOptions lo;
     auto* layers = app.add_subcommand(
@@ -231,6 +235,7 @@ int run(int argc, char** argv) {
     report->add_flag("--force", ro.force,
                      "write into a non-empty folder that is not a previous report (nothing else in "
                      "it is touched)");
+    report->add_option("--units", ro.units, "si or us (default: the case's own)");
 
     verify::ExportVtkOptions eo;
     auto* vtk =

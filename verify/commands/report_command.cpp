@@ -18,6 +18,7 @@ int run_report(const ReportCommandOptions& o, std::ostream& out) {
     r.jobs = o.jobs;
     r.progress = !o.quiet && ::isatty(STDERR_FILENO);
     r.force = o.force;
+    r.units = o.units;
     build_report(r);
     out << "slosh report: wrote " << (std::filesystem::path(o.output_dir) / "report.html").string()
         << ", report.md, figures/ and data/\n";

@@ -31,10 +31,11 @@ struct Units {
     double L, V, M, I;
 };
 
-// Imperial for cases in inches or feet (the NSTS 08209 columns), SI otherwise.
+// The output unit system (--units; default imperial for cases in inches or feet, the NSTS 08209
+// columns, SI otherwise).
 Units units_for(const TankCase& c) {
     constexpr double in = 0.0254, ft = 0.3048, slug = 14.593902937206364;
-    if (c.length_unit_name == "in" || c.length_unit_name == "ft")
+    if (us_output(c))
         return {"in", "ft3", "slug", "slug_ft2", in, ft * ft * ft, slug, slug * ft * ft};
     return {"m", "m3", "kg", "kg_m2", 1, 1, 1, 1};
 }
@@ -166,7 +167,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("sweep: --case FILE is required");
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
     if (o.modes < 1) throw InputError("--modes must be at least 1");
-    const TankCase tank = load_case(o.case_path);
+    TankCase tank = load_case(o.case_path);
+    tank.output_units = unit_system(o.units, tank, "--units").name;
     check_outputs({{"-o", o.output}}, case_inputs(tank));
 
     const std::vector<double> fills = select_fills(tank, {o.fills, o.range, o.table_rows, false});

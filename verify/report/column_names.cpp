@@ -12,7 +12,7 @@ const char* const unit_suffixes[] = {
     "slug_ft2",  "kg_m2",   "lbf_per_ft", "n_per_m", "lbf_ft_per_g", "n_m_per_g",
     "lbf_per_g", "n_per_g", "slug_in",    "kg_m",    "ft3",          "m3",
     "in",        "m",       "ft",         "slug",    "kg",           "hz",
-    "percent",   "per_m",   "kg_per_m3",  "m_per_s2"};
+    "percent",   "per_m",   "kg_per_m3",  "m_per_s2",   "ft_per_s2"};
 
 // Frequency factors (lambda = omega / sqrt(a_x / a), NSTS 08209 3.3.1.2), normalised mode
 // shapes, observed orders and counts are dimensionless.

@@ -1,3 +1,4 @@
+#include "verify/cases/unit_system.hpp"
 #include "verify/report/comparison.hpp"
 
 #include <algorithm>
@@ -113,7 +114,7 @@ std::string exceedance_ranges(const std::vector<ComparisonRow>& rows,
 
 
 std::vector<ComparisonColumn> comparison_columns(const TankCase& tank) {
-    const bool imperial = tank.length_unit_name == "in" || tank.length_unit_name == "ft";
+    const bool imperial = us_output(tank);
     const double L = imperial ? in : 1.0, M = imperial ? slug : 1.0, V = imperial ? ft3 : 1.0;
     const std::string lu = imperial ? "in" : "m", mu = imperial ? "slug" : "kg", vu = imperial ? "ft3" : "m3";
     constexpr double none = std::numeric_limits<double>::quiet_NaN();

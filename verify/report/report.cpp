@@ -1,3 +1,4 @@
+#include "verify/cases/unit_system.hpp"
 #include "verify/report/report.hpp"
 
 #include <algorithm>
@@ -51,7 +52,7 @@ struct Units {
 
 Units units_of(const TankCase& t) {
     constexpr double in = 0.0254, ft = 0.3048, slug = 14.593902937206364;
-    if (t.length_unit_name == "in" || t.length_unit_name == "ft")
+    if (us_output(t))
         return {true, in, slug, ft * ft * ft, slug * ft * ft, "in", "slug", "ft^3", "slug ft^2"};
     return {false, 1, 1, 1, 1, "m", "kg", "m^3", "kg m^2"};
 }
@@ -118,6 +119,7 @@ public:
 
     void build() {
         m_tank = load_case(m_o.case_path);
+        m_tank.output_units = unit_system(m_o.units, m_tank, "--units").name;
         m_loop = m_tank.contour.close();
         m_u = units_of(m_tank);
         ReportFolder folder(m_o.output_dir, m_o.force); // removes its staging folder on failure

@@ -16,6 +16,7 @@ struct ReportOptions {
     bool progress = false;
     /// Write into a non-empty folder that is not a previous report (its other files untouched).
     bool force = false;
+    std::string units; // si or us; empty: the case's own
 };
 
 /// Builds the report in a staging folder and moves it to output_dir only when complete.
