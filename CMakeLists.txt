@@ -27,6 +27,20 @@ if(SLOSH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (python/, docs/python.md) links the libraries into a shared object, so they
+# are then position-independent code (the executables are unchanged). Not in the sanitizer tree
+# (an instrumented module needs the sanitizer runtime preloaded into python3). Debian's
+# interpreter is preferred: python3-numpy and python3-pytest (scripts/setup.sh) are installed for
+# it, not for another python3 earlier on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+include(CMakeDependentOption)
+cmake_dependent_option(SLOSH_PYTHON "Build the slosh Python module (pybind11)" ON
+  "pybind11_FOUND;NOT SLOSH_SANITIZE" OFF)
+
 set(slosh_warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # mesh: contours, clipping, CGAL meshing, mesh I/O. The only user of CGAL.
@@ -161,3 +175,17 @@ target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${CMAKE_CURRENT
   SLOSH_BINARY="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)
 gtest_discover_tests(slosh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+if(SLOSH_PYTHON)
+  # Module "slosh" over slosh_verify; tested with pytest (tests/python/), PYTHONPATH the build dir.
+  set_target_properties(slosh_mesh slosh_fem slosh_verify PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  pybind11_add_module(slosh_python MODULE python/slosh_module.cpp)
+  set_target_properties(slosh_python PROPERTIES OUTPUT_NAME slosh)
+  target_link_libraries(slosh_python PRIVATE slosh_verify)
+  target_compile_options(slosh_python PRIVATE ${slosh_warnings})
+  add_dependencies(slosh_python slosh)
+  add_test(NAME PythonModule
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:slosh_python>;SLOSH_BINARY=$<TARGET_FILE:slosh>;SLOSH_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

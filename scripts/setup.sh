@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages slosh builds against (and gnuplot for the report figures, Chromium
-# for the report's browser test, VTK's Python module for the .vtu reading test), when any is missing.
+# for the report's browser test, VTK's Python module for the .vtu reading test, pybind11, NumPy and
+# pytest for the Python module and its test), when any is missing.
 # Idempotent: a machine that already has them is left untouched.
 set -euo pipefail
 
@@ -10,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
   python3-vtk9
+  pybind11-dev python3-dev python3-numpy python3-pytest
   gnuplot-nox
   chromium
 )

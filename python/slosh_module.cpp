@@ -1,0 +1,324 @@
+// The slosh Python module: the same library as the command line (cases, modes at fills, the
+// mechanical analog, sweeps, reports), with results as dicts of NumPy arrays whose keys carry
+// their unit as the CLI's CSV/JSON columns do (frequency_hz, slosh_mass_kg, kappa_per_m; a key
+// without a unit suffix is dimensionless or a count, verify/report/column_names.hpp).
+// docs/python.md shows it in use.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fem/slosh_problem.hpp"
+#include "mesh/contour.hpp"
+#include "mesh/mesher.hpp"
+#include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
+#include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
+#include "verify/commands/order_check.hpp"
+#include "verify/report/output_error.hpp"
+#include "verify/report/sweep.hpp"
+
+namespace py = pybind11;
+using namespace slosh;
+using verify::InputError;
+
+namespace {
+
+py::array_t<double> to_array(const std::vector<double>& v) {
+    return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+py::array_t<int> to_array(const std::vector<int>& v) {
+    return py::array_t<int>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+/// The discretisation as the CLI's --preset, --element-order and --tol give it.
+fem::ProblemSettings problem_settings(const std::string& preset, int element_order) {
+    fem::ProblemSettings s;
+    try {
+        s = fem::preset(preset);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("preset: ") + e.what());
+    }
+    if (element_order != 0) {
+        if (element_order < 1 || element_order > fem::max_order)
+            throw InputError("element_order must be 1.." + std::to_string(fem::max_order));
+        s.element_order = element_order;
+    }
+    return s;
+}
+
+/// Fill heights (m) from fill texts with units ("1.5 m", "50 %", "10 ft^3"); none: the case's.
+std::vector<double> fill_heights(const verify::TankCase& tank,
+                                 const std::optional<std::vector<std::string>>& fills) {
+    std::vector<double> h;
+    if (fills)
+        for (const auto& f : *fills)
+            h.push_back(verify::select_fill(tank, f, "fills"));
+    else
+        h = tank.fills;
+    if (h.empty())
+        throw InputError(tank.name + ": no fill: give fills=[\"<value> <unit>\", ...]");
+    return h;
+}
+
+verify::SweepSettings sweep_settings(const std::string& preset, int element_order, int modes,
+                                     const std::vector<int>& orders, double tolerance, int jobs) {
+    if (modes < 1)
+        throw InputError("modes must be at least 1");
+    verify::SweepSettings s;
+    s.problem = problem_settings(preset, element_order);
+    if (tolerance != 0)
+        verify::request_tolerance(s, tolerance, element_order);
+    verify::check_orders(orders, s.problem, "orders");
+    s.problem.orders = orders;
+    s.problem.modes = modes;
+    s.jobs = jobs > 0 ? jobs : verify::default_jobs();
+    return s;
+}
+
+std::vector<verify::FillResult> solve_sweep(const verify::TankCase& tank,
+                                            const std::vector<double>& heights,
+                                            const verify::SweepSettings& s) {
+    py::gil_scoped_release release;
+    return verify::run_sweep(tank, heights, s);
+}
+
+/// `slosh modes` as a dict: the CLI's JSON keys (SI, unit in the key), per fill the modes as
+/// arrays. Same settings as the CLI, so the same numbers to the last digit.
+py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::string>> fills,
+               const std::vector<int>& orders, int n_modes, const std::string& preset,
+               int element_order, const std::string& acceleration) {
+    if (n_modes < 1)
+        throw InputError("modes must be at least 1");
+    if (orders.empty())
+        throw InputError("orders: give at least one azimuthal order");
+    for (int m : orders)
+        if (m < 0)
+            throw InputError("orders: azimuthal orders must be >= 0");
+    fem::ProblemSettings settings = problem_settings(preset, element_order);
+    verify::check_orders(orders, settings, "orders");
+    settings.orders = orders;
+    settings.modes = n_modes;
+    // As the CLI: one fill at a time, every core inside the solve (results do not depend on it).
+    settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const double ax = acceleration.empty()
+                          ? tank.axial_acceleration
+                          : verify::parse_acceleration(acceleration, "acceleration");
+    const std::vector<double> heights = fill_heights(tank, fills);
+    const mesh::BoundaryLoop loop = tank.contour.close();
+
+    py::dict result;
+    result["case"] = tank.name;
+    result["axial_acceleration_m_per_s2"] = ax;
+    result["element_order"] = settings.element_order;
+    py::list per_fill;
+    for (double h : heights) {
+        fem::SloshProblem problem(loop, h, settings);
+        {
+            py::gil_scoped_release release;
+            problem.setup();
+            problem.solve();
+        }
+        const double a = problem.region().surface_radius();
+        const double V = problem.region().volume();
+        std::vector<int> m, n;
+        std::vector<double> kappa, lambda, omega, f, residual;
+        for (const auto& md : problem.modes()) {
+            m.push_back(md.m);
+            n.push_back(md.n);
+            kappa.push_back(md.kappa);
+            lambda.push_back(std::sqrt(md.kappa * a));
+            omega.push_back(std::sqrt(md.kappa * ax));
+            f.push_back(omega.back() / (2.0 * M_PI));
+            residual.push_back(md.residual);
+            for (double v : {kappa.back(), lambda.back(), omega.back(), residual.back()})
+                if (!std::isfinite(v))
+                    throw fem::NumericalError("mode m=" + std::to_string(md.m) +
+                                              " n=" + std::to_string(md.n) + " is not finite");
+        }
+        py::dict jm;
+        jm["m"] = to_array(m);
+        jm["n"] = to_array(n);
+        jm["kappa_per_m"] = to_array(kappa);
+        jm["lambda"] = to_array(lambda);
+        jm["omega_rad_per_s"] = to_array(omega);
+        jm["frequency_hz"] = to_array(f);
+        jm["residual"] = to_array(residual);
+        py::dict jf;
+        jf["fill_height_m"] = h;
+        jf["surface_radius_m"] = a;
+        jf["liquid_volume_m3"] = V;
+        jf["liquid_mass_kg"] = V * tank.density;
+        jf["triangles"] = problem.triangulation().triangles.size();
+        jf["unknowns"] = problem.space().size();
+        jf["modes"] = jm;
+        per_fill.append(jf);
+    }
+    result["fills"] = per_fill;
+    return result;
+}
+
+/// `slosh sweep` as a dict of NumPy arrays, one per CLI column (same names and units: `units`,
+/// si or us, else the case's own system), one entry per fill.
+py::dict sweep(const verify::TankCase& loaded, std::optional<std::vector<std::string>> fills,
+               const std::string& range, bool table_rows, int n_modes,
+               const std::vector<int>& orders, const std::string& preset, int element_order,
+               double tolerance, int jobs, const std::string& units) {
+    verify::TankCase tank = loaded;
+    tank.output_units = verify::unit_system(units, tank, "units").name;
+    std::vector<double> heights;
+    if (fills || !range.empty() || table_rows) {
+        std::string list;
+        if (fills)
+            for (const auto& f : *fills)
+                list += (list.empty() ? "" : ",") + f;
+        heights = verify::select_fills(tank, {list, range, table_rows, false});
+    } else {
+        heights = fill_heights(tank, std::nullopt);
+    }
+    const verify::SweepSettings s =
+        sweep_settings(preset, element_order, n_modes, orders, tolerance, jobs);
+    const auto results = solve_sweep(tank, heights, s);
+    py::dict out;
+    for (const auto& c : verify::sweep_columns(tank, s, orders)) {
+        std::vector<double> v;
+        for (const auto& r : results)
+            v.push_back(c.value(r));
+        out[py::str(c.name)] = to_array(v);
+    }
+    return out;
+}
+
+/// The m = 1 mechanical analog at one fill, SI, with the sweep's error estimates.
+py::dict analog(const verify::TankCase& tank, const std::string& fill, int n_modes,
+                const std::string& preset, int element_order, int jobs) {
+    const double h = verify::select_fill(tank, fill, "fill");
+    const verify::SweepSettings s = sweep_settings(preset, element_order, n_modes, {1}, 0, jobs);
+    const verify::FillResult r = solve_sweep(tank, {h}, s).at(0);
+    const fem::MechanicalAnalog& a = r.analog;
+    py::dict out;
+    out["fill_height_m"] = r.fill_height;
+    out["surface_radius_m"] = r.surface_radius;
+    out["liquid_volume_m3"] = r.volume;
+    out["liquid_mass_kg"] = r.liquid_mass;
+    out["axial_acceleration_m_per_s2"] = r.axial_acceleration;
+    out["fixed_mass_kg"] = r.fixed_mass.value;
+    out["fixed_mass_error_kg"] = r.fixed_mass.error;
+    out["fixed_mass_height_m"] = r.fixed_height.value;
+    out["fixed_mass_height_error_m"] = r.fixed_height.error;
+    out["fixed_inertia_kg_m2"] = r.fixed_inertia.value;
+    out["fixed_inertia_error_kg_m2"] = r.fixed_inertia.error;
+    out["impulsive_mass_kg"] = r.impulsive_mass.value;
+    out["sum_rule_residual_kg"] = a.sum_rule_residual;
+    std::vector<int> n;
+    std::vector<double> omega, f, mass, mass_err, depth, depth_err, height, spring, length, hinge;
+    for (std::size_t k = 0; k < a.modes.size(); ++k) {
+        const fem::SloshMass& sm = a.modes[k];
+        n.push_back(sm.n);
+        omega.push_back(sm.omega);
+        f.push_back(sm.omega / (2.0 * M_PI));
+        mass.push_back(sm.mass);
+        mass_err.push_back(r.slosh_mass.at(k).error);
+        depth.push_back(sm.depth);
+        depth_err.push_back(r.slosh_depth.at(k).error);
+        height.push_back(sm.height);
+        spring.push_back(sm.spring);
+        length.push_back(sm.pendulum_length);
+        hinge.push_back(sm.hinge_depth);
+    }
+    py::dict m;
+    m["n"] = to_array(n);
+    m["omega_rad_per_s"] = to_array(omega);
+    m["frequency_hz"] = to_array(f);
+    m["slosh_mass_kg"] = to_array(mass);
+    m["slosh_mass_error_kg"] = to_array(mass_err);
+    m["slosh_depth_m"] = to_array(depth);
+    m["slosh_depth_error_m"] = to_array(depth_err);
+    m["slosh_height_m"] = to_array(height);
+    m["spring_n_per_m"] = to_array(spring);
+    m["pendulum_length_m"] = to_array(length);
+    m["hinge_below_surface_m"] = to_array(hinge);
+    out["modes"] = m;
+    return out;
+}
+
+std::string write_report(const std::string& case_path, const std::string& output_dir,
+                         const std::string& preset, int n_modes, int jobs, bool force) {
+    verify::ReportCommandOptions o;
+    o.case_path = case_path;
+    o.output_dir = output_dir;
+    o.preset = preset;
+    o.modes = n_modes;
+    o.jobs = jobs;
+    o.quiet = true;
+    o.force = force;
+    std::ostringstream message;
+    py::gil_scoped_release release;
+    verify::run_report(o, message);
+    return message.str();
+}
+
+} // namespace
+
+PYBIND11_MODULE(slosh, m) {
+    m.doc() = "slosh: propellant slosh in axisymmetric tanks (FEM modes, mechanical analog, "
+              "sweeps, reports). Keys carry their unit: frequency_hz, slosh_mass_kg, ...";
+
+    // The CLI's failure classes (exit codes 2..6) as Python exceptions.
+    auto error =
+        py::register_exception<slosh::verify::InputError>(m, "InputError", PyExc_ValueError);
+    py::register_exception<mesh::ContourError>(m, "ContourError", error.ptr());
+    py::register_exception<mesh::MeshError>(m, "MeshError", PyExc_RuntimeError);
+    py::register_exception<fem::NumericalError>(m, "NumericalError", PyExc_ArithmeticError);
+    py::register_exception<verify::OutputError>(m, "OutputError", PyExc_OSError);
+    py::register_exception<verify::ResourceError>(m, "ResourceError", PyExc_RuntimeError);
+
+    py::class_<verify::TankCase>(m, "Case", "A tank case (TOML case file), SI inside.")
+        .def_readonly("name", &verify::TankCase::name)
+        .def_readonly("description", &verify::TankCase::description)
+        .def_readonly("path", &verify::TankCase::path)
+        .def_readonly("length_unit", &verify::TankCase::length_unit_name,
+                      "the case file's length unit (its own unit system's default)")
+        .def_readonly("liquid", &verify::TankCase::liquid)
+        .def_readonly("density_kg_per_m3", &verify::TankCase::density)
+        .def_readonly("axial_acceleration_m_per_s2", &verify::TankCase::axial_acceleration)
+        .def_property_readonly("fills_m",
+                               [](const verify::TankCase& c) { return to_array(c.fills); })
+        .def(
+            "fill_height_m",
+            [](const verify::TankCase& c, const std::string& fill) {
+                return verify::select_fill(c, fill, "fill");
+            },
+            py::arg("fill"), "the height (m) of a fill given as height, volume, mass or percent")
+        .def("__repr__", [](const verify::TankCase& c) { return "<slosh.Case " + c.name + ">"; });
+
+    m.def("load_case", &verify::load_case, py::arg("path"), "Reads a TOML case file.");
+    m.def("modes", &modes, py::arg("case"), py::arg("fills") = py::none(),
+          py::arg("orders") = std::vector<int>{1}, py::arg("modes") = 5,
+          py::arg("preset") = "medium", py::arg("element_order") = 0, py::arg("acceleration") = "",
+          "Modes at each fill (texts with units; none: the case's fills), as `slosh modes "
+          "--format json`.");
+    m.def("sweep", &sweep, py::arg("case"), py::arg("fills") = py::none(), py::arg("range") = "",
+          py::arg("table_rows") = false, py::arg("modes") = 5,
+          py::arg("orders") = std::vector<int>{1}, py::arg("preset") = "medium",
+          py::arg("element_order") = 0, py::arg("tolerance") = 0.0, py::arg("jobs") = 0,
+          py::arg("units") = "",
+          "The analog over fills, one NumPy array per `slosh sweep` column.");
+    m.def("analog", &analog, py::arg("case"), py::arg("fill"), py::arg("modes") = 5,
+          py::arg("preset") = "medium", py::arg("element_order") = 0, py::arg("jobs") = 0,
+          "The m = 1 mechanical analog at one fill (SI) with its error estimates.");
+    m.def("write_report", &write_report, py::arg("case_path"), py::arg("output_dir"),
+          py::arg("preset") = "medium", py::arg("modes") = 5, py::arg("jobs") = 0,
+          py::arg("force") = false, "Writes the verification report (as `slosh report`).");
+}

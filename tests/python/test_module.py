@@ -1,0 +1,186 @@
+"""The slosh Python module (python/slosh_module.cpp): closed forms of the flat-bottom cylinder,
+the CLI's JSON to the last printed digit, sweeps and the analog as NumPy arrays with units in
+their keys, reports, and the docs/python.md example run as written.
+
+Run by ctest (PythonModule) with PYTHONPATH the build folder, SLOSH_BINARY the slosh executable
+and SLOSH_SOURCE_DIR the source tree."""
+
+import json
+import math
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import slosh
+
+SOURCE = Path(os.environ.get("SLOSH_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+BINARY = os.environ.get("SLOSH_BINARY", "slosh")
+CYLINDER = str(SOURCE / "cases" / "cylinder-flat.toml")  # R = 1 m, flat bottom
+
+# Zeros e_mn of J_m' (Abramowitz and Stegun, Handbook of Mathematical Functions, Table 9.5),
+# 10 significant digits.
+BESSEL_DERIVATIVE_ROOTS = {(0, 1): 3.831705970, (1, 1): 1.841183781, (1, 2): 5.331442774,
+                           (2, 1): 3.054236928}
+# The ten published digits above: relative 1e-9 of the root, which tanh passes on no larger.
+PUBLISHED_DIGITS = 1e-9
+# The "fine" preset reaches 1e-8 relative on this cylinder for m = 0..3, n = 1..5 (issue 2
+# acceptance, tests/fem/test_exact_solutions.cpp); FEM eigenvalues are upper bounds.
+FINE_PRESET_ACCURACY = 1e-8
+
+
+def exact_kappa(m, n, radius, height):
+    """kappa_mn = (e_mn / a) tanh(e_mn h / a) of the flat-bottom cylinder, 1/m."""
+    e = BESSEL_DERIVATIVE_ROOTS[(m, n)]
+    return e / radius * math.tanh(e * height / radius)
+
+
+def test_load_case_reads_the_case_in_si():
+    case = slosh.load_case(CYLINDER)
+    assert case.name == "cylinder-flat"
+    assert case.length_unit == "m"
+    assert case.density_kg_per_m3 == 1000.0
+    assert case.axial_acceleration_m_per_s2 == pytest.approx(9.80665, rel=1e-15)
+    assert np.array_equal(case.fills_m, [0.25, 1.0, 3.0])
+    # A fill by volume: pi R^2 h of the flat cylinder, so pi m^3 is h = 1 m (issue 13's 1e-9).
+    assert case.fill_height_m(f"{math.pi:.17g} m^3") == pytest.approx(1.0, rel=1e-9)
+
+
+def test_modes_reproduce_the_bessel_roots():
+    case = slosh.load_case(CYLINDER)
+    result = slosh.modes(case, fills=["1 m", "0.25 m"], orders=[0, 1, 2], modes=2, preset="fine")
+    assert [f["fill_height_m"] for f in result["fills"]] == [1.0, 0.25]
+    checked = 0
+    for fill in result["fills"]:
+        a, h = fill["surface_radius_m"], fill["fill_height_m"]
+        assert a == pytest.approx(1.0, rel=1e-12)  # the wall is a straight line at r = 1 m
+        assert fill["liquid_volume_m3"] == pytest.approx(math.pi * h, rel=1e-12)
+        md = fill["modes"]
+        for m, n, kappa, lam, f in zip(md["m"], md["n"], md["kappa_per_m"], md["lambda"],
+                                       md["frequency_hz"]):
+            if (m, n) not in BESSEL_DERIVATIVE_ROOTS:
+                continue
+            exact = exact_kappa(m, n, a, h)
+            rel = kappa / exact - 1
+            assert abs(rel) < FINE_PRESET_ACCURACY + PUBLISHED_DIGITS, (m, n, h)
+            assert rel > -PUBLISHED_DIGITS, "upper bound violated"
+            assert lam == pytest.approx(math.sqrt(kappa * a), rel=1e-15)
+            assert f == pytest.approx(math.sqrt(kappa * 9.80665) / (2 * math.pi), rel=1e-15)
+            checked += 1
+    assert checked == 2 * 4
+
+
+def test_modes_match_the_cli_json_to_the_last_digit(tmp_path):
+    args = ["--fill", "1 m", "--fill", "50 %", "--orders", "0,1", "--modes", "3",
+            "--preset", "coarse", "--format", "json"]
+    cli = json.loads(subprocess.run([BINARY, "modes", "--case", CYLINDER, *args], check=True,
+                                    capture_output=True, text=True).stdout)
+    case = slosh.load_case(CYLINDER)
+    py = slosh.modes(case, fills=["1 m", "50 %"], orders=[0, 1], modes=3, preset="coarse")
+    assert py["case"] == cli["case"]
+    assert py["element_order"] == cli["element_order"]
+    assert py["axial_acceleration_m_per_s2"] == cli["axial_acceleration_m_per_s2"]
+    assert len(py["fills"]) == len(cli["fills"]) == 2
+    for pf, cf in zip(py["fills"], cli["fills"]):
+        # JSON prints each double to round trip, so equal digits are equal doubles.
+        for key in ("fill_height_m", "surface_radius_m", "liquid_volume_m3", "triangles",
+                    "unknowns"):
+            assert pf[key] == cf[key], key
+        assert len(cf["modes"]) == len(pf["modes"]["m"]) == 6
+        for k, cm in enumerate(cf["modes"]):
+            for key in ("m", "n", "kappa_per_m", "lambda", "omega_rad_per_s", "frequency_hz",
+                        "residual"):
+                assert pf["modes"][key][k] == cm[key], (key, k)
+
+
+def test_analog_matches_the_cylinder_closed_forms():
+    case = slosh.load_case(CYLINDER)
+    a = slosh.analog(case, "1 m", modes=3, preset="fine", jobs=1)
+    R, h = 1.0, 1.0
+    assert a["liquid_mass_kg"] == pytest.approx(1000 * math.pi * R * R * h, rel=1e-9)
+    md = a["modes"]
+    assert list(md["n"]) == [1, 2, 3]
+    for k, n in enumerate((1, 2)):
+        e = BESSEL_DERIVATIVE_ROOTS[(1, n)]
+        fraction = 2 * math.tanh(e * h / R) / (e * (e * e - 1) * h / R)
+        depth = 2 * R / e * math.tanh(e * h / (2 * R))
+        # tests/fem/test_analog.cpp: the fine preset holds mass and depth to 1e-6 relative.
+        assert md["slosh_mass_kg"][k] == pytest.approx(fraction * a["liquid_mass_kg"], rel=1e-6)
+        assert md["slosh_depth_m"][k] == pytest.approx(depth, rel=1e-6)
+        # Each estimate is an error bar, not zero and not larger than the value.
+        assert 0 < md["slosh_mass_error_kg"][k] < md["slosh_mass_kg"][k]
+    assert np.allclose(md["pendulum_length_m"], 9.80665 / md["omega_rad_per_s"] ** 2,
+                       rtol=1e-12)
+
+
+def test_sweep_columns_are_the_cli_csv_columns_as_arrays():
+    case = slosh.load_case(CYLINDER)
+    s = slosh.sweep(case, fills=["0.5 m", "1 m"], modes=2, preset="coarse", jobs=1)
+    cli = subprocess.run([BINARY, "sweep", "--case", CYLINDER, "--fills", "0.5 m,1 m",
+                          "--modes", "2", "--preset", "coarse", "-j", "1", "--quiet"],
+                         check=True, capture_output=True, text=True).stdout.splitlines()
+    header = cli[0].split(",")
+    assert list(s.keys()) == header
+    for key in s:
+        assert isinstance(s[key], np.ndarray) and s[key].shape == (2,), key
+    rows = [[float(x) for x in line.split(",")] for line in cli[1:]]
+    for j, key in enumerate(header):
+        for i in range(2):
+            # The CSV prints 10 significant digits.
+            assert s[key][i] == pytest.approx(rows[i][j], rel=5e-10, abs=1e-300), key
+    assert np.array_equal(s["surface_height_m"], [0.5, 1.0])
+
+
+def test_bad_input_raises_the_cli_error_classes():
+    case = slosh.load_case(CYLINDER)
+    with pytest.raises(slosh.InputError, match="unit"):
+        slosh.modes(case, fills=["1 parsec"])
+    with pytest.raises(slosh.InputError):
+        slosh.load_case(str(SOURCE / "cases" / "no-such-case.toml"))
+    with pytest.raises(ValueError):  # InputError is a ValueError
+        slosh.modes(case, preset="huge")
+
+
+def test_write_report(tmp_path):
+    out = tmp_path / "report"
+    message = slosh.write_report(CYLINDER, str(out), preset="coarse", modes=2, jobs=1)
+    assert "report.html" in message
+    assert (out / "report.html").stat().st_size > 0
+    assert (out / "report.md").is_file()
+
+
+def python_blocks(markdown):
+    return re.findall(r"```python\n(.*?)```", markdown, flags=re.S)
+
+
+def test_the_docs_example_runs(tmp_path, monkeypatch, capsys):
+    """docs/python.md's code, run as written, so that it cannot rot."""
+    blocks = python_blocks((SOURCE / "docs" / "python.md").read_text())
+    assert blocks, "docs/python.md has no python code block"
+    monkeypatch.chdir(SOURCE)
+    namespace = {}
+    for block in blocks:
+        exec(compile(block, "docs/python.md", "exec"), namespace)
+    # The study's table: one row per aspect ratio, each tank's own first slosh mass, a part of
+    # its 2000 kg of liquid.
+    study = namespace["study"]
+    masses = study["slosh_mass_1_kg"]
+    assert len(masses) == len(study["dome_aspect_ratio"]) >= 3
+    assert np.all(np.diff(masses) != 0)
+    assert np.all((masses > 0) & (masses < study["liquid_mass_kg"]))
+    printed = capsys.readouterr().out
+    assert "slosh_mass_1_kg" in printed
+
+
+def test_sweep_in_the_unit_system_asked_for():
+    case = slosh.load_case(CYLINDER)
+    si = slosh.sweep(case, fills=["1 m"], modes=1, preset="coarse", jobs=1, units="si")
+    us = slosh.sweep(case, fills=["1 m"], modes=1, preset="coarse", jobs=1, units="us")
+    inch, slug = 0.0254, 14.593902937206364  # exact inch; slug = lbf s^2/ft
+    assert us["surface_height_in"][0] * inch == pytest.approx(si["surface_height_m"][0], rel=1e-15)
+    assert us["slosh_mass_slug"][0] * slug == pytest.approx(si["slosh_mass_kg"][0], rel=1e-14)
+    with pytest.raises(slosh.InputError, match="unit system"):
+        slosh.sweep(case, fills=["1 m"], units="cgs")
