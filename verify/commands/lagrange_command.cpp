@@ -24,9 +24,6 @@ namespace slosh::verify {
 
 namespace {
 
-// Each of the error estimate's meshes is coarser than the last by this factor (as for every
-// sweep output).
-constexpr double coarsening = 1.5;
 constexpr int max_ritz_modes = 10;
 
 struct Solved {
@@ -37,10 +34,8 @@ struct Solved {
     int unknowns = 0;
 };
 
-Solved solve(const mesh::BoundaryLoop& loop, double h, const fem::ProblemSettings& s,
+Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
              const TankCase& tank, const ShapeSet& shapes, LagrangianMethod* report) {
-    fem::SloshProblem p(loop, h, s);
-    p.setup();
     p.solve();
     Solved out;
     out.surface_radius = p.region().surface_radius();
@@ -113,25 +108,30 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     }
     fine.orders = {1};
     fine.modes = o.modes;
-    // Three meshes, each `coarsening` times coarser than the last (as every sweep output).
-    fem::ProblemSettings medium = fine, coarse = fine;
-    medium.mesh.scale *= coarsening;
-    coarse.mesh.scale *= coarsening * coarsening;
+    // The element-order hierarchy p - 1, p, p + 1 on one mesh, the order-p matrices reported (as
+    // every sweep output: docs/theory.md, "Error estimates"); the matrix entries are energy
+    // functionals of the rigid-lid and mode fields, estimated by the same rule as the analog's
+    // values; the round-off floor counts the modes' eigen-residuals.
     LagrangianMethod R;
-    const Solved f = solve(loop, h, fine, tank, shapes, &R);
-    const Solved m = solve(loop, h, medium, tank, shapes, nullptr);
-    const Solved c = solve(loop, h, coarse, tank, shapes, nullptr);
+    fem::SloshProblem base(loop, h, fine);
+    base.setup();
+    auto higher = base.with_element_order(fine.element_order + 1);
+    const Solved f = solve(base, h, fine, tank, shapes, &R);
+    const Solved m = solve(higher, h, fine, tank, shapes, nullptr);
+    const bool has_lower = fine.element_order > 1;
+    Solved c = m; // p = 1: no lower order (its values are replaced by NaN below)
+    if (has_lower) {
+        auto lower = base.with_element_order(fine.element_order - 1);
+        c = solve(lower, h, fine, tank, shapes, nullptr);
+    }
     const fem::PropellantMatrices& P = f.P;
-    // The matrix entries are energy functionals of the rigid-lid and mode fields, as the
-    // analog's values: theoretical order 2p, the observed order decides (docs/theory.md, "Error
-    // estimates"); the round-off floor counts the modes' eigen-residuals.
-    const double rate = 2.0 * fine.element_order;
-    const double residual = std::max({f.residual, m.residual, c.residual});
+    const double residual = std::max({f.residual, m.residual, has_lower ? c.residual : 0.0});
     const Eigen::MatrixXd A = P.A(), Am = m.P.A(), Ac = c.P.A();
     const Eigen::MatrixXd B = P.B(false), Bm = m.P.B(false), Bc = c.P.B(false);
     const Eigen::MatrixXd RA = R.A(), RB = R.B();
+    // error(value, higher order, lower order)
     auto error = [&](double fv, double mv, double cv) {
-        return three_mesh_error(fv, mv, cv, coarsening, rate, round_off_floor(fv, residual));
+        return hierarchical_error(has_lower ? cv : NAN, fv, mv, round_off_floor(fv, residual));
     };
     const auto labels = P.labels(), units = P.units();
     const int n = static_cast<int>(labels.size()), nq = P.q_count();

@@ -884,8 +884,8 @@ private:
             }
             s << "</li>\n";
         }
-        s << "</ul>\n<p><b>What the error bars cover.</b> The FEM values carry their discretisation error only (two meshes; "
-             "section 7), at most "
+        s << "</ul>\n<p><b>What the error bars cover.</b> The FEM values carry their discretisation error only (element orders "
+             "p - 1, p, p + 1 on each fill's mesh; section 7), at most "
           << g(100 * max_relative_error(), 2) << " % of lambda here. ";
         if (!m_band.empty()) {
             double lam = 0, mass = 0, xcg = 0;
@@ -1097,7 +1097,7 @@ private:
         double worst_fem = 0;
         for (const auto& r : m_rows) worst_fem = std::max(worst_fem, r.fem_error.lambda / r.fem.lambda);
         s << "<li>The FEM frequency factor of the first lateral mode carries an estimated discretisation error of at most "
-          << g(100 * worst_fem, 2) << " % over the " << m_rows.size() << " fills (Richardson, two meshes; the m = 1 mode's own error).</li>\n";
+          << g(100 * worst_fem, 2) << " % over the " << m_rows.size() << " fills (element-order hierarchy; the m = 1 mode's own error).</li>\n";
         const char* qn[] = {"lambda", "slosh mass", "slosh XCG"};
         auto get = [](const Triple& t, int q) { return q == 0 ? t.lambda : q == 1 ? t.mass : t.xcg; };
         for (int m = 0; m < 3; ++m) {

@@ -73,8 +73,9 @@ Hierarchy solve_hierarchy(const mesh::BoundaryLoop& loop, double h, const fem::P
 }
 
 Estimate estimate_of(double lower, double value, double higher, double residual) {
-    const ErrorEstimate e = hierarchical_error(lower, value, higher, round_off_floor(value, residual));
-    return {value, e.error, e.observed_order, e.rule, e.observed_ratio};
+    const double floor = round_off_floor(value, residual);
+    const ErrorEstimate e = hierarchical_error(lower, value, higher, floor);
+    return {value, e.error, e.observed_order, e.rule, e.observed_ratio, floor};
 }
 
 // The estimates of every value of the hierarchy's order-p solution.

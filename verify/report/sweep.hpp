@@ -52,6 +52,7 @@ struct Estimate {
     double observed_order = 0; // three meshes: order in h (NaN where not defined)
     EstimateRule rule = EstimateRule::round_off;
     double observed_ratio = 0; // element-order hierarchy: error contraction p -> p + 1 (or NaN)
+    double floor = 0;          // the round-off floor under the estimate (same unit)
 };
 
 struct FillResult {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -258,19 +259,17 @@ TEST(LagrangeCommand, NastranOutputOverAnInputIsRefused) {
     EXPECT_EQ(slosh::test::slurp(shapes), before);
 }
 
-// The FEM entries carry the three-mesh estimator's errors (docs/theory.md, "Error estimates"):
-// the rigid-lid pitch inertia of the flat cylinder about its centre of mass (h/R = 1) has a
-// closed form (verify::cylinder_rigid_lid_pitch_inertia, 20000 terms). The coarse estimate
-// bounds it (measured: error 0.059 kg m^2, estimate 0.21 kg m^2); at medium the estimate is
-// short by a factor 6.3 (error 1.9e-3 kg m^2, estimate 3.1e-4 kg m^2, rule preasymptotic: the
-// corner singularity's rate below 2p on non-nested meshes), the estimator's known
-// under-coverage (docs/verification.md, section 5); the test holds it to a factor 10.
+// The FEM entries carry the element-order hierarchy's errors (docs/theory.md, "Error
+// estimates"): the rigid-lid pitch inertia of the flat cylinder about its centre of mass
+// (h/R = 1) has a closed form (verify::cylinder_rigid_lid_pitch_inertia, 20000 terms), which the
+// estimate must bound at both presets (the three-mesh estimate it replaced was short by a factor
+// 6.3 at medium) and exceed by no more than the 100 times of the coverage claim.
 // Translation's A = M exactly is at the round-off floor.
 TEST(LagrangeCommand, ErrorEstimatesBoundTheClosedFormPitchInertia) {
     const TempFile shapes("length_unit = \"m\"\n[[shape]]\ntype = \"translation\"\nname = \"y\"\n"
                           "[[shape]]\ntype = \"rotation\"\nabout = 0.5\nname = \"pitch\"\n");
     const double rho = 1000, exact = rho * slosh::verify::cylinder_rigid_lid_pitch_inertia(1, 1);
-    constexpr double medium_shortfall = 10.0; // measured 6.3, see above
+    constexpr double largest_overestimate = 100.0;
     for (const char* preset : {"coarse", "medium"}) {
         const auto r = run_slosh("lagrange --case cases/cylinder-flat.toml --fill \"1 m\" "
                                  "--modes 2 --format json --preset " +
@@ -282,9 +281,12 @@ TEST(LagrangeCommand, ErrorEstimatesBoundTheClosedFormPitchInertia) {
                 continue;
             if (e["row"] == "pitch" && e["column"] == "pitch") {
                 const double v = e["fem"], err = e["fem_error"];
-                const double allowed = std::string(preset) == "coarse" ? 1.0 : medium_shortfall;
-                EXPECT_LE(std::abs(v - exact), allowed * err)
+                std::printf("%s: pitch inertia %.10g kg m^2, error %.2e, estimate %.2e (%s)\n",
+                            preset, v, std::abs(v - exact), err,
+                            e["fem_error_rule"].get<std::string>().c_str());
+                EXPECT_LE(std::abs(v - exact), err)
                     << preset << ": " << v << " against " << exact << ", estimate " << err;
+                EXPECT_LE(err, largest_overestimate * std::abs(v - exact)) << preset;
                 EXPECT_NE(e["fem_error_rule"], "round-off") << preset;
             }
             if (e["row"] == "y" && e["column"] == "y")

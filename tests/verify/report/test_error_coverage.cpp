@@ -37,6 +37,7 @@ struct Value {
     std::string name;
     double value, estimate, truth;
     double truth_uncertainty = 0; // bound on the truth's own error (0 for exact values)
+    bool at_floor = false;        // the estimate is its round-off floor (max(512 eps, 10 residual))
 };
 
 struct Tank {
@@ -83,6 +84,9 @@ verify::FillResult truth_of(const verify::TankCase& tank, double h, const fem::P
     return t;
 }
 
+// Whether an estimate is its round-off floor: the overestimate claim holds above the floor only.
+bool at_floor(const verify::Estimate& e) { return e.error <= e.floor; }
+
 // The values of one fill, with the truth from the exact solution where one exists.
 using ExactFn =
     std::function<void(double h, const verify::FillResult& r, std::vector<double>& exact)>;
@@ -118,14 +122,14 @@ std::vector<Value> values_of(const std::string& tank, const verify::FillResult& 
         out.push_back({std::string(at) + " lambda m=" + std::to_string(r.modes[k].m) +
                            " n=" + std::to_string(r.modes[k].n),
                        std::sqrt(kap * a), 0.5 * std::sqrt(a / kap) * r.kappa[k].error, truth[k],
-                       unsure[k]});
+                       unsure[k], at_floor(r.kappa[k])});
     }
     const double M = r.liquid_mass;
     const std::size_t im = r.modes.size(), id = im + 1;
     out.push_back({std::string(at) + " m_1/M", r.slosh_mass[0].value / M, r.slosh_mass[0].error / M,
-                   truth[im], unsure[im]});
+                   truth[im], unsure[im], at_floor(r.slosh_mass[0])});
     out.push_back({std::string(at) + " d_1 [m]", r.slosh_depth[0].value, r.slosh_depth[0].error,
-                   truth[id], unsure[id]});
+                   truth[id], unsure[id], at_floor(r.slosh_depth[0])});
     (void)orders;
     return out;
 }
@@ -133,6 +137,7 @@ std::vector<Value> values_of(const std::string& tank, const verify::FillResult& 
 struct Coverage {
     int total = 0, bounded = 0;
     int undecided = 0; // true error below the round-off floor or the truth's uncertainty
+    int estimates_at_floor = 0; // estimates that are their round-off floor (no overestimate claim)
     double worst_under = 0, worst_over = 0; // true / estimate, estimate / true (above the floor)
     std::string under_at, over_at;
     double worst_lambda = 0;
@@ -153,7 +158,8 @@ Coverage tally(const std::vector<Value>& values) {
         const double under = err / v.estimate, over = v.estimate / std::max(err, floor);
         if (under > c.worst_under)
             c.worst_under = under, c.under_at = v.name;
-        if (over > c.worst_over)
+        c.estimates_at_floor += v.at_floor;
+        if (!v.at_floor && over > c.worst_over)
             c.worst_over = over, c.over_at = v.name;
         if (v.name.find("lambda") != std::string::npos && err / std::abs(v.truth) > c.worst_lambda)
             c.worst_lambda = err / std::abs(v.truth), c.lambda_at = v.name;
@@ -172,9 +178,10 @@ void print(const char* title, const std::vector<Value>& values, const Coverage& 
     }
     std::printf("%s: bounded %d of %d (%.1f %%; %d with a true error below the round-off floor or "
                 "the truth's uncertainty); worst true/estimate %.3g (%s); worst estimate/true %.3g "
-                "(%s); worst lambda relative error %.2e (%s)\n",
+                "(%s; %d estimates at their round-off floor not counted); worst lambda relative "
+                "error %.2e (%s)\n",
                 title, c.bounded, c.total, 100.0 * c.bounded / c.total, c.undecided, c.worst_under,
-                c.under_at.c_str(), c.worst_over, c.over_at.c_str(), c.worst_lambda,
+                c.under_at.c_str(), c.worst_over, c.over_at.c_str(), c.estimates_at_floor, c.worst_lambda,
                 c.lambda_at.c_str());
 }
 
@@ -285,34 +292,51 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
 // After grading into the re-entrant corner under the overhang's shoulder (270 degrees) and with
 // a vertex on every row of the LWT LO2 table wall, the eigenvalue converges at the rate 2p of
 // smooth problems (Babuska-Kellogg-Pitkaranta grading; docs/theory.md "Mesh"); the ungraded
-// corner gives 2 (pi/alpha) = 4/3. On the table wall the observed order must be near 2p; at the
-// corner it must beat the ungraded rate (it does not reach 2p yet with the graded neighbourhood
-// of a/4 at these mesh sizes: 1.77 measured; issue 10 stays open on that point).
+// corner would give 2 (pi/alpha) = 4/3. The order is fitted (least squares of log error against
+// log mesh scale) over four meshes, each 1.5 times finer in every size, against a P5 truth on a
+// finer mesh: the error itself, not differences of non-nested meshes, so the fit does not carry
+// their scatter.
 TEST(ErrorCoverage, ObservedOrdersAtAReEntrantCornerAndOnTheTableWall) {
     const std::string dir = std::string(SLOSH_SOURCE_DIR) + "/cases/";
     constexpr int p = 2;
     constexpr double theory = 2.0 * p;
-    // Non-nested meshes scatter the observed order: within 25 % of the theory (the band of the
-    // estimator's asymptotic rule), and far above the ungraded 4/3.
+    // Within 25 % of the theory: the band of the three-mesh rule (docs/theory.md).
     constexpr double band = 0.25;
-    constexpr double ungraded_corner = 2.0 * 2.0 / 3.0; // 2 pi / alpha, alpha = 3 pi / 2
+    constexpr double ratio = 1.5;
+    constexpr int meshes = 4;
     const struct {
         const char* file;
-        double fill;    // case unit
-        double minimum; // observed order asserted
-    } runs[] = {{"overhang", 1.3, ungraded_corner}, {"et-lwt-lo2", 300.0, (1.0 - band) * theory}};
+        double fill; // case unit
+    } runs[] = {{"overhang", 1.3}, {"et-lwt-lo2", 300.0}};
     for (const auto& run : runs) {
         const auto tank = verify::load_case(dir + run.file + ".toml");
-        verify::SweepSettings s;
-        s.problem = fem::preset("coarse"); // P2, large enough errors to stay clear of round-off
-        s.problem.element_order = p;
-        s.problem.orders = {1};
-        s.problem.modes = 1;
-        const auto r = verify::run_sweep(tank, {run.fill * tank.length_unit}, s);
-        const auto& k = r[0].kappa[0];
-        std::printf("%s at %g %s: lambda_1 observed order %.3f (theory %.0f), rule %s\n", run.file,
-                    run.fill, tank.length_unit_name.c_str(), k.observed_order, theory,
-                    verify::to_string(k.rule).c_str());
-        EXPECT_GT(k.observed_order, run.minimum) << run.file;
+        const double h = run.fill * tank.length_unit;
+        auto truth = truth_settings();
+        truth.orders = {1};
+        truth.modes = 1;
+        const auto t = truth_of(tank, h, truth, true);
+        const double exact = t.modes[0].kappa;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (int k = 0; k < meshes; ++k) {
+            auto s = fem::preset("coarse"); // P2: errors far above the truth's
+            s.element_order = p;
+            s.orders = {1};
+            s.modes = 1;
+            s.mesh.scale = std::pow(ratio, -k);
+            fem::SloshProblem pr(tank.contour.close(), h, s);
+            pr.setup();
+            pr.solve();
+            const double err = std::abs(pr.modes()[0].kappa - exact) / exact;
+            ASSERT_GT(err, 100 * t.kappa[0].error / exact) << run.file << ": truth not fine enough";
+            const double x = std::log(s.mesh.scale), y = std::log(err);
+            sx += x, sy += y, sxx += x * x, sxy += x * y;
+            std::printf("%s at %g %s: P%d scale %.4f, %d unknowns, kappa_1 relative error %.3e\n",
+                        run.file, run.fill, tank.length_unit_name.c_str(), p, s.mesh.scale,
+                        pr.space().size(), err);
+        }
+        const double order = (meshes * sxy - sx * sy) / (meshes * sxx - sx * sx);
+        std::printf("%s: fitted order of kappa_1 %.3f (theory %.0f)\n", run.file, order, theory);
+        EXPECT_GT(order, (1.0 - band) * theory) << run.file;
+        EXPECT_LT(order, (1.0 + band) * theory) << run.file;
     }
 }
