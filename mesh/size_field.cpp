@@ -13,6 +13,8 @@ constexpr double max_exponent = 30.0;
 // graded rate (Babuska-Kellogg-Pitkaranta); a quarter of a keeps its cost at a few times that of
 // the ungraded mesh (a whole a made the lip tank's mesh ten times larger).
 constexpr double corner_reach = 0.25;
+// Exponents at or below this are ungraded corners (integer pi/alpha gives exactly 0).
+constexpr double no_grading = 1e-12;
 } // namespace
 
 SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
@@ -71,6 +73,57 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     }
     for (auto& c : m_contacts)
         c.base = smooth_size(c.p);
+    build_index();
+}
+
+void SizeField::build_index() {
+    std::vector<std::size_t> graded_points;
+    for (std::size_t i = 0; i < m_contacts.size(); ++i)
+        if (m_contacts[i].exponent > no_grading) graded_points.push_back(i);
+    if (graded_points.empty()) return; // m_nr = 0: no query looks further than the smooth field
+    m_grid_lo = {1e300, 1e300};
+    m_grid_hi = {-1e300, -1e300};
+    double smallest_reach = 1e300;
+    for (std::size_t i : graded_points) {
+        const auto& c = m_contacts[i];
+        m_grid_lo = {std::min(m_grid_lo.r, c.p.r - c.reach), std::min(m_grid_lo.z, c.p.z - c.reach)};
+        m_grid_hi = {std::max(m_grid_hi.r, c.p.r + c.reach), std::max(m_grid_hi.z, c.p.z + c.reach)};
+        smallest_reach = std::min(smallest_reach, c.reach);
+    }
+    // Cells of the smallest reach keep a corner's candidates to its neighbours; the cap on cells
+    // a side bounds the grid of a tall section with a small surface radius.
+    constexpr double cells_side_cap = 512.0;
+    m_cell = std::max(smallest_reach, std::max(m_grid_hi.r - m_grid_lo.r, m_grid_hi.z - m_grid_lo.z) /
+                                          cells_side_cap);
+    m_nr = static_cast<long>(std::floor((m_grid_hi.r - m_grid_lo.r) / m_cell)) + 1;
+    m_nz = static_cast<long>(std::floor((m_grid_hi.z - m_grid_lo.z) / m_cell)) + 1;
+    auto cell_of = [&](double x, double lo, long n) {
+        return std::clamp(static_cast<long>(std::floor((x - lo) / m_cell)), 0L, n - 1);
+    };
+    // Two passes: count, then fill the compressed rows.
+    std::vector<std::size_t> count(static_cast<std::size_t>(m_nr * m_nz) + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t i : graded_points) {
+            const auto& c = m_contacts[i];
+            const long r0 = cell_of(c.p.r - c.reach, m_grid_lo.r, m_nr),
+                       r1 = cell_of(c.p.r + c.reach, m_grid_lo.r, m_nr);
+            const long z0 = cell_of(c.p.z - c.reach, m_grid_lo.z, m_nz),
+                       z1 = cell_of(c.p.z + c.reach, m_grid_lo.z, m_nz);
+            for (long r = r0; r <= r1; ++r)
+                for (long z = z0; z <= z1; ++z) {
+                    const auto k = static_cast<std::size_t>(r * m_nz + z);
+                    if (pass == 0)
+                        ++count[k + 1];
+                    else
+                        m_cell_items[count[k]++] = i;
+                }
+        }
+        if (pass == 0) {
+            for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+            m_cell_start = count;
+            m_cell_items.resize(count.back());
+        }
+    }
 }
 
 double SizeField::smooth_size(Point p) const {
@@ -83,14 +136,31 @@ double SizeField::smooth_size(Point p) const {
     return std::min(cap, m_surface * (1.0 + m_grading * depth / m_reach));
 }
 
+// Each singular point grades the size from the smooth field's value there, within `reach`.
+double SizeField::graded(double s, const ContactPoint& c, Point p) const {
+    const double rho = distance(p, c.p);
+    if (rho >= c.reach) return s;
+    return std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
+}
+
+double SizeField::by_scan(Point p) const {
+    double s = smooth_size(p);
+    for (const auto& c : m_contacts)
+        if (c.exponent > no_grading) s = graded(s, c, p);
+    return m_scale * s;
+}
+
 double SizeField::operator()(Point p) const {
     double s = smooth_size(p);
-    // Each singular point grades the size from the smooth field's value there, within `reach`.
-    for (const auto& c : m_contacts) {
-        if (c.exponent <= 1e-12) continue;
-        const double rho = distance(p, c.p);
-        if (rho >= c.reach) continue;
-        s = std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
+    // Outside the box of the graded neighbourhoods no singular point reaches; inside, the
+    // point's cell lists every one whose neighbourhood could.
+    if (m_nr > 0 && p.r >= m_grid_lo.r && p.r <= m_grid_hi.r && p.z >= m_grid_lo.z &&
+        p.z <= m_grid_hi.z) {
+        const long r = std::min(static_cast<long>(std::floor((p.r - m_grid_lo.r) / m_cell)), m_nr - 1);
+        const long z = std::min(static_cast<long>(std::floor((p.z - m_grid_lo.z) / m_cell)), m_nz - 1);
+        const auto k = static_cast<std::size_t>(r * m_nz + z);
+        for (std::size_t j = m_cell_start[k]; j < m_cell_start[k + 1]; ++j)
+            s = graded(s, m_contacts[m_cell_items[j]], p);
     }
     return m_scale * s;
 }

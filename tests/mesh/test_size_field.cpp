@@ -1,0 +1,74 @@
+// The size field's indexed query against the scan of every singular point it replaces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "../support.hpp"
+#include "mesh/mesher.hpp"
+#include "mesh/size_field.hpp"
+
+using namespace slosh::mesh;
+
+namespace {
+// A sphere of radius 1 m as a polyline of `sides` chords: every vertex is a wall corner of
+// interior angle just below 180 degrees, graded for P2 (pi/alpha just above 1, not an integer).
+BoundaryLoop polygon_sphere(int sides) {
+    Contour c;
+    Point prev{0, -1};
+    for (int k = 1; k <= sides; ++k) {
+        const double t = pi * k / sides;
+        const Point p{k == sides ? 0.0 : std::sin(t), -std::cos(t)};
+        c.add(std::make_shared<LineSegment>(prev, p));
+        prev = p;
+    }
+    return c.close();
+}
+} // namespace
+
+// Exact equality: the index changes which singular points are visited, not the arithmetic of
+// any one of them, and those it skips are out of reach (their term would leave the minimum).
+TEST(SizeField, IndexedQueryEqualsTheScanOfEverySingularPoint) {
+    const auto region = clip(polygon_sphere(400), 0.3);
+    MeshOptions o;
+    o.element_order = 2;
+    const SizeField size(region, o);
+    int graded = 0;
+    for (const auto& c : size.contacts())
+        graded += c.exponent > 0.0;
+    ASSERT_GT(graded, 100); // the index has many points to choose among
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> r(-0.05, 1.05), z(-1.05, 0.35);
+    int reached = 0;
+    for (int k = 0; k < 200000; ++k) {
+        const Point p{r(rng), z(rng)};
+        const double s = size(p);
+        ASSERT_EQ(s, size.by_scan(p)) << p.r << " " << p.z;
+        for (const auto& c : size.contacts())
+            if (c.exponent > 0.0 && distance(p, c.p) < c.reach) {
+                ++reached;
+                break;
+            }
+    }
+    EXPECT_GT(reached, 1000); // many queries are inside a graded neighbourhood
+    // The points CGAL asks about: the centroids of the section's mesh.
+    o.surface_size = 0.05;
+    const auto mesh = triangulate(region, o);
+    for (const auto& t : mesh.triangles) {
+        Point c{};
+        for (int v : t)
+            c = c + (1.0 / 3.0) * Point{mesh.vertices[v][0], mesh.vertices[v][1]};
+        ASSERT_EQ(size(c), size.by_scan(c));
+    }
+}
+
+// Without graded points (a cylinder's right-angled corners) the query is the smooth field.
+TEST(SizeField, RightAngledCornersAreNotGraded) {
+    const auto region = clip(slosh::test::cylinder_loop(1.0, 3.0), 1.0);
+    const SizeField size(region, MeshOptions{});
+    for (const auto& c : size.contacts())
+        EXPECT_EQ(c.exponent, 0.0);
+    for (double z : {0.0, 0.5, 1.0})
+        EXPECT_EQ(size({1.0, z}), size.by_scan({1.0, z}));
+}
