@@ -142,6 +142,14 @@ install(DIRECTORY tables DESTINATION ${CMAKE_INSTALL_DATADIR}/slosh)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# Google Benchmark of the mesher's cost per triangle (issue 17), when libbenchmark-dev is there:
+# cmake --build build --target bench_mesher && build/bench_mesher. Not built by default.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_mesher EXCLUDE_FROM_ALL bench/bench_mesher.cpp)
+  target_link_libraries(bench_mesher PRIVATE slosh_mesh benchmark::benchmark)
+endif()
+
 # libFuzzer targets (clang only): cmake -DSLOSH_FUZZ=ON with CXX=clang++; see scripts/fuzz.sh.
 option(SLOSH_FUZZ "Build the libFuzzer targets" OFF)
 if(SLOSH_FUZZ)

@@ -5,6 +5,7 @@
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,9 @@ namespace slosh::mesh {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
+// Each vertex carries its index in the TriMesh: a std::map from handles took a fifth of the
+// meshing time at 1e6 triangles (a cache miss a level of the tree).
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
 using Fb = CGAL::Delaunay_mesh_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
@@ -255,11 +258,18 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     TriMesh mesh;
     mesh.fill_height = region.fill_height;
     mesh.surface_radius = region.surface_radius();
-    std::map<CDT::Vertex_handle, int> index;
+    // Vertices are numbered in the order the faces first reach them.
+    constexpr int unnumbered = -1;
+    for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+        v->info() = unnumbered;
+    mesh.vertices.reserve(cdt.number_of_vertices());
+    mesh.triangles.reserve(cdt.number_of_faces());
     auto id = [&](CDT::Vertex_handle v) {
-        auto [it, fresh] = index.try_emplace(v, static_cast<int>(mesh.vertices.size()));
-        if (fresh) mesh.vertices.push_back({v->point().x(), v->point().y()});
-        return it->second;
+        if (v->info() == unnumbered) {
+            v->info() = static_cast<int>(mesh.vertices.size());
+            mesh.vertices.push_back({v->point().x(), v->point().y()});
+        }
+        return v->info();
     };
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (!f->is_in_domain()) continue;
@@ -276,7 +286,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         if (!f->is_in_domain()) continue;
         for (int i = 0; i < 3; ++i) {
             if (!cdt.is_constrained(CDT::Edge(f, i))) continue;
-            const int v0 = index.at(f->vertex(CDT::ccw(i))), v1 = index.at(f->vertex(CDT::cw(i)));
+            const int v0 = f->vertex(CDT::ccw(i))->info(), v1 = f->vertex(CDT::cw(i))->info();
             const Point p0{mesh.vertices[v0][0], mesh.vertices[v0][1]};
             const Point p1{mesh.vertices[v1][0], mesh.vertices[v1][1]};
             const Point m = 0.5 * (p0 + p1);
@@ -321,15 +331,16 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     for (const auto& t : mesh.triangles) {
         const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
         const double area2 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-        const std::string where = "near (r=" + short_g(a[0]) + " m, z=" + short_g(a[1]) + " m)";
-        if (!std::isfinite(area2)) throw MeshError("non-finite vertex " + where);
+        // Built only for a message: formatting it for every triangle cost 2 % of the meshing.
+        auto where = [&] { return "near (r=" + short_g(a[0]) + " m, z=" + short_g(a[1]) + " m)"; };
+        if (!std::isfinite(area2)) throw MeshError("non-finite vertex " + where());
         if (!(area2 > 0.0))
-            throw MeshError("inverted element " + where + " after placing vertices on the wall; use a smaller mesh size");
+            throw MeshError("inverted element " + where() + " after placing vertices on the wall; use a smaller mesh size");
         const double la = std::hypot(b[0] - c[0], b[1] - c[1]), lb = std::hypot(c[0] - a[0], c[1] - a[1]),
                      lc = std::hypot(a[0] - b[0], a[1] - b[1]);
         const double longest = std::max({la, lb, lc}), second = la + lb + lc - longest - std::min({la, lb, lc});
         if (area2 / (longest * second) < min_sine)
-            throw MeshError("degenerate element (angle below 0.5 degrees) " + where +
+            throw MeshError("degenerate element (angle below 0.5 degrees) " + where() +
                             ": a cusp of the contour, or a wall meeting the free surface at a very small angle (nearly empty or nearly full)");
     }
     return mesh;
