@@ -19,6 +19,8 @@ find_package(GTest REQUIRED)
 # CHOLMOD from SuiteSparse (Debian ships headers under include/suitesparse).
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# SuiteSparse_config (CHOLMOD's allocator hooks): tests/fem/test_cholmod_memory.cpp sets them.
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 
 option(SLOSH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -156,7 +158,7 @@ enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE slosh_test_sources CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(slosh_tests ${slosh_test_sources})
-target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main)
+target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main ${SUITESPARSECONFIG_LIBRARY})
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SLOSH_BINARY="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)

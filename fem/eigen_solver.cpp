@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "fem/cholmod_quiet.hpp"
+#include "fem/out_of_memory.hpp"
 
 namespace slosh::fem {
 
@@ -23,6 +24,8 @@ std::string to_string(EigenStatus s) {
         return "factorization failed";
     case EigenStatus::too_few_dofs:
         return "too few free-surface unknowns";
+    case EigenStatus::out_of_memory:
+        return "out of memory";
     }
     return "?";
 }
@@ -78,6 +81,11 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Thrown out of the Lanczos iteration when a solve with the factor failed.
+struct SolveFailed {
+    bool out_of_memory;
+};
+
 // y = B^T [A^-1]_FF B x on the free-surface unknowns, optionally with the constant projected out.
 class SurfaceOperator {
   public:
@@ -105,7 +113,13 @@ class SurfaceOperator {
         Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m_n);
         for (std::size_t i = 0; i < m_surf.size(); ++i)
             rhs[m_surf[i]] = by[i];
-        return m_A.solve(rhs);
+        Eigen::VectorXd x = m_A.solve(rhs);
+        // A failed cholmod_solve leaves x unwritten and only sets info(); its status says why
+        // (reading it needs the non-const accessor, nothing is changed).
+        if (m_A.info() != Eigen::Success)
+            throw SolveFailed{const_cast<Cholesky&>(m_A).cholmod().status ==
+                              CHOLMOD_OUT_OF_MEMORY};
+        return x;
     }
     void perform_op(const double* x_in, double* y_out) const {
         Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
@@ -129,11 +143,9 @@ class SurfaceOperator {
     const Eigen::VectorXd* m_deflate;
 };
 
-} // namespace
-
-EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
-                         const std::vector<int>& fixed, const std::vector<int>& surface,
-                         double length_scale, const EigenOptions& o) {
+EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
+                                  const std::vector<int>& fixed, const std::vector<int>& surface,
+                                  double length_scale, const EigenOptions& o) {
     EigenResult res;
     const int n = static_cast<int>(K.rows());
     // Free dof numbering.
@@ -171,7 +183,7 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
     Cholesky chol;
     configure(chol, o);
     silence_cholmod(chol);
-    chol.compute(A);
+    const FactorOutcome factored = factorize_checked(chol, A);
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
     std::vector<int> surface_of(n_free, -1);
     for (int i = 0; i < nf; ++i)
@@ -179,14 +191,15 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
     const SparseMatrix Sff = restrict_to(Sf, surface_of, nf);
     Eigen::SimplicialLLT<SparseMatrix> sllt(Sff);
     res.factor_seconds = seconds_since(t0);
-    if (chol.info() != Eigen::Success || sllt.info() != Eigen::Success) {
-        res.status = EigenStatus::factorization_failed;
-        res.message = chol.info() != Eigen::Success
-                          ? (cholmod_out_of_memory(chol)
-                                 ? "out of memory in the Cholesky factorization of K - sigma S (" +
-                                       std::to_string(n_free) + " unknowns): use a coarser mesh"
-                                 : "Cholesky factorization of K - sigma S failed (matrix not "
-                                   "positive definite)")
+    if (factored != FactorOutcome::success || sllt.info() != Eigen::Success) {
+        res.status = factored == FactorOutcome::out_of_memory ? EigenStatus::out_of_memory
+                                                              : EigenStatus::factorization_failed;
+        res.message = factored == FactorOutcome::out_of_memory
+                          ? "out of memory in the Cholesky factorization of K - sigma S (" +
+                                std::to_string(n_free) + " unknowns): use a coarser mesh"
+                      : factored == FactorOutcome::failed
+                          ? "Cholesky factorization of K - sigma S failed (matrix not positive "
+                            "definite)"
                           : "Cholesky factorization of the free-surface mass failed";
         return res;
     }
@@ -275,6 +288,25 @@ EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
     }
     res.status = EigenStatus::converged;
     return res;
+}
+
+} // namespace
+
+EigenResult lowest_modes(const SparseMatrix& K, const SparseMatrix& S,
+                         const std::vector<int>& fixed, const std::vector<int>& surface,
+                         double length_scale, const EigenOptions& o) {
+    try {
+        return lowest_modes_or_throw(K, S, fixed, surface, length_scale, o);
+    } catch (const SolveFailed& f) {
+        EigenResult res;
+        res.status = f.out_of_memory ? EigenStatus::out_of_memory : EigenStatus::not_converged;
+        res.message = f.out_of_memory ? "out of memory in a solve with the Cholesky factor of K - "
+                                        "sigma S (" +
+                                            std::to_string(K.rows()) +
+                                            " unknowns): use a coarser mesh"
+                                      : "a solve with the Cholesky factor of K - sigma S failed";
+        return res;
+    }
 }
 
 } // namespace slosh::fem

@@ -40,7 +40,8 @@ struct EigenOptions {
     Factorization factorization = Factorization::simplicial;
 };
 
-enum class EigenStatus { converged, not_converged, factorization_failed, too_few_dofs };
+/// out_of_memory: CHOLMOD ran out of memory (a resource failure, not a numerical one).
+enum class EigenStatus { converged, not_converged, factorization_failed, too_few_dofs, out_of_memory };
 std::string to_string(EigenStatus s);
 
 struct EigenResult {

@@ -112,6 +112,9 @@ void SloshProblem::solve() {
         const EigenResult& r = results[i];
         m_timings.factorization += r.factor_seconds;
         m_timings.eigensolution += r.solve_seconds;
+        if (r.status == EigenStatus::out_of_memory)
+            throw OutOfMemoryError("m=" + std::to_string(m) + ", fill " + fill_text() + ": " +
+                                   r.message);
         if (r.status != EigenStatus::converged)
             throw NumericalError("m=" + std::to_string(m) + ", fill " + fill_text() + ": " +
                                  to_string(r.status) + ": " + r.message);

@@ -10,6 +10,7 @@
 #include "fem/assembly.hpp"
 #include "fem/eigen_solver.hpp"
 #include "fem/function_space.hpp"
+#include "fem/out_of_memory.hpp"
 #include "mesh/contour.hpp"
 #include "mesh/liquid_region.hpp"
 #include "mesh/size_field.hpp"

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "fem/cholmod_quiet.hpp"
+#include "fem/out_of_memory.hpp"
 #include "fem/quadrature.hpp"
 
 namespace slosh::fem {
@@ -26,18 +27,19 @@ Eigen::VectorXd wall_load(const FunctionSpace& V, const WallData& g) {
 
 ConstrainedSolver::ConstrainedSolver(const SparseMatrix& K, const std::vector<int>& fixed,
                                      const std::string& what)
-    : m_free(static_cast<std::size_t>(K.rows()), 0) {
+    : m_free(static_cast<std::size_t>(K.rows()), 0), m_what(what) {
     for (int i : fixed)
         m_free[i] = -1;
     int n = 0;
     for (int& f : m_free)
         f = f == 0 ? n++ : -1;
     silence_cholmod(m_chol);
-    m_chol.compute(restrict_to(K, m_free, n));
-    if (m_chol.info() != Eigen::Success)
-        throw std::runtime_error(what + (cholmod_out_of_memory(m_chol)
-                                             ? ": out of memory in the Cholesky factorization"
-                                             : ": factorization failed"));
+    const FactorOutcome factored = factorize_checked(m_chol, restrict_to(K, m_free, n));
+    if (factored == FactorOutcome::out_of_memory)
+        throw OutOfMemoryError(what + ": out of memory in the Cholesky factorization (" +
+                               std::to_string(n) + " unknowns): use a coarser mesh");
+    if (factored != FactorOutcome::success)
+        throw std::runtime_error(what + ": factorization failed");
     m_n = n;
 }
 
@@ -47,6 +49,9 @@ Eigen::VectorXd ConstrainedSolver::solve(const Eigen::VectorXd& b) const {
         if (m_free[i] >= 0)
             bf[m_free[i]] = b[static_cast<Eigen::Index>(i)];
     const Eigen::VectorXd uf = m_chol.solve(bf);
+    // A failed cholmod_solve (out of memory: the factor is valid) leaves uf unwritten.
+    if (m_chol.info() != Eigen::Success)
+        throw OutOfMemoryError(m_what + ": out of memory in a solve with the Cholesky factor");
     Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_free.size()));
     for (std::size_t i = 0; i < m_free.size(); ++i)
         if (m_free[i] >= 0)

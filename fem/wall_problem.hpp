@@ -30,6 +30,7 @@ class ConstrainedSolver {
 
   private:
     std::vector<int> m_free;
+    std::string m_what;
     int m_n = 0;
     Eigen::CholmodSimplicialLLT<SparseMatrix> m_chol;
 };

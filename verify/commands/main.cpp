@@ -315,6 +315,9 @@ int run(int argc, char** argv) {
     } catch (const verify::ResourceError& e) {
         std::cerr << "slosh: error: " << e.what() << "\n";
         return verify::exit_code::resources;
+    } catch (const fem::OutOfMemoryError& e) {
+        std::cerr << "slosh: error: " << e.what() << "\n";
+        return verify::exit_code::resources;
     } catch (const std::bad_alloc&) {
         const std::string command =
             app.get_subcommands().empty() ? "slosh" : app.get_subcommands().front()->get_name();

@@ -115,6 +115,8 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
             fem::SloshProblem p(loop, hin * inch, ps);
             p.solve();
             tool = mode_damping(inferred, p, hin * inch, 0.0).at(0).total() * percent;
+        } catch (const std::bad_alloc&) {
+            throw; // out of memory is no height the tank does not hold
         } catch (const std::exception& e) {
             // Heights the tank does not hold (the table's added ends) are listed, never silent.
             skipped += (skipped.empty() ? "" : "; ") + f("%.1f in", hin) + ": " + e.what();

@@ -662,6 +662,8 @@ private:
             if (errors[i]) {
                 try {
                     std::rethrow_exception(errors[i]);
+                } catch (const std::bad_alloc&) {
+                    throw; // a resource failure (exit 6), not a numerical one
                 } catch (const std::exception& e) {
                     throw fem::NumericalError("report: geometry band at h = " + g(jobs[i].h / m_u.L) + " " + m_u.l + ": " + e.what());
                 }

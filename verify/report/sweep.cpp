@@ -242,6 +242,10 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                 throw mesh::MeshError(at + std::string(e.what()));
             } catch (const fem::NumericalError&) {
                 throw; // names its fill already
+            } catch (const fem::OutOfMemoryError& e) {
+                throw fem::OutOfMemoryError(at + std::string(e.what()));
+            } catch (const std::bad_alloc&) {
+                throw; // a resource failure (exit 6), not a numerical one
             } catch (const InputError& e) {
                 throw InputError(at + std::string(e.what()));
             } catch (const std::exception& e) {
