@@ -91,8 +91,9 @@ cases=(
   "number out of range|modes --case cases/cylinder-flat.toml --fill '1e400 m'"
 )
 # Outputs, exit codes and limits (issue 12): commands run whole, as written. (A worker thread
-# that cannot be created exits with 6; it needs an address-space limit, which the sanitizer
-# build cannot run under, so tests/verify/commands/test_hostile_outputs.cpp shows it.)
+# that cannot be created and memory running out exit with 6; they need an address-space limit,
+# which the sanitizer build cannot run under, so tests/verify/commands/test_hostile_outputs.cpp
+# and test_out_of_memory.cpp show them.)
 slosh() { "$slosh" "$@"; }
 mkdir -p "$tmp/DIR" "$tmp/a_folder"
 echo "years of work" > "$tmp/DIR/notes.txt"
@@ -133,6 +134,9 @@ whole=(
   echo "Every bad input gets one line on stderr and a non-zero exit status (2: input, 3: mesh,"
   echo "4: numerical failure, 5: output cannot be written, 6: system resources; 1 is an internal"
   echo "error, a bug); with \`-o FILE\`, no file is written, and nothing that existed is changed."
+  echo "Memory running out (also inside the sparse Cholesky factorization) and a worker thread that"
+  echo "cannot be created exit with 6 and a one-line message naming the resource; they need a memory"
+  echo "limit to be shown, so they are not in the table below."
   echo
   echo "| class | command | exit | message |"
   echo "| --- | --- | --- | --- |"

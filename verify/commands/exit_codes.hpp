@@ -13,7 +13,8 @@ constexpr int numerical = 4;
 /// An output cannot be written: its folder is missing, it would overwrite an input or a folder
 /// slosh did not write, the disk is full, or standard output failed.
 constexpr int output = 5;
-/// The system refused a resource slosh needs (a worker thread).
+/// The system refused a resource slosh needs: memory (std::bad_alloc, CHOLMOD out of memory) or a
+/// worker thread.
 constexpr int resources = 6;
 
 } // namespace slosh::verify::exit_code
