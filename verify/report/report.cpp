@@ -61,6 +61,21 @@ std::string slurp(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// The first non-blank line of a program's log, for a one-line error (gnuplot under a memory limit
+// writes several, starting with blank ones); the log itself goes with the staged report.
+std::string first_line_of(const std::string& log) {
+    constexpr std::size_t longest = 200; // characters: a message, not a dump
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        const auto b = line.find_first_not_of(" \t\r");
+        if (b == std::string::npos)
+            continue;
+        line = line.substr(b, longest);
+        return line.substr(0, line.find_last_not_of(" \t\r") + 1);
+    }
+    return "no message";
+}
+
 void spit(const fs::path& p, const std::string& s) {
     std::ofstream out(p, std::ios::binary);
     out << s;
@@ -365,8 +380,9 @@ private:
         const fs::path log = m_stage / "figures" / (name + ".log");
         if (!run_process({"gnuplot", "figures/" + name + ".gp"}, m_stage, log).succeeded() ||
             !fs::exists(m_stage / "figures" / (name + ".png")))
-            throw std::runtime_error("report: gnuplot failed on figures/" + name + ".gp: " +
-                                     slurp(m_stage / "figures" / (name + ".log")));
+            // An output that cannot be written (exit 5), e.g. gnuplot missing or refused memory.
+            throw OutputError("report: gnuplot could not draw figures/" + name + ".png: " +
+                              first_line_of(slurp(m_stage / "figures" / (name + ".log"))));
         m_figures.push_back({name, caption, body});
     }
 
