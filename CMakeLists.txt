@@ -157,9 +157,21 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE slosh_test_sources CONFIGURE_DEPENDS tests/*.cpp)
+# tests/alloc replaces the global operator new: its own executable (below), not in slosh_tests.
+list(FILTER slosh_test_sources EXCLUDE REGEX "/tests/alloc/")
 add_executable(slosh_tests ${slosh_test_sources})
 target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main ${SUITESPARSECONFIG_LIBRARY})
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SLOSH_BINARY="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)
 gtest_discover_tests(slosh_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Allocation failure at every point of a command line run in-process: verify/commands/main.cpp
+# with its main() renamed, and a global operator new that throws at a chosen allocation.
+add_executable(slosh_alloc_tests tests/alloc/test_allocation_failure.cpp verify/commands/main.cpp)
+target_link_libraries(slosh_alloc_tests PRIVATE slosh_verify GTest::gtest_main)
+# Symbol names in backtrace_symbols_fd (the failing allocation's call stack).
+set_target_properties(slosh_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(slosh_alloc_tests PRIVATE main=slosh_main SLOSH_VERSION="${PROJECT_VERSION}"
+  SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(slosh_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

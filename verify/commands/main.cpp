@@ -335,6 +335,13 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    slosh::verify::remove_temporaries_on_signals();
-    return checked_stdout(run(argc, argv));
+    try {
+        slosh::verify::remove_temporaries_on_signals();
+        return checked_stdout(run(argc, argv));
+    } catch (const std::bad_alloc&) {
+        // Outside run()'s handlers: the signal handlers, the options, an error message. Nothing
+        // is left to allocate for: a fixed message.
+        std::fputs("slosh: error: out of memory while starting (or ending) the command\n", stderr);
+        return slosh::verify::exit_code::resources;
+    }
 }
