@@ -19,6 +19,8 @@ find_package(GTest REQUIRED)
 # CHOLMOD from SuiteSparse (Debian ships headers under include/suitesparse).
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# SuiteSparse_config (CHOLMOD's allocator hooks): tests/fem/test_cholmod_memory.cpp sets them.
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 
 option(SLOSH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -184,8 +186,10 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB_RECURSE slosh_test_sources CONFIGURE_DEPENDS tests/*.cpp)
+# tests/alloc replaces the global operator new: its own executable (below), not in slosh_tests.
+list(FILTER slosh_test_sources EXCLUDE REGEX "/tests/alloc/")
 add_executable(slosh_tests ${slosh_test_sources})
-target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main)
+target_link_libraries(slosh_tests PRIVATE slosh_verify GTest::gtest_main ${SUITESPARSECONFIG_LIBRARY})
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SLOSH_BINARY="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)
@@ -204,3 +208,12 @@ if(SLOSH_PYTHON)
   set_tests_properties(PythonModule PROPERTIES TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:slosh_python>;SLOSH_BINARY=$<TARGET_FILE:slosh>;SLOSH_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
+# Allocation failure at every point of a command line run in-process: verify/commands/main.cpp
+# with its main() renamed, and a global operator new that throws at a chosen allocation.
+add_executable(slosh_alloc_tests tests/alloc/test_allocation_failure.cpp verify/commands/main.cpp)
+target_link_libraries(slosh_alloc_tests PRIVATE slosh_verify GTest::gtest_main)
+# Symbol names in backtrace_symbols_fd (the failing allocation's call stack).
+set_target_properties(slosh_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(slosh_alloc_tests PRIVATE main=slosh_main SLOSH_VERSION="${PROJECT_VERSION}"
+  SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(slosh_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
