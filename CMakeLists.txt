@@ -209,7 +209,10 @@ if(SLOSH_PYTHON)
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:slosh_python>;SLOSH_BINARY=$<TARGET_FILE:slosh>;SLOSH_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 # Allocation failure at every point of a command line run in-process: verify/commands/main.cpp
-# with its main() renamed, and a global operator new that throws at a chosen allocation.
+# with its main() renamed, and a global operator new that throws at a chosen allocation. Not in
+# the sanitizer tree: AddressSanitizer owns operator new, and LeakSanitizer reports what a child
+# abandoned at its deliberate failure.
+if(NOT SLOSH_SANITIZE)
 add_executable(slosh_alloc_tests tests/alloc/test_allocation_failure.cpp verify/commands/main.cpp)
 target_link_libraries(slosh_alloc_tests PRIVATE slosh_verify GTest::gtest_main)
 # Symbol names in backtrace_symbols_fd (the failing allocation's call stack).
@@ -217,3 +220,4 @@ set_target_properties(slosh_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(slosh_alloc_tests PRIVATE main=slosh_main SLOSH_VERSION="${PROJECT_VERSION}"
   SLOSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(slosh_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()

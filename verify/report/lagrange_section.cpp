@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fem/propellant_matrices.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/column_names.hpp"
 
@@ -18,6 +19,24 @@ std::string fmt(const char* format, double v) {
     char b[64];
     std::snprintf(b, sizeof b, format, v + 0.0); // + 0.0: no "-0"
     return b;
+}
+
+// US output (the case's own or --units us): lengths in the report's length unit for fills and
+// positions, matrix entries in slug, ft and lbf (entry units follow from the coordinates' m or
+// rad: A in kg, kg m, kg m^2; B in N/m, N, N m). Returns the entry's factor from SI and its unit.
+struct EntryUnit {
+    double per_si;
+    std::string unit;
+};
+EntryUnit us_entry_unit(const std::string& si) {
+    constexpr double ft = 0.3048, slug = 14.593902937206364, lbf = 4.4482216152605;
+    if (si == "kg") return {1 / slug, "slug"};
+    if (si == "kg m") return {1 / (slug * ft), "slug ft"};
+    if (si == "kg m^2") return {1 / (slug * ft * ft), "slug ft^2"};
+    if (si == "N/m") return {ft / lbf, "lbf/ft"};
+    if (si == "N") return {1 / lbf, "lbf"};
+    if (si == "N m") return {1 / (lbf * ft), "lbf ft"};
+    return {1, si};
 }
 
 // Unit of an entry of A (mass) or B (stiffness) between two coordinates (m or rad), as `slosh
@@ -117,8 +136,14 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
         at.push_back(solve_at(tank, loop, h, ps));
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+    // The report's unit system: fills in its length unit, entries in slug, ft, lbf for US.
+    const bool us = us_output(tank);
+    constexpr double inch = 0.0254;
+    const double L = us ? inch : 1.0;
+    const std::string Lname = us ? "in" : "m";
+    auto in_units = [&](const Entry& e) { return us ? us_entry_unit(e.unit) : EntryUnit{1.0, e.unit}; };
     std::ostringstream h, md, csv;
-    csv << csv_header({"fill_m", "matrix", "row_coordinate", "column", "unit", "fem",
+    csv << csv_header({"fill_" + Lname, "matrix", "row_coordinate", "column", "unit", "fem",
                        "report_method", "difference"});
     h << "<h2>8c. Propellant matrices: exact potential flow and the Lockheed report's method</h2>\n"
          "<p>The liquid's share of the vehicle's mass matrix A and stiffness matrix B "
@@ -130,47 +155,52 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
          "exact potential flow (rigid-lid responses and the m = 1 modes); report's method: eqs. "
          "3.2-3.8 and A.1-A.8, every layer moving and rotating with the beam, ten-function "
          "Ritz modes, integrals over the same mesh. B without the weight terms; B_g (FEM) holds "
-         "them. SI units (as <code>slosh lagrange</code> and its NASTRAN output). Fills: the "
+         "them. "
+      << (us ? "US units (slug, ft, lbf; <code>slosh lagrange</code> and its NASTRAN output are in SI)"
+             : "SI units (as <code>slosh lagrange</code> and its NASTRAN output)")
+      << ". Fills: the "
          "quartiles and the median of the report's fills ("
       << s.fills.size() << " of " << fills.size()
       << ", to keep the report's time small: " << fmt("%.2g", s.seconds)
       << " s for this section); <code>slosh lagrange</code> gives any fill and shape with "
-         "three-mesh error estimates.</p>\n";
+         "error estimates.</p>\n";
     md << "\n## 8c. Propellant matrices: exact potential flow and the Lockheed report's method\n\n"
           "Rigid translation y (m), rotation pitch (rad) about the liquid's centre of mass, slosh "
-          "coordinates xi_n (elevation at the contact line, m); SI units. Fills: quartiles and "
+          "coordinates xi_n (elevation at the contact line, m); "
+       << (us ? "entries in slug, ft, lbf" : "SI units") << ". Fills: quartiles and "
           "median of the report's fills ("
        << s.fills.size() << " of " << fills.size() << ", " << fmt("%.2g", s.seconds) << " s).\n\n";
     for (const auto& f : at) {
-        h << "<h3>Fill h = " << fmt("%.6g", f.h) << " m</h3>\n<p>Liquid mass "
-          << fmt("%.10g", f.mass) << " kg, centre of mass z = " << fmt("%.6g", f.centroid_z)
-          << " m, surface radius " << fmt("%.6g", f.surface_radius)
-          << " m; kappa_n (1/m) FEM / Ritz:";
+        h << "<h3>Fill h = " << fmt("%.6g", f.h / L) << " " << Lname << "</h3>\n<p>Liquid mass "
+          << fmt("%.10g", us ? f.mass * us_entry_unit("kg").per_si : f.mass) << (us ? " slug" : " kg")
+          << ", centre of mass z = " << fmt("%.6g", f.centroid_z / L) << " " << Lname << ", surface radius "
+          << fmt("%.6g", f.surface_radius / L) << " " << Lname << "; kappa_n (1/m) FEM / Ritz:";
         for (std::size_t k = 0; k < f.kappa_fem.size(); ++k)
             h << " " << fmt("%.8g", f.kappa_fem[k]) << " / " << fmt("%.8g", f.kappa_ritz[k]) << " ("
               << fmt("%+.2e", relative(f.kappa_ritz[k], f.kappa_fem[k])) << ")";
         h << ".</p>\n<table><tr><th>matrix</th><th>row</th><th>column</th><th>unit</th><th>FEM</th>"
              "<th>report's method</th><th>difference</th><th>relative</th></tr>\n";
-        md << "### Fill h = " << fmt("%.6g", f.h)
-           << " m\n\n| matrix | row | column | unit | FEM | "
+        md << "### Fill h = " << fmt("%.6g", f.h / L) << " " << Lname
+           << "\n\n| matrix | row | column | unit | FEM | "
               "report's method | difference | relative |\n| --- | --- | --- | --- | --- | --- | "
               "--- | --- |\n";
         for (const auto& e : f.entries) {
             const bool has = !std::isnan(e.report);
-            const std::string rep = has ? fmt("%.10g", e.report) : "-",
-                              diff = has ? fmt("%.4g", e.report - e.fem) : "-",
+            const EntryUnit u = in_units(e);
+            const std::string rep = has ? fmt("%.10g", u.per_si * e.report) : "-",
+                              diff = has ? fmt("%.4g", u.per_si * (e.report - e.fem)) : "-",
                               rel =
                                   has && e.fem != 0 ? fmt("%+.2e", relative(e.report, e.fem)) : "-";
             h << "<tr><td>" << e.matrix << "</td><td>" << e.row << "</td><td>" << e.column
-              << "</td><td>" << e.unit << "</td><td>" << fmt("%.10g", e.fem) << "</td><td>" << rep
+              << "</td><td>" << u.unit << "</td><td>" << fmt("%.10g", u.per_si * e.fem) << "</td><td>" << rep
               << "</td><td>" << diff << "</td><td>" << rel << "</td></tr>\n";
-            md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << e.unit
-               << " | " << fmt("%.10g", e.fem) << " | " << rep << " | " << diff << " | " << rel
+            md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << u.unit
+               << " | " << fmt("%.10g", u.per_si * e.fem) << " | " << rep << " | " << diff << " | " << rel
                << " |\n";
-            csv << fmt("%.10g", f.h) << "," << e.matrix << "," << e.row << "," << e.column << ","
-                << e.unit << "," << fmt("%.12g", e.fem) << ",";
+            csv << fmt("%.10g", f.h / L) << "," << e.matrix << "," << e.row << "," << e.column << ","
+                << u.unit << "," << fmt("%.12g", u.per_si * e.fem) << ",";
             if (has)
-                csv << fmt("%.12g", e.report) << "," << fmt("%.12g", e.report - e.fem);
+                csv << fmt("%.12g", u.per_si * e.report) << "," << fmt("%.12g", u.per_si * (e.report - e.fem));
             else
                 csv << ",";
             csv << "\n";
@@ -193,7 +223,7 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
                 worst_slosh = std::max(worst_slosh, std::abs(relative(e->report, e->fem)));
         }
         const Entry& pp = entry(f, "A", "pitch", "pitch");
-        pitch_signs += (pitch_signs.empty() ? "" : ", ") + fmt("%.6g m: ", f.h) +
+        pitch_signs += (pitch_signs.empty() ? "" : ", ") + fmt("%.6g", f.h / L) + " " + Lname + ": " +
                        (pp.report > pp.fem ? "the report's higher by " : "the FEM's higher by ") +
                        fmt("%.3g %%", 100 * std::abs(relative(pp.report, pp.fem)));
     }

@@ -310,7 +310,8 @@ private:
                 const std::string unit = std::string(units[i]) == "mass" ? m_u.m : std::string(units[i]) == "length" ? m_u.l
                                        : std::string(units[i]) == "inertia" ? m_u.i : "-";
                 c << g(h / m_u.L, 10) << "," << cf.region << "," << names[i] << "," << unit << "," << g(q1, 12) << ","
-                  << g(q2, 12) << "," << g(q3, 12) << "," << g(e.observed_order, 3) << "," << g(cf.theory, 2) << ","
+                  << g(q2, 12) << "," << g(q3, 12) << ","
+                  << (std::isfinite(e.observed_order) ? g(e.observed_order, 3) : std::string()) << "," << g(cf.theory, 2) << ","
                   << g(e.error, 3) << "\n";
                 cf.conv.push_back({names[i], unit, q1, q2, q3, e.observed_order, e.error});
             }
