@@ -192,16 +192,18 @@ void propellant_matrices_section_compares_both_methods() {
     EXPECT_NE(html.find("What the differences mean", at), std::string::npos);
     const auto t = slosh::verify::read_csv((report_dir / "data/lagrange.csv").string());
     std::map<std::string, std::map<std::string, std::pair<std::string, std::string>>> by_fill;
+    // The LWT LO2 case is in inches: the section follows the report's unit system.
+    const std::string length = "in";
     for (const auto& r : t.rows)
-        by_fill[r[t.column("fill_m")]][r[t.column("matrix")] + " " + r[t.column("row_coordinate")] + " " +
+        by_fill[r[t.column("fill_" + length)]][r[t.column("matrix")] + " " + r[t.column("row_coordinate")] + " " +
                                        r[t.column("column")]] = {r[t.column("fem")], r[t.column("report_method")]};
     EXPECT_EQ(by_fill.size(), 3u); // quartiles and median of the report's fills
     // Round-off of the two mesh integrals of the liquid's mass (ten-digit CSV values).
     constexpr double same_integral = 1e-9;
     for (const auto& [fill, e] : by_fill) {
-        SCOPED_TRACE("fill " + fill + " m");
+        SCOPED_TRACE("fill " + fill + " " + length);
         char shown[32];
-        std::snprintf(shown, sizeof shown, "Fill h = %.6g m", std::stod(fill));
+        std::snprintf(shown, sizeof shown, "Fill h = %.6g %s", std::stod(fill), length.c_str());
         EXPECT_NE(html.find(shown, at), std::string::npos) << shown;
         const double fem = std::stod(e.at("A y y").first), rep = std::stod(e.at("A y y").second);
         EXPECT_GT(fem, 0);
