@@ -57,19 +57,6 @@ std::vector<std::string> segment_keys(const std::string& type, bool from_file) {
     return k;
 }
 
-void check_keys(const toml::table& t, const std::vector<std::string>& known,
-                const std::string& path, const std::string& what) {
-    for (const auto& [key, value] : t) {
-        const std::string k(key.str());
-        if (std::find(known.begin(), known.end(), k) != known.end())
-            continue;
-        const auto line =
-            key.source().begin.line ? key.source().begin.line : value.source().begin.line;
-        throw InputError(path + ":" + std::to_string(line) + ": unknown key '" + k + "' in " +
-                         what + " (did you mean '" + nearest_name(k, known) + "'?)");
-    }
-}
-
 // "a string", "an integer": the TOML type of a node with its article, for messages.
 std::string type_name(const toml::node& n) {
     std::ostringstream os;

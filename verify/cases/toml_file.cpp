@@ -1,8 +1,10 @@
 #include "verify/cases/toml_file.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "verify/cases/input_file.hpp"
+#include "verify/cases/nearest_name.hpp"
 #include "verify/cases/units.hpp"
 
 namespace slosh::verify {
@@ -89,6 +91,19 @@ toml::table parse_toml_file(const std::string& path) {
             throw InputError(path + ": " + std::string(e.description()));
         throw InputError(path + ":" + std::to_string(s.begin.line) + ": " +
                          std::string(e.description()));
+    }
+}
+
+void check_keys(const toml::table& t, const std::vector<std::string>& known,
+                const std::string& path, const std::string& what) {
+    for (const auto& [key, value] : t) {
+        const std::string k(key.str());
+        if (std::find(known.begin(), known.end(), k) != known.end())
+            continue;
+        const auto line =
+            key.source().begin.line ? key.source().begin.line : value.source().begin.line;
+        throw InputError(path + ":" + std::to_string(line) + ": unknown key '" + k + "' in " +
+                         what + " (did you mean '" + nearest_name(k, known) + "'?)");
     }
 }
 

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <string>
+#include <vector>
 
 namespace slosh::verify {
 
@@ -14,5 +15,10 @@ inline constexpr int max_toml_key_depth = 32;
 /// Parses the file; throws InputError "path:line: problem" for unreadable, oversized or too
 /// deeply nested input and for TOML syntax errors.
 toml::table parse_toml_file(const std::string& path);
+
+/// Throws InputError "path:line: unknown key 'k' in <what> (did you mean '<nearest>'?)" for the
+/// first key of `t` that is not in `known`: a misspelled key is never silently ignored.
+void check_keys(const toml::table& t, const std::vector<std::string>& known,
+                const std::string& path, const std::string& what);
 
 } // namespace slosh::verify

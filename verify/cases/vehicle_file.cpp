@@ -50,19 +50,6 @@ int line_of(const toml::node& n) {
     return static_cast<int>(n.source().begin.line);
 }
 
-void check_keys(const toml::table& t, const std::vector<std::string>& known,
-                const std::string& path, const std::string& what) {
-    for (const auto& [key, value] : t) {
-        const std::string k(key.str());
-        if (std::find(known.begin(), known.end(), k) != known.end())
-            continue;
-        const auto line =
-            key.source().begin.line ? key.source().begin.line : value.source().begin.line;
-        throw InputError(path + ":" + std::to_string(line) + ": unknown key '" + k + "' in " +
-                         what + " (did you mean '" + nearest_name(k, known) + "'?)");
-    }
-}
-
 std::string unit_list(const UnitTable& units) {
     std::string s;
     for (const auto& [u, f] : units)
