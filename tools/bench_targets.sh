@@ -15,38 +15,14 @@ runs=${1:-5}
 build=${2:-build}
 slosh="$build/slosh"
 [ -x "$slosh" ] || { echo "bench_targets: $slosh not found; build first" >&2; exit 2; }
-[ -x /usr/bin/time ] || { echo "bench_targets: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 work=$(mktemp -d "${TMPDIR:-/tmp}/slosh-bench-targets.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
 echo "slosh whole-process figures, $(date -u '+%Y-%m-%d %H:%M UTC'), host $(hostname), $(nproc) cores," \
      "load average $(cut -d' ' -f1-3 /proc/loadavg), $runs runs each (median wall, largest peak RSS)"
 
-# measure NAME TARGET_S COMMAND...: runs COMMAND `runs` times after one warm-up run.
-measure() {
-  local name=$1 target=$2
-  shift 2
-  if [ "${WARMUP:-1}" != 0 ]; then
-    "$@" >/dev/null 2>&1 || { echo "$name: the command failed: $*" >&2; exit 1; }
-  fi
-  local walls=() rss=0
-  for ((k = 0; k < runs; k++)); do
-    rm -rf "$work/out"
-    /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1 ||
-      { echo "$name: the command failed: $*" >&2; exit 1; }
-    read -r w m < <(tail -1 "$work/time")
-    walls+=("$w")
-    ((m > rss)) && rss=$m
-  done
-  local median
-  median=$(printf '%s\n' "${walls[@]}" | sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }')
-  local lo hi
-  lo=$(printf '%s\n' "${walls[@]}" | sort -g | head -1)
-  hi=$(printf '%s\n' "${walls[@]}" | sort -g | tail -1)
-  printf '%-52s wall %8.3f s (min %.3f s, max %.3f s), peak %7.1f MiB, target %s s: %s\n' \
-    "$name" "$median" "$lo" "$hi" "$(echo "$rss" | awk '{ print $1 / 1024 }')" "$target" \
-    "$(awk -v a="$median" -v b="$target" 'BEGIN { print (a < b) ? "met" : "not met" }')"
-}
+# shellcheck source=tools/measure.sh
+. "$(dirname "$0")/measure.sh"
 
 measure "report LWT LO2, -j 2" 10 "$slosh" report --case cases/et-lwt-lo2.toml -j 2 -q -o "$work/out"
 measure "sweep LWT LO2, every table row, -j 2" 5 \
