@@ -25,7 +25,10 @@ find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 
 option(SLOSH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SLOSH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # -O1 (after the build type's -O3, so it wins): the instrumented -O3 build of a test file took
+  # 6.6 times as long to compile (316 s against 48 s for tests/fem/test_propellant_matrices.cpp,
+  # loaded machine), and -O1 is what the sanitizers' documentation recommends.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

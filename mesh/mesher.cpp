@@ -87,14 +87,16 @@ std::string short_g(double v) {
 }
 
 // Parameters in [lo, hi] along a piece at which to place boundary vertices, spaced by the size
-// field; lo and hi are stations.
-std::vector<double> boundary_stations(const Curve& c, const SizeField& size, double lo, double hi) {
+// field and at most max_step apart in parameter; lo and hi are stations.
+std::vector<double> boundary_stations(const Curve& c, const SizeField& size, double lo, double hi,
+                                      double max_step) {
     std::vector<double> t = {lo};
     double s = lo;
     constexpr int max_stations = 1000000;
+    // The size at a parameter below hi: at hi itself (a row, a contact line) a graded field is
+    // at its smallest, and asking there walked the last stretch in steps of the minimum size.
     auto step = [&](double at) {
-        const double tt = std::min(hi, at);
-        return size(c.point(tt)) / std::max(norm(c.derivative(tt)), 1e-300);
+        return std::min(max_step, size(c.point(at)) / std::max(norm(c.derivative(at)), 1e-300));
     };
     // A chord must follow its curve: the sagitta stays below this fraction of the chord, so that
     // the curved (isoparametric) elements along the wall cannot fold over.
@@ -104,7 +106,10 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size, dou
         return distance(m, 0.5 * (p + q)) <= max_sagitta * distance(p, q);
     };
     while (static_cast<int>(t.size()) < max_stations) {
-        double dt = step(s + 0.5 * step(s)); // midpoint rule for the size integral
+        // Midpoint rule for the size integral, asked inside the interval. Near a graded end the
+        // rest of the piece is soon within one size: it ends at hi, and CGAL grades the elements
+        // there from the field at their centroids.
+        double dt = step(std::min(s + 0.5 * step(s), 0.5 * (s + hi)));
         while (dt > 1e-9 && !sagitta_ok(s, std::min(hi, s + dt)))
             dt *= 0.5;
         if (s + dt >= hi)
@@ -121,7 +126,12 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size, dou
 
 // Stations along a whole piece: a vertex on every breakpoint (a tabulated wall's rows, where the
 // wall is only C1: an element across a row would lose the order its polynomial map gives).
-std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
+// Between two rows closer than the size field asks for, the wall's edge is the row interval
+// itself at scale 1, and the scale divides it: refined meshes (the error estimate's, --tol, a
+// convergence study) refine there too. Without this the elements at closely spaced rows (the
+// LWT LO2 table's 1 in rows at 204 and 205 in, whose 0.01 in rounding makes the wall wiggle)
+// kept their size while the rest of the mesh was refined, and the error stalled.
+std::vector<double> boundary_stations(const Curve& c, const SizeField& size, double scale) {
     // A row within this parameter distance of a piece end (a fill at a row) is that end.
     constexpr double same_station = 1e-6;
     std::vector<double> at = {0.0};
@@ -131,7 +141,8 @@ std::vector<double> boundary_stations(const Curve& c, const SizeField& size) {
     at.push_back(1.0);
     std::vector<double> t = {0.0};
     for (std::size_t k = 0; k + 1 < at.size(); ++k) {
-        const auto part = boundary_stations(c, size, at[k], at[k + 1]);
+        const double row_step = at.size() > 2 ? scale * (at[k + 1] - at[k]) : 1.0;
+        const auto part = boundary_stations(c, size, at[k], at[k + 1], row_step);
         t.insert(t.end(), part.begin() + 1, part.end());
     }
     return t;
@@ -231,7 +242,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     for (const auto& loop : region.loops) {
         std::vector<std::pair<Point, std::pair<std::size_t, double>>> pts; // point, (piece, t)
         for (std::size_t i = 0; i < loop.size(); ++i) {
-            const auto t = boundary_stations(*loop[i].curve, size);
+            const auto t = boundary_stations(*loop[i].curve, size, options.scale);
             for (std::size_t k = 0; k + 1 < t.size(); ++k)
                 pts.push_back({loop[i].curve->point(t[k]), {i, t[k]}});
         }

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages slosh builds against (and gnuplot for the report figures, Chromium
 # for the report's browser test, VTK's Python module for the .vtu reading test, pybind11, NumPy and
-# pytest for the Python module and its test), when any is missing.
+# pytest for the Python module and its test, ccache so that a second clone compiles from the
+# cache of the first), when any is missing.
 # Idempotent: a machine that already has them is left untouched.
 set -euo pipefail
 
 packages=(
-  build-essential cmake
+  build-essential cmake ccache
   libeigen3-dev libsuitesparse-dev libcgal-dev libspectra-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev

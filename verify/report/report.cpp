@@ -254,8 +254,8 @@ private:
         if (!below.empty())
             s += "Below the theory: " + below + ". The three meshes are made anew, not nested, so observed orders scatter" +
                  std::string(m_tank.table_walls.empty() ? ""
-                                                        : "; the tabulated wall is only once differentiable at its rows, "
-                                                          "which lowers the rate") +
+                                                        : "; the theory is already the tabulated wall's (once differentiable "
+                                                          "at its rows: at most 4)") +
                  "; the error bars do not assume the rate.";
         if (!noisy.empty())
             s += std::string(s.empty() ? "" : " ") + "No order (differences of changing sign or at round-off): " + noisy + ".";
@@ -290,7 +290,13 @@ private:
             cf.fill = h;
             cf.region = region_name(m_regions->at(h));
             auto s = fem::preset(m_o.preset);
+            // 2p for smooth walls and graded corners; a tabulated wall is C1 at its rows, where
+            // the curvature jump leaves a term rho^2 log rho (H^(3-eps)): 4 at most, whatever p
+            // (docs/theory.md "Mesh").
+            constexpr double table_wall_rate = 4.0;
             cf.theory = 2.0 * s.element_order;
+            if (!m_tank.table_walls.empty())
+                cf.theory = std::min(cf.theory, table_wall_rate);
             for (double scale : {1.0, 1 / 1.5, 1 / 2.25}) {
                 s.orders = {1};
                 s.modes = m_o.modes;
@@ -1216,9 +1222,10 @@ private:
              "on each fill's mesh (docs/theory.md, \"Error estimates\"). Independently of them, at one fill of each region "
              "of the tank the preset is solved on three meshes, each 1.5 times finer in every size, to show the observed "
              "order of convergence in the mesh size beside the theory (2p for eigenvalues and the analog's values on a mesh "
-             "graded into the corners).</p>\n";
+             "graded into the corners; at most 4 on a tabulated wall, which is only once differentiable at its rows).</p>\n";
         md << "## 7. Convergence study\n\nError bars: elements of order p - 1, p, p + 1 on each fill's mesh. Below: three "
-              "meshes each 1.5 times finer at one fill per region, observed order in the mesh size beside the theory 2p.\n\n";
+              "meshes each 1.5 times finer at one fill per region, observed order in the mesh size beside the theory (2p; at "
+              "most 4 on a tabulated wall).\n\n";
         for (const auto& cf : m_conv_fills) {
             h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>" << cf.levels[0].unknowns << ", "
               << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2)

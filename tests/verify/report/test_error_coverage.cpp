@@ -14,6 +14,7 @@
 #include <map>
 #include <string>
 
+#include "fem/parallel.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/legacy/bessel.hpp"
 #include "verify/legacy/cylinder_analog.hpp"
@@ -246,9 +247,11 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         truth.orders = t.tank.orders;
         truth.modes = lambdas;
         const auto t0 = std::chrono::steady_clock::now();
-        std::vector<verify::FillResult> rt;
-        for (double h : fills)
-            rt.push_back(truth_of(tank, h, truth, !t.all_exact));
+        // The truths dominate the test's time: one fill a thread, as a sweep does.
+        std::vector<verify::FillResult> rt(fills.size());
+        fem::parallel_for(fills.size(), s.jobs, [&](std::size_t i) {
+            rt[i] = truth_of(tank, fills[i], truth, !t.all_exact);
+        });
         const auto t1 = std::chrono::steady_clock::now();
         const auto rd = verify::run_sweep(tank, fills, s);
         const auto rr = verify::run_sweep(tank, fills, tol);
@@ -289,15 +292,18 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
                 << v.name;
 }
 
-// After grading into the re-entrant corner under the overhang's shoulder (270 degrees) and with
-// a vertex on every row of the LWT LO2 table wall, the eigenvalue converges at the rate 2p of
-// smooth problems (Babuska-Kellogg-Pitkaranta grading; docs/theory.md "Mesh"); the ungraded
-// corner would give 2 (pi/alpha) = 4/3. The order is fitted (least squares of log error against
-// log N^(-1/2), N the unknowns: the mesh size of a graded mesh, whose vertices on the table rows
-// and in the corner do not follow the size scale) over four meshes, each 1.5 times finer in every
-// size than the last, from 1/1.5 of the coarse preset's sizes (the preset itself is still
-// pre-asymptotic at the corner), against a P5 truth on a finer mesh: the error itself, not
-// differences of non-nested meshes, so the fit does not carry their scatter.
+// After grading into the re-entrant corner under the overhang's shoulder (270 degrees), and with
+// a vertex on every row of the LWT LO2 table wall and every row interval refined with the mesh,
+// the P2 eigenvalue converges at the rate 2p = 4 (Babuska-Kellogg-Pitkaranta grading at the
+// corner, whose ungraded rate would be 2 (pi/alpha) = 4/3; at each table row the wall is C1 with
+// a curvature jump, a term rho^2 log rho in H^(3-eps), which keeps P2's rate up to a logarithm:
+// docs/theory.md "Mesh"). The order is fitted (least squares of log error against log
+// N^(-1/2), N the unknowns) over four meshes, each 1.5 times finer in every size than the last,
+// from 1/1.5 of the coarse preset's sizes (the preset itself is still pre-asymptotic at the
+// corner), against a P5 truth on a finer mesh: the error itself, not differences of non-nested
+// meshes, so the fit does not carry their scatter. Before the row intervals were refined with the
+// mesh, the elements at the table's closely spaced rows (1 in apart at 204 and 205 in) kept
+// their size and the table wall's order was 2.88.
 TEST(ErrorCoverage, ObservedOrdersAtAReEntrantCornerAndOnTheTableWall) {
     const std::string dir = std::string(SLOSH_SOURCE_DIR) + "/cases/";
     constexpr int p = 2;
@@ -306,17 +312,10 @@ TEST(ErrorCoverage, ObservedOrdersAtAReEntrantCornerAndOnTheTableWall) {
     constexpr double band = 0.25;
     constexpr double ratio = 1.5;
     constexpr int meshes = 4;
-    // On the LWT LO2 table wall (barrel, 300 in) the fitted order is below the theory: 2.88
-    // measured (errors 3.3e-7, 1.0e-7, 3.7e-8, 3.0e-8 at 5k to 29k unknowns: the error stalls on
-    // the finest mesh). The theory for a C1 wall with curvature jumps at the rows (a singular
-    // term rho^2 log rho) still gives 2p up to the log; the difference is not explained, and
-    // issue 10 stays open on it. Until it is, the test holds the wall to its measured rate.
-    constexpr double table_wall_measured = 2.5 / (1.0 - band); // asserted above 2.5
     const struct {
         const char* file;
-        double fill;  // case unit
-        double rate;  // the rate asserted within the band
-    } runs[] = {{"overhang", 1.3, theory}, {"et-lwt-lo2", 300.0, table_wall_measured}};
+        double fill; // case unit
+    } runs[] = {{"overhang", 1.3}, {"et-lwt-lo2", 300.0}};
     for (const auto& run : runs) {
         const auto tank = verify::load_case(dir + run.file + ".toml");
         const double h = run.fill * tank.length_unit;
@@ -348,7 +347,7 @@ TEST(ErrorCoverage, ObservedOrdersAtAReEntrantCornerAndOnTheTableWall) {
         }
         const double order = (meshes * sxy - sx * sy) / (meshes * sxx - sx * sx);
         std::printf("%s: fitted order of kappa_1 %.3f (theory %.0f)\n", run.file, order, theory);
-        EXPECT_GT(order, (1.0 - band) * run.rate) << run.file;
+        EXPECT_GT(order, (1.0 - band) * theory) << run.file;
         EXPECT_LT(order, (1.0 + band) * theory) << run.file;
     }
 }
