@@ -61,7 +61,7 @@ double section_radius(const fem::FunctionSpace& V, double z) {
 }
 
 std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshProblem& p, double h,
-                     const std::vector<double>& tops) {
+                     const std::vector<double>& tops, const UnitSystem& system) {
     const double a = p.region().surface_radius(), zg = p.region().centroid_z();
     const double z_ref = o.about.empty() ? zg : parse_length(o.about, "--about");
     const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"),
@@ -92,6 +92,7 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     struct Row {
         std::string family, coordinate, unit, moment_unit;
         std::vector<double> fem, moment, report, report_moment;
+        double si = 1.0, moment_si = 1.0; // SI units per output unit of the force and moment
     };
     std::vector<Row> rows;
     // rho pi int r u dz below each top, and the moment rho pi int u r ((z - z_ref) dz + r dr).
@@ -180,17 +181,33 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
             rows[2 + n].report_moment[k] -= rho * pi * cut;
         }
     }
+    // The coefficients in the system asked for: mass, mass x length, mass / length, with the
+    // length unit of the system (slug in, not slug ft, beside heights in inches).
+    const DisplayUnit &Lu = system.length, &Mu = system.mass;
+    const double u = Lu.si;
+    const std::string& un = Lu.symbol;
+    const std::string M = Mu.symbol, ML = M + " " + un, ML2 = ML + "^2", M_L = M + "/" + un;
+    for (auto& r : rows) {
+        if (r.family == "A")
+            r.unit = M, r.si = Mu.si, r.moment_unit = ML, r.moment_si = Mu.si * u;
+        else if (r.family == "B")
+            r.unit = ML, r.si = Mu.si * u, r.moment_unit = ML2, r.moment_si = Mu.si * u * u;
+        else
+            r.unit = M_L, r.si = Mu.si / u, r.moment_unit = M, r.moment_si = Mu.si;
+        for (auto* v : {&r.fem, &r.report})
+            for (double& x : *v) x /= r.si;
+        for (auto* v : {&r.moment, &r.report_moment})
+            for (double& x : *v) x /= r.moment_si;
+    }
     std::ostringstream t;
     char b[512];
-    const double u = tank.length_unit;
-    const std::string& un = tank.length_unit_name;
     if (o.format == "text") {
         t << "slosh layers --families: " << tank.name << ", fill " << o.fill << ", " << o.layers
           << " layers from the lowest point\n";
         std::snprintf(b, sizeof b,
                       "rotation about z_ref = %.9g %s; slosh coordinates xi_n = elevation at the "
-                      "contact line (m)\n",
-                      z_ref / u, un.c_str());
+                      "contact line (%s)\n",
+                      z_ref / u, un.c_str(), un.c_str());
         t << b;
         t << "coefficients of the report's eqs. 3.9-3.13: force on the wall below the layer top = "
              "-(coefficient) x (lateral\n"
@@ -199,15 +216,15 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
              "and the report's method (layers following the beam, Ritz modes); the moments about "
              "z_ref of both beside them\n";
         for (const auto& r : rows) {
-            std::snprintf(b, sizeof b,
-                          "\n%s (%s): unit %s, moment %s\n%14s %16s %16s %16s %16s %16s %16s\n",
-                          r.family.c_str(), r.coordinate.c_str(), r.unit.c_str(),
-                          r.moment_unit.c_str(), ("top [" + un + "]").c_str(), "FEM cum",
-                          "FEM layer", "FEM moment cum", "report cum", "report layer",
-                          "report moment cum");
+            const std::string U = " [" + r.unit + "]", MU = " [" + r.moment_unit + "]";
+            std::snprintf(b, sizeof b, "\n%s (%s)\n%14s %24s %24s %24s %24s %24s %24s\n",
+                          r.family.c_str(), r.coordinate.c_str(), ("top [" + un + "]").c_str(),
+                          ("FEM cum" + U).c_str(), ("FEM layer" + U).c_str(),
+                          ("FEM moment cum" + MU).c_str(), ("report cum" + U).c_str(),
+                          ("report layer" + U).c_str(), ("report moment cum" + MU).c_str());
             t << b;
             for (int k = 0; k < o.layers; ++k) {
-                std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g %16.9g %16.9g\n",
+                std::snprintf(b, sizeof b, "%14.6g %24.9g %24.9g %24.9g %24.9g %24.9g %24.9g\n",
                               tops[k] / u, r.fem[k], r.fem[k] - (k ? r.fem[k - 1] : 0.0),
                               r.moment[k], r.report[k], r.report[k] - (k ? r.report[k - 1] : 0.0),
                               r.report_moment[k]);
@@ -265,7 +282,8 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
     for (int k = 1; k <= o.layers; ++k)
         tops.push_back(zmin + (h - zmin) * k / o.layers);
     if (o.families) {
-        const std::string text = families(o, tank, p, h, tops);
+        const std::string text =
+            families(o, tank, p, h, tops, unit_system(o.units, tank, "--units"));
         if (o.output.empty())
             out << text;
         else

@@ -114,22 +114,33 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const double u = tank.length_unit;
     const std::string& un = tank.length_unit_name;
 
+    // JSON keys end with the unit of the system asked for (user guide, "Column names").
+    const bool us = system.name == "us";
+    const std::string Ls = us ? "_in" : "_m", Vs = us ? "_ft3" : "_m3", Ms = us ? "_slug" : "_kg",
+                      As = us ? "_ft_per_s2" : "_m_per_s2", perL = us ? "_per_in" : "_per_m";
+    // Kinematic viscosity: length^2 per second, in m^2/s or ft^2/s (ft as NSTS 08209's ft^3).
+    constexpr double foot = 0.3048;
+    const DisplayUnit nu_unit = us ? DisplayUnit{"ft^2/s", foot * foot} : DisplayUnit{"m^2/s", 1.0};
+    const std::string nus = us ? "_ft2_per_s" : "_m2_per_s";
+    const DisplayUnit& Lj = system.length;
+
     nlohmann::ordered_json json;
     json["case"] = tank.name;
     json["source"] = source;
-    json["axial_acceleration_m_per_s2"] = ax;
+    json["axial_acceleration" + As] = system.acceleration.from_si(ax);
     const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_element_order : settings.element_order;
     json["element_order"] = element_order;
     if (o.tolerance != 0) json["tolerance"] = o.tolerance;
     json["damping_method"] = method;
     if (tank.kinematic_viscosity > 0)
-        json["kinematic_viscosity_m2_per_s"] = tank.kinematic_viscosity;
+        json["kinematic_viscosity" + nus] = nu_unit.from_si(tank.kinematic_viscosity);
     if (!tank.baffles.empty()) {
-        json["wave_amplitude_m"] = amplitude; // 0: the amplitude-free form of Miles's relation
+        // 0: the amplitude-free form of Miles's relation
+        json["wave_amplitude" + Ls] = Lj.from_si(amplitude);
         for (const auto& b : tank.baffles)
-            json["baffles"].push_back({{"height_m", b.height},
-                                       {"width_m", b.width},
-                                       {"inner_radius_m", b.inner_radius},
+            json["baffles"].push_back({{"height" + Ls, Lj.from_si(b.height)},
+                                       {"width" + Ls, Lj.from_si(b.width)},
+                                       {"inner_radius" + Ls, Lj.from_si(b.inner_radius)},
                                        {"label", b.label}});
     }
     std::ostringstream table;
@@ -142,10 +153,12 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if (damping) {
         table << "damping: " << method;
         if (tank.kinematic_viscosity > 0)
-            table << format_row(", kinematic viscosity %.6g m^2/s", tank.kinematic_viscosity);
+            table << format_row(", kinematic viscosity %.6g %s",
+                                nu_unit.from_si(tank.kinematic_viscosity), nu_unit.symbol.c_str());
         if (!tank.baffles.empty())
             table << format_row(", %zu ring baffle(s), ", tank.baffles.size())
-                  << (amplitude > 0 ? format_row("wave amplitude %.6g m at the wall", amplitude)
+                  << (amplitude > 0 ? format_row("wave amplitude %.6g %s at the wall",
+                                                 Lj.from_si(amplitude), Lj.symbol.c_str())
                                     : std::string("amplitude-free Miles form"));
         table << "\n";
     }
@@ -209,14 +222,14 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             damping ? mode_damping(tank, problem, h, amplitude)
                     : std::vector<ModeDamping>(problem.modes().size());
         nlohmann::ordered_json jf;
-        jf["fill_height_m"] = h;
-        jf["fill_height"] = {{"value", h / u}, {"unit", un}};
+        jf["fill_height" + Ls] = L.from_si(h);
         if (!given[i].empty())
             jf["fill_given"] = given[i];
         if (tank.has_station)
-            jf["surface_station_m"] = tank.station(h);
-        jf["surface_radius_m"] = a;
-        jf["liquid_volume_m3"] = V;
+            jf["surface_station" + Ls] = L.from_si(tank.station(h));
+        jf["surface_radius" + Ls] = L.from_si(a);
+        jf["liquid_volume" + Vs] = Vu.from_si(V);
+        jf["liquid_mass" + Ms] = Mu.from_si(V * tank.density);
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
@@ -234,7 +247,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                   << "\n";
             nlohmann::ordered_json jm = {{"m", md.m},
                                          {"n", md.n},
-                                         {"kappa_per_m", md.kappa},
+                                         {"kappa" + perL, md.kappa * L.si},
                                          {"lambda", lambda},
                                          {"omega_rad_per_s", omega},
                                          {"frequency_hz", f},

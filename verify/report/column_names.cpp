@@ -7,25 +7,34 @@ namespace slosh::verify {
 
 namespace {
 
-// Longest first: "_slug_ft2" before "_ft2" would matter if both were listed.
+// Compound units before their last part: "_per_m" before "_m", "_rad_per_s" before "_s",
+// "_kg_per_m3" before "_m3" (a name ends with the first suffix listed that it ends with).
 const char* const unit_suffixes[] = {
-    "slug_ft2",  "kg_m2",   "lbf_per_ft", "n_per_m", "lbf_ft_per_g", "n_m_per_g",
-    "lbf_per_g", "n_per_g", "slug_in",    "kg_m",    "ft3",          "m3",
-    "in",        "m",       "ft",         "slug",    "kg",           "hz",
-    "percent",   "per_m",   "kg_per_m3",  "m_per_s2",   "ft_per_s2"};
+    "slug_ft2",   "kg_m2",     "lbf_per_ft", "n_per_m",   "lbf_ft_per_g", "n_m_per_g",
+    "lbf_per_g",  "n_per_g",   "slug_in",    "kg_m",      "kg_per_m3",    "lb_per_ft3",
+    "m_per_s2",   "ft_per_s2", "m2_per_s",   "ft2_per_s", "rad_per_s",    "per_m2",
+    "per_in2",    "per_m",     "per_in",     "ft3",       "m3",           "in",
+    "m",          "ft",        "slug",       "kg",        "hz",           "percent",
+    "s"};
 
 // Frequency factors (lambda = omega / sqrt(a_x / a), NSTS 08209 3.3.1.2), normalised mode
 // shapes, observed orders and counts are dimensionless.
 // A frequency factor's errors, bands, differences and tolerances are dimensionless too.
 const std::regex dimensionless(
     "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
-    "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$");
+    "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$|"
+    // Indices and orders (azimuthal m, radial n, mode, layer, element order), counts of
+    // triangles and table rows, and the eigen-solution's relative residual.
+    "^(m|n|mode|layer|element_order|triangles|residual|([a-z_]*_)?rows)$");
 // Long formats: the unit is in the row ("unit" column): the convergence study, table findings,
 // the propellant matrices (fem, report_method).
+// The layer coefficients of `layers --families`: the force columns in the row's "unit", the
+// moment columns in its "moment_unit".
 const std::regex row_unit("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
-                          "difference|tolerance|fem|report_method)$");
+                          "difference|tolerance|fem|report_method|"
+                          "(fem|report)_(cumulative|layer|moment_cumulative))$");
 const std::regex text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
-                      "row_coordinate|([a-z_]*_)?pass)$");
+                      "row_coordinate|family|coordinate|moment_unit|([a-z_]*_)?pass)$");
 
 bool ends_with(const std::string& s, const std::string& t) {
     return s.size() > t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;

@@ -44,10 +44,11 @@ TEST(ModesCommand, JsonMatchesTheExactCylinderInTheCaseUnits) {
     const auto r = test::run_slosh("modes --case " + f.path + " --fill '10 in' --orders 1 --modes 2 --format json");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
+    // The case is in inches: so are the JSON's keys and values (R = 10 in).
     const double R = 10 * 0.0254;
     const auto& fill = j["fills"][0];
-    EXPECT_NEAR(fill["surface_radius_m"].get<double>(), R, 1e-15);
-    const double kappa = fill["modes"][0]["kappa_per_m"].get<double>();
+    EXPECT_NEAR(fill["surface_radius_in"].get<double>(), 10.0, 1e-13);
+    const double kappa = fill["modes"][0]["kappa_per_in"].get<double>() / 0.0254;
     EXPECT_NEAR(kappa / verify::cylinder_kappa(1, 1, R, R) - 1, 0, 1e-7);
     const double lambda = fill["modes"][0]["lambda"].get<double>();
     EXPECT_NEAR(lambda, std::sqrt(kappa * R), 1e-14);

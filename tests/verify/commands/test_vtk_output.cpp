@@ -82,8 +82,8 @@ TEST(VtkOutput, ModesVtuOpensInVtkWithLagrangeCellsAndFrequencies) {
         // Field data at full precision: the JSON's frequency and lambda to their printed digits.
         EXPECT_NEAR(fd["f" + tag + "_hz"].get<double>(), md["frequency_hz"].get<double>(), 1e-14);
         EXPECT_NEAR(fd["lambda" + tag].get<double>(), md["lambda"].get<double>(), 1e-14);
-        EXPECT_NEAR(fd["kappa" + tag + "_per_in"].get<double>(),
-                    md["kappa_per_m"].get<double>() * 0.0254, 1e-14);
+        EXPECT_NEAR(fd["kappa" + tag + "_per_in"].get<double>(), md["kappa_per_in"].get<double>(),
+                    1e-14);
     }
     // The mesh of the order solved: 10-node triangles (Gmsh type 21).
     EXPECT_NE(test::slurp(msh.path).find(" 21 2 10 10 "), std::string::npos);
