@@ -4,6 +4,7 @@
 // key without a unit fails, a number in text without a unit token after it fails). Structure and
 // units are asserted, not mesh-dependent values: the fill height the mesh tops out at is the
 // fill asked for, in the unit asked for.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -91,6 +92,10 @@ TEST(EveryCommandUnits, Modes) {
         for (const std::string system : systems) {
             const std::string run = "modes --case " + c.path + " --fill '" + c.fill +
                                     "' --preset coarse --modes 2 --orders 0,1";
+            // A fill by percent of capacity prints its height too.
+            EXPECT_GT(
+                units::check_text(run_ok(with(run + " --fill '50 %'", system)).out, system, run),
+                20);
             EXPECT_GT(units::check_text(run_ok(with(run, system)).out, system, run), 20);
             const auto j = nlohmann::json::parse(run_ok(with(run + " --format json", system)).out);
             EXPECT_GT(units::check_json(j, system, run + " (json)"), 20);
@@ -196,4 +201,24 @@ TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {
             const auto j = nlohmann::json::parse(run_ok(with(run + " --format json", system)).out);
             EXPECT_GT(units::check_json(j, "us", run + " (json)"), 5);
         }
+}
+
+// The checker itself: each kind of gap fails it once.
+TEST(EveryCommandUnits, TheCheckerCatchesEveryKindOfMissingUnit) {
+    ::testing::TestPartResultArray failures;
+    {
+        ::testing::ScopedFakeTestPartResultReporter reporter(
+            ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ALL_THREADS, &failures);
+        units::check_text("title\nfill h = 12.5, radius 3 in\n", "us", "bare number");
+        units::check_text("title\nradius 3 m\n", "us", "other system");
+        units::check_text("title\n  h [in]  f [Hz]\n  1  2  3\n", "us", "row wider than header");
+        units::check_names({"surface_height"}, "si", "undeclared column");
+        units::check_names({"surface_height_in"}, "si", "column of the other system");
+        units::check_json(nlohmann::json::parse(R"({"a": {"fill_height_m": 1, "kind": 2}})"), "si",
+                          "text key holding a number");
+        units::check_json(nlohmann::json::parse(R"({"range": "3 in"})"), "si",
+                          "string in the other system");
+        units::check_csv("kind,surface_height_m\n3,1\n", "si", "number in a text column");
+    }
+    EXPECT_EQ(failures.size(), 8);
 }

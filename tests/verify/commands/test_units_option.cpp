@@ -1,6 +1,6 @@
-// --units on sweep, compare, check-table and report: every CSV/JSON column of the output is in
-// the unit system asked for (a column without a declared unit, or with a unit of the other
-// system, fails), on an inch case and on a metre case; check-table keeps the table's units.
+// --units on sweep, compare, check-table and report: values convert between the systems,
+// check-table keeps the table's units, the report's data/ columns are in the system asked for
+// (unit_check.hpp; every command's columns: test_every_command_units.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,76 +9,22 @@
 #include <sstream>
 
 #include "../cli_support.hpp"
-#include "verify/report/column_names.hpp"
+#include "unit_check.hpp"
 
 using namespace slosh;
 
 namespace {
 
-// Column unit suffixes of each system (verify/report/column_names.cpp), and those of every
-// system: hz, percent.
-std::set<std::string> suffixes_of(const std::string& system) {
-    std::set<std::string> u = {"hz", "percent"};
-    if (system == "us")
-        u.insert({"in", "ft3", "slug", "slug_ft2", "lbf_per_ft", "ft_per_s2"});
-    else
-        u.insert({"m", "m3", "kg", "kg_m2", "n_per_m", "m_per_s2"});
-    return u;
-}
-
 std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> v;
-    std::stringstream ss(line);
-    for (std::string s; std::getline(ss, s, ',');)
-        v.push_back(s);
-    return v;
+    return test::units::split_csv_line(line);
 }
 
-// Fails on an undeclared column or a unit of the other system; returns the columns checked.
 int check_columns(const std::vector<std::string>& names, const std::string& system,
                   const std::string& what) {
-    const auto allowed = suffixes_of(system);
-    for (const auto& n : names) {
-        const verify::ColumnUnit u = verify::column_unit(n);
-        EXPECT_NE(u.kind, verify::ColumnKind::undeclared) << what << ": column " << n;
-        if (u.kind == verify::ColumnKind::with_unit)
-            EXPECT_TRUE(allowed.count(u.unit))
-                << what << ": column " << n << " is in " << u.unit << ", not in " << system;
-    }
-    return static_cast<int>(names.size());
-}
-
-int check_csv(const std::string& args, const std::string& system) {
-    const auto r = test::run_slosh(args + " --format csv --units " + system);
-    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
-    return check_columns(split(r.out.substr(0, r.out.find('\n'))), system, args + " (csv)");
-}
-
-int check_json(const std::string& args, const std::string& system) {
-    const auto r = test::run_slosh(args + " --format json --units " + system);
-    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
-    const auto j = nlohmann::json::parse(r.out);
-    std::vector<std::string> names;
-    for (const auto& [k, v] : j.at("rows").at(0).items())
-        names.push_back(k);
-    return check_columns(names, system, args + " (json)");
+    return test::units::check_names(names, system, what);
 }
 
 } // namespace
-
-TEST(UnitsOption, SweepAndCompareColumnsAreInTheSystemAskedFor) {
-    const std::vector<std::string> runs = {
-        "sweep --case cases/et-lwt-lo2.toml --fills '300 in' --preset coarse --modes 2 -j 1",
-        "sweep --case cases/cylinder-flat.toml --fills '1 m' --accel '1 g0' --preset coarse "
-        "--modes 2 -j 1",
-        "compare --case cases/et-lwt-lo2.toml --fills '300 in' --preset coarse -j 1",
-        "compare --case cases/cylinder-flat.toml --fills '1 m' --preset coarse -j 1"};
-    for (const char* system : {"si", "us"})
-        for (const auto& run : runs) {
-            EXPECT_GT(check_csv(run, system), 5) << run;
-            EXPECT_GT(check_json(run, system), 5) << run;
-        }
-}
 
 // The same fill in the other system: the numbers convert (1 in = 0.0254 m exactly; the CSV's 10
 // significant digits).

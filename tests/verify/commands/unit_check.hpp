@@ -234,7 +234,8 @@ inline int check_names(const std::vector<std::string>& names, const std::string&
         const verify::ColumnUnit u = verify::column_unit(n);
         EXPECT_NE(u.kind, verify::ColumnKind::undeclared)
             << what << ": '" << n << "' is outside the column scheme";
-        if (u.kind == verify::ColumnKind::text && !numeric)
+        if (u.kind == verify::ColumnKind::undeclared ||
+            (u.kind == verify::ColumnKind::text && !numeric))
             continue;
         if (std::regex_match(n, unitless) || std::regex_match(n, row_unit_columns))
             continue;
