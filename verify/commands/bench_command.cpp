@@ -8,6 +8,7 @@
 
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/legacy/bessel.hpp"
@@ -88,6 +89,11 @@ int bench_sweep(const BenchOptions& o, std::ostream& out) {
 } // namespace
 
 int run_bench(const BenchOptions& o, std::ostream& out) {
+    // The cylinder is defined in metres: SI unless --units us asks for inches (checked for the
+    // sweep benchmark too, which prints no length).
+    TankCase metres;
+    metres.length_unit_name = "m";
+    const DisplayUnit L = unit_system(o.units, metres, "--units").length;
     if (!o.sweep_case.empty())
         return bench_sweep(o, out);
     if (!(o.depth_ratio > 0.0))
@@ -109,9 +115,9 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     const auto loop = cylinder(radius, 2.0 * depth);
     char line[512];
     std::snprintf(line, sizeof line,
-                  "slosh bench: flat-bottom cylinder R = %g m, h/R = %g, m = %d, first %d modes, "
+                  "slosh bench: flat-bottom cylinder R = %g %s, h/R = %g, m = %d, first %d modes, "
                   "best of %d runs, assembly on %d thread%s\n",
-                  radius, o.depth_ratio, o.m, o.modes, o.repeats, o.threads,
+                  L.from_si(radius), L.symbol.c_str(), o.depth_ratio, o.m, o.modes, o.repeats, o.threads,
                   o.threads == 1 ? "" : "s");
     out << line;
     out << "   P  size [a]  triangles  unknowns  ordering      factor  mesh [s]  assembly [s]  "

@@ -41,6 +41,7 @@ struct BenchOptions {
     /// When set: time a full sweep over every kept row of this case's table instead.
     std::string sweep_case;
     int jobs = 0;
+    std::string units; // si (default: the cylinder is given in metres) or us
 };
 
 int run_bench(const BenchOptions& o, std::ostream& out);
@@ -114,7 +115,8 @@ struct LagrangeOptions {
     std::string case_path, fill, shapes_path;
     int modes = 3;
     std::string preset = "medium", format = "table", output;
-    std::string nastran, nastran_analog; // bulk data files: DMIG; CONM2/CELAS2
+    std::string nastran, nastran_analog; // bulk data files: DMIG; CONM2/CELAS2 (always SI)
+    std::string units;                   // si or us; empty: the case's own
 };
 
 int run_lagrange(const LagrangeOptions& o, std::ostream& out);

@@ -12,7 +12,9 @@
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/shapes_file.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/fill_selection.hpp"
 #include "verify/report/error_estimate.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/atomic_file.hpp"
@@ -73,11 +75,19 @@ Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
     return out;
 }
 
-// Unit of an entry of A (mass) or B (stiffness) between two coordinates (m or rad).
-std::string entry_unit(bool stiffness, const std::string& a, const std::string& b) {
+// Unit of an entry of A (mass) or B (stiffness) between two coordinates (a length or rad) in
+// the output system, and how many SI units one of it is: A in mass, mass length, mass length^2;
+// B in force/length, force, force length, with the system's length unit (kg m or slug in).
+DisplayUnit entry_unit(bool stiffness, const std::string& a, const std::string& b,
+                       const UnitSystem& system) {
     const int angles = (a == "rad") + (b == "rad");
-    static const char* mass[] = {"kg", "kg m", "kg m^2"};
-    static const char* spring[] = {"N/m", "N", "N m"};
+    const DisplayUnit &L = system.length, &M = system.mass, &F = system.force;
+    const DisplayUnit mass[] = {M,
+                                {M.symbol + " " + L.symbol, M.si * L.si},
+                                {M.symbol + " " + L.symbol + "^2", M.si * L.si * L.si}};
+    const DisplayUnit spring[] = {{F.symbol + "/" + L.symbol, F.si / L.si},
+                                  F,
+                                  {F.symbol + " " + L.symbol, F.si * L.si}};
     return stiffness ? spring[angles] : mass[angles];
 }
 
@@ -98,7 +108,11 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         {{"-o", o.output}, {"--nastran", o.nastran}, {"--nastran-analog", o.nastran_analog}},
         inputs);
     const ShapeSet shapes = load_shapes(o.shapes_path);
-    const double h = parse_length(o.fill, "--fill");
+    const double h = select_fill(tank, o.fill, "--fill");
+    const UnitSystem system = unit_system(o.units, tank, "--units");
+    const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
+    const bool us = system.name == "us";
+    const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";
     const auto loop = tank.contour.close();
     fem::ProblemSettings fine;
     try {
@@ -134,6 +148,10 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         return hierarchical_error(has_lower ? cv : NAN, fv, mv, round_off_floor(fv, residual));
     };
     const auto labels = P.labels(), units = P.units();
+    // The coordinates' units as printed: the system's length unit, or rad.
+    std::vector<std::string> shown_units;
+    for (const auto& u : units)
+        shown_units.push_back(u == "rad" ? u : L.symbol);
     const int n = static_cast<int>(labels.size()), nq = P.q_count();
     const double z0 =
         std::isnan(shapes.weight_reference_z) ? f.centroid_z : shapes.weight_reference_z;
@@ -147,23 +165,31 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         double report;
     };
     std::vector<Entry> entries;
+    // An entry in the output unit: the value, its error and the report's value divided by it.
+    auto entry = [&](const std::string& matrix, int i, int j, bool stiffness, double fv,
+                     ErrorEstimate e, double report) {
+        const DisplayUnit u = entry_unit(stiffness, units[i], units[j], system);
+        e.error /= u.si;
+        return Entry{matrix, i, j, u.symbol, fv / u.si, e, report / u.si};
+    };
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
-            entries.push_back({"A", i, j, entry_unit(false, units[i], units[j]), A(i, j),
-                               error(A(i, j), Am(i, j), Ac(i, j)), RA(i, j)});
+            entries.push_back(
+                entry("A", i, j, false, A(i, j), error(A(i, j), Am(i, j), Ac(i, j)), RA(i, j)));
             if (i >= nq && j >= nq)
-                entries.push_back({"B", i, j, entry_unit(true, units[i], units[j]), B(i, j),
-                                   error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)});
+                entries.push_back(entry("B", i, j, true, B(i, j),
+                                        error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)));
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
-            entries.push_back({"B_g", i, j, entry_unit(true, units[i], units[j]), P.B_g(i, j),
-                               error(P.B_g(i, j), m.P.B_g(i, j), c.P.B_g(i, j)), NAN});
+            entries.push_back(entry("B_g", i, j, true, P.B_g(i, j),
+                                    error(P.B_g(i, j), m.P.B_g(i, j), c.P.B_g(i, j)), NAN));
 
     std::ostringstream t;
     char b[512];
-    const std::string conventions = "coordinates: the shapes' q_a (unit m or rad), then xi_n = "
-                                    "free-surface elevation (m) at the outer contact "
+    const std::string conventions = "coordinates: the shapes' q_a (unit " + L.symbol +
+                                    " or rad), then xi_n = "
+                                    "free-surface elevation (" + L.symbol + ") at the outer contact "
                                     "line r = a of m = 1 mode n; T = qdot^T A qdot / 2, P = q^T B "
                                     "q / 2. A and B without the weight terms; "
                                     "B_g (FEM) holds the liquid's weight on the deflected beam "
@@ -176,12 +202,14 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     if (o.format == "table") {
         t << "slosh lagrange: " << tank.name << ", fill " << o.fill << ", shapes " << o.shapes_path
           << "\n";
+        const char* l = L.symbol.c_str();
         std::snprintf(b, sizeof b,
-                      "liquid mass %.9g kg, surface radius %.9g m, centre of mass z %.9g m, weight "
-                      "reference z %.9g "
-                      "m, a_x %.9g m/s^2, %d unknowns (order %d)\n",
-                      P.liquid_mass, f.surface_radius, f.centroid_z, z0, tank.axial_acceleration,
-                      f.unknowns, fine.element_order);
+                      "liquid mass %.9g %s, surface radius %.9g %s, centre of mass z %.9g %s, "
+                      "weight reference z %.9g %s, a_x %.9g %s, %d unknowns (order %d)\n",
+                      Mu.from_si(P.liquid_mass), Mu.symbol.c_str(), L.from_si(f.surface_radius), l,
+                      L.from_si(f.centroid_z), l, L.from_si(z0), l,
+                      Au.from_si(tank.axial_acceleration), Au.symbol.c_str(), f.unknowns,
+                      fine.element_order);
         t << b << conventions
           << "\nFEM error: three-mesh estimate (meshes 1.5 and 2.25 times coarser; docs/theory.md, "
              "\"Error estimates\")."
@@ -189,11 +217,12 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (int k = 0; k < P.x_count(); ++k) {
             std::snprintf(
                 b, sizeof b,
-                "  xi_%d: kappa FEM %.10g 1/m, Ritz %.10g 1/m (relative difference %+.2e)\n", k + 1,
-                P.kappa[k], R.kappa[k], (R.kappa[k] - P.kappa[k]) / P.kappa[k]);
+                "  xi_%d: kappa FEM %.10g 1/%s, Ritz %.10g 1/%s (relative difference %+.2e)\n",
+                k + 1, P.kappa[k] * L.si, L.symbol.c_str(), R.kappa[k] * L.si, L.symbol.c_str(),
+                (R.kappa[k] - P.kappa[k]) / P.kappa[k]);
             t << b;
         }
-        std::snprintf(b, sizeof b, "\n%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n", "", "row",
+        std::snprintf(b, sizeof b, "\n%-4s %-16s %-16s %-9s %17s %11s %17s %17s %10s\n", "", "row",
                       "column", "unit", "FEM", "FEM error", "report's method", "difference",
                       "relative");
         t << b;
@@ -208,7 +237,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         };
         for (const auto& e : entries) {
             const double d = e.report - e.fem;
-            std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-7s %17s %11s %17s %17s %10s\n",
+            std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-9s %17s %11s %17s %17s %10s\n",
                           e.matrix.c_str(), labels[e.i].c_str(), labels[e.j].c_str(),
                           e.unit.c_str(), number(e.fem, "%.10g").c_str(),
                           number(e.error.error, "%.2e").c_str(), number(e.report, "%.10g").c_str(),
@@ -243,17 +272,19 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     } else {
         nlohmann::ordered_json j;
         j["case"] = tank.name;
-        j["fill_m"] = h;
+        j["fill" + Ls] = L.from_si(h);
         j["shapes"] = o.shapes_path;
         j["conventions"] = conventions;
-        j["liquid_mass_kg"] = P.liquid_mass;
-        j["surface_radius_m"] = f.surface_radius;
-        j["weight_reference_z_m"] = z0;
-        j["axial_acceleration_m_per_s2"] = tank.axial_acceleration;
+        j["liquid_mass" + Ms] = Mu.from_si(P.liquid_mass);
+        j["surface_radius" + Ls] = L.from_si(f.surface_radius);
+        j["weight_reference_z" + Ls] = L.from_si(z0);
+        j["axial_acceleration" + std::string(us ? "_ft_per_s2" : "_m_per_s2")] =
+            Au.from_si(tank.axial_acceleration);
         for (int i = 0; i < n; ++i)
-            j["coordinates"].push_back({{"name", labels[i]}, {"unit", units[i]}});
+            j["coordinates"].push_back({{"name", labels[i]}, {"unit", shown_units[i]}});
         for (int k = 0; k < P.x_count(); ++k)
-            j["kappa_per_m"].push_back({{"fem", P.kappa[k]}, {"report_method", R.kappa[k]}});
+            j["kappa_per" + Ls].push_back(
+                {{"fem", P.kappa[k] * L.si}, {"report_method", R.kappa[k] * L.si}});
         for (const auto& e : entries) {
             nlohmann::ordered_json je{{"matrix", e.matrix},    {"row", labels[e.i]},
                                       {"column", labels[e.j]}, {"unit", e.unit},
@@ -265,17 +296,22 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         }
         for (const auto& nt : R.named)
             j["named_terms"].push_back(
-                {{"name", nt.name}, {"equation", nt.where}, {"value", nt.value}});
+                {{"name", nt.name}, {"equation", nt.where}, {"unit", "1"}, {"value", nt.value}});
+        // The analog with the sweep's column names (slug ft^2 and lbf/ft as NSTS 08209 prints
+        // them in US units).
         const fem::MechanicalAnalog& an = f.analog;
-        j["analog"] = {{"fixed_mass_kg", an.fixed_mass},
-                       {"fixed_height_m", an.fixed_height},
-                       {"fixed_inertia_kg_m2", an.fixed_inertia}};
+        constexpr double foot = 0.3048;
+        j["analog"] = {{"fixed_mass" + Ms, Mu.from_si(an.fixed_mass)},
+                       {"fixed_height" + Ls, L.from_si(an.fixed_height)},
+                       {us ? "fixed_inertia_slug_ft2" : "fixed_inertia_kg_m2",
+                        system.inertia.from_si(an.fixed_inertia)}};
+        const double spring_si = us ? system.force.si / foot : 1.0;
         for (const auto& s : an.modes)
             j["analog"]["modes"].push_back(
                 {{"n", s.n},
-                 {"mass_kg", s.mass},
-                 {"spring_N_per_m", s.spring},
-                 {"height_m", s.height}});
+                 {"mass" + Ms, Mu.from_si(s.mass)},
+                 {us ? "spring_lbf_per_ft" : "spring_n_per_m", s.spring / spring_si},
+                 {"height" + Ls, L.from_si(s.height)}});
         t << j.dump(2) << "\n";
     }
     OutputFiles files; // written together, only when everything succeeded

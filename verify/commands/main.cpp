@@ -136,6 +136,7 @@ int run(int argc, char** argv) {
     bench->add_option("--sweep-case", bo.sweep_case,
                       "time a full table sweep of this case instead");
     bench->add_option("-j,--jobs", bo.jobs, "threads for the sweep benchmark")->check(jobs_range);
+    bench->add_option("--units", bo.units, "si (default) or us: the cylinder's radius");
 
     verify::CasesOptions co;
     auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
@@ -222,6 +223,7 @@ int run(int argc, char** argv) {
     lagrange->add_option("-o,--output", lgo.output, "output file");
     lagrange->add_option("--nastran", lgo.nastran, "NASTRAN bulk data of the FEM matrices (DMIG)");
     lagrange->add_option("--nastran-analog", lgo.nastran_analog, "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
+    lagrange->add_option("--units", lgo.units, "si or us (default: the case's own; NASTRAN files stay SI)");
 
     verify::VehicleOptions vo;
     auto* vehicle = app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");

@@ -28,10 +28,11 @@ const std::regex dimensionless(
     "^(m|n|mode|layer|element_order|triangles|residual|([a-z_]*_)?rows)$");
 // Long formats: the unit is in the row ("unit" column): the convergence study, table findings,
 // the propellant matrices (fem, report_method).
-// The layer coefficients of `layers --families`: the force columns in the row's "unit", the
-// moment columns in its "moment_unit".
+// The propellant matrices of `lagrange` (fem, fem_error, report_method) and the layer
+// coefficients of `layers --families`: the force columns in the row's "unit", the moment columns
+// in its "moment_unit"; a JSON "value" beside its "unit".
 const std::regex row_unit("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
-                          "difference|tolerance|fem|report_method|"
+                          "difference|tolerance|fem|fem_error|report_method|value|"
                           "(fem|report)_(cumulative|layer|moment_cumulative))$");
 const std::regex text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
                       "row_coordinate|family|coordinate|moment_unit|([a-z_]*_)?pass)$");

@@ -189,6 +189,36 @@ TEST(EveryCommandUnits, Profile) {
         }
 }
 
+TEST(EveryCommandUnits, Lagrange) {
+    for (const auto& c : both)
+        for (const std::string system : systems) {
+            const std::string run = "lagrange --case " + c.path + " --fill '" + c.fill +
+                                    "' --shapes cases/shapes/rigid-body.toml --modes 2 "
+                                    "--preset coarse";
+            EXPECT_GT(units::check_text(run_ok(with(run, system)).out, system, run), 40);
+            EXPECT_GT(units::check_csv(run_ok(with(run + " --format csv", system)).out, system,
+                                       run + " (csv)"),
+                      40);
+            const auto j = nlohmann::json::parse(run_ok(with(run + " --format json", system)).out);
+            EXPECT_GT(units::check_json(j, system, run + " (json)"), 40);
+            const std::string L = system == "us" ? "in" : "m";
+            EXPECT_NEAR(j["fill_" + L].get<double>(), in_system(c.fill_m, system),
+                        1e-12 * in_system(c.fill_m, system));
+            EXPECT_EQ(j["coordinates"][0]["unit"], L); // the rigid translation
+        }
+}
+
+// bench's cylinder is defined in metres (R = 1 m); --units us prints it in inches.
+TEST(EveryCommandUnits, Bench) {
+    for (const std::string system : systems) {
+        const std::string run = "bench --element-orders 1 --sizes 0.3 --repeats 1 --modes 2";
+        const auto r = run_ok(with(run, system));
+        EXPECT_GT(units::check_text(r.out, system, run), 10);
+        EXPECT_NE(r.out.find(system == "us" ? "R = 39.3701 in" : "R = 1 m"), std::string::npos)
+            << r.out;
+    }
+}
+
 // check-table keeps the table's units whatever --units says (user guide, "Units"): the findings'
 // columns are declared, their `unit` cells are the table's; the text is the table's words.
 TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {

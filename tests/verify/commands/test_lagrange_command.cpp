@@ -236,7 +236,7 @@ TEST(LagrangeCommand, NastranBulkDataReproducesTheMatrices) {
     ASSERT_EQ(springs.size(), 2 * a["modes"].size());
     for (std::size_t k = 0; k < a["modes"].size(); ++k) {
         expected_mass += double(a["modes"][k]["mass_kg"]);
-        const double spring = a["modes"][k]["spring_N_per_m"];
+        const double spring = a["modes"][k]["spring_n_per_m"];
         EXPECT_NEAR(springs[2 * k], spring, 5e-10 * spring);
         EXPECT_NEAR(springs[2 * k + 1], spring, 5e-10 * spring);
     }

@@ -7,6 +7,7 @@
 // declares dimensionless but this file does not list still fails.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -57,8 +58,12 @@ inline const std::set<std::string> index_before = {"mode",
                                                    "out-of-tolerance",
                                                    "volume-contour",
                                                    "NSTS"};
-inline const std::set<std::string> dimensionless_before = {"lambda", "h/R", "difference", "ratio",
-                                                           "factor"};
+// ("/": a constant divisor in a formula, "T = qdot^T A qdot / 2").
+inline const std::set<std::string> dimensionless_before = {"lambda", "h/R",    "difference",
+                                                           "ratio",  "factor", "/"};
+// Words joining the numbers of a list or a range that takes the unit after its last number
+// ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in").
+inline const std::set<std::string> list_joins = {"/", "and", "to"};
 
 inline const std::regex number_re(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
 
@@ -135,6 +140,8 @@ inline int check_text(const std::string& text, const std::string& system, const 
     std::istringstream in(text);
     std::vector<std::string> header; // the last table header: column names with [unit]
     bool block = false;              // under a block title "<quantity> [<unit>]"
+    bool unit_column = false;        // under a header with a "unit" column: the unit is in the row
+    bool dimensionless = false;      // under a title that says "(dimensionless"
     int checked = 0;
     bool title = true;
     for (std::string line; std::getline(in, line);) {
@@ -145,7 +152,35 @@ inline int check_text(const std::string& text, const std::string& system, const 
             continue;
         const auto t = tokens(line);
         if (t.empty()) {
-            header.clear(), block = false;
+            header.clear(), block = unit_column = dimensionless = false;
+            continue;
+        }
+        if (line.find("(dimensionless") != std::string::npos) {
+            dimensionless = true;
+            continue;
+        }
+        if (dimensionless) {
+            for (const auto& w : t)
+                checked += is_number(w);
+            continue;
+        }
+        if (line.find('[') == std::string::npos && std::count(t.begin(), t.end(), "unit") == 1 &&
+            std::none_of(t.begin(), t.end(), is_number)) {
+            unit_column = true;
+            continue;
+        }
+        if (unit_column) {
+            // A row of a long table: its unit (one or two tokens) before its numbers.
+            bool has_unit = false;
+            for (std::size_t k = 0; k < t.size(); ++k)
+                has_unit = has_unit || units.count(t[k]) ||
+                           (k + 1 < t.size() && units.count(t[k] + " " + t[k + 1]));
+            int numbers = 0;
+            for (const auto& w : t)
+                numbers += is_number(w);
+            EXPECT_TRUE(has_unit || numbers == 0)
+                << what << " (" << system << "): no unit of the system in the row: " << line;
+            checked += numbers;
             continue;
         }
         if (t.size() == 2 && !is_number(t[0]) && bracketed(t[1])) {
@@ -175,7 +210,7 @@ inline int check_text(const std::string& text, const std::string& system, const 
             ++checked;
             // A list "1 / 5 / 10 %" takes the unit after its last number.
             std::size_t last = i;
-            while (last + 2 < t.size() && t[last + 1] == "/" && is_number(t[last + 2]))
+            while (last + 2 < t.size() && list_joins.count(t[last + 1]) && is_number(t[last + 2]))
                 last += 2;
             const std::string next = last + 1 < t.size() ? t[last + 1] : "";
             const std::string two = last + 2 < t.size() ? next + " " + t[last + 2] : "";
