@@ -157,6 +157,7 @@ struct VehicleOptions {
     int modes = 10;               // elastic system modes listed
     std::string preset = "medium", format = "table", output;
     std::string shapes;           // mode shapes CSV, when given
+    std::string units;            // si or us; empty: the vehicle file's length_unit's system
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);

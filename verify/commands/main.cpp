@@ -234,6 +234,7 @@ int run(int argc, char** argv) {
     vehicle->add_option("--format", vo.format, "table, csv or json");
     vehicle->add_option("-o,--output", vo.output, "output file");
     vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
+    vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
 
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/vehicle_model.hpp"
 #include "verify/report/atomic_file.hpp"
@@ -28,15 +29,22 @@ struct Run {
     std::vector<fem::CoupledMode> modes;
 };
 
-const std::string conventions =
-    "free-free vehicle, lateral motion in one plane; the two rigid-body modes are projected out "
-    "and never listed. No axial-acceleration (weight) terms on the structure. Mode shapes are "
-    "scaled to a largest beam deflection of 1 m; the generalized mass is shape^T M shape (kg) in "
-    "that scaling. Energy shares: the mode's potential energy stored in the structure (bending, "
-    "joint springs) and in each tank's slosh stiffness, summing to 1. Liquid: fem = exact "
-    "potential flow (xi_n the free-surface elevation at the wall, m); analog = slosh masses on "
-    "springs at z_n and the fixed mass m_0 at z_0 with I_0 (x_n the mass's lateral displacement, "
-    "m); frozen = the liquid as a solid moving with the beam (no slosh).";
+// The conventions in the output's length unit `L` and mass unit `M`.
+std::string conventions(const std::string& L, const std::string& M) {
+    return "free-free vehicle, lateral motion in one plane; the two rigid-body modes are "
+           "projected out and never listed. No axial-acceleration (weight) terms on the "
+           "structure. Mode shapes are scaled to a largest beam deflection of 1 " +
+           L + " (each coordinate in its unit: " + L +
+           " or rad); the generalized mass is shape^T M shape (" + M +
+           ") in that scaling. Energy shares: the mode's potential energy stored in the "
+           "structure (bending, joint springs) and in each tank's slosh stiffness, summing to "
+           "one. Liquid: fem = exact potential flow (xi_n the free-surface elevation at the "
+           "wall, " +
+           L +
+           "); analog = slosh masses on springs at z_n and the fixed mass m_0 at z_0 with I_0 "
+           "(x_n the mass's lateral displacement, " +
+           L + "); frozen = the liquid as a solid moving with the beam (no slosh).";
+}
 
 Run run_one(const VehicleModel& v, const fem::BeamStructure& s, std::vector<TankSolution>& tanks,
             LiquidKind kind, int count) {
@@ -82,6 +90,20 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         throw InputError(std::string("--preset: ") + e.what());
     }
     const VehicleModel v = load_vehicle(o.model);
+    TankCase own; // the vehicle file's length unit picks the default system
+    own.length_unit_name = v.length_unit_name;
+    const UnitSystem system = unit_system(o.units, own, "--units");
+    const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
+    const bool us = system.name == "us";
+    const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";
+    const char *l = L.symbol.c_str(), *mu = Mu.symbol.c_str();
+    const std::string conv = conventions(L.symbol, Mu.symbol);
+    // A mode shape's entry in the output units, for a largest deflection of 1 output length unit:
+    // deflections and elevations keep their numbers (1 m of 1 m, 1 in of 1 in), rotations scale
+    // with the deflection (rad for 1 m to rad for 1 in).
+    auto shape_entry = [&L](double x, const std::string& unit) {
+        return unit == "rad" ? x * L.si : x;
+    };
     const fem::BeamStructure s = build_structure(v);
     std::vector<TankSolution> tanks = solve_tanks(v, settings);
     std::vector<Run> runs;
@@ -103,40 +125,44 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         if (!v.description.empty())
             t << v.description << "\n";
         std::snprintf(b, sizeof b,
-                      "structure: %d nodes, %zu elements, mass %.6g kg; axial acceleration %.6g "
-                      "m/s^2; reference z %.6g m\n",
-                      s.node_count(), s.elements().size(), structure_mass, v.axial_acceleration,
-                      v.reference_z);
+                      "structure: %d nodes, %zu elements, mass %.6g %s; axial acceleration %.6g "
+                      "%s; reference z %.6g %s\n",
+                      s.node_count(), s.elements().size(), Mu.from_si(structure_mass), mu,
+                      Au.from_si(v.axial_acceleration), Au.symbol.c_str(),
+                      L.from_si(v.reference_z), l);
         t << b;
         for (std::size_t i = 0; i < tanks.size(); ++i) {
             const auto& k = tanks[i];
             std::snprintf(
                 b, sizeof b,
-                "tank %s: case %s, fill %s (height %.6g m), liquid mass %.6g kg, on "
-                "beam '%s' from z %.6g m to %.6g m, %zu slosh modes (first %.6g Hz "
+                "tank %s: case %s, fill %s (height %.6g %s), liquid mass %.6g %s, on "
+                "beam '%s' from z %.6g %s to %.6g %s, %zu slosh modes (first %.6g Hz "
                 "tank-fixed)\n",
                 k.name.c_str(), v.tanks[i].case_path.c_str(), v.tanks[i].fill_text.c_str(),
-                k.fill_height, k.liquid_mass, v.beams[k.beam].name.c_str(), k.z_bottom + k.offset,
-                k.fill_height + k.offset, k.kappa.size(),
+                L.from_si(k.fill_height), l, Mu.from_si(k.liquid_mass), mu,
+                v.beams[k.beam].name.c_str(), L.from_si(k.z_bottom + k.offset), l,
+                L.from_si(k.fill_height + k.offset), l, k.kappa.size(),
                 std::sqrt(v.axial_acceleration * k.kappa.front()) / (2 * std::numbers::pi));
             t << b;
         }
-        t << conventions << "\n";
+        t << conv << "\n";
         for (const auto& r : runs) {
             t << "\nliquid: " << liquid_name(r.kind) << "\n";
-            std::snprintf(b, sizeof b, "%5s %15s %15s %22s %10s", "mode", "frequency (Hz)",
-                          "omega (rad/s)", "generalized mass (kg)", "structure");
+            std::snprintf(b, sizeof b, "%5s %15s %15s %22s %14s", "mode", "frequency [Hz]",
+                          "omega [rad/s]", ("generalized mass [" + Mu.symbol + "]").c_str(),
+                          "structure [-]");
             t << b;
             for (const auto& k : tanks)
-                t << " " << k.name << " slosh";
+                t << " " << k.name << " slosh [-]";
             t << "\n";
             for (std::size_t m = 0; m < shown(r); ++m) {
                 const auto& md = r.modes[m];
-                std::snprintf(b, sizeof b, "%5zu %15.8g %15.8g %22.8g %10.4f", m + 1, md.frequency,
-                              std::sqrt(md.omega2), md.generalized_mass, md.structure_share);
+                std::snprintf(b, sizeof b, "%5zu %15.8g %15.8g %22.8g %14.4f", m + 1, md.frequency,
+                              std::sqrt(md.omega2), Mu.from_si(md.generalized_mass),
+                              md.structure_share);
                 t << b;
                 for (std::size_t k = 0; k < tanks.size(); ++k) {
-                    const int width = static_cast<int>(tanks[k].name.size() + 6);
+                    const int width = static_cast<int>(tanks[k].name.size() + 10);
                     std::snprintf(b, sizeof b, " %*.4f", width, md.tank_shares[k]);
                     t << b;
                 }
@@ -147,11 +173,12 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             const Run& f = runs[0];
             t << "\ndifferences from fem (relative frequency differences). analog: the k-th mode "
                  "against fem's k-th (both have the same slosh coordinates); frozen: its k-th "
-                 "mode against fem's k-th bending mode (structure share above "
+                 "mode against fem's k-th bending mode (a mode whose structure share exceeds the "
+                 "ratio "
               << bending_share << "):\n";
-            std::snprintf(b, sizeof b, "%5s %15s %15s %11s %8s %15s %15s %11s\n", "mode",
-                          "fem (Hz)", "analog (Hz)", "difference", "| bend", "fem (Hz)",
-                          "frozen (Hz)", "difference");
+            std::snprintf(b, sizeof b, "%5s %15s %15s %14s %8s %15s %15s %14s\n", "mode",
+                          "fem [Hz]", "analog [Hz]", "difference [-]", "| bend", "fem [Hz]",
+                          "frozen [Hz]", "difference [-]");
             t << b;
             std::vector<std::size_t> bending;
             for (std::size_t m = 0; m < f.modes.size(); ++m)
@@ -174,7 +201,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                     z2 = fixed(runs[2].modes[m].frequency, "%.8g");
                     z3 = fixed((runs[2].modes[m].frequency - ff) / ff, "%+.2e");
                 }
-                std::snprintf(b, sizeof b, "%5zu %15s %15s %11s %8s %15s %15s %11s\n", m + 1,
+                std::snprintf(b, sizeof b, "%5zu %15s %15s %14s %8s %15s %15s %14s\n", m + 1,
                               a1.c_str(), a2.c_str(), a3.c_str(), "|", z1.c_str(), z2.c_str(),
                               z3.c_str());
                 t << b;
@@ -190,7 +217,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                  "the pitch inertia of a solid, so its bending modes are lower.\n";
         }
     } else if (o.format == "csv") {
-        t << "liquid,mode,frequency_hz,omega_rad_per_s,generalized_mass_kg,structure_share";
+        t << "liquid,mode,frequency_hz,omega_rad_per_s,generalized_mass" << Ms
+          << ",structure_share";
         for (const auto& k : tanks)
             t << "," << k.name << "_slosh_share";
         t << "\n";
@@ -199,7 +227,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                 const auto& md = r.modes[m];
                 std::snprintf(b, sizeof b, "%s,%zu,%.12g,%.12g,%.12g,%.10g",
                               liquid_name(r.kind).c_str(), m + 1, md.frequency,
-                              std::sqrt(md.omega2), md.generalized_mass, md.structure_share);
+                              std::sqrt(md.omega2), Mu.from_si(md.generalized_mass),
+                              md.structure_share);
                 t << b;
                 for (double sh : md.tank_shares)
                     t << "," << fixed(sh, "%.10g");
@@ -209,22 +238,23 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         nlohmann::ordered_json j;
         j["vehicle"] = v.name;
         j["file"] = v.path;
-        j["conventions"] = conventions;
-        j["axial_acceleration_m_per_s2"] = v.axial_acceleration;
-        j["reference_z_m"] = v.reference_z;
+        j["conventions"] = conv;
+        j[us ? "axial_acceleration_ft_per_s2" : "axial_acceleration_m_per_s2"] =
+            Au.from_si(v.axial_acceleration);
+        j["reference_z" + Ls] = L.from_si(v.reference_z);
         j["structure"] = {{"nodes", s.node_count()},
                           {"elements", s.elements().size()},
-                          {"mass_kg", structure_mass}};
+                          {"mass" + Ms, Mu.from_si(structure_mass)}};
         for (std::size_t i = 0; i < tanks.size(); ++i) {
             const auto& k = tanks[i];
             nlohmann::ordered_json jt{{"name", k.name},
                                       {"case", v.tanks[i].case_path},
                                       {"fill", v.tanks[i].fill_text},
-                                      {"fill_height_m", k.fill_height},
-                                      {"liquid_mass_kg", k.liquid_mass},
+                                      {"fill_height" + Ls, L.from_si(k.fill_height)},
+                                      {"liquid_mass" + Ms, Mu.from_si(k.liquid_mass)},
                                       {"beam", v.beams[k.beam].name},
-                                      {"z_bottom_m", k.z_bottom + k.offset},
-                                      {"z_surface_m", k.fill_height + k.offset}};
+                                      {"z_bottom" + Ls, L.from_si(k.z_bottom + k.offset)},
+                                      {"z_surface" + Ls, L.from_si(k.fill_height + k.offset)}};
             for (double kappa : k.kappa)
                 jt["tank_fixed_slosh_hz"].push_back(std::sqrt(v.axial_acceleration * kappa) /
                                                     (2 * std::numbers::pi));
@@ -234,16 +264,20 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             nlohmann::ordered_json jr;
             jr["liquid"] = liquid_name(r.kind);
             for (std::size_t i = 0; i < r.labels.size(); ++i)
-                jr["coordinates"].push_back({{"name", r.labels[i]}, {"unit", r.units[i]}});
+                jr["coordinates"].push_back(
+                    {{"name", r.labels[i]},
+                     {"unit", r.units[i] == "rad" ? std::string("rad") : L.symbol}});
             for (std::size_t m = 0; m < shown(r); ++m) {
                 const auto& md = r.modes[m];
                 nlohmann::ordered_json jm{{"frequency_hz", md.frequency},
                                           {"omega_rad_per_s", std::sqrt(md.omega2)},
-                                          {"generalized_mass_kg", md.generalized_mass},
+                                          {"generalized_mass" + Ms, Mu.from_si(md.generalized_mass)},
                                           {"structure_share", md.structure_share},
                                           {"tank_slosh_shares", md.tank_shares}};
-                jm["shape"] =
-                    std::vector<double>(md.shape.data(), md.shape.data() + md.shape.size());
+                std::vector<double> shape;
+                for (Eigen::Index i = 0; i < md.shape.size(); ++i)
+                    shape.push_back(shape_entry(md.shape(i), r.units[static_cast<std::size_t>(i)]));
+                jm["shape"] = shape; // each entry in its coordinate's unit (coordinates[])
                 jr["modes"].push_back(jm);
             }
             j["runs"].push_back(jr);
@@ -253,18 +287,22 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     if (!o.shapes.empty()) {
         // Mode shapes: one row per coordinate and liquid, a column per mode.
         std::ostringstream c;
-        c << "liquid,coordinate,unit,z_m";
+        c << "liquid,coordinate,unit,z" << Ls;
         for (int m = 0; m < o.modes; ++m)
             c << ",mode_" << m + 1;
         c << "\n";
         for (const auto& r : runs)
             for (std::size_t i = 0; i < r.labels.size(); ++i) {
-                c << liquid_name(r.kind) << "," << r.labels[i] << "," << r.units[i] << ","
-                  << (std::isnan(r.coordinate_z[i]) ? "" : fixed(r.coordinate_z[i], "%.10g"));
+                const std::string& u = r.units[i];
+                c << liquid_name(r.kind) << "," << r.labels[i] << ","
+                  << (u == "rad" ? std::string("rad") : L.symbol) << ","
+                  << (std::isnan(r.coordinate_z[i]) ? ""
+                                                    : fixed(L.from_si(r.coordinate_z[i]), "%.10g"));
                 for (int m = 0; m < o.modes; ++m)
                     c << ","
                       << (m < static_cast<int>(r.modes.size())
-                              ? fixed(r.modes[m].shape(static_cast<Eigen::Index>(i)), "%.10g")
+                              ? fixed(shape_entry(r.modes[m].shape(static_cast<Eigen::Index>(i)), u),
+                                      "%.10g")
                               : "");
                 c << "\n";
             }

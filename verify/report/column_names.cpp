@@ -24,8 +24,10 @@ const std::regex dimensionless(
     "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
     "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?source_line$|^line$|"
     // Indices and orders (azimuthal m, radial n, mode, layer, element order), counts of
-    // triangles and table rows, and the eigen-solution's relative residual.
-    "^(m|n|mode|layer|element_order|triangles|residual|([a-z_]*_)?rows)$");
+    // triangles, table rows, beam nodes and elements, the eigen-solution's relative residual,
+    // and energy shares (vehicle modes; a tank's name may lead: "S-IC LOX_slosh_share").
+    "^(m|n|mode|layer|element_order|triangles|residual|nodes|elements|([a-z_]*_)?rows)$|"
+    "^(.*_)?shares?$");
 // Long formats: the unit is in the row ("unit" column): the convergence study, table findings,
 // the propellant matrices (fem, report_method).
 // The propellant matrices of `lagrange` (fem, fem_error, report_method) and the layer
@@ -33,9 +35,11 @@ const std::regex dimensionless(
 // in its "moment_unit"; a JSON "value" beside its "unit".
 const std::regex row_unit("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
                           "difference|tolerance|fem|fem_error|report_method|value|"
-                          "(fem|report)_(cumulative|layer|moment_cumulative))$");
+                          "(fem|report)_(cumulative|layer|moment_cumulative)|"
+                          // vehicle mode shapes: each entry in its coordinate's unit
+                          "shape|mode_[0-9]+)$");
 const std::regex text("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
-                      "row_coordinate|family|coordinate|moment_unit|([a-z_]*_)?pass)$");
+                      "row_coordinate|family|coordinate|moment_unit|liquid|([a-z_]*_)?pass)$");
 
 bool ends_with(const std::string& s, const std::string& t) {
     return s.size() > t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;

@@ -208,6 +208,26 @@ TEST(EveryCommandUnits, Lagrange) {
         }
 }
 
+// The example vehicle (its file in metres, its tanks the Saturn V cases) in both systems, with
+// its mode shapes CSV.
+TEST(EveryCommandUnits, Vehicle) {
+    for (const std::string system : systems) {
+        const std::string run =
+            "vehicle --model cases/vehicles/example.toml --preset coarse --modes 3 --liquid all";
+        EXPECT_GT(units::check_text(run_ok(with(run, system)).out, system, run), 60);
+        test::TempFile shapes("", ".csv");
+        EXPECT_GT(units::check_csv(
+                      run_ok(with(run + " --format csv --shapes " + shapes.path, system)).out,
+                      system, run + " (csv)"),
+                  40);
+        EXPECT_GT(units::check_csv(test::slurp(shapes.path), system, run + " (shapes)"), 100);
+        EXPECT_GT(units::check_json(nlohmann::json::parse(
+                                        run_ok(with(run + " --format json", system)).out),
+                                    system, run + " (json)"),
+                  40);
+    }
+}
+
 // bench's cylinder is defined in metres (R = 1 m); --units us prints it in inches.
 TEST(EveryCommandUnits, Bench) {
     for (const std::string system : systems) {
@@ -230,6 +250,32 @@ TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {
             EXPECT_EQ(csv, run_ok(run + " --format csv").out) << "--units changed " << table;
             const auto j = nlohmann::json::parse(run_ok(with(run + " --format json", system)).out);
             EXPECT_GT(units::check_json(j, "us", run + " (json)"), 5);
+        }
+}
+
+// The report of each case in each system: every CSV of data/ and its sweep.json. About 2 min per
+// report of the inch case (its 118 table rows) on the coarse preset: a Slow suite.
+TEST(SlowEveryCommandUnits, Report) {
+    for (const auto& c : both)
+        for (const std::string system : systems) {
+            const fs::path dir = fs::temp_directory_path() /
+                                 ("slosh_units_every_report_" + std::to_string(::getpid()));
+            fs::remove_all(dir);
+            const std::string run =
+                "report --case " + c.path + " --preset coarse -j 1 -q --modes 2";
+            run_ok(with(run, system) + " -o " + dir.string());
+            int files = 0;
+            for (const auto& f : fs::directory_iterator(dir / "data")) {
+                const std::string what = run + " " + system + ": " + f.path().filename().string();
+                if (f.path().extension() == ".csv")
+                    ++files, units::check_csv(test::slurp(f.path().string()), system, what);
+                if (f.path().extension() == ".json")
+                    ++files,
+                        units::check_json(nlohmann::json::parse(test::slurp(f.path().string())),
+                                          system, what);
+            }
+            EXPECT_GE(files, 4) << run;
+            fs::remove_all(dir);
         }
 }
 

@@ -87,7 +87,7 @@ TEST(VehicleCommand, TableShowsUnitsAndTheDifferences) {
     const auto r = run_slosh(
         "vehicle --model cases/vehicles/example.toml --liquid all --modes 4 --preset coarse");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* s : {"frequency (Hz)", "generalized mass (kg)", "differences from fem",
+    for (const char* s : {"frequency [Hz]", "generalized mass [kg]", "differences from fem",
                           "liquid: analog", "liquid: frozen", "Why they differ"})
         EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }

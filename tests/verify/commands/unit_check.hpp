@@ -250,13 +250,14 @@ inline const std::regex unitless(
     "nodes|elements|points|cells|segments)$|"
     "^([a-z_]*_)?(row|source_line)$|^(observed|theoretical)_order$|"
     "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
-    "^([a-z0-9_]*_)?(ratio|share|residual|tolerance)(_[a-z]+)*$");
+    "^(.*_)?(ratio|shares?|residual|tolerance)(_[a-z]+)*$");
 
 /// Long formats: the value columns whose unit is the same row's `unit` column.
 inline const std::regex row_unit_columns("^(coarse|medium|fine|richardson_error_of_fine|"
                                          "table_value|recomputed|difference|tolerance|fem|"
                                          "fem_error|report_method|value|"
-                                         "(fem|report)_(cumulative|layer|moment_cumulative))$");
+                                         "(fem|report)_(cumulative|layer|moment_cumulative)|"
+                                         "shape|mode_[0-9]+)$");
 
 /// Fails on a numeric column that has neither a unit suffix of the system nor a place in the
 /// unitless list, and on any name outside the tool's column scheme; a text column (a CSV's
@@ -317,7 +318,9 @@ inline int check_csv(const std::string& csv, const std::string& system, const st
         EXPECT_EQ(cells.size(), names.size()) << what << " line " << row;
         for (std::size_t k = 0; k < cells.size() && k < names.size(); ++k) {
             const bool unit_column = names[k] == "unit" || names[k].ends_with("_unit");
-            if (unit_column && !table_units && !cells[k].empty() && cells[k] != "1")
+            // "1" and "-": dimensionless.
+            if (unit_column && !table_units && !cells[k].empty() && cells[k] != "1" &&
+                cells[k] != "-")
                 EXPECT_TRUE(
                     units.count(cells[k]) ||
                     units.count(cells[k].substr(0, 2) == "1/" ? cells[k].substr(2) : cells[k]))
