@@ -244,7 +244,8 @@ TankCase load_case(const std::string& path) {
                 cols.r = text(*s, "r_column", where, cols.r);
                 cols.volume = text(*s, "volume_column", where, cols.volume);
                 cols.length_unit = u;
-                cols.volume_unit = volume_unit(text(*s, "volume_unit", where, "ft^3"), where + ": volume_unit");
+                cols.volume_unit_name = text(*s, "volume_unit", where, "ft^3");
+                cols.volume_unit = volume_unit(cols.volume_unit_name, where + ": volume_unit");
                 const std::string fixes = text(*s, "corrections", where, "");
                 if (!fixes.empty())
                     cols.corrections = (std::filesystem::path(path).parent_path() / fixes).lexically_normal().string();

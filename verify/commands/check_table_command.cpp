@@ -56,12 +56,17 @@ std::string damping_report(const DampingTableCheck& c, const std::string& format
             std::snprintf(line, sizeof line, "  %11.1f  %6.1f..%-8.1f %10.2f%s", b.height_in,
                           b.below_in, b.above_in, b.radius_in, b.radius_gap ? "?" : " ");
             s << line;
+            bool fitted = false;
             for (const auto& f : c.fits)
                 if (f.baffle == static_cast<int>(k)) {
                     std::snprintf(line, sizeof line, "  %12.5f  %12.5f  %9.3f", f.decay_per_in,
                                   f.miles_per_in, f.decay_per_in / f.miles_per_in);
-                    s << line;
+                    s << line, fitted = true;
                 }
+            // No decay fitted above this baffle: the missing values print as "-".
+            if (!fitted)
+                s << "  " << std::string(11, ' ') << "-  " << std::string(11, ' ') << "-  "
+                  << std::string(8, ' ') << "-";
             s << "\n";
         }
         s << "(? : radius interpolated across unreadable rows of the slosh table)\n";

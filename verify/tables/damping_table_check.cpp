@@ -228,7 +228,7 @@ DampingTableCheck check_damping_table(const std::string& csv_path,
                                     std::to_string(n) + " rows) the damping decays like exp(-" +
                                     fmt(f.decay_per_in) +
                                     " h/in): " + fmt(f.decay_per_in / f.miles_per_in) +
-                                    " times Miles's 4.6/R = " + fmt(f.miles_per_in) + " /in"});
+                                    " times Miles's 4.6/R = " + fmt(f.miles_per_in) + " 1/in"});
     }
     out.findings.push_back(
         {"note", 0, 0, "damping_percent", out.floor_percent, 0, 0, 0,

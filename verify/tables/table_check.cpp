@@ -191,7 +191,7 @@ TableCheck check_table(const std::string& csv_path) {
                                     "slosh XCG offset by " + fmt(ox) + " in from the recomputation over the rows"});
         if (std::abs(ol) > tol.lambda / 2)
             out.findings.push_back({"systematic", 0, 0, "lambda_fcs", ol, 0, ol, tol.lambda / 2,
-                                    "FCS lambda offset by " + fmt(ol) + " from the recomputation over the rows"});
+                                    "FCS lambda offset by lambda " + fmt(ol) + " from the recomputation over the rows"});
     }
 
     // Row by row, with the implied density for the masses.
@@ -199,16 +199,19 @@ TableCheck check_table(const std::string& csv_path) {
     int gnc_rows = 0;
     for (const auto& r : rows) {
         const auto ec = equivalent_cylinder(r.v, r.r, out.implied_density);
-        const std::string empty = r.v <= 0 ? "empty tank: the equivalent cylinder has He = 0 and gives 0; " : "";
-        auto check = [&](const char* column, double table, double recomputed, double tolerance) {
+        const std::string empty = r.v <= 0 ? "empty tank: the equivalent cylinder has He = 0 in and gives zero; " : "";
+        // Each difference with the table's unit of its column after it (lambda: the word before).
+        auto check = [&](const char* column, const std::string& before, const std::string& unit, double table,
+                         double recomputed, double tolerance) {
             if (std::abs(table - recomputed) > tolerance)
                 out.findings.push_back({"out-of-tolerance", r.row, r.line, column, table, recomputed, table - recomputed,
-                                        tolerance, empty + "differs from the equivalent-cylinder value by " +
-                                                       fmt(table - recomputed) + " (tolerance " + fmt(tolerance) + ")"});
+                                        tolerance, empty + "differs from the equivalent-cylinder value by " + before +
+                                                       fmt(table - recomputed) + unit + " (tolerance " + before +
+                                                       fmt(tolerance) + unit + ")"});
         };
-        check("slosh_mass_slug", r.m, ec.slosh_mass, tol.slosh_mass);
-        check("slosh_xcg_from_surface_in", r.x, ec.xcg, tol.xcg);
-        check("lambda_fcs", r.lf, ec.lambda, tol.lambda);
+        check("slosh_mass_slug", "", " slug", r.m, ec.slosh_mass, tol.slosh_mass);
+        check("slosh_xcg_from_surface_in", "", " in", r.x, ec.xcg, tol.xcg);
+        check("lambda_fcs", "lambda ", "", r.lf, ec.lambda, tol.lambda);
         if (std::abs(r.lg - r.lf) > 0.5e-4) gnc_top = std::max(gnc_top, r.h), ++gnc_rows;
     }
     if (gnc_rows > 0)

@@ -163,8 +163,9 @@ TableContour contour_from_table(const CsvTable& t, const TableColumns& c) {
             if (std::abs(dt - dv) > volume_relative_tolerance * dt && std::abs(dt - dv) > volume_absolute_tolerance)
                 out.volume_mismatch.push_back(
                     {kept[i].row, kept[i].line,
-                     "volume increment " + num(dt / c.volume_unit) + " differs from the contour's " +
-                         num(dv / c.volume_unit) + " (" + num(100 * (dt - dv) / dv) + " %)"});
+                     "volume increment " + num(dt / c.volume_unit) + " " + c.volume_unit_name +
+                         " differs from the contour's " + num(dv / c.volume_unit) + " " + c.volume_unit_name +
+                         " (" + num(100 * (dt - dv) / dv) + " %)"});
         }
     }
     return out;

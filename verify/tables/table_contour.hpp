@@ -32,6 +32,7 @@ struct TableColumns {
     std::string z = "surface_height_in", r = "surface_radius_in", volume = "fluid_volume_ft3";
     double length_unit = 0.0254;            // metres per table length unit
     double volume_unit = 0.028316846592;    // m^3 per table volume unit (ft^3)
+    std::string volume_unit_name = "ft^3";  // its name, printed beside table volumes
     /// Reviewed corrections to apply (tables/corrections.csv), or empty.
     std::string corrections;
 };

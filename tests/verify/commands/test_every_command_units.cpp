@@ -221,9 +221,9 @@ TEST(EveryCommandUnits, Vehicle) {
                       system, run + " (csv)"),
                   40);
         EXPECT_GT(units::check_csv(test::slurp(shapes.path), system, run + " (shapes)"), 100);
-        EXPECT_GT(units::check_json(nlohmann::json::parse(
-                                        run_ok(with(run + " --format json", system)).out),
-                                    system, run + " (json)"),
+        EXPECT_GT(units::check_json(
+                      nlohmann::json::parse(run_ok(with(run + " --format json", system)).out),
+                      system, run + " (json)"),
                   40);
     }
 }
@@ -248,6 +248,7 @@ TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {
             const auto csv = run_ok(with(run + " --format csv", system)).out;
             EXPECT_GT(units::check_csv(csv, "us", run, /*table_units=*/true), 5);
             EXPECT_EQ(csv, run_ok(run + " --format csv").out) << "--units changed " << table;
+            EXPECT_GT(units::check_text(run_ok(with(run, system)).out, "us", run), 5);
             const auto j = nlohmann::json::parse(run_ok(with(run + " --format json", system)).out);
             EXPECT_GT(units::check_json(j, "us", run + " (json)"), 5);
         }

@@ -28,7 +28,8 @@ inline std::set<std::string> text_units(const std::string& system) {
     std::set<std::string> u = {"Hz", "rad/s", "s", "ms", "rad", "%", "MiB"};
     if (system == "us")
         u.insert({"in", "ft", "ft^3", "slug", "lbf", "slug ft^2", "ft/s^2", "lb/ft^3", "1/in",
-                  "slug in", "slug in^2", "lbf/in", "lbf in", "slug/in", "ft^2/s"});
+                  "slug in", "slug in^2", "lbf/in", "lbf in", "slug/in", "ft^2/s", "slug ft",
+                  "lbf/ft", "lbf ft"});
     else
         u.insert({"m", "m^3", "kg", "N", "kg m^2", "m/s^2", "kg/m^3", "1/m", "kg m", "N/m", "N m",
                   "kg/m", "m^2/s"});
@@ -63,12 +64,23 @@ inline const std::set<std::string> dimensionless_before = {"lambda", "h/R",    "
                                                            "ratio",  "factor", "/"};
 // Words joining the numbers of a list or a range that takes the unit after its last number
 // ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in").
-inline const std::set<std::string> list_joins = {"/", "and", "to"};
+inline const std::set<std::string> list_joins = {"/", "and", "to", ".."};
 
 inline const std::regex number_re(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
 
 inline bool is_number(const std::string& t) {
     return std::regex_match(t, number_re);
+}
+
+/// A table cell's value: a number, a range "a..b", or a number marked uncertain "164.16?".
+inline bool is_value(const std::string& t) {
+    if (is_number(t))
+        return true;
+    if (!t.empty() && t.back() == '?')
+        return is_number(t.substr(0, t.size() - 1));
+    const auto dots = t.find("..");
+    return dots != std::string::npos && is_number(t.substr(0, dots)) &&
+           is_number(t.substr(dots + 2));
 }
 
 inline std::string strip(std::string t) {
@@ -155,6 +167,12 @@ inline int check_text(const std::string& text, const std::string& system, const 
             header.clear(), block = unit_column = dimensionless = false;
             continue;
         }
+        // "findings: baffle 14; decay 13;": counts of each kind of finding.
+        if (line.rfind("findings:", 0) == 0) {
+            for (const auto& w : t)
+                checked += is_number(w);
+            continue;
+        }
         if (line.find("(dimensionless") != std::string::npos) {
             dimensionless = true;
             continue;
@@ -191,7 +209,7 @@ inline int check_text(const std::string& text, const std::string& system, const 
         }
         int numbers = 0, missing = 0; // a missing value is printed "-"
         for (const auto& w : t)
-            numbers += is_number(w), missing += w == "-";
+            numbers += is_value(w), missing += w == "-";
         const bool row = numbers > 0 && static_cast<std::size_t>(numbers) * 2 >= t.size() &&
                          !header.empty() && line.find('[') == std::string::npos;
         if (row) {
