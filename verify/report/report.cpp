@@ -437,7 +437,9 @@ private:
         for (const auto& f : m_findings.findings) {
             std::string r = f.reason;
             std::replace(r.begin(), r.end(), '"', '\'');
-            c << f.kind << "," << f.row << "," << f.line << "," << f.column << ",\"" << r << "\"\n";
+            // A table-wide finding has no row or line: empty fields, never 0.
+            c << f.kind << "," << (f.row > 0 ? std::to_string(f.row) : "") << ","
+              << (f.line > 0 ? std::to_string(f.line) : "") << "," << f.column << ",\"" << r << "\"\n";
         }
         spit(m_stage / "data" / "table_findings.csv", c.str());
         return true;

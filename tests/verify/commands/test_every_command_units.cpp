@@ -296,6 +296,7 @@ TEST(EveryCommandUnits, TheCheckerCatchesEveryKindOfMissingUnit) {
         units::check_json(nlohmann::json::parse(R"({"range": "3 in"})"), "si",
                           "string in the other system");
         units::check_csv("kind,surface_height_m\n3,1\n", "si", "number in a text column");
+        units::check_csv("kind,table_row\nnote,0\n", "si", "a missing row printed 0");
     }
-    EXPECT_EQ(failures.size(), 8);
+    EXPECT_EQ(failures.size(), 9);
 }

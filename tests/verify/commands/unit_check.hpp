@@ -301,6 +301,9 @@ inline int check_names(const std::vector<std::string>& names, const std::string&
     return static_cast<int>(names.size());
 }
 
+// Row and line numbers of a table (1 and up).
+inline const std::regex index_columns_re("^([a-z_]*_)?(row|line|source_line)$");
+
 inline std::vector<std::string> split_csv_line(const std::string& line) {
     std::vector<std::string> v;
     std::string cell;
@@ -345,6 +348,9 @@ inline int check_csv(const std::string& csv, const std::string& system, const st
                     << what << " line " << row << ": unit '" << cells[k] << "' in " << system;
             if (unit_column || !is_number(cells[k]))
                 continue;
+            // Table rows and lines count from 1: a table-wide finding leaves them empty.
+            EXPECT_FALSE(std::regex_match(names[k], index_columns_re) && std::stod(cells[k]) == 0)
+                << what << " line " << row << ": " << names[k] << " 0 (a missing value is empty)";
             ++checked;
             EXPECT_NE(verify::column_unit(names[k]).kind, verify::ColumnKind::text)
                 << what << " line " << row << ": number " << cells[k] << " in text column "
