@@ -263,7 +263,7 @@ TEST(SlowEveryCommandUnits, Report) {
                                  ("slosh_units_every_report_" + std::to_string(::getpid()));
             fs::remove_all(dir);
             const std::string run =
-                "report --case " + c.path + " --preset coarse -j 1 -q --modes 2";
+                "report --case " + c.path + " --preset coarse -j 2 -q --modes 2";
             run_ok(with(run, system) + " -o " + dir.string());
             int files = 0;
             for (const auto& f : fs::directory_iterator(dir / "data")) {
