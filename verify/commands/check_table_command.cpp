@@ -77,7 +77,7 @@ std::string damping_report(const DampingTableCheck& c, const std::string& format
         findings.findings = c.findings;
         s << findings_csv(findings);
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["table"] = c.table;
         j["title"] = c.title;
         j["kind"] = "damping";
@@ -159,7 +159,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
     } else if (o.format == "csv") {
         s << findings_csv(c);
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["table"] = c.table;
         j["title"] = c.title;
         j["rows"] = c.rows;

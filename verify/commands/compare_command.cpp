@@ -112,10 +112,10 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
         if (o.format == "csv") {
             text << comparison_csv(columns, rows);
         } else {
-            nlohmann::ordered_json j;
+            nlohmann::ordered_json j = nlohmann::ordered_json::object();
             j["case"] = tank.name;
             for (const auto& r : rows) {
-                nlohmann::ordered_json row;
+                nlohmann::ordered_json row = nlohmann::ordered_json::object();
                 for (const auto& c : columns) {
                     const double v = c.value(r);
                     row[c.name] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);

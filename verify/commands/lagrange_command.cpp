@@ -270,7 +270,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             t << "\n";
         }
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["case"] = tank.name;
         j["fill" + Ls] = L.from_si(h);
         j["shapes"] = o.shapes_path;

@@ -124,7 +124,11 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const std::string nus = us ? "_ft2_per_s" : "_m2_per_s";
     const DisplayUnit& Lj = system.length;
 
-    nlohmann::ordered_json json;
+    // Every container is made whole before it is filled: nlohmann::json turns a null value into
+    // an object or array by setting the type before allocating, so a failed allocation there
+    // leaves a typed value without storage that its destructor then dereferences (a crash, not
+    // the exit 6 of an allocation failure; tests/alloc).
+    nlohmann::ordered_json json = nlohmann::ordered_json::object();
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration" + As] = system.acceleration.from_si(ax);
@@ -137,6 +141,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if (!tank.baffles.empty()) {
         // 0: the amplitude-free form of Miles's relation
         json["wave_amplitude" + Ls] = Lj.from_si(amplitude);
+        json["baffles"] = nlohmann::ordered_json::array();
         for (const auto& b : tank.baffles)
             json["baffles"].push_back({{"height" + Ls, Lj.from_si(b.height)},
                                        {"width" + Ls, Lj.from_si(b.width)},
@@ -164,6 +169,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     }
 
     OutputFiles outputs; // written together, only after every fill succeeded
+    json["fills"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < fills.size(); ++i) {
         const double h = fills[i];
         // With a tolerance: the sweep's estimator finds the mesh and order that meet it (or
@@ -221,7 +227,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         const std::vector<ModeDamping> zeta =
             damping ? mode_damping(tank, problem, h, amplitude)
                     : std::vector<ModeDamping>(problem.modes().size());
-        nlohmann::ordered_json jf;
+        nlohmann::ordered_json jf = nlohmann::ordered_json::object();
         jf["fill_height" + Ls] = L.from_si(h);
         if (!given[i].empty())
             jf["fill_given"] = given[i];
@@ -234,6 +240,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
         if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
+        jf["modes"] = nlohmann::ordered_json::array();
         for (std::size_t k = 0; k < problem.modes().size(); ++k) {
             const auto& md = problem.modes()[k];
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);

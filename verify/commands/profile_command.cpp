@@ -139,14 +139,14 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
             text << "\n";
         }
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["case"] = tank.name;
         j["profile"] = o.profile;
         j["error_estimate"] =
             "grid convergence index (safety factor 3) from a mesh 1.5 times coarser";
         j["rows"] = nlohmann::json::array();
         for (const auto& row : rows) {
-            nlohmann::ordered_json jr;
+            nlohmann::ordered_json jr = nlohmann::ordered_json::object();
             for (std::size_t k = 0; k < row.size(); ++k) {
                 (void)num(row[k]);
                 jr[names[k]] = row[k];

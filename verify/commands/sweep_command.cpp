@@ -121,14 +121,14 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
             text << "\n";
         }
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["case"] = tank.name;
         j["units"] = {{"length", u.length}, {"volume", u.volume}, {"mass", u.mass}, {"inertia", u.inertia}};
         j["element_order"] = s.problem.element_order;
         j["error_estimate"] = "grid convergence index (safety factor 3) from a mesh 1.5 times coarser; order 2p "
                               "(eigenvalues), p (analog)";
         for (const auto& r : results) {
-            nlohmann::ordered_json row;
+            nlohmann::ordered_json row = nlohmann::ordered_json::object();
             for (const auto& c : cols) {
                 const double v = c.value(r);
                 if (!std::isfinite(v)) throw fem::NumericalError("column " + c.name + " is not finite");

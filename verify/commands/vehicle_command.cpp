@@ -235,7 +235,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                 t << "\n";
             }
     } else {
-        nlohmann::ordered_json j;
+        nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["vehicle"] = v.name;
         j["file"] = v.path;
         j["conventions"] = conv;
@@ -261,7 +261,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             j["tanks"].push_back(jt);
         }
         for (const auto& r : runs) {
-            nlohmann::ordered_json jr;
+            nlohmann::ordered_json jr = nlohmann::ordered_json::object();
             jr["liquid"] = liquid_name(r.kind);
             for (std::size_t i = 0; i < r.labels.size(); ++i)
                 jr["coordinates"].push_back(
