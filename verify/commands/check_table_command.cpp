@@ -12,6 +12,7 @@
 #include "verify/report/output_paths.hpp"
 #include "verify/tables/damping_table_check.hpp"
 #include "verify/tables/table_check.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -101,11 +102,11 @@ std::string damping_report(const DampingTableCheck& c, const std::string& format
                     jb["miles_decay_per_in"] = f.miles_per_in;
                     jb["fit_rows"] = f.rows;
                 }
-            j["baffles"].push_back(jb);
+            json_append(j, "baffles", jb);
         }
         j["findings"] = nlohmann::json::array();
         for (const auto& f : c.findings)
-            j["findings"].push_back({{"kind", f.kind},
+            json_append(j, "findings", {{"kind", f.kind},
                                      {"row", f.row},
                                      {"line", f.line},
                                      {"column", f.column},
@@ -168,7 +169,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
         j["implied_density_lb_per_ft3"] = c.implied_density;
         j["findings"] = nlohmann::json::array();
         for (const auto& f : c.findings)
-            j["findings"].push_back({{"kind", f.kind}, {"row", json_count(f.row)}, {"line", json_count(f.line)},
+            json_append(j, "findings", {{"kind", f.kind}, {"row", json_count(f.row)}, {"line", json_count(f.line)},
                                      {"column", f.column}, {"unit", finding_unit(f)}, {"table_value", json_number(f.table_value)},
                                      {"recomputed", json_number(f.recomputed)}, {"difference", json_number(f.difference)},
                                      {"tolerance", json_number(f.tolerance)}, {"reason", f.reason}});

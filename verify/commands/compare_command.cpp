@@ -22,6 +22,7 @@
 #include "verify/legacy/equivalent_cylinder.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/sweep.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -120,7 +121,7 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
                     const double v = c.value(r);
                     row[c.name] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
                 }
-                j["rows"].push_back(row);
+                json_append(j, "rows", row);
             }
             for (const auto& m : methods)
                 for (const auto& q : quantities) {

@@ -21,6 +21,7 @@
 #include "verify/report/nastran_bulk.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/report/sweep.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -281,9 +282,9 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         j["axial_acceleration" + std::string(us ? "_ft_per_s2" : "_m_per_s2")] =
             Au.from_si(tank.axial_acceleration);
         for (int i = 0; i < n; ++i)
-            j["coordinates"].push_back({{"name", labels[i]}, {"unit", shown_units[i]}});
+            json_append(j, "coordinates", {{"name", labels[i]}, {"unit", shown_units[i]}});
         for (int k = 0; k < P.x_count(); ++k)
-            j["kappa_per" + Ls].push_back(
+            json_append(j, "kappa_per" + Ls, 
                 {{"fem", P.kappa[k] * L.si}, {"report_method", R.kappa[k] * L.si}});
         for (const auto& e : entries) {
             nlohmann::ordered_json je{{"matrix", e.matrix},    {"row", labels[e.i]},
@@ -292,10 +293,10 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                                       {"fem_error_rule", to_string(e.error.rule)}};
             if (!std::isnan(e.report))
                 je["report_method"] = e.report;
-            j["entries"].push_back(je);
+            json_append(j, "entries", je);
         }
         for (const auto& nt : R.named)
-            j["named_terms"].push_back(
+            json_append(j, "named_terms", 
                 {{"name", nt.name}, {"equation", nt.where}, {"unit", "1"}, {"value", nt.value}});
         // The analog with the sweep's column names (slug ft^2 and lbf/ft as NSTS 08209 prints
         // them in US units).
@@ -307,7 +308,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                         system.inertia.from_si(an.fixed_inertia)}};
         const double spring_si = us ? system.force.si / foot : 1.0;
         for (const auto& s : an.modes)
-            j["analog"]["modes"].push_back(
+            json_append(j["analog"], "modes", 
                 {{"n", s.n},
                  {"mass" + Ms, Mu.from_si(s.mass)},
                  {us ? "spring_lbf_per_ft" : "spring_n_per_m", s.spring / spring_si},

@@ -18,6 +18,7 @@
 #include "verify/report/mode_damping.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/report/sweep.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -124,10 +125,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const std::string nus = us ? "_ft2_per_s" : "_m2_per_s";
     const DisplayUnit& Lj = system.length;
 
-    // Every container is made whole before it is filled: nlohmann::json turns a null value into
-    // an object or array by setting the type before allocating, so a failed allocation there
-    // leaves a typed value without storage that its destructor then dereferences (a crash, not
-    // the exit 6 of an allocation failure; tests/alloc).
+    // Objects made whole before they are filled, arrays by json_append (verify/report/json_append.hpp:
+    // a null value turned into a container crashes under an allocation failure; tests/alloc).
     nlohmann::ordered_json json = nlohmann::ordered_json::object();
     json["case"] = tank.name;
     json["source"] = source;
@@ -141,9 +140,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     if (!tank.baffles.empty()) {
         // 0: the amplitude-free form of Miles's relation
         json["wave_amplitude" + Ls] = Lj.from_si(amplitude);
-        json["baffles"] = nlohmann::ordered_json::array();
         for (const auto& b : tank.baffles)
-            json["baffles"].push_back({{"height" + Ls, Lj.from_si(b.height)},
+            json_append(json, "baffles", {{"height" + Ls, Lj.from_si(b.height)},
                                        {"width" + Ls, Lj.from_si(b.width)},
                                        {"inner_radius" + Ls, Lj.from_si(b.inner_radius)},
                                        {"label", b.label}});
@@ -169,7 +167,6 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     }
 
     OutputFiles outputs; // written together, only after every fill succeeded
-    json["fills"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < fills.size(); ++i) {
         const double h = fills[i];
         // With a tolerance: the sweep's estimator finds the mesh and order that meet it (or
@@ -240,7 +237,6 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
         if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
-        jf["modes"] = nlohmann::ordered_json::array();
         for (std::size_t k = 0; k < problem.modes().size(); ++k) {
             const auto& md = problem.modes()[k];
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
@@ -264,9 +260,9 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                 jm["damping_ratio_baffles"] = zeta[k].baffles;
                 jm["damping_ratio"] = zeta[k].total();
             }
-            jf["modes"].push_back(jm);
+            json_append(jf, "modes", jm);
         }
-        json["fills"].push_back(jf);
+        json_append(json, "fills", jf);
         // Mesh files carry every node of the element order solved, in the output length unit.
         const mesh::NodalMesh nodal = problem.space().nodal_mesh();
         if (!o.msh.empty())

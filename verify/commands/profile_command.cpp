@@ -16,6 +16,7 @@
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/flight_profile.hpp"
 #include "verify/report/run_process.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -151,11 +152,11 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
                 (void)num(row[k]);
                 jr[names[k]] = row[k];
             }
-            j["rows"].push_back(jr);
+            json_append(j, "rows", jr);
         }
         j["skipped"] = nlohmann::json::array();
         for (const auto& [p, why] : run.skipped)
-            j["skipped"].push_back({{"time_s", p.time}, {"line", p.line}, {"reason", why}});
+            json_append(j, "skipped", {{"time_s", p.time}, {"line", p.line}, {"reason", why}});
         text << j.dump(1) << "\n";
     }
 

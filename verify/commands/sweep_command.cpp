@@ -21,6 +21,7 @@
 #include "verify/commands/fill_selection.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/sweep.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -134,7 +135,7 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
                 if (!std::isfinite(v)) throw fem::NumericalError("column " + c.name + " is not finite");
                 row[c.name] = v;
             }
-            j["rows"].push_back(row);
+            json_append(j, "rows", row);
         }
         text << j.dump(1) << "\n";
     }

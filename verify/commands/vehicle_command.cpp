@@ -13,6 +13,7 @@
 #include "verify/commands/commands.hpp"
 #include "verify/commands/vehicle_model.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -256,15 +257,15 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                                       {"z_bottom" + Ls, L.from_si(k.z_bottom + k.offset)},
                                       {"z_surface" + Ls, L.from_si(k.fill_height + k.offset)}};
             for (double kappa : k.kappa)
-                jt["tank_fixed_slosh_hz"].push_back(std::sqrt(v.axial_acceleration * kappa) /
+                json_append(jt, "tank_fixed_slosh_hz", std::sqrt(v.axial_acceleration * kappa) /
                                                     (2 * std::numbers::pi));
-            j["tanks"].push_back(jt);
+            json_append(j, "tanks", jt);
         }
         for (const auto& r : runs) {
             nlohmann::ordered_json jr = nlohmann::ordered_json::object();
             jr["liquid"] = liquid_name(r.kind);
             for (std::size_t i = 0; i < r.labels.size(); ++i)
-                jr["coordinates"].push_back(
+                json_append(jr, "coordinates", 
                     {{"name", r.labels[i]},
                      {"unit", r.units[i] == "rad" ? std::string("rad") : L.symbol}});
             for (std::size_t m = 0; m < shown(r); ++m) {
@@ -278,9 +279,9 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                 for (Eigen::Index i = 0; i < md.shape.size(); ++i)
                     shape.push_back(shape_entry(md.shape(i), r.units[static_cast<std::size_t>(i)]));
                 jm["shape"] = shape; // each entry in its coordinate's unit (coordinates[])
-                jr["modes"].push_back(jm);
+                json_append(jr, "modes", jm);
             }
-            j["runs"].push_back(jr);
+            json_append(j, "runs", jr);
         }
         t << j.dump(2) << "\n";
     }
