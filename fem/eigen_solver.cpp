@@ -213,7 +213,12 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
         constant.normalize();
     }
     SurfaceOperator op(chol, sllt, surf, n_free, o.deflate_constant ? &constant : nullptr);
-    const int ncv = std::min(nf, std::max(2 * nev + 1, nev + 20));
+    // Lanczos basis size: the fewest operator applications (solves with the factor) for the
+    // first five modes of the LWT LO2 tank at 100, 300 and 500 in, P2-P4 (5,931-23,333 unknowns,
+    // 116-232 surface unknowns): nev + 8 takes 30, nev + 20 took 42; below 2 nev + 1 Spectra's
+    // restarts multiply.
+    constexpr int extra_basis = 8;
+    const int ncv = std::min(nf, std::max(2 * nev + 1, nev + extra_basis));
     Spectra::SymEigsSolver<SurfaceOperator> eigs(op, nev, ncv);
     eigs.init();
     eigs.compute(Spectra::SortRule::LargestAlge, o.max_iterations, o.tolerance,
