@@ -41,7 +41,8 @@ struct TabulatedRule {
 };
 
 // Upper-triangle products u_a v_b + (symmetric ? u_b v_a : 0) of one point, appended.
-void append_products(const double* u, const double* v, int nn, bool symmetric, std::vector<double>& out) {
+void append_products(const double* u, const double* v, int nn, bool symmetric,
+                     std::vector<double>& out) {
     for (int a = 0; a < nn; ++a)
         for (int b = a; b < nn; ++b)
             out.push_back(symmetric ? u[a] * v[b] + u[b] * v[a] : u[a] * v[b]);
