@@ -1,5 +1,7 @@
 #include "verify/cases/unit_system.hpp"
 
+#include <stdexcept>
+
 namespace slosh::verify {
 
 namespace {
@@ -36,6 +38,19 @@ UnitSystem unit_system(const std::string& name, const TankCase& tank, const std:
         return tank.length_unit_name == "in" || tank.length_unit_name == "ft" ? us_units()
                                                                               : si_units();
     throw InputError(field + ": unknown unit system '" + name + "' (known: si, us)");
+}
+
+DisplayUnit propellant_entry_unit(bool stiffness, int angles, const UnitSystem& system) {
+    const DisplayUnit &L = system.length, &M = system.mass, &F = system.force;
+    const DisplayUnit mass[] = {M,
+                                {M.symbol + " " + L.symbol, M.si * L.si},
+                                {M.symbol + " " + L.symbol + "^2", M.si * L.si * L.si}};
+    const DisplayUnit spring[] = {{F.symbol + "/" + L.symbol, F.si / L.si},
+                                  F,
+                                  {F.symbol + " " + L.symbol, F.si * L.si}};
+    if (angles < 0 || angles > 2)
+        throw std::invalid_argument("propellant_entry_unit: angles must be 0, 1 or 2");
+    return stiffness ? spring[angles] : mass[angles];
 }
 
 bool us_output(const TankCase& tank) { return unit_system("", tank, "--units").name == "us"; }

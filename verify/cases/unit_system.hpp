@@ -29,6 +29,13 @@ UnitSystem us_units();
 /// system (US for cases in in or ft). Throws InputError naming `field` for any other name.
 UnitSystem unit_system(const std::string& name, const TankCase& tank, const std::string& field);
 
+/// The unit of an entry of a propellant mass matrix A (`stiffness` false: mass, mass length,
+/// mass length^2) or stiffness matrix B (force/length, force, force length) between two
+/// coordinates of which `angles` (0, 1 or 2) are rotations in rad and the others lengths, in
+/// the system's own length unit (SI: kg m, N/m; US: slug in, lbf/in, as every US length is in
+/// inches). `slosh lagrange` and the report's propellant-matrix section both print in it.
+DisplayUnit propellant_entry_unit(bool stiffness, int angles, const UnitSystem& system);
+
 /// Whether the tank's outputs are printed in US customary units (its output_units, else the
 /// case's own system).
 bool us_output(const TankCase& tank);

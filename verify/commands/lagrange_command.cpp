@@ -77,19 +77,10 @@ Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
 }
 
 // Unit of an entry of A (mass) or B (stiffness) between two coordinates (a length or rad) in
-// the output system, and how many SI units one of it is: A in mass, mass length, mass length^2;
-// B in force/length, force, force length, with the system's length unit (kg m or slug in).
+// the output system (verify/cases/unit_system.hpp: the report's section uses the same).
 DisplayUnit entry_unit(bool stiffness, const std::string& a, const std::string& b,
                        const UnitSystem& system) {
-    const int angles = (a == "rad") + (b == "rad");
-    const DisplayUnit &L = system.length, &M = system.mass, &F = system.force;
-    const DisplayUnit mass[] = {M,
-                                {M.symbol + " " + L.symbol, M.si * L.si},
-                                {M.symbol + " " + L.symbol + "^2", M.si * L.si * L.si}};
-    const DisplayUnit spring[] = {{F.symbol + "/" + L.symbol, F.si / L.si},
-                                  F,
-                                  {F.symbol + " " + L.symbol, F.si * L.si}};
-    return stiffness ? spring[angles] : mass[angles];
+    return propellant_entry_unit(stiffness, (a == "rad") + (b == "rad"), system);
 }
 
 } // namespace

@@ -21,36 +21,17 @@ std::string fmt(const char* format, double v) {
     return b;
 }
 
-// US output (the case's own or --units us): lengths in the report's length unit for fills and
-// positions, matrix entries in slug, ft and lbf (entry units follow from the coordinates' m or
-// rad: A in kg, kg m, kg m^2; B in N/m, N, N m). Returns the entry's factor from SI and its unit.
-struct EntryUnit {
-    double per_si;
-    std::string unit;
+// Unit of an entry of A (mass) or B (stiffness) between two coordinates (m or rad), in SI;
+// the section prints it in the report's system by propellant_entry_unit, as `slosh lagrange`.
+struct EntryUnits {
+    bool stiffness;
+    int angles;
 };
-EntryUnit us_entry_unit(const std::string& si) {
-    constexpr double ft = 0.3048, slug = 14.593902937206364, lbf = 4.4482216152605;
-    if (si == "kg") return {1 / slug, "slug"};
-    if (si == "kg m") return {1 / (slug * ft), "slug ft"};
-    if (si == "kg m^2") return {1 / (slug * ft * ft), "slug ft^2"};
-    if (si == "N/m") return {ft / lbf, "lbf/ft"};
-    if (si == "N") return {1 / lbf, "lbf"};
-    if (si == "N m") return {1 / (lbf * ft), "lbf ft"};
-    return {1, si};
-}
-
-// Unit of an entry of A (mass) or B (stiffness) between two coordinates (m or rad), as `slosh
-// lagrange` prints it.
-std::string entry_unit(bool stiffness, bool angle_a, bool angle_b) {
-    static const char* mass[] = {"kg", "kg m", "kg m^2"};
-    static const char* spring[] = {"N/m", "N", "N m"};
-    const int angles = angle_a + angle_b;
-    return stiffness ? spring[angles] : mass[angles];
-}
 
 struct Entry {
-    std::string matrix, row, column, unit;
-    double fem, report; // report: NaN where the method has no such term
+    std::string matrix, row, column;
+    EntryUnits unit;
+    double fem, report; // SI; report: NaN where the method has no such term
 };
 
 struct AtFill {
@@ -89,16 +70,16 @@ AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
     auto angle = [&](int i) { return i == 1; }; // pitch
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
-            out.entries.push_back({"A", labels[i], labels[j], entry_unit(false, angle(i), angle(j)),
-                                   A(i, j), RA(i, j)});
+            out.entries.push_back(
+                {"A", labels[i], labels[j], {false, angle(i) + angle(j)}, A(i, j), RA(i, j)});
             if (i >= nq)
-                out.entries.push_back({"B", labels[i], labels[j],
-                                       entry_unit(true, angle(i), angle(j)), B(i, j), RB(i, j)});
+                out.entries.push_back(
+                    {"B", labels[i], labels[j], {true, angle(i) + angle(j)}, B(i, j), RB(i, j)});
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
-            out.entries.push_back({"B_g", labels[i], labels[j],
-                                   entry_unit(true, angle(i), angle(j)), P.B_g(i, j), NAN});
+            out.entries.push_back({"B_g", labels[i], labels[j], {true, angle(i) + angle(j)},
+                                   P.B_g(i, j), NAN});
     return out;
 }
 
@@ -136,47 +117,59 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
         at.push_back(solve_at(tank, loop, h, ps));
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    // The report's unit system: fills in its length unit, entries in slug, ft, lbf for US.
-    const bool us = us_output(tank);
-    constexpr double inch = 0.0254;
-    const double L = us ? inch : 1.0;
-    const std::string Lname = us ? "in" : "m";
-    auto in_units = [&](const Entry& e) { return us ? us_entry_unit(e.unit) : EntryUnit{1.0, e.unit}; };
+    // The report's unit system, as `slosh lagrange --units` prints it: every length (fills,
+    // coordinates, xi_n) in its length unit, the entries in units built from it (user guide,
+    // "Units": US lengths are inches; the propellant matrices are no NSTS 08209 table).
+    const UnitSystem sys = unit_system("", tank, "--units");
+    const bool us = sys.name == "us";
+    const double L = sys.length.si;
+    const std::string& Lname = sys.length.symbol;
+    auto in_units = [&](const Entry& e) {
+        return propellant_entry_unit(e.unit.stiffness, e.unit.angles, sys);
+    };
     std::ostringstream h, md, csv;
     csv << csv_header({"fill_" + Lname, "matrix", "row_coordinate", "column", "unit", "fem",
                        "report_method", "difference"});
     h << "<h2>8c. Propellant matrices: exact potential flow and the Lockheed report's method</h2>\n"
          "<p>The liquid's share of the vehicle's mass matrix A and stiffness matrix B "
-         "((omega^2 A - B) x = 0, Lockheed report eq. 2.6) for rigid translation <i>y</i> "
-         "(m) and rigid rotation <i>pitch</i> (rad) about the liquid's centre of mass, and the "
+         "((omega^2 A - B) x = 0, Lockheed report eq. 2.6) for rigid translation <i>y</i> ("
+      << Lname
+      << ") and rigid rotation <i>pitch</i> (rad) about the liquid's centre of mass, and the "
          "first "
       << lagrange_section_modes
-      << " slosh coordinates xi_n (free-surface elevation at the outer contact line, m). FEM: "
+      << " slosh coordinates xi_n (free-surface elevation at the outer contact line, " << Lname
+      << "). FEM: "
          "exact potential flow (rigid-lid responses and the m = 1 modes); report's method: eqs. "
          "3.2-3.8 and A.1-A.8, every layer moving and rotating with the beam, ten-function "
          "Ritz modes, integrals over the same mesh. B without the weight terms; B_g (FEM) holds "
          "them. "
-      << (us ? "US units (slug, ft, lbf; <code>slosh lagrange</code> and its NASTRAN output are in SI)"
+      << (us ? "US units (slug, in, lbf, as <code>slosh lagrange --units us</code>; its NASTRAN "
+               "output is SI)"
              : "SI units (as <code>slosh lagrange</code> and its NASTRAN output)")
       << ". Fills: the "
          "quartiles and the median of the report's fills ("
-      << s.fills.size() << " of " << fills.size()
+      << s.fills.size() << " of " << fills.size() << " fills"
       << ", to keep the report's time small: " << fmt("%.2g", s.seconds)
       << " s for this section); <code>slosh lagrange</code> gives any fill and shape with "
          "error estimates.</p>\n";
     md << "\n## 8c. Propellant matrices: exact potential flow and the Lockheed report's method\n\n"
-          "Rigid translation y (m), rotation pitch (rad) about the liquid's centre of mass, slosh "
-          "coordinates xi_n (elevation at the contact line, m); "
-       << (us ? "entries in slug, ft, lbf" : "SI units") << ". Fills: quartiles and "
+          "Rigid translation y ("
+       << Lname
+       << "), rotation pitch (rad) about the liquid's centre of mass, slosh "
+          "coordinates xi_n (elevation at the contact line, "
+       << Lname << "); "
+       << (us ? "entries in slug, in, lbf (as slosh lagrange --units us)" : "SI units")
+       << ". Fills: quartiles and "
           "median of the report's fills ("
-       << s.fills.size() << " of " << fills.size() << ", " << fmt("%.2g", s.seconds) << " s).\n\n";
+       << s.fills.size() << " of " << fills.size() << " fills, " << fmt("%.2g", s.seconds) << " s).\n\n";
     for (const auto& f : at) {
         h << "<h3>Fill h = " << fmt("%.6g", f.h / L) << " " << Lname << "</h3>\n<p>Liquid mass "
-          << fmt("%.10g", us ? f.mass * us_entry_unit("kg").per_si : f.mass) << (us ? " slug" : " kg")
+          << fmt("%.10g", sys.mass.from_si(f.mass)) << " " << sys.mass.symbol
           << ", centre of mass z = " << fmt("%.6g", f.centroid_z / L) << " " << Lname << ", surface radius "
-          << fmt("%.6g", f.surface_radius / L) << " " << Lname << "; kappa_n (1/m) FEM / Ritz:";
+          << fmt("%.6g", f.surface_radius / L) << " " << Lname << "; kappa_n FEM / Ritz:";
         for (std::size_t k = 0; k < f.kappa_fem.size(); ++k)
-            h << " " << fmt("%.8g", f.kappa_fem[k]) << " / " << fmt("%.8g", f.kappa_ritz[k]) << " ("
+            h << (k ? ";" : "") << " " << fmt("%.8g", f.kappa_fem[k] * L) << " / "
+              << fmt("%.8g", f.kappa_ritz[k] * L) << " 1/" << Lname << " (relative difference "
               << fmt("%+.2e", relative(f.kappa_ritz[k], f.kappa_fem[k])) << ")";
         h << ".</p>\n<table><tr><th>matrix</th><th>row</th><th>column</th><th>unit</th><th>FEM</th>"
              "<th>report's method</th><th>difference</th><th>relative</th></tr>\n";
@@ -186,21 +179,21 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
               "--- | --- |\n";
         for (const auto& e : f.entries) {
             const bool has = !std::isnan(e.report);
-            const EntryUnit u = in_units(e);
-            const std::string rep = has ? fmt("%.10g", u.per_si * e.report) : "-",
-                              diff = has ? fmt("%.4g", u.per_si * (e.report - e.fem)) : "-",
+            const DisplayUnit u = in_units(e);
+            const std::string rep = has ? fmt("%.10g", u.from_si(e.report)) : "-",
+                              diff = has ? fmt("%.4g", u.from_si(e.report - e.fem)) : "-",
                               rel =
                                   has && e.fem != 0 ? fmt("%+.2e", relative(e.report, e.fem)) : "-";
             h << "<tr><td>" << e.matrix << "</td><td>" << e.row << "</td><td>" << e.column
-              << "</td><td>" << u.unit << "</td><td>" << fmt("%.10g", u.per_si * e.fem) << "</td><td>" << rep
+              << "</td><td>" << u.symbol << "</td><td>" << fmt("%.10g", u.from_si(e.fem)) << "</td><td>" << rep
               << "</td><td>" << diff << "</td><td>" << rel << "</td></tr>\n";
-            md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << u.unit
-               << " | " << fmt("%.10g", u.per_si * e.fem) << " | " << rep << " | " << diff << " | " << rel
+            md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << u.symbol
+               << " | " << fmt("%.10g", u.from_si(e.fem)) << " | " << rep << " | " << diff << " | " << rel
                << " |\n";
             csv << fmt("%.10g", f.h / L) << "," << e.matrix << "," << e.row << "," << e.column << ","
-                << u.unit << "," << fmt("%.12g", u.per_si * e.fem) << ",";
+                << u.symbol << "," << fmt("%.12g", u.from_si(e.fem)) << ",";
             if (has)
-                csv << fmt("%.12g", u.per_si * e.report) << "," << fmt("%.12g", u.per_si * (e.report - e.fem));
+                csv << fmt("%.12g", u.from_si(e.report)) << "," << fmt("%.12g", u.from_si(e.report - e.fem));
             else
                 csv << ",";
             csv << "\n";
@@ -229,12 +222,12 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
     }
     std::ostringstream p;
     p << "<p><b>What the differences mean.</b> Translation: both methods give A[y][y] = the "
-         "liquid mass (largest relative difference here "
+         "liquid mass (largest relative difference "
       << fmt("%.1e", worst_translation)
-      << "), because a uniform lateral velocity of the layers is itself the potential flow. The "
+      << " here), because a uniform lateral velocity of the layers is itself the potential flow. The "
          "slosh couplings A[y][xi_n] and the slosh block A[xi][xi], B[xi][xi] differ by the "
          "error of the ten-function Ritz basis (its kappa_n differ from the FEM's by up to "
-      << fmt("%.1e", worst_ritz) << ", these entries by up to " << fmt("%.1e", worst_slosh)
+      << fmt("%.1e", worst_ritz) << " relative, these entries by up to " << fmt("%.1e", worst_slosh)
       << " relative here). Rotation: the two methods use different slosh coordinates and "
          "different liquids. The FEM's xi_n is the absolute elevation, so with every xi_n held "
          "at zero the surface stays level while the tank turns and the liquid the turning walls "
