@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "verify/cases/unit_system.hpp"
 #include "verify/report/mode_damping.hpp"
 #include "verify/tables/damping_table_check.hpp"
 
@@ -47,6 +48,15 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
     const DampingTableCheck c = check_damping_table(path);
     std::ostringstream h, md;
     const std::string title = std::filesystem::path(path).filename().string();
+    // The damping table is in inches; the section prints in the report's length unit (to 0.1 in
+    // in inches, to 1 mm in metres: the table's heights have one decimal).
+    const UnitSystem sys = unit_system("", tank, "--units");
+    const std::string& L = sys.length.symbol;
+    const double per_in = inch / sys.length.si; // report length units per inch
+    const bool us = sys.name == "us";
+    const char* height_fmt = us ? "%.1f" : "%.3f";
+    const char* radius_fmt = us ? "%.2f" : "%.4f";
+    auto len = [&](const char* format, double inches) { return f(format, inches * per_in); };
     h << "<h2>8b. Damping</h2>\n<p>The damping table " << title << " (" << c.title
       << ", NSTS 08209 3.3.1.3, linear in height) beside the damping slosh computes for the first "
          "lateral "
@@ -66,11 +76,11 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
     TankCase inferred = tank;
     inferred.baffles.clear();
     inferred.kinematic_viscosity = 0;
-    h << "<table><tr><th>inferred baffle</th><th>height [in]</th><th>between rows "
-         "[in]</th><th>tank radius [in]</th>"
-         "<th>inferred width [in]</th><th>table decay [1/in]</th><th>4.6/R [1/in]</th></tr>\n";
-    md << "| inferred baffle | height [in] | tank radius [in] | inferred width [in] |\n| --- | --- "
-          "| --- | --- |\n";
+    h << "<table><tr><th>inferred baffle</th><th>height [" << L << "]</th><th>between rows [" << L
+      << "]</th><th>tank radius [" << L << "]</th><th>inferred width [" << L
+      << "]</th><th>table decay [1/" << L << "]</th><th>4.6/R [1/" << L << "]</th></tr>\n";
+    md << "| inferred baffle | height [" << L << "] | tank radius [" << L << "] | inferred width [" << L
+       << "] |\n| --- | --- | --- | --- |\n";
     for (std::size_t k = 0; k < c.baffles.size(); ++k) {
         const auto& b = c.baffles[k];
         const double before = c.damping_ratio_at(b.below_in),
@@ -79,15 +89,16 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
         std::string decay = "", miles = "";
         for (const auto& fit : c.fits)
             if (fit.baffle == static_cast<int>(k))
-                decay = f("%.5f", fit.decay_per_in), miles = f("%.5f", fit.miles_per_in);
+                decay = f("%.5g", fit.decay_per_in / per_in), miles = f("%.5g", fit.miles_per_in / per_in);
         const std::string label = "inferred " + std::to_string(k + 1);
-        h << "<tr><td>" << label << "</td><td>" << f("%.1f", b.height_in) << "</td><td>"
-          << f("%.1f", b.below_in) << " .. " << f("%.1f", b.above_in) << "</td><td>"
-          << f("%.2f", b.radius_in) << (b.radius_gap ? "?" : "") << "</td><td>"
-          << (w > 0 ? f("%.2f", w) : "not inferable") << "</td><td>" << decay << "</td><td>"
+        h << "<tr><td>" << label << "</td><td>" << len(height_fmt, b.height_in) << "</td><td>"
+          << len(height_fmt, b.below_in) << " .. " << len(height_fmt, b.above_in) << "</td><td>"
+          << len(radius_fmt, b.radius_in) << (b.radius_gap ? "?" : "") << "</td><td>"
+          << (w > 0 ? len(radius_fmt, w) : "not inferable") << "</td><td>" << decay << "</td><td>"
           << miles << "</td></tr>\n";
-        md << "| " << label << " | " << f("%.1f", b.height_in) << " | " << f("%.2f", b.radius_in)
-           << " | " << (w > 0 ? f("%.2f", w) : "not inferable") << " |\n";
+        md << "| " << label << " | " << len(height_fmt, b.height_in) << " | "
+           << len(radius_fmt, b.radius_in) << " | "
+           << (w > 0 ? len(radius_fmt, w) : "not inferable") << " |\n";
         if (w > 0) {
             BaffleSpec s;
             s.height = b.height_in * inch;
@@ -102,15 +113,22 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
     ps.orders = {1};
     ps.modes = 1;
     const mesh::BoundaryLoop loop = inferred.contour.close();
-    h << "<table><tr><th>surface height [in]</th><th>table damping [%]</th><th>slosh baffle "
-         "damping [%]</th>"
+    h << "<table><tr><th>surface height [" << L
+      << "]</th><th>table damping [%]</th><th>slosh baffle damping [%]</th>"
          "<th>slosh / table [-]</th></tr>\n";
-    md << "\n| surface height [in] | table damping [%] | slosh baffle damping [%] |\n| --- | --- | "
-          "--- |\n";
+    md << "\n| surface height [" << L
+       << "] | table damping [%] | slosh baffle damping [%] |\n| --- | --- | --- |\n";
     std::string skipped;
     for (std::size_t i = 0; i < c.height_in.size(); ++i) {
         const double hin = c.height_in[i], table = c.damping_percent[i];
         double tool = 0;
+        // Heights the tank does not hold (the table's added ends) are listed, never silent.
+        if (hin * inch <= loop.z_min || hin * inch >= loop.z_max) {
+            skipped += (skipped.empty() ? "" : "; ") + len(height_fmt, hin) + " " + L +
+                       (hin * inch <= loop.z_min ? ": at or below the tank bottom"
+                                                 : ": at or above the tank top");
+            continue;
+        }
         try {
             fem::SloshProblem p(loop, hin * inch, ps);
             p.solve();
@@ -119,13 +137,13 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
             throw; // out of memory is no height the tank does not hold
         } catch (const std::exception& e) {
             // Heights the tank does not hold (the table's added ends) are listed, never silent.
-            skipped += (skipped.empty() ? "" : "; ") + f("%.1f in", hin) + ": " + e.what();
+            skipped += (skipped.empty() ? "" : "; ") + len(height_fmt, hin) + " " + L + ": " + e.what();
             continue;
         }
-        h << "<tr><td>" << f("%.1f", hin) << "</td><td>" << f("%.2f", table) << "</td><td>"
+        h << "<tr><td>" << len(height_fmt, hin) << "</td><td>" << f("%.2f", table) << "</td><td>"
           << f("%.3f", tool) << "</td><td>" << (table > 0 ? f("%.3f", tool / table) : "")
           << "</td></tr>\n";
-        md << "| " << f("%.1f", hin) << " | " << f("%.2f", table) << " | " << f("%.3f", tool)
+        md << "| " << len(height_fmt, hin) << " | " << f("%.2f", table) << " | " << f("%.3f", tool)
            << " |\n";
     }
     h << "</table>\n";

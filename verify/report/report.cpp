@@ -51,8 +51,12 @@ struct Units {
     std::string l, m, v, i;
 };
 
+// The inch, the slug and the cubic foot in SI (exact: international inch and foot; slug =
+// lbf s^2/ft).
+constexpr double inch_m = 0.0254, slug_kg = 14.593902937206364, cubic_foot_m3 = 0.3048 * 0.3048 * 0.3048;
+
 Units units_of(const TankCase& t) {
-    constexpr double in = 0.0254, ft = 0.3048, slug = 14.593902937206364;
+    constexpr double in = inch_m, ft = 0.3048, slug = slug_kg;
     if (us_output(t))
         return {true, in, slug, ft * ft * ft, slug * ft * ft, "in", "slug", "ft^3", "slug ft^2"};
     return {false, 1, 1, 1, 1, "m", "kg", "m^3", "kg m^2"};
@@ -255,7 +259,7 @@ private:
             s += "Below the theory: " + below + ". The three meshes are made anew, not nested, so observed orders scatter" +
                  std::string(m_tank.table_walls.empty() ? ""
                                                         : "; the theory is already the tabulated wall's (once differentiable "
-                                                          "at its rows: at most 4)") +
+                                                          "at its rows: at most order 4)") +
                  "; the error bars do not assume the rate.";
         if (!noisy.empty())
             s += std::string(s.empty() ? "" : " ") + "No order (differences of changing sign or at round-off): " + noisy + ".";
@@ -571,7 +575,7 @@ private:
                  higher_mode_plots(sw));
         plot("analog", "Masses of the analog as fractions of the liquid mass: first slosh mass, fixed mass (modes kept) and impulsive mass; sum-rule residual.",
              hx + six_styles() + "set ylabel 'fraction of liquid mass [-]'\nset y2label 'sum-rule residual [-]'\nset y2tics\nset logscale y2\nplot " + sw +
-                 " using 2:($4/$10) with lines ls 1 title 'slosh mass 1', " + sw + " using 2:(" + column_ref("fixed_mass_" + mass_tag()) +
+                 " using 2:($4/$10) with lines ls 1 title 'slosh mass, mode 1', " + sw + " using 2:(" + column_ref("fixed_mass_" + mass_tag()) +
                  "/$10) with lines ls 2 title 'fixed mass (modes kept)', " + sw + " using 2:(" + column_ref("impulsive_mass_" + mass_tag()) +
                  "/$10) every 4 with points ls 3 title 'impulsive mass', " + sw + " using 2:(abs(" + column_ref("sum_rule_residual_" + mass_tag()) +
                  ")/$10) axes x1y2 with lines ls 4 title 'sum-rule residual (right)'");
@@ -642,15 +646,18 @@ private:
         double scale, tolerance;      // report unit in SI; the table's tolerance in report units
         std::function<double(const ComparisonRow&)> table, fem, error;
     };
+    // The table's tolerances (NSTS 08209 3.3.1.2: slug and in) in report units.
+    double mass_tolerance() const { return m_tol.slosh_mass * slug_kg / m_u.M; }
+    double xcg_tolerance() const { return m_tol.xcg * inch_m / m_u.L; }
     std::vector<TableColumnSpec> table_columns() const {
         const double L = m_u.L, M = m_u.M;
         return {{"lambda_fcs", "FCS lambda", "", 1.0, m_tol.lambda, [](const ComparisonRow& r) { return r.table.lambda; },
                  [](const ComparisonRow& r) { return r.fem.lambda; }, [](const ComparisonRow& r) { return r.fem_error.lambda; }},
                 {"lambda_gnc", "GN&C lambda", "", 1.0, m_tol.lambda, [](const ComparisonRow& r) { return r.table_gnc; },
                  [](const ComparisonRow& r) { return r.fem.lambda; }, [](const ComparisonRow& r) { return r.fem_error.lambda; }},
-                {"slosh_mass", "slosh mass", m_u.m, M, m_tol.slosh_mass, [](const ComparisonRow& r) { return r.table.mass; },
+                {"slosh_mass", "slosh mass", m_u.m, M, mass_tolerance(), [](const ComparisonRow& r) { return r.table.mass; },
                  [](const ComparisonRow& r) { return r.fem.mass; }, [](const ComparisonRow& r) { return r.fem_error.mass; }},
-                {"slosh_xcg_from_surface", "slosh XCG (depth below the surface)", m_u.l, L, m_tol.xcg,
+                {"slosh_xcg_from_surface", "slosh XCG (depth below the surface)", m_u.l, L, xcg_tolerance(),
                  [](const ComparisonRow& r) { return r.table.xcg; }, [](const ComparisonRow& r) { return r.fem.xcg; },
                  [](const ComparisonRow& r) { return r.fem_error.xcg; }}};
     }
@@ -837,7 +844,7 @@ private:
               << "The FEM solves the potential-flow problem that model approximates by a cylinder on the tank's own contour, the "
                  "wall read from the table's radius column. Differences below are table minus FEM, in % of the FEM value; a row <b>holds</b> where |table - FEM| is "
                  "within the table's tolerance (lambda "
-              << g(m_tol.lambda) << ", slosh mass " << g(m_tol.slosh_mass) << " " << M << ", slosh XCG " << g(m_tol.xcg) << " " << L
+              << g(m_tol.lambda) << ", slosh mass " << g(mass_tolerance()) << " " << M << ", slosh XCG " << g(xcg_tolerance()) << " " << L
               << ") plus the FEM's discretisation error.</p>\n";
         }
         // Rows set aside from the headline numbers, and rows where the tank differs.
@@ -853,8 +860,9 @@ private:
         s << ".</p>\n<p><b>Where the tank differs</b> (marked V in section 5): " << volume_finding(vol) << "</p>\n";
         s << "<ul>\n";
         const double g0 = m_u.imperial ? 32.174 : 9.80665; // standard gravity in ft/s^2 (NSTS 08209) or m/s^2
-        const std::string force = m_u.imperial ? "lbf" : "N", moment = m_u.imperial ? "lbf ft" : "N m";
-        const double arm = m_u.imperial ? 0.3048 : 1.0; // moments in slug ft (lbf ft per g) or kg m
+        const std::string force = m_u.imperial ? "lbf" : "N", moment = m_u.imperial ? "lbf in" : "N m";
+        // Moments with the report's length unit: slug in (lbf in per g) or kg m (N m per g).
+        const double arm = m_u.L;
         for (const auto& c : table_columns()) {
             double worst = 0;
             std::size_t at = m_rows.size();
@@ -867,7 +875,7 @@ private:
             const std::string sense = depth ? (worst < 0 ? "too shallow" : "too deep") : (worst < 0 ? "low" : "high");
             constexpr double within_percent = 1.0; // the threshold the legacy-method summary also uses
             s << "<li><b>" << escape(c.label) << "</b>: the table is " << sense << " by up to " << g(std::abs(worst), 3) << " % in the "
-              << region_name(m_assess[at].region) << " (" << g(c.table(m_rows[at]) / c.scale, 5) << " against "
+              << region_name(m_assess[at].region) << " (" << (c.unit.empty() ? "lambda " : "") << g(c.table(m_rows[at]) / c.scale, 5) << " against "
               << g(c.fem(m_rows[at]) / c.scale, 6) << (c.unit.empty() ? "" : " " + c.unit) << " at h = " << g(m_rows[at].h / m_u.L) << " "
               << L << ", row " << m_rows[at].table_row.row << ", source line " << m_rows[at].table_row.source_line << "). By region:";
             for (TankRegion reg : {TankRegion::aft_dome, TankRegion::barrel, TankRegion::ogive, TankRegion::forward_dome, TankRegion::nose}) {
@@ -905,7 +913,7 @@ private:
                       << " per g of lateral acceleration.";
                 else
                     s << " Consequence: with the slosh mass, the table's m_1 d_1 is " << g(std::abs(worst_md) / (m_u.M * arm), 4) << " "
-                      << (m_u.imperial ? "slug ft" : "kg m") << (worst_md < 0 ? " short" : " over") << " (" << g(md_pct, 3) << " %, at "
+                      << (m_u.imperial ? "slug in" : "kg m") << (worst_md < 0 ? " short" : " over") << " (" << g(md_pct, 3) << " %, at "
                       << g(m_rows[at_md].h / m_u.L) << " " << L << "): the slosh force's moment about the free surface is off by "
                       << g(std::abs(worst_md) / (m_u.M * arm) * g0, 4) << " " << moment << " per g of lateral acceleration.";
             }
@@ -923,9 +931,9 @@ private:
                 lam = std::max(lam, 100 * t.lambda / r.fem.lambda), mass = std::max(mass, 100 * t.mass / r.fem.mass),
                 xcg = std::max(xcg, 100 * t.xcg / r.fem.xcg);
             }
-            s << "The geometry is less certain than the mesh: the table's own thinning tolerances (radius " << g(Tolerances{}.radius)
-              << " in, height " << g(Tolerances{}.height)
-              << " in) and the wall's interpolation (monotone cubic against straight segments) move lambda by up to " << g(lam, 2)
+            s << "The geometry is less certain than the mesh: the table's own thinning tolerances (radius "
+              << g(Tolerances{}.radius * inch_m / m_u.L) << " " << L << ", height " << g(Tolerances{}.height * inch_m / m_u.L)
+              << " " << L << ") and the wall's interpolation (monotone cubic against straight segments) move lambda by up to " << g(lam, 2)
               << " %, the slosh mass by " << g(mass, 2) << " % and the slosh XCG by " << g(xcg, 2) << " % at the " << m_band.size()
               << " fills of the geometry band (section 4; rows set aside excluded).";
         } else {
@@ -960,14 +968,16 @@ private:
             if (std::isfinite(d) && std::abs(d) > std::abs(worst_abs)) worst_abs = d, at_abs = r.h;
         }
         std::ostringstream s;
+        const Tolerances tol;
         s << "at " << where << " the table's liquid volume and the meshed one (the liquid below the surface inside the wall through "
-          << "the table's own radius column) differ by more than the table's tolerances allow there (2 pi 0.2 in int r dz + pi r^2 "
-             "0.1 in): by up to "
+          << "the table's own radius column) differ by more than the table's tolerances allow there (the radius tolerance "
+          << g(tol.radius * inch_m / m_u.L) << " " << m_u.l << " times the integral of 2 pi r dz plus the height tolerance "
+          << g(tol.height * inch_m / m_u.L) << " " << m_u.l << " times pi r^2): by up to "
           << g(worst_rel, 3) << " % (at " << g(at_rel / m_u.L) << " " << m_u.l << ") and "
           << g(worst_abs / m_u.V, 4) << " " << m_u.v << " (at " << g(at_abs / m_u.L) << " " << m_u.l << ", " << region_name(m_regions->at(at_abs)) << "). "
           << "Where the difference is the table's own: its liquid volume is not the volume of revolution of its radius column"
           << (m_check_done ? " (slosh check-table finds " + std::to_string(m_findings.count("volume-contour")) +
-                                 " volume increments beyond 2 % and 1 ft^3, section 8)" : std::string())
+                                 " volume increments beyond 2 % and " + g(cubic_foot_m3 / m_u.V) + " " + m_u.v + ", section 8)" : std::string())
           << ". The table gives no reason; its only stated adjustment is the feedline volume subtracted below the adjustment "
              "station (NSTS 08209 section 3.3.1.2). "
           << "The slosh values compared at these rows belong in part to a different tank.";
@@ -1030,7 +1040,7 @@ private:
         const auto cols = table_columns();
         h << "<h2>5. Values at every fill</h2>\n<p>One row per fill: the table's row number and the line of the source text it "
              "was transcribed from; liquid volume of the table and of the meshed contour (flag <b>V</b>: they differ by more than "
-             "the table's tolerances allow, 2 pi (radius tolerance) int r dz + pi r^2 (height tolerance)); for each table column "
+             "the table's tolerances allow, the radius tolerance times the integral of 2 pi r dz plus the height tolerance times pi r^2); for each table column "
              "its value, the FEM value with its discretisation error, the signed difference table - FEM, and <b>pass</b> where that "
              "is within the table's tolerance plus the FEM error. Flag <b>G</b>: geometry artefact (the verdict gives the cause). "
              "Every value is also in <code>data/table_rows.csv</code>.</p>\n<div style='overflow-x:auto'><table id='fills'>\n"
@@ -1040,10 +1050,12 @@ private:
            << "] | V diff [%] |";
         int ncol = 8;
         for (const auto& c : cols) {
-            const std::string u = c.unit.empty() ? "" : " [" + c.unit + "]";
-            h << "<th>table " << escape(c.label) << u << "</th><th>FEM" << u << " +/- error</th><th>diff" << u << " (%)</th><th>tol. "
-              << g(c.tolerance) << "</th>";
-            md << " table " << c.label << u << " | FEM" << u << " | +/- | diff (%) | tol. " << g(c.tolerance) << " |";
+            // Every column names its unit ([-]: lambda); the pass column its tolerance.
+            const std::string u = " [" + (c.unit.empty() ? std::string("-") : c.unit) + "]";
+            const std::string tol = c.unit.empty() ? "lambda " + g(c.tolerance) : g(c.tolerance) + " " + c.unit;
+            h << "<th>table " << escape(c.label) << u << "</th><th>FEM" << u << " +/- error</th><th>diff" << u << " (%)</th><th>pass (tol. "
+              << escape(tol) << ")</th>";
+            md << " table " << c.label << u << " | FEM" << u << " | +/-" << u << " | diff" << u << " (%) | pass (tol. " << tol << ") |";
             ncol += 5;
         }
         h << "</tr>\n";
@@ -1089,16 +1101,16 @@ private:
         const Tolerances tol;
         h << "<p>The uncertainty the table's own geometry leaves, beside the discretisation error: the largest change of each "
              "FEM value when the wall's radius moves by +/- "
-          << g(tol.radius) << " in, the fill height by +/- " << g(tol.height)
-          << " in (the table's thinning tolerances, NSTS 08209 section 3.3.1.2), and when the wall runs in straight segments between "
+          << g(tol.radius * inch_m / m_u.L) << " " << m_u.l << ", the fill height by +/- " << g(tol.height * inch_m / m_u.L)
+          << " " << m_u.l << " (the table's thinning tolerances, NSTS 08209 section 3.3.1.2), and when the wall runs in straight segments between "
              "the rows instead of the monotone cubic; the band is their sum. Computed at the table rows nearest to the case's own fill "
              "levels and at the rows flagged G ("
           << m_band.size() << " fills; each needs five more solutions). Data: <code>data/geometry_band.csv</code>.</p>\n"
-          << "<table><tr><th>h [" << m_u.l << "]</th><th>region</th><th>lambda</th><th>disc. error</th><th>radius</th><th>height</th>"
-             "<th>interp.</th><th>band [%]</th><th>slosh mass [" << m_u.m << "]</th><th>disc. error</th><th>band [%]</th><th>slosh XCG ["
-          << m_u.l << "]</th><th>disc. error</th><th>band [%]</th></tr>\n";
-        md << "| h [" << m_u.l << "] | region | lambda | disc. error | radius | height | interp. | band [%] | slosh mass [" << m_u.m
-           << "] | disc. error | band [%] | slosh XCG [" << m_u.l << "] | disc. error | band [%] |\n|"
+          << "<table><tr><th>h [" << m_u.l << "]</th><th>region</th><th>lambda [-]</th><th>disc. error [-]</th><th>radius [-]</th><th>height [-]</th>"
+             "<th>interp. [-]</th><th>band [%]</th><th>slosh mass [" << m_u.m << "]</th><th>disc. error [" << m_u.m << "]</th><th>band [%]</th><th>slosh XCG ["
+          << m_u.l << "]</th><th>disc. error [" << m_u.l << "]</th><th>band [%]</th></tr>\n";
+        md << "| h [" << m_u.l << "] | region | lambda [-] | disc. error [-] | radius [-] | height [-] | interp. [-] | band [%] | slosh mass [" << m_u.m
+           << "] | disc. error [" << m_u.m << "] | band [%] | slosh XCG [" << m_u.l << "] | disc. error [" << m_u.l << "] | band [%] |\n|"
            << " --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const auto& b : m_band) {
             const auto& r = m_rows[b.row];
@@ -1191,9 +1203,9 @@ private:
         }
         h << "<p>Software: " << escape(mesh::cgal_version() + ", " + fem::library_versions()) << ".</p>\n";
         h << "<p>Settings: preset " << m_o.preset << " (Lagrange P" << m_settings.problem.element_order << ", free-surface element size "
-          << g(m_settings.problem.mesh.surface_size) << " a, global " << g(m_settings.problem.mesh.global_size)
-          << " a), orders m = 0, 1, 2, " << m_o.modes << " modes each; " << tolerance_statement() << "; "
-          << m_fills.size() << " fill levels.</p>\n";
+          << g(m_settings.problem.mesh.surface_size) << " times the surface radius a, global " << g(m_settings.problem.mesh.global_size)
+          << " times a), orders m = 0, 1, 2, " << m_o.modes << " modes each; " << tolerance_statement() << "; "
+          << m_fills.size() << " fills.</p>\n";
         md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << density_text() << ", axial acceleration "
            << acceleration_text() << ". Software: " << mesh::cgal_version() << ", " << fem::library_versions()
            << ". Preset " << m_o.preset << ", P" << m_settings.problem.element_order << ", " << tolerance_statement() << ", "
@@ -1224,10 +1236,10 @@ private:
              "on each fill's mesh (docs/theory.md, \"Error estimates\"). Independently of them, at one fill of each region "
              "of the tank the preset is solved on three meshes, each 1.5 times finer in every size, to show the observed "
              "order of convergence in the mesh size beside the theory (2p for eigenvalues and the analog's values on a mesh "
-             "graded into the corners; at most 4 on a tabulated wall, which is only once differentiable at its rows).</p>\n";
+             "graded into the corners; at most order 4 on a tabulated wall, which is only once differentiable at its rows).</p>\n";
         md << "## 7. Convergence study\n\nError bars: elements of order p - 1, p, p + 1 on each fill's mesh. Below: three "
               "meshes each 1.5 times finer at one fill per region, observed order in the mesh size beside the theory (2p; at "
-              "most 4 on a tabulated wall).\n\n";
+              "most order 4 on a tabulated wall).\n\n";
         for (const auto& cf : m_conv_fills) {
             h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>" << cf.levels[0].unknowns << ", "
               << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2)

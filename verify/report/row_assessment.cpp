@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "verify/cases/unit_system.hpp"
+
 namespace slosh::verify {
 
 namespace {
@@ -56,8 +58,9 @@ std::vector<RowAssessment> assess_rows(const TankCase& tank, const TankRegions& 
                 near = {k - 1, k};
             for (std::size_t i : near)
                 if (std::abs(turn_at(*wall, i)) > wall_turn_limit_deg) {
-                    a.geometry_artefact =
-                        describe_turn(*wall, i, tank.length_unit, tank.length_unit_name);
+                    // In the report's length unit (its --units), as every height it prints.
+                    const DisplayUnit L = unit_system("", tank, "--units").length;
+                    a.geometry_artefact = describe_turn(*wall, i, L.si, L.symbol);
                     break;
                 }
         }

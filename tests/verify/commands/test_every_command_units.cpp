@@ -14,6 +14,7 @@
 
 #include "../cli_support.hpp"
 #include "unit_check.hpp"
+#include "verify/cases/tank_case.hpp"
 
 using namespace slosh;
 namespace fs = std::filesystem;
@@ -254,9 +255,16 @@ TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {
         }
 }
 
-// The report of each case in each system: every CSV of data/ and its sweep.json. About 2 min per
-// report of the inch case (its 118 table rows) on the coarse preset: a Slow suite.
+// The report of each case in each system: every CSV of data/ and its sweep.json, the text of
+// report.md and report.html (their tables by column header) and the axis labels and legends of
+// every gnuplot script in figures/. About 1 min per report of the inch case (its 118 table rows)
+// on the coarse preset: a Slow suite.
 TEST(SlowEveryCommandUnits, Report) {
+    // Quoted as given, not computed: the case's description (free text of the case file) and
+    // the table findings of section 8, which keep the published table's units (table order,
+    // user guide "Units"): "- [kind] ..." in report.md, a row "| kind | row | column | ..." of
+    // the findings table in report.html.
+    const std::string findings = R"(^(- \[[a-z-]+\] |\| [a-z-]+ \| [0-9]* \| [a-z_0-9]* \| ))";
     for (const auto& c : both)
         for (const std::string system : systems) {
             const fs::path dir = fs::temp_directory_path() /
@@ -276,6 +284,27 @@ TEST(SlowEveryCommandUnits, Report) {
                                           system, what);
             }
             EXPECT_GE(files, 4) << run;
+            const std::string description =
+                std::regex_replace(verify::load_case(c.path).description,
+                                   std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)");
+            const std::regex quoted(findings + "|^" + description + "$");
+            // Every table row of the report: thousands of numbers for the inch case's 116 fills,
+            // hundreds for the cylinder's 17.
+            const int at_least = c.path == inch_case.path ? 3000 : 300;
+            EXPECT_GT(units::check_text(test::slurp((dir / "report.md").string()), system,
+                                        run + " " + system + ": report.md", quoted),
+                      at_least);
+            EXPECT_GT(units::check_text(
+                          units::html_text(test::slurp((dir / "report.html").string())), system,
+                          run + " " + system + ": report.html", quoted),
+                      at_least);
+            int labels = 0;
+            for (const auto& f : fs::directory_iterator(dir / "figures"))
+                if (f.path().extension() == ".gp")
+                    labels += units::check_gnuplot(test::slurp(f.path().string()), system,
+                                                   run + " " + system + ": " +
+                                                       f.path().filename().string());
+            EXPECT_GE(labels, 20) << run; // two axes or more on each of the 13 figures
             fs::remove_all(dir);
         }
 }
@@ -297,6 +326,26 @@ TEST(EveryCommandUnits, TheCheckerCatchesEveryKindOfMissingUnit) {
                           "string in the other system");
         units::check_csv("kind,surface_height_m\n3,1\n", "si", "number in a text column");
         units::check_csv("kind,table_row\nnote,0\n", "si", "a missing row printed 0");
+        // Markdown and HTML tables: a numeric column whose header names no unit, a header in
+        // the other system's unit; figure axes likewise.
+        units::check_text("title\n| h [in] | slosh mass |\n| --- | --- |\n| 1 | 2 |\n", "us",
+                          "md column without unit");
+        units::check_text("title\n| h [m] | mode |\n| --- | --- |\n| 1 | 2 |\n", "us",
+                          "md column of the other system");
+        units::check_text(units::html_text("<p>title</p><table><tr><th>h [in]</th><th>mass</th>"
+                                           "</tr>\n<tr><td>1</td><td>2</td></tr></table>"),
+                          "us", "html column without unit");
+        units::check_gnuplot("set ylabel 'slosh mass'\n", "us", "axis without unit");
+        units::check_gnuplot("set xlabel 'fill height h [m]'\n", "us", "axis of the other system");
     }
-    EXPECT_EQ(failures.size(), 9);
+    EXPECT_EQ(failures.size(), 14);
+    if (failures.size() != 14)
+        for (int k = 0; k < failures.size(); ++k)
+            ADD_FAILURE() << "caught: " << failures.GetTestPartResult(k).message();
+    // The same tables and axes with their units pass.
+    units::check_text("title\n| h [in] | slosh mass [slug] | diff [slug] (%) | mode |\n"
+                      "| --- | --- | --- | --- |\n| 1 | 2 | 0.1 (5) | 2 |\n",
+                      "us", "md columns with units");
+    units::check_gnuplot("set ylabel 'slosh mass [slug]'\nset xlabel 'h [in]'\n", "us",
+                         "axes with units");
 }

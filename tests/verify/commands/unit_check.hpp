@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -25,14 +26,15 @@ namespace slosh::test::units {
 /// Unit tokens of text output in a system (and those of both: time, frequency, angle, percent,
 /// memory).
 inline std::set<std::string> text_units(const std::string& system) {
-    std::set<std::string> u = {"Hz", "rad/s", "s", "ms", "rad", "%", "MiB"};
+    // (g0: standard gravity, an acceleration unit of both systems; degrees: an angle.)
+    std::set<std::string> u = {"Hz", "rad/s", "s", "ms", "rad", "%", "MiB", "g0", "degrees"};
     if (system == "us")
         u.insert({"in", "ft", "ft^3", "slug", "lbf", "slug ft^2", "ft/s^2", "lb/ft^3", "1/in",
-                  "slug in", "slug in^2", "lbf/in", "lbf in", "slug/in", "ft^2/s", "slug ft",
-                  "lbf/ft", "lbf ft"});
+                  "slug in", "slug in^2", "lbf/in", "lbf in", "slug/in", "ft^2/s", "lbf/ft",
+                  "in/in"});
     else
         u.insert({"m", "m^3", "kg", "N", "kg m^2", "m/s^2", "kg/m^3", "1/m", "kg m", "N/m", "N m",
-                  "kg/m", "m^2/s"});
+                  "kg/m", "m^2/s", "m/m"});
     return u;
 }
 
@@ -41,7 +43,9 @@ inline std::set<std::string> text_units(const std::string& system) {
 inline const std::set<std::string> counts_after = {
     "triangles", "unknowns", "segments",   "rows",     "left", "layers", "volume",
     "modes",     "nodes",    "elements",   "threads",  "runs", "thread", "fills",
-    "table",     "slosh",    "recomputed", "readable", "of",   "times",  "functions"};
+    "table",     "slosh",    "recomputed", "readable", "of",   "times",  "functions",
+    "unreadable", "relative",
+    "pi"}; // ("2 pi r dz": a constant factor of a formula)
 inline const std::set<std::string> index_before = {"mode",
                                                    "row",
                                                    "line",
@@ -58,13 +62,17 @@ inline const std::set<std::string> index_before = {"mode",
                                                    "note",
                                                    "out-of-tolerance",
                                                    "volume-contour",
-                                                   "NSTS"};
-// ("/": a constant divisor in a formula, "T = qdot^T A qdot / 2").
+                                                   "NSTS",
+                                                   "section",
+                                                   "sections"};
+// ("/": a constant divisor in a formula, "T = qdot^T A qdot / 2"; "|Psi|": a mode shape
+// scaled to max |Psi| = 1.)
 inline const std::set<std::string> dimensionless_before = {"lambda", "h/R",    "difference",
-                                                           "ratio",  "factor", "/"};
+                                                           "ratio",  "factor", "/", "|Psi|"};
 // Words joining the numbers of a list or a range that takes the unit after its last number
-// ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in").
-inline const std::set<std::string> list_joins = {"/", "and", "to", ".."};
+// ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in", "42.41 against 52.33 slug").
+// Numbers side by side are a list too: their commas are stripped ("569, 1167, 1842 unknowns").
+inline const std::set<std::string> list_joins = {"/", "and", "to", "..", "against"};
 
 inline const std::regex number_re(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
 
@@ -83,10 +91,14 @@ inline bool is_value(const std::string& t) {
            is_number(t.substr(dots + 2));
 }
 
+// Markdown emphasis and code marks ("*...*", "`...`") and a sentence's full stop ("in.") are
+// punctuation too; "eq." keeps its stop (an index word), a range ".." its dots.
 inline std::string strip(std::string t) {
-    while (!t.empty() && std::string("(,;:").find(t.front()) != std::string::npos)
+    while (!t.empty() && std::string("(,;:*`").find(t.front()) != std::string::npos)
         t.erase(0, 1);
-    while (!t.empty() && std::string("),;:").find(t.back()) != std::string::npos)
+    while (!t.empty() && (std::string("),;:*`").find(t.back()) != std::string::npos ||
+                          (t.back() == '.' && !index_before.count(t) &&
+                           (t.size() < 2 || t[t.size() - 2] != '.'))))
         t.pop_back();
     return t;
 }
@@ -142,6 +154,251 @@ inline int header_columns(const std::vector<std::string>& header, bool block,
     return columns;
 }
 
+/// Whether the number t[i] of running text has its unit: a unit of the system after it (after
+/// the last number of a list "1 / 5 / 10 %"), a count word after it, or an index or
+/// dimensionless word before it ("mode 2", "lambda = 1.3").
+inline bool number_has_unit(const std::vector<std::string>& t, std::size_t i,
+                            const std::set<std::string>& units) {
+    std::size_t last = i, first = i;
+    for (;;) {
+        if (last + 1 < t.size() && is_number(t[last + 1]))
+            last += 1;
+        else if (last + 2 < t.size() && list_joins.count(t[last + 1]) && is_number(t[last + 2]))
+            last += 2;
+        else
+            break;
+    }
+    for (;;) {
+        if (first >= 1 && is_number(t[first - 1]))
+            first -= 1;
+        else if (first >= 2 && list_joins.count(t[first - 1]) && is_number(t[first - 2]))
+            first -= 2;
+        else
+            break;
+    }
+    const std::string next = last + 1 < t.size() ? t[last + 1] : "";
+    const std::string two = last + 2 < t.size() ? next + " " + t[last + 2] : "";
+    const std::string prev = first > 0 ? t[first - 1] : "";
+    const std::string before = first > 1 ? t[first - 2] : "";
+    // A heading's number ("## 5. Values") and the element orders "p - 1", "p + 1".
+    const bool heading = !prev.empty() && prev.front() == '#';
+    const bool element_order = (prev == "-" || prev == "+") && before == "p";
+    // The zero of an equation ("(omega^2 A - B) x = 0") is zero in any unit.
+    const bool zero_side = prev == "=" && first == last && std::stod(t[first]) == 0;
+    return units.count(next) || units.count(two) || counts_after.count(next) ||
+           index_before.count(prev) || dimensionless_before.count(prev) || heading ||
+           element_order || zero_side ||
+           (prev == "=" && (index_before.count(before) || dimensionless_before.count(before)));
+}
+
+/// Every number of the words `t` (of `line`) by number_has_unit; returns the numbers checked.
+inline int check_words(const std::vector<std::string>& t, const std::set<std::string>& units,
+                       const std::string& what, const std::string& line) {
+    int checked = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (!is_number(t[i]))
+            continue;
+        ++checked;
+        EXPECT_TRUE(number_has_unit(t, i, units))
+            << what << ": '" << t[i] << "' has no unit of the system in: " << line;
+    }
+    return checked;
+}
+
+// ---- Markdown tables (report.md; report.html's tables through html_text) ----
+
+/// Header names of table columns whose numbers are dimensionless by name: indices, counts,
+/// orders of convergence, and relative differences named as such.
+inline const std::set<std::string> unitless_headers = {
+    "row",      "source line",    "m",        "n",          "mode",           "layer",
+    "triangles", "unknowns",      "observed order", "theoretical order", "relative",
+    "inferred baffle"};
+
+/// A column of a markdown table as its header names it: a bracketed unit ("h [in]"; a number
+/// in parentheses in its cells takes the unit in parentheses after the bracket, "diff [slug]
+/// (%)"), a unit column ("unit": the row's other numbers take that row's unit), a dimensionless
+/// name (unitless_headers), or text (a number there needs its own unit after it, as in running
+/// text).
+struct MdColumn {
+    enum Kind { text, with_unit, unitless, unit_column } kind = text;
+    std::string name, paren_unit;
+};
+
+inline std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos)
+        return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+/// The cells of a markdown table line "| a | b |".
+inline std::vector<std::string> md_cells(const std::string& line) {
+    std::string l = trim(line);
+    if (!l.empty() && l.front() == '|')
+        l.erase(0, 1);
+    if (!l.empty() && l.back() == '|')
+        l.pop_back();
+    std::vector<std::string> cells;
+    std::istringstream in(l);
+    for (std::string c; std::getline(in, c, '|');)
+        cells.push_back(trim(c));
+    return cells;
+}
+
+inline bool md_separator(const std::vector<std::string>& cells) {
+    return std::all_of(cells.begin(), cells.end(), [](const std::string& c) {
+        return !c.empty() && c.find_first_not_of("-:") == std::string::npos;
+    });
+}
+
+/// A header cell's column; fails on a bracketed or parenthesised unit of the other system.
+/// Numbers in the header itself ("pass (tol. 2 slug)") are checked as running text by the
+/// caller.
+inline MdColumn md_column(const std::string& header, const std::set<std::string>& units,
+                          const std::string& what) {
+    MdColumn c;
+    c.name = header;
+    const auto open = header.find('['), close = header.find(']');
+    if (open != std::string::npos && close != std::string::npos && close > open) {
+        c.kind = MdColumn::with_unit;
+        const std::string u = header.substr(open + 1, close - open - 1);
+        EXPECT_TRUE(column_unit_ok(u, units)) << what << ": column '" << header << "': unit [" << u << "]";
+    } else if (header == "unit") {
+        c.kind = MdColumn::unit_column;
+    } else if (unitless_headers.count(header)) {
+        c.kind = MdColumn::unitless;
+    }
+    const auto from = close == std::string::npos ? 0 : close;
+    const auto po = header.find('(', from), pc = header.find(')', from);
+    if (po != std::string::npos && pc != std::string::npos && pc > po) {
+        const std::string u = header.substr(po + 1, pc - po - 1);
+        if (column_unit_ok(u, units))
+            c.paren_unit = u;
+    }
+    return c;
+}
+
+/// A data row of a markdown table under `columns`: every number takes its unit from its
+/// column (or from the row's unit cell, or its parenthesised unit); a number under a header
+/// without a unit fails unless a unit of the system follows it in its cell. A missing value is
+/// "-". Returns the numbers checked.
+inline int check_md_row(const std::vector<MdColumn>& columns, const std::vector<std::string>& cells,
+                        const std::set<std::string>& units, const std::string& what,
+                        const std::string& line) {
+    EXPECT_EQ(cells.size(), columns.size()) << what << ": row with " << cells.size()
+                                            << " cells under " << columns.size() << " columns: " << line;
+    std::string row_unit;
+    for (std::size_t k = 0; k < cells.size() && k < columns.size(); ++k)
+        if (columns[k].kind == MdColumn::unit_column)
+            row_unit = cells[k];
+    int checked = 0;
+    for (std::size_t k = 0; k < cells.size() && k < columns.size(); ++k) {
+        const MdColumn& c = columns[k];
+        std::istringstream in(cells[k]);
+        std::vector<std::string> raw, t;
+        for (std::string w; in >> w;)
+            raw.push_back(w), t.push_back(strip(w));
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            if (!is_value(t[i]) || c.kind == MdColumn::unit_column)
+                continue;
+            ++checked;
+            const bool paren = raw[i].front() == '(';
+            bool ok = false;
+            if (paren && !c.paren_unit.empty())
+                ok = true;
+            else if (c.kind == MdColumn::with_unit || c.kind == MdColumn::unitless)
+                ok = !paren || c.kind == MdColumn::unitless;
+            else if (c.kind == MdColumn::unit_column)
+                ok = true;
+            else
+                ok = is_number(t[i]) && number_has_unit(t, i, units);
+            if (!ok && !row_unit.empty() && !paren)
+                ok = row_unit == "-" || row_unit == "1" || column_unit_ok(row_unit, units);
+            EXPECT_TRUE(ok) << what << ": '" << t[i] << "' in column '" << c.name
+                            << "' has no unit of the system (header or row unit '" << row_unit
+                            << "'): " << line;
+        }
+    }
+    return checked;
+}
+
+/// The text of an HTML document as check_text reads it: tags dropped, entities decoded, each
+/// table row a markdown row ("| a | b |", a separator after a row of <th>), paragraphs and
+/// blocks on lines of their own. <pre> blocks (the case file and the table's provenance quoted
+/// as given), <head>, <script> and <style> are left out.
+inline std::string html_text(const std::string& html) {
+    static const std::set<std::string> skipped = {"pre", "head", "script", "style"};
+    static const std::set<std::string> blocks = {"p",   "li",     "ul",         "ol",  "br",
+                                                 "div", "figure", "figcaption", "body"};
+    std::string out;
+    // A new line, and a blank line (the end of a markdown table), each at most once.
+    auto line = [&] {
+        if (!out.empty() && out.back() != '\n')
+            out += '\n';
+    };
+    auto blank = [&] {
+        line();
+        if (out.size() < 2 || out.compare(out.size() - 2, 2, "\n\n") != 0)
+            out += '\n';
+    };
+    bool header_row = false;
+    for (std::size_t i = 0; i < html.size();) {
+        if (html[i] == '<') {
+            const auto close = html.find('>', i);
+            if (close == std::string::npos)
+                break;
+            std::string tag = html.substr(i + 1, close - i - 1);
+            const bool end = !tag.empty() && tag.front() == '/';
+            if (end)
+                tag.erase(0, 1);
+            const std::string name = tag.substr(0, tag.find_first_of(" \t/"));
+            i = close + 1;
+            if (!end && skipped.count(name)) {
+                const auto e = html.find("</" + name, i);
+                i = e == std::string::npos ? html.size() : html.find('>', e) + 1;
+                line();
+            } else if (name == "table") {
+                blank();
+            } else if (name == "tr") {
+                line();
+                if (!end)
+                    out += "| ";
+                else if (std::exchange(header_row, false))
+                    out += "| --- |\n";
+            } else if (name == "th" || name == "td") {
+                if (end)
+                    out += " | ";
+                else if (name == "th")
+                    header_row = true;
+            } else if (name.size() == 2 && name.front() == 'h' && std::isdigit(name[1])) {
+                line(); // a heading, as in markdown ("## 5. Values")
+                if (!end)
+                    out += "## ";
+            } else if (blocks.count(name)) {
+                line();
+            }
+            continue;
+        }
+        if (html[i] == '&') {
+            bool done = false;
+            for (const auto& [entity, text] :
+                 {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"},
+                  {"&plusmn;", "+/-"}, {"&nbsp;", " "}})
+                if (html.compare(i, entity.size(), entity) == 0) {
+                    out += text, i += entity.size(), done = true;
+                    break;
+                }
+            if (done)
+                continue;
+        }
+        // Line breaks of the source are spaces (HTML's); lines come from the blocks.
+        const char c = html[i++] == '\n' ? ' ' : html[i - 1];
+        if (c != ' ' || (!out.empty() && out.back() != '\n'))
+            out += c;
+    }
+    return out;
+}
+
 /// Fails on a number with no unit (or a unit of the other system); returns the numbers checked.
 /// A number is followed by a unit of the system, or is a count or an index (the word says
 /// which), or sits in a table row under a header that names each numeric column's unit in
@@ -156,12 +413,32 @@ inline int check_text(const std::string& text, const std::string& system, const 
     bool dimensionless = false;      // under a title that says "(dimensionless"
     int checked = 0;
     bool title = true;
+    std::vector<MdColumn> md;         // the columns of the markdown table being read
+    bool fenced = false;              // inside a fenced block (a file quoted as given)
     for (std::string line; std::getline(in, line);) {
         // The first line is the case's name and description, free text from the case file.
         if (std::exchange(title, false))
             continue;
-        if (std::regex_search(line, skip))
+        if (line.rfind("```", 0) == 0) {
+            fenced = !fenced;
             continue;
+        }
+        if (fenced || std::regex_search(line, skip))
+            continue;
+        if (const std::string l = trim(line); !l.empty() && l.front() == '|') {
+            const auto cells = md_cells(l);
+            const std::string w = what + " (" + system + ")";
+            if (md.empty()) {
+                for (const auto& c : cells) {
+                    md.push_back(md_column(c, units, w));
+                    checked += check_words(tokens(c), units, w, line);
+                }
+            } else if (!md_separator(cells)) {
+                checked += check_md_row(md, cells, units, w, line);
+            }
+            continue;
+        }
+        md.clear();
         const auto t = tokens(line);
         if (t.empty()) {
             header.clear(), block = unit_column = dimensionless = false;
@@ -222,25 +499,37 @@ inline int check_text(const std::string& text, const std::string& system, const 
         }
         if (line.find('[') != std::string::npos)
             header = t;
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            if (!is_number(t[i]))
-                continue;
-            ++checked;
-            // A list "1 / 5 / 10 %" takes the unit after its last number.
-            std::size_t last = i;
-            while (last + 2 < t.size() && list_joins.count(t[last + 1]) && is_number(t[last + 2]))
-                last += 2;
-            const std::string next = last + 1 < t.size() ? t[last + 1] : "";
-            const std::string two = last + 2 < t.size() ? next + " " + t[last + 2] : "";
-            const std::string prev = i > 0 ? t[i - 1] : "";
-            const bool ok =
-                units.count(next) || units.count(two) || counts_after.count(next) ||
-                index_before.count(prev) || dimensionless_before.count(prev) ||
-                (prev == "=" && i > 1 &&
-                 (index_before.count(t[i - 2]) || dimensionless_before.count(t[i - 2])));
-            EXPECT_TRUE(ok) << what << " (" << system << "): '" << t[i]
-                            << "' has no unit of the system in: " << line;
-        }
+        checked += check_words(t, units, what + " (" + system + ")", line);
+    }
+    return checked;
+}
+
+// ---- gnuplot figure scripts ----
+
+/// A gnuplot script's axis labels (`set xlabel '...'`, ylabel, x2label, y2label, zlabel,
+/// cblabel): every one names its unit in brackets, a unit of the system or [-] (an explicitly
+/// dimensionless quantity: every axis of the report's figures is numeric). Legend titles
+/// (`title '...'`) are running text: a number there needs its unit or index word. Returns the
+/// labels checked.
+inline int check_gnuplot(const std::string& script, const std::string& system,
+                         const std::string& what) {
+    const auto units = text_units(system);
+    const std::regex label_re(R"(set\s+(x|y|x2|y2|z|cb)label\s+'([^']*)')");
+    const std::regex title_re(R"(title\s+'([^']*)')");
+    int checked = 0;
+    for (auto it = std::sregex_iterator(script.begin(), script.end(), label_re);
+         it != std::sregex_iterator(); ++it, ++checked) {
+        const std::string label = (*it)[2];
+        const auto open = label.rfind('['), close = label.rfind(']');
+        const bool has = open != std::string::npos && close != std::string::npos && close > open;
+        EXPECT_TRUE(has && column_unit_ok(label.substr(open + 1, close - open - 1), units))
+            << what << " (" << system << "): axis label without a unit of the system: '" << label
+            << "'";
+    }
+    for (auto it = std::sregex_iterator(script.begin(), script.end(), title_re);
+         it != std::sregex_iterator(); ++it) {
+        const std::string title = (*it)[1];
+        check_words(tokens(title), units, what + " (" + system + ") legend", title);
     }
     return checked;
 }
