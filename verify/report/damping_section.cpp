@@ -79,8 +79,8 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
     h << "<table><tr><th>inferred baffle</th><th>height [" << L << "]</th><th>between rows [" << L
       << "]</th><th>tank radius [" << L << "]</th><th>inferred width [" << L
       << "]</th><th>table decay [1/" << L << "]</th><th>4.6/R [1/" << L << "]</th></tr>\n";
-    md << "| inferred baffle | height [" << L << "] | tank radius [" << L << "] | inferred width [" << L
-       << "] |\n| --- | --- | --- | --- |\n";
+    md << "| inferred baffle | height [" << L << "] | tank radius [" << L << "] | inferred width ["
+       << L << "] |\n| --- | --- | --- | --- |\n";
     for (std::size_t k = 0; k < c.baffles.size(); ++k) {
         const auto& b = c.baffles[k];
         const double before = c.damping_ratio_at(b.below_in),
@@ -89,7 +89,8 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
         std::string decay = "", miles = "";
         for (const auto& fit : c.fits)
             if (fit.baffle == static_cast<int>(k))
-                decay = f("%.5g", fit.decay_per_in / per_in), miles = f("%.5g", fit.miles_per_in / per_in);
+                decay = f("%.5g", fit.decay_per_in / per_in),
+                miles = f("%.5g", fit.miles_per_in / per_in);
         const std::string label = "inferred " + std::to_string(k + 1);
         h << "<tr><td>" << label << "</td><td>" << len(height_fmt, b.height_in) << "</td><td>"
           << len(height_fmt, b.below_in) << " .. " << len(height_fmt, b.above_in) << "</td><td>"
@@ -137,7 +138,8 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
             throw; // out of memory is no height the tank does not hold
         } catch (const std::exception& e) {
             // Heights the tank does not hold (the table's added ends) are listed, never silent.
-            skipped += (skipped.empty() ? "" : "; ") + len(height_fmt, hin) + " " + L + ": " + e.what();
+            skipped +=
+                (skipped.empty() ? "" : "; ") + len(height_fmt, hin) + " " + L + ": " + e.what();
             continue;
         }
         h << "<tr><td>" << len(height_fmt, hin) << "</td><td>" << f("%.2f", table) << "</td><td>"

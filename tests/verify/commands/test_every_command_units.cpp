@@ -294,10 +294,10 @@ TEST(SlowEveryCommandUnits, Report) {
             EXPECT_GT(units::check_text(test::slurp((dir / "report.md").string()), system,
                                         run + " " + system + ": report.md", quoted),
                       at_least);
-            EXPECT_GT(units::check_text(
-                          units::html_text(test::slurp((dir / "report.html").string())), system,
-                          run + " " + system + ": report.html", quoted),
-                      at_least);
+            EXPECT_GT(
+                units::check_text(units::html_text(test::slurp((dir / "report.html").string())),
+                                  system, run + " " + system + ": report.html", quoted),
+                at_least);
             int labels = 0;
             for (const auto& f : fs::directory_iterator(dir / "figures"))
                 if (f.path().extension() == ".gp")

@@ -41,11 +41,10 @@ inline std::set<std::string> text_units(const std::string& system) {
 // Words after a number that make it a count; words before a number that make it an index, an
 // order or a named dimensionless quantity.
 inline const std::set<std::string> counts_after = {
-    "triangles", "unknowns", "segments",   "rows",     "left", "layers", "volume",
-    "modes",     "nodes",    "elements",   "threads",  "runs", "thread", "fills",
-    "table",     "slosh",    "recomputed", "readable", "of",   "times",  "functions",
-    "unreadable", "relative",
-    "pi"}; // ("2 pi r dz": a constant factor of a formula)
+    "triangles",  "unknowns", "segments",   "rows",     "left", "layers", "volume",
+    "modes",      "nodes",    "elements",   "threads",  "runs", "thread", "fills",
+    "table",      "slosh",    "recomputed", "readable", "of",   "times",  "functions",
+    "unreadable", "relative", "pi"}; // ("2 pi r dz": a constant factor of a formula)
 inline const std::set<std::string> index_before = {"mode",
                                                    "row",
                                                    "line",
@@ -67,8 +66,8 @@ inline const std::set<std::string> index_before = {"mode",
                                                    "sections"};
 // ("/": a constant divisor in a formula, "T = qdot^T A qdot / 2"; "|Psi|": a mode shape
 // scaled to max |Psi| = 1.)
-inline const std::set<std::string> dimensionless_before = {"lambda", "h/R",    "difference",
-                                                           "ratio",  "factor", "/", "|Psi|"};
+inline const std::set<std::string> dimensionless_before = {"lambda", "h/R", "difference", "ratio",
+                                                           "factor", "/",   "|Psi|"};
 // Words joining the numbers of a list or a range that takes the unit after its last number
 // ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in", "42.41 against 52.33 slug").
 // Numbers side by side are a list too: their commas are stripped ("569, 1167, 1842 unknowns").
@@ -209,10 +208,18 @@ inline int check_words(const std::vector<std::string>& t, const std::set<std::st
 
 /// Header names of table columns whose numbers are dimensionless by name: indices, counts,
 /// orders of convergence, and relative differences named as such.
-inline const std::set<std::string> unitless_headers = {
-    "row",      "source line",    "m",        "n",          "mode",           "layer",
-    "triangles", "unknowns",      "observed order", "theoretical order", "relative",
-    "inferred baffle"};
+inline const std::set<std::string> unitless_headers = {"row",
+                                                       "source line",
+                                                       "m",
+                                                       "n",
+                                                       "mode",
+                                                       "layer",
+                                                       "triangles",
+                                                       "unknowns",
+                                                       "observed order",
+                                                       "theoretical order",
+                                                       "relative",
+                                                       "inferred baffle"};
 
 /// A column of a markdown table as its header names it: a bracketed unit ("h [in]"; a number
 /// in parentheses in its cells takes the unit in parentheses after the bracket, "diff [slug]
@@ -262,7 +269,8 @@ inline MdColumn md_column(const std::string& header, const std::set<std::string>
     if (open != std::string::npos && close != std::string::npos && close > open) {
         c.kind = MdColumn::with_unit;
         const std::string u = header.substr(open + 1, close - open - 1);
-        EXPECT_TRUE(column_unit_ok(u, units)) << what << ": column '" << header << "': unit [" << u << "]";
+        EXPECT_TRUE(column_unit_ok(u, units))
+            << what << ": column '" << header << "': unit [" << u << "]";
     } else if (header == "unit") {
         c.kind = MdColumn::unit_column;
     } else if (unitless_headers.count(header)) {
@@ -285,8 +293,9 @@ inline MdColumn md_column(const std::string& header, const std::set<std::string>
 inline int check_md_row(const std::vector<MdColumn>& columns, const std::vector<std::string>& cells,
                         const std::set<std::string>& units, const std::string& what,
                         const std::string& line) {
-    EXPECT_EQ(cells.size(), columns.size()) << what << ": row with " << cells.size()
-                                            << " cells under " << columns.size() << " columns: " << line;
+    EXPECT_EQ(cells.size(), columns.size())
+        << what << ": row with " << cells.size() << " cells under " << columns.size()
+        << " columns: " << line;
     std::string row_unit;
     for (std::size_t k = 0; k < cells.size() && k < columns.size(); ++k)
         if (columns[k].kind == MdColumn::unit_column)
@@ -381,9 +390,11 @@ inline std::string html_text(const std::string& html) {
         }
         if (html[i] == '&') {
             bool done = false;
-            for (const auto& [entity, text] :
-                 {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"},
-                  {"&plusmn;", "+/-"}, {"&nbsp;", " "}})
+            for (const auto& [entity, text] : {std::pair<std::string, std::string>{"&lt;", "<"},
+                                               {"&gt;", ">"},
+                                               {"&amp;", "&"},
+                                               {"&plusmn;", "+/-"},
+                                               {"&nbsp;", " "}})
                 if (html.compare(i, entity.size(), entity) == 0) {
                     out += text, i += entity.size(), done = true;
                     break;
@@ -413,8 +424,8 @@ inline int check_text(const std::string& text, const std::string& system, const 
     bool dimensionless = false;      // under a title that says "(dimensionless"
     int checked = 0;
     bool title = true;
-    std::vector<MdColumn> md;         // the columns of the markdown table being read
-    bool fenced = false;              // inside a fenced block (a file quoted as given)
+    std::vector<MdColumn> md; // the columns of the markdown table being read
+    bool fenced = false;      // inside a fenced block (a file quoted as given)
     for (std::string line; std::getline(in, line);) {
         // The first line is the case's name and description, free text from the case file.
         if (std::exchange(title, false))
