@@ -257,8 +257,8 @@ TEST(EveryCommandUnits, CheckTableKeepsTheTableUnits) {
 
 // The report of each case in each system: every CSV of data/ and its sweep.json, the text of
 // report.md and report.html (their tables by column header) and the axis labels and legends of
-// every gnuplot script in figures/. About 1 min per report of the inch case (its 118 table rows)
-// on the coarse preset: a Slow suite.
+// every gnuplot script in figures/. The four reports on the coarse preset take 40 to 80 s (the
+// inch case's 118 table rows most of it; measured on the shared, loaded machine): a Slow suite.
 TEST(SlowEveryCommandUnits, Report) {
     // Quoted as given, not computed: the case's description (free text of the case file) and
     // the table findings of section 8, which keep the published table's units (table order,
