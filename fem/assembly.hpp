@@ -11,22 +11,9 @@ namespace slosh::fem {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// The stiffness of every order m from two matrices on one pattern, k_m = gradient + m^2 axial:
-///   gradient(Psi, v) = int ( Psi_r v_r + Psi_z v_z ) r dr dz,   axial(Psi, v) = int Psi v / r dr dz
-/// Assembled once per mesh and element order, they serve every m (a report solves m = 0, 1, 2).
-struct StiffnessParts {
-    SparseMatrix gradient, axial; // axial is empty when not assembled (only m = 0 needed)
-};
-
-/// Both parts (the axial one only with `axial`). With threads > 1 the element matrices are
-/// computed over element ranges in parallel and summed in element order, so the result is
-/// bit-identical to the one-thread assembly.
-StiffnessParts stiffness_parts(const FunctionSpace& V, bool axial = true, int threads = 1);
-
-/// k_m from its parts; throws std::invalid_argument for m < 0 or m != 0 without the axial part.
-SparseMatrix stiffness(const StiffnessParts& parts, int m);
-
 /// Stiffness of azimuthal order m over all dofs (axis conditions are applied by the solver).
+/// With threads > 1 the element matrices are computed over element ranges in parallel and summed
+/// in element order, so the result is bit-identical to the one-thread assembly.
 SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
 
 /// Free-surface mass over all dofs (non-zero only on F).

@@ -57,8 +57,6 @@ void SloshProblem::setup() {
     const auto t1 = Clock::now();
     m_space = std::make_unique<FunctionSpace>(m_mesh, m_settings.element_order);
     m_S = surface_mass(*m_space);
-    m_parts.reset();
-    m_K.clear();
     m_timings.assembly += seconds_since(t1);
 }
 
@@ -85,12 +83,7 @@ const SparseMatrix& SloshProblem::stiffness_of(int m) {
     if (it != m_K.end())
         return it->second;
     const auto t0 = Clock::now();
-    // The parts serve every order m; the axial one only when some m != 0 is asked for.
-    const bool axial = m != 0 || std::any_of(m_settings.orders.begin(), m_settings.orders.end(),
-                                             [](int k) { return k != 0; });
-    if (!m_parts || (axial && m_parts->axial.nonZeros() == 0))
-        m_parts = std::make_unique<StiffnessParts>(stiffness_parts(*m_space, axial, m_settings.threads));
-    auto& K = m_K[m] = stiffness(*m_parts, m);
+    auto& K = m_K[m] = stiffness(*m_space, m, m_settings.threads);
     m_timings.assembly += seconds_since(t0);
     return K;
 }
@@ -122,7 +115,6 @@ void SloshProblem::solve() {
     const std::vector<int>& orders = m_settings.orders;
     for (int m : orders)
         stiffness_of(m); // assembled first (each in parallel itself): the map is not thread-safe
-    m_parts.reset(); // every order asked for is assembled: the parts' memory goes to the factors
     // The orders are independent eigenproblems: solved in parallel, gathered in their order.
     std::vector<EigenResult> results(orders.size());
     parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {

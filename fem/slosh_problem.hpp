@@ -83,7 +83,6 @@ class SloshProblem {
     mesh::TriMesh m_mesh;
     std::unique_ptr<FunctionSpace> m_space;
     SparseMatrix m_S;
-    std::unique_ptr<StiffnessParts> m_parts; // assembled with the first stiffness asked for
     std::map<int, SparseMatrix> m_K;
     std::vector<Mode> m_modes;
     Timings m_timings;

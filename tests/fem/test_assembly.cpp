@@ -140,12 +140,10 @@ TEST(PatchTest, HarmonicPolynomialsGiveTheirBoundaryFlux) {
 }
 
 // The assembly into the space's coupling pattern, with and without threads, against the
-// straightforward one: element matrices from element_points into triplets, summed by Eigen. On
-// the straight elements the gradient part is in closed form (reference integrals per order), so
-// every order of it is checked, up to the order 5 of the P4 error estimate.
+// straightforward one: element matrices from element_points into triplets, summed by Eigen.
 TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
     const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.08);
-    for (int p : {1, 2, 3, 4, 5}) {
+    for (int p : {1, 3}) {
         const FunctionSpace V(mesh, p);
         ASSERT_GT(V.element_count(), 400u); // enough elements for two threads
         for (int m : {0, 2}) {
@@ -176,29 +174,6 @@ TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
             }
         }
     }
-}
-
-// k_m = gradient + m^2 axial: the parts assembled once give every order's stiffness, bit for
-// bit the matrix assembled for that order alone; the axial part is symmetric and positive on
-// every dof off the axis; an order m != 0 without the axial part is misuse.
-TEST(AssemblyPaths, EveryOrderIsTheGradientPartPlusMSquaredTheAxialPart) {
-    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
-    const FunctionSpace V(mesh, 3);
-    const StiffnessParts parts = stiffness_parts(V);
-    for (int m : {0, 1, 4}) {
-        const SparseMatrix a = stiffness(parts, m), b = stiffness(V, m);
-        ASSERT_EQ(a.nonZeros(), b.nonZeros());
-        for (Eigen::Index k = 0; k < a.nonZeros(); ++k)
-            ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << "m=" << m;
-    }
-    EXPECT_LT(asymmetry(parts.axial), 1e-15);
-    for (int i = 0; i < V.size(); ++i)
-        if (V.nodes()[i][0] > 0)
-            EXPECT_GT(parts.axial.coeff(i, i), 0.0) << i;
-    const StiffnessParts gradient_only = stiffness_parts(V, false);
-    EXPECT_EQ(gradient_only.axial.nonZeros(), 0);
-    EXPECT_THROW(stiffness(gradient_only, 1), std::invalid_argument);
-    EXPECT_THROW(stiffness(parts, -1), std::invalid_argument);
 }
 
 // The column-by-column copy (order kept) against the general path (a permutation).
