@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -28,8 +29,16 @@ template <class Task> void parallel_for(std::size_t count, int threads, Task tas
     const std::size_t pool_size =
         std::min<std::size_t>(count, static_cast<std::size_t>(std::max(threads, 1)));
     std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < pool_size; ++t)
-        pool.emplace_back(worker);
+    pool.reserve(pool_size);
+    // A thread the system refuses (EAGAIN: thread or address-space limit) is not an error: the
+    // threads started and the caller's do every task, with the same results.
+    for (std::size_t t = 1; t < pool_size; ++t) {
+        try {
+            pool.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
     worker();
     for (auto& t : pool)
         t.join();

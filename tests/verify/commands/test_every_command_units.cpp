@@ -285,7 +285,7 @@ TEST(SlowEveryCommandUnits, Report) {
             }
             EXPECT_GE(files, 4) << run;
             const std::string description =
-                std::regex_replace(verify::load_case(c.path).description,
+                std::regex_replace(verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/" + c.path).description,
                                    std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)");
             const std::regex quoted(findings + "|^" + description + "$");
             // Every table row of the report: thousands of numbers for the inch case's 116 fills,

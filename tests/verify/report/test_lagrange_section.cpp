@@ -73,7 +73,7 @@ TEST(LagrangeSection, SameUnitsAndNumbersAsSloshLagrange) {
     constexpr double fill_in = 300, inch = 0.0254;
     for (const std::string system : {"us", "si"}) {
         SCOPED_TRACE(system);
-        verify::TankCase tank = verify::load_case(path);
+        verify::TankCase tank = verify::load_case(std::string(SLOSH_SOURCE_DIR) + "/" + path);
         tank.output_units = system;
         const auto loop = tank.contour.close();
         const auto s =
