@@ -28,6 +28,7 @@
 #include "verify/report/comparison.hpp"
 #include "verify/report/output_error.hpp"
 #include "verify/report/report_folder.hpp"
+#include "fem/parallel.hpp"
 #include "verify/report/run_process.hpp"
 #include "verify/report/row_assessment.hpp"
 #include "verify/report/tank_regions.hpp"
@@ -460,13 +461,24 @@ private:
                                  ".png'\nset termoption noenhanced\nset datafile separator ','\nset key outside right top box\nset grid\n";
         const fs::path gp = m_stage / "figures" / (name + ".gp");
         spit(gp, head + body + "\n");
-        const fs::path log = m_stage / "figures" / (name + ".log");
-        if (!run_process({"gnuplot", "figures/" + name + ".gp"}, m_stage, log).succeeded() ||
-            !fs::exists(m_stage / "figures" / (name + ".png")))
-            // An output that cannot be written (exit 5), e.g. gnuplot missing or refused memory.
-            throw OutputError("report: gnuplot could not draw figures/" + name + ".png: " +
-                              first_line_of(slurp(m_stage / "figures" / (name + ".log"))));
         m_figures.push_back({name, caption, body});
+    }
+
+    // Every figure's gnuplot, as many at a time as the report's jobs (separate processes, each
+    // writing its own files), then checked in the figures' order.
+    void draw_figures() {
+        std::vector<char> drawn(m_figures.size(), 0);
+        fem::parallel_for(m_figures.size(), m_settings.jobs, [&](std::size_t i) {
+            const std::string& name = m_figures[i].name;
+            const fs::path log = m_stage / "figures" / (name + ".log");
+            drawn[i] = run_process({"gnuplot", "figures/" + name + ".gp"}, m_stage, log).succeeded() &&
+                       fs::exists(m_stage / "figures" / (name + ".png"));
+        });
+        for (std::size_t i = 0; i < m_figures.size(); ++i)
+            if (!drawn[i])
+                // An output that cannot be written (exit 5), e.g. gnuplot missing or refused memory.
+                throw OutputError("report: gnuplot could not draw figures/" + m_figures[i].name + ".png: " +
+                                  first_line_of(slurp(m_stage / "figures" / (m_figures[i].name + ".log"))));
     }
 
     void plots() {
@@ -583,6 +595,7 @@ private:
              hx + "set ylabel 'z_0 [" + L + "]'\nset y2label 'I_0 [" + m_u.i + "]'\nset y2tics\nplot " + sw + " using 2:" +
                  column_ref("fixed_mass_height_" + L) + " with lines lw 2 title 'z_0', " + sw + " using 2:" +
                  column_ref("fixed_inertia_" + inertia_tag()) + " axes x1y2 with lines title 'I_0 (right)'");
+        draw_figures();
     }
 
     // Six line styles, distinct in colour and in dash type (points for style 3).
