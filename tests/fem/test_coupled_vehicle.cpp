@@ -234,3 +234,109 @@ TEST(CoupledVehicle, SpanShapesInTranslationGiveTheAnalogFrequencies) {
     for (int k = 0; k < 3; ++k)
         EXPECT_LT(relative(f(k), g(k)), 1e-8) << "mode " << k + 1;
 }
+
+// A short tank on a stiff free-free beam (acceptance item of issue 15): a flat cylinder, R = 1 m,
+// h/R = 0.75, 3 slosh modes, its liquid (2.4 t) over 0.75 m of a 6 m beam (2.4 t), bending far
+// above slosh. Three representations: FEM matrices, the program's analog (z_n = h - d_n), and the
+// analog rebuilt at the FEM's inertial lever arms (m_n = A_qx(t)^2 / A_xx at the height
+// l_n = A_qx(r) / A_qx(t), m_0, z_0 and I_0 closing the span's rigid-lid A_qq).
+//
+// Truncation bound: none is needed between FEM and analog. Both keep the same N modes and both
+// hold the missing modes' mass rigidly (FEM: in the rigid-lid A_qq; analog: in m_0 = M - sum m_n),
+// so in translation they are one model for every N (FemAndAnalogAgreeInPureTranslation); the
+// missing slosh mass fraction (printed) bounds the error of either against the untruncated
+// liquid, not their difference. What separates them is the pitch convention: the analog's d_n
+// counts the moment of the slosh mass's weight, which this vehicle model does not carry (no B_g),
+// so its springs act at z_n instead of the inertial lever arm, which is the pendulum hinge
+// z_n + L_n (asserted). With the
+// lever arm corrected the only difference left is the beam's flexibility, which perturbs a
+// slosh-dominated omega^2 by at most its ratio to the first bending omega^2 (the structure's
+// static response to the slosh force; a first-order bound, asserted as is: (omega/omega_b1)^2
+// is 4e-7 here while the measured differences are below 1e-7). Measured and printed, not
+// asserted: the program's analog differs from FEM by 6.3e-3 (mode 1), 4.6e-5 and 1.9e-5, and
+// both analogs' first bending frequency by 5.5 % (the point masses m_0, m_n against the liquid
+// distributed over the span's Hermite shapes).
+TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsInertial) {
+    constexpr double rho = 1000.0, ax = 9.80665, R = 1.0, h = 0.75, offset = 2.6, z_ref = 3.0;
+    constexpr int slosh_modes = 3;
+    constexpr double hinge_roundoff = 1e-10; // m
+    fem::ProblemSettings s = fem::preset("coarse");
+    s.orders = {1};
+    s.modes = slosh_modes;
+    fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, s);
+    p.setup();
+    p.solve();
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+    for (const auto& m : p.modes())
+        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const double zg = p.region().centroid_z();
+    const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
+    const auto analog = p.analog(rho, ax);
+    fem::MechanicalAnalog inertial = analog;
+    enum Kind { fem_liquid, program_analog, inertial_analog };
+    auto run = [&](Kind kind) {
+        fem::CoupledVehicle v(beam(12, 400.0, 1e11));
+        const int t = v.add_tank("tank");
+        if (kind == fem_liquid) {
+            const auto span = v.span(0, offset, offset + h, offset);
+            const auto P =
+                fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in);
+            v.attach_matrices(t, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+            // The span's matrices in the rigid translation and rotation about z = 0 (vehicle).
+            const Eigen::MatrixXd all = v.structure().rigid_modes(0.0);
+            Eigen::MatrixXd rigid(span.dofs.size(), 2);
+            for (std::size_t a = 0; a < span.dofs.size(); ++a)
+                rigid.row(static_cast<Eigen::Index>(a)) = all.row(span.dofs[a]);
+            const Eigen::MatrixXd Aqq = rigid.transpose() * P.A_qq * rigid;
+            const Eigen::MatrixXd Aqx = rigid.transpose() * P.A_qx;
+            double sum_m = 0, sum_ml = 0, sum_mll = 0;
+            for (int n = 0; n < P.x_count(); ++n) {
+                auto& m = inertial.modes[n];
+                m.mass = Aqx(0, n) * Aqx(0, n) / P.A_xx(n, n);
+                const double lever = Aqx(1, n) / Aqx(0, n);
+                // Same slosh masses as the analog's (translation: one model).
+                EXPECT_LT(relative(m.mass, analog.modes[n].mass), 1e-9) << "mode " << n + 1;
+                const double hinge = analog.modes[n].height + offset + 1 / kappa[n];
+                // The inertial lever arm is the pendulum hinge h - d_n + L_n: an identity of the
+                // discrete modes as well (measured to round-off, 4e-15 m), asserted well above it.
+                EXPECT_NEAR(lever, hinge, hinge_roundoff) << "mode " << n + 1;
+                std::printf("mode %d: m_n %.6g kg; analog z_n %.6g m, inertial lever %.6g m, "
+                            "pendulum hinge z_n + 1/kappa_n %.6g m\n",
+                            n + 1, m.mass, analog.modes[n].height + offset, lever,
+                            analog.modes[n].height + offset + 1 / kappa[n]);
+                m.height = lever - offset;
+                m.spring = m.mass * ax * kappa[n];
+                sum_m += m.mass, sum_ml += m.mass * lever, sum_mll += m.mass * lever * lever;
+            }
+            inertial.fixed_mass = Aqq(0, 0) - sum_m;
+            const double z0 = (Aqq(0, 1) - sum_ml) / inertial.fixed_mass;
+            inertial.fixed_height = z0 - offset;
+            inertial.fixed_inertia = Aqq(1, 1) - sum_mll - inertial.fixed_mass * z0 * z0;
+            std::printf("fixed mass %.6g kg at %.6g m (analog %.6g m), I_0 %.6g kg m^2 (analog "
+                        "%.6g kg m^2)\n",
+                        inertial.fixed_mass, z0, analog.fixed_height + offset,
+                        inertial.fixed_inertia, analog.fixed_inertia);
+        } else {
+            v.attach_analog(t, 0, offset, kind == program_analog ? analog : inertial);
+        }
+        return v.modes(z_ref, slosh_modes + 2);
+    };
+    const auto f = run(fem_liquid), a = run(program_analog), q = run(inertial_analog);
+    std::printf("missing slosh mass fraction (M - m_imp - sum m_n) / M = %.3e (%d modes kept)\n",
+                analog.sum_rule_residual / analog.liquid_mass, slosh_modes);
+    ASSERT_EQ(f.size(), static_cast<std::size_t>(slosh_modes + 2));
+    const double first_bending = f[slosh_modes].omega2;
+    EXPECT_GT(f[slosh_modes].structure_share, 0.99); // the slosh modes come first
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        std::printf("mode %zu: fem %.9g Hz, analog %.9g Hz (%.3e), inertial-lever analog %.9g Hz "
+                    "(%.3e), structure share %.4f\n",
+                    k + 1, f[k].frequency, a[k].frequency, relative(a[k].frequency, f[k].frequency),
+                    q[k].frequency, relative(q[k].frequency, f[k].frequency), f[k].structure_share);
+        if (k < static_cast<std::size_t>(slosh_modes)) {
+            EXPECT_LT(f[k].structure_share, 1e-3) << "mode " << k + 1; // slosh-dominated
+            const double flexibility = f[k].omega2 / first_bending;
+            EXPECT_LT(relative(q[k].omega2, f[k].omega2), flexibility) << "mode " << k + 1;
+        }
+    }
+}
