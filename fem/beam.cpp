@@ -20,10 +20,25 @@ const char* const mechanism = "coupled modes: a zero-frequency motion besides th
 
 } // namespace
 
-Eigen::Matrix4d beam_element_stiffness(double L, double EI) {
-    if (!(L > 0) || !(EI > 0))
-        throw std::invalid_argument("beam element: length and EI must be positive");
+double shear_parameter(double L, double EI, double kGA) {
+    if (!(L > 0) || !(EI > 0) || !(kGA > 0))
+        throw std::invalid_argument("beam element: length, EI and kGA must be positive");
+    return std::isinf(kGA) ? 0.0 : 12 * EI / (kGA * L * L);
+}
+
+Eigen::Matrix4d beam_element_stiffness(double L, double EI, double phi) {
+    if (!(L > 0) || !(EI > 0) || !(phi >= 0) || !std::isfinite(phi))
+        throw std::invalid_argument("beam element: length and EI must be positive, phi finite "
+                                    "and not negative");
     Eigen::Matrix4d k;
+    if (phi > 0) { // Friedman and Kosmatka (1993), beam.hpp
+        const double a = (4 + phi) * L * L, c = (2 - phi) * L * L;
+        k << 12, 6 * L, -12, 6 * L,  //
+            6 * L, a, -6 * L, c,     //
+            -12, -6 * L, 12, -6 * L, //
+            6 * L, c, -6 * L, a;
+        return EI / ((1 + phi) * L * L * L) * k;
+    }
     k << 12, 6 * L, -12, 6 * L,              //
         6 * L, 4 * L * L, -6 * L, 2 * L * L, //
         -12, -6 * L, 12, -6 * L,             //
@@ -31,9 +46,33 @@ Eigen::Matrix4d beam_element_stiffness(double L, double EI) {
     return EI / (L * L * L) * k;
 }
 
-Eigen::Matrix4d beam_element_mass(double L, double mu, double j) {
-    if (!(L > 0) || !(mu >= 0) || !(j >= 0))
-        throw std::invalid_argument("beam element: length positive, masses not negative");
+Eigen::Matrix4d beam_element_mass(double L, double mu, double j, double phi) {
+    if (!(L > 0) || !(mu >= 0) || !(j >= 0) || !(phi >= 0) || !std::isfinite(phi))
+        throw std::invalid_argument("beam element: length positive, masses and phi not negative");
+    if (phi > 0) {
+        // Friedman and Kosmatka (1993): the shapes of the stiffness, integrated exactly
+        // (translational inertia mu, rotary inertia j); they reduce to the Hermite matrices at
+        // phi = 0 (asserted in the tests).
+        const double p2 = phi * phi;
+        const double t11 = 70 * p2 + 147 * phi + 78, t12 = (35 * p2 + 77 * phi + 44) * L / 4;
+        const double t13 = 35 * p2 + 63 * phi + 27, t14 = -(35 * p2 + 63 * phi + 26) * L / 4;
+        const double t22 = (7 * p2 + 14 * phi + 8) * L * L / 4;
+        const double t24 = -(7 * p2 + 14 * phi + 6) * L * L / 4;
+        Eigen::Matrix4d t;
+        t << t11, t12, t13, t14,  //
+            t12, t22, -t14, t24,  //
+            t13, -t14, t11, -t12, //
+            t14, t24, -t12, t22;
+        const double r12 = -(15 * phi - 3) * L, r22 = (10 * p2 + 5 * phi + 4) * L * L;
+        const double r24 = (5 * p2 - 5 * phi - 1) * L * L;
+        Eigen::Matrix4d r;
+        r << 36, r12, -36, r12,  //
+            r12, r22, -r12, r24, //
+            -36, -r12, 36, -r12, //
+            r12, r24, -r12, r22;
+        const double q = (1 + phi) * (1 + phi);
+        return mu * L / (210 * q) * t + j / (30 * q * L) * r;
+    }
     Eigen::Matrix4d m;                         // int N_i N_j dx of the Hermite cubics
     m << 156, 22 * L, 54, -13 * L,             //
         22 * L, 4 * L * L, 13 * L, -3 * L * L, //
@@ -60,14 +99,15 @@ void BeamStructure::check_node(int node, const char* what) const {
         throw std::invalid_argument(std::string(what) + ": no node " + std::to_string(node));
 }
 
-void BeamStructure::add_element(int lower, int upper, double mu, double EI, double j) {
+void BeamStructure::add_element(int lower, int upper, double mu, double EI, double j, double kGA) {
     check_node(lower, "beam element");
     check_node(upper, "beam element");
     if (!(m_z[upper] > m_z[lower]))
         throw std::invalid_argument("beam element: the upper node must be above the lower one");
-    if (!(mu >= 0) || !(EI > 0) || !(j >= 0))
-        throw std::invalid_argument("beam element: EI must be positive, masses not negative");
-    m_elements.push_back({lower, upper, m_beam[upper], mu, EI, j});
+    if (!(mu >= 0) || !(EI > 0) || !(j >= 0) || !(kGA > 0))
+        throw std::invalid_argument("beam element: EI and kGA must be positive, masses not "
+                                    "negative");
+    m_elements.push_back({lower, upper, m_beam[upper], mu, EI, j, kGA});
 }
 
 void BeamStructure::add_lumped_mass(int node, double mass, double inertia) {
@@ -103,11 +143,13 @@ void couple(Eigen::MatrixXd& G, int i, int k, double s) {
 
 Eigen::MatrixXd BeamStructure::mass() const {
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dof_count(), dof_count());
-    for (const auto& e : m_elements)
+    for (const auto& e : m_elements) {
+        const double L = m_z[e.upper] - m_z[e.lower];
         scatter(M,
-                beam_element_mass(m_z[e.upper] - m_z[e.lower], e.mass_per_length,
-                                  e.rotary_inertia_per_length),
+                beam_element_mass(L, e.mass_per_length, e.rotary_inertia_per_length,
+                                  shear_parameter(L, e.bending_stiffness, e.shear_stiffness)),
                 e.lower, e.upper);
+    }
     for (const auto& l : m_lumped) {
         M(w_dof(l.node), w_dof(l.node)) += l.mass;
         M(theta_dof(l.node), theta_dof(l.node)) += l.inertia;
@@ -117,9 +159,13 @@ Eigen::MatrixXd BeamStructure::mass() const {
 
 Eigen::MatrixXd BeamStructure::stiffness() const {
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dof_count(), dof_count());
-    for (const auto& e : m_elements)
-        scatter(K, beam_element_stiffness(m_z[e.upper] - m_z[e.lower], e.bending_stiffness),
+    for (const auto& e : m_elements) {
+        const double L = m_z[e.upper] - m_z[e.lower];
+        scatter(K,
+                beam_element_stiffness(L, e.bending_stiffness,
+                                       shear_parameter(L, e.bending_stiffness, e.shear_stiffness)),
                 e.lower, e.upper);
+    }
     for (const auto& s : m_springs) {
         couple(K, w_dof(s.a), w_dof(s.b), s.translational);
         couple(K, theta_dof(s.a), theta_dof(s.b), s.rotational);

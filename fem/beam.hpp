@@ -1,8 +1,11 @@
 #pragma once
 // A free-free beam structure for the coupled vehicle modes (coupling note, section 5): Hermite
-// cubic Euler-Bernoulli elements with consistent mass, lumped masses with rotary inertia, and
+// cubic Euler-Bernoulli elements with consistent mass, or, where a shear stiffness kGA is given,
+// the shear-deformable (Timoshenko) cubic element, lumped masses with rotary inertia, and
 // translational/rotational springs between nodes. Each node carries two coordinates: the lateral
-// displacement w (m) and the section rotation theta = w' (rad), in that order.
+// displacement w (m) and the section rotation theta (rad; theta = w' without shear), in that
+// order.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -10,15 +13,24 @@
 
 namespace slosh::fem {
 
-/// Stiffness of a uniform Hermite cubic element of length L (m) and bending stiffness EI (N m^2),
-/// coordinates (w1, theta1, w2, theta2).
-Eigen::Matrix4d beam_element_stiffness(double length, double bending_stiffness);
+/// The shear-deformation parameter phi = 12 EI / (kGA L^2) of an element (-): 0 for a shear
+/// stiffness kGA (N) of +infinity (Euler-Bernoulli).
+double shear_parameter(double length, double bending_stiffness, double shear_stiffness);
+
+/// Stiffness of a uniform cubic element of length L (m), bending stiffness EI (N m^2) and shear
+/// parameter phi (shear_parameter), coordinates (w1, theta1, w2, theta2). phi = 0: the Hermite
+/// Euler-Bernoulli element; phi > 0: the shear-deformable (Timoshenko) two-node element whose
+/// interpolation solves the static Timoshenko equations exactly (Friedman and Kosmatka, "An
+/// improved two-node Timoshenko beam finite element", Computers & Structures 47(3), 1993).
+Eigen::Matrix4d beam_element_stiffness(double length, double bending_stiffness,
+                                       double shear_parameter = 0);
 
 /// Consistent mass of a uniform element: mass per length mu (kg/m) for the lateral motion and
 /// rotary inertia per length j (kg m: the section's mass moment of inertia per unit length) for
-/// the section rotation w'.
+/// the section rotation, in the same interpolation as the stiffness (phi = 0: the Hermite
+/// cubics; phi > 0: the shear-deformable shapes of the same paper).
 Eigen::Matrix4d beam_element_mass(double length, double mass_per_length,
-                                  double rotary_inertia_per_length = 0);
+                                  double rotary_inertia_per_length = 0, double shear_parameter = 0);
 
 /// The dense mass M and stiffness K of a beam structure (T = qdot^T M qdot / 2, U = q^T K q / 2).
 class BeamStructure {
@@ -27,9 +39,11 @@ class BeamStructure {
     /// w_dof(node) and theta_dof(node).
     int add_node(double z, int beam = 0);
     /// A uniform element between two nodes, the lower one first. It belongs to the upper node's
-    /// beam (at a rigid joint the lower node is the top node of the beam below).
+    /// beam (at a rigid joint the lower node is the top node of the beam below). A shear
+    /// stiffness kGA (N) of +infinity (the default) makes it an Euler-Bernoulli element.
     void add_element(int lower, int upper, double mass_per_length, double bending_stiffness,
-                     double rotary_inertia_per_length = 0);
+                     double rotary_inertia_per_length = 0,
+                     double shear_stiffness = std::numeric_limits<double>::infinity());
     /// A lumped mass (kg) with pitch inertia about its own centre (kg m^2), at a node.
     void add_lumped_mass(int node, double mass, double pitch_inertia);
     /// Springs between two nodes: translational (N/m) on w, rotational (N m/rad) on theta.
@@ -44,7 +58,7 @@ class BeamStructure {
 
     struct Element {
         int lower, upper, beam;
-        double mass_per_length, bending_stiffness, rotary_inertia_per_length;
+        double mass_per_length, bending_stiffness, rotary_inertia_per_length, shear_stiffness;
     };
     const std::vector<Element>& elements() const { return m_elements; }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "fem/beam.hpp"
 
@@ -182,7 +183,162 @@ TEST(BeamStructure, MisuseThrows) {
     b.add_node(1);
     EXPECT_THROW(b.add_element(1, 0, 1, 1), std::invalid_argument);
     EXPECT_THROW(b.add_element(0, 1, 1, 0), std::invalid_argument);
+    EXPECT_THROW(b.add_element(0, 1, 1, 1, 0, 0), std::invalid_argument); // kGA = 0
+    EXPECT_THROW(fem::beam_element_stiffness(1, 1, -0.1), std::invalid_argument);
     EXPECT_THROW(b.add_element(0, 2, 1, 1), std::invalid_argument);
     EXPECT_THROW(b.add_lumped_mass(0, -1, 0), std::invalid_argument);
     EXPECT_THROW(b.add_spring(0, 0, 1, 1), std::invalid_argument);
+}
+
+namespace {
+
+// Free-free uniform Timoshenko beam (EI, kGA, mu = rho A, j = rho I): the determinant of the four
+// end conditions (bending moment EI psi' = 0 and shear force kGA (w' - psi) = 0 at both ends) for
+// the general solution below the cut-off omega^2 = kGA / j. With w, psi ~ exp(s x) the equations
+// kGA (w'' - psi') + mu omega^2 w = 0 and EI psi'' + kGA (w' - psi) + j omega^2 psi = 0 give
+// kGA EI S^2 + omega^2 (kGA j + EI mu) S + mu omega^2 (j omega^2 - kGA) = 0 for S = s^2: one root
+// a^2 > 0, one -b^2 < 0. w = C1 cosh ax + C2 sinh ax + C3 cos bx + C4 sin bx, and
+// psi = c_a (C1 sinh ax + C2 cosh ax) + d (C4 cos bx - C3 sin bx) with c_a = a + e_a,
+// d = b - e_b, e_a = mu omega^2 / (kGA a), e_b = mu omega^2 / (kGA b).
+double timoshenko_determinant(double omega, double L, double EI, double kGA, double mu, double j) {
+    const double w2 = omega * omega;
+    const double qa = kGA * EI, qb = w2 * (kGA * j + EI * mu), qc = mu * w2 * (j * w2 - kGA);
+    const double root = std::sqrt(qb * qb - 4 * qa * qc);
+    const double a = std::sqrt((-qb + root) / (2 * qa)), b = std::sqrt((qb + root) / (2 * qa));
+    const double ea = mu * w2 / (kGA * a), eb = mu * w2 / (kGA * b);
+    const double ca = a + ea, d = b - eb;
+    const double ch = std::cosh(a * L), sh = std::sinh(a * L), co = std::cos(b * L),
+                 si = std::sin(b * L);
+    Eigen::Matrix4d D;
+    D << ca * a, 0, -d * b, 0,                              // EI psi'(0) = 0
+        0, -ea, 0, eb,                                      // w'(0) - psi(0) = 0
+        ca * a * ch, ca * a * sh, -d * b * co, -d * b * si, // EI psi'(L) = 0
+        -ea * sh, -ea * ch, -eb * si, eb * co;              // w'(L) - psi(L) = 0
+    return D.determinant() / (ch * ch); // scaled: the entries grow like cosh(a L)
+}
+
+// The root of the determinant nearest above `lower` within [lower, upper]: a scan for a sign
+// change, then bisection to the last bit.
+double timoshenko_root(double lower, double upper, double L, double EI, double kGA, double mu,
+                       double j) {
+    constexpr int scan_steps = 400;
+    double x0 = lower, f0 = timoshenko_determinant(x0, L, EI, kGA, mu, j);
+    for (int i = 1; i <= scan_steps; ++i) {
+        const double x1 = lower + (upper - lower) * i / scan_steps;
+        const double f1 = timoshenko_determinant(x1, L, EI, kGA, mu, j);
+        if ((f0 < 0) != (f1 < 0)) {
+            double lo = x0, hi = x1;
+            for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+                const double m = 0.5 * (lo + hi);
+                const double fm = timoshenko_determinant(m, L, EI, kGA, mu, j);
+                ((fm < 0) == (f0 < 0) ? lo : hi) = m;
+            }
+            return 0.5 * (lo + hi);
+        }
+        x0 = x1, f0 = f1;
+    }
+    return NAN;
+}
+
+fem::BeamStructure uniform_timoshenko(int elements, double L, double mu, double EI, double j,
+                                      double kGA) {
+    fem::BeamStructure b;
+    for (int i = 0; i <= elements; ++i)
+        b.add_node(L * i / elements);
+    for (int i = 0; i < elements; ++i)
+        b.add_element(i, i + 1, mu, EI, j, kGA);
+    return b;
+}
+
+} // namespace
+
+// kGA = +infinity takes the Euler-Bernoulli path itself (bit-identical matrices); a kGA so large
+// that phi is below half an ulp of 1 gives the shear element's formulas the Euler-Bernoulli
+// values up to their own rounding (a few ulps of the largest entry).
+TEST(BeamStructure, TimoshenkoElementTendsToTheEulerBernoulliOne) {
+    const double L = 0.7, EI = 3.0, mu = 2.0, j = 0.05;
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(fem::shear_parameter(L, EI, inf), 0.0);
+    const double phi = fem::shear_parameter(L, EI, 12 * EI / (L * L) * 1e17); // 1e-17
+    EXPECT_GT(phi, 0.0);
+    EXPECT_LT(phi, 0.5 * std::numeric_limits<double>::epsilon());
+    const Eigen::Matrix4d K0 = fem::beam_element_stiffness(L, EI),
+                          M0 = fem::beam_element_mass(L, mu, j);
+    constexpr double roundoff = 8 * std::numeric_limits<double>::epsilon();
+    EXPECT_LT((fem::beam_element_stiffness(L, EI, phi) - K0).norm(), roundoff * K0.norm());
+    EXPECT_LT((fem::beam_element_mass(L, mu, j, phi) - M0).norm(), roundoff * M0.norm());
+    // Through the structure: the default kGA and an explicit +infinity are the same matrices.
+    const auto a = uniform_beam(5, 2.0, mu, EI);
+    const auto b = uniform_timoshenko(5, 2.0, mu, EI, 0.0, inf);
+    EXPECT_EQ(a.mass(), b.mass());
+    EXPECT_EQ(a.stiffness(), b.stiffness());
+    // And shear does change the element (a test that could fail).
+    EXPECT_GT((fem::beam_element_stiffness(L, EI, 0.1) - K0).norm(), 1e-2 * K0.norm());
+}
+
+// Symmetric matrices, the rigid motions in the null space of K, and that null space of dimension
+// exactly 2 (the other eigenvalues of K far above round-off), with shear.
+TEST(BeamStructure, TimoshenkoMatricesAreSymmetricWithATwoDimensionalRigidNullSpace) {
+    const double L = 1.0, mu = 1.0, EI = 1.0, j = 0.0025, kGA = 128.2;
+    const auto b = uniform_timoshenko(10, L, mu, EI, j, kGA);
+    const Eigen::MatrixXd M = b.mass(), K = b.stiffness();
+    constexpr double roundoff = 1e-13;
+    EXPECT_LT((M - M.transpose()).norm(), roundoff * M.norm());
+    EXPECT_LT((K - K.transpose()).norm(), roundoff * K.norm());
+    const Eigen::MatrixXd R = b.rigid_modes(0.4);
+    EXPECT_LT((K * R).norm(), roundoff * K.norm() * R.norm());
+    const Eigen::VectorXd k = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).eigenvalues();
+    const double largest = k.cwiseAbs().maxCoeff();
+    EXPECT_LT(std::abs(k(0)), roundoff * largest);
+    EXPECT_LT(std::abs(k(1)), roundoff * largest);
+    EXPECT_GT(k(2), 1e-6 * largest); // the softest elastic motion, far above round-off
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0);
+}
+
+// A uniform free-free Timoshenko beam (slenderness r/L = 0.05, k = 5/6, nu = 0.3: kGA = k G A
+// with G = E / 2.6 and A = I / r^2, so kGA = EI (5/6) / (2.6 r^2)) against the roots of its
+// frequency equation (timoshenko_determinant), under refinement. The determinant is first checked
+// on the Euler-Bernoulli limit (kGA huge, no rotary inertia: beta L = 4.730040745 of the issue).
+// Order: the element's shapes carry 1 / (1 + phi) on their cubic parts, and phi = 12 EI / (kGA
+// h^2) grows without bound under refinement, so the fine-mesh element is the linear shear
+// element (w and psi linear) and the eigenvalue error falls at order h^2, not the h^4 of the
+// Euler-Bernoulli cubics (which the same code keeps at phi = 0: the test above). Asserted within
+// 0.05 of 2 on the pairs from 16 to 128 elements (observed 1.97 to 2.00), errors printed.
+TEST(BeamStructure, UniformFreeFreeTimoshenkoBeamConvergesToItsFrequencyEquation) {
+    const double L = 1.0, mu = 1.0, EI = 1.0;
+    {
+        const double omega = timoshenko_root(20, 25, L, EI, 1e12, mu, 0.0);
+        EXPECT_NEAR(std::sqrt(omega), published_beta_L[0], 1e-5); // kGA 1e12: phi 1e-11
+    }
+    const double r = 0.05, j = mu * r * r, kGA = EI * (5.0 / 6.0) / (2.6 * r * r);
+    constexpr double theoretical_order = 2, order_tolerance = 0.05;
+    const std::vector<int> refinements = {4, 8, 16, 32, 64, 128};
+    std::vector<Eigen::VectorXd> omega;
+    for (int n : refinements) {
+        const auto b = uniform_timoshenko(n, L, mu, EI, j, kGA);
+        omega.push_back(fem::elastic_modes(b.mass(), b.stiffness(), b.rigid_modes(0))
+                            .omega2.head(3)
+                            .cwiseSqrt());
+    }
+    for (int k = 0; k < 3; ++k) {
+        const double fine = omega.back()(k);
+        const double exact = timoshenko_root(0.98 * fine, 1.02 * fine, L, EI, kGA, mu, j);
+        ASSERT_TRUE(std::isfinite(exact)) << "mode " << k + 1;
+        const double euler = std::pow(published_beta_L[k], 2); // omega of the shear-free beam
+        std::printf("mode %d: omega exact %.12f rad/s (Euler-Bernoulli %.6f rad/s); errors and "
+                    "observed orders:",
+                    k + 1, exact, euler);
+        std::vector<double> e;
+        for (std::size_t i = 0; i < refinements.size(); ++i) {
+            e.push_back(std::abs(omega[i](k) - exact) / exact);
+            std::printf(" %.2e", e.back());
+            if (i > 0)
+                std::printf(" (%.3f)", std::log2(e[i - 1] / e[i]));
+        }
+        std::printf("\n");
+        EXPECT_LT(exact, 0.99 * euler) << "shear and rotary inertia lower the frequency";
+        for (std::size_t i = 2; i + 1 < refinements.size(); ++i)
+            EXPECT_NEAR(std::log2(e[i] / e[i + 1]), theoretical_order, order_tolerance)
+                << "mode " << k + 1;
+    }
 }

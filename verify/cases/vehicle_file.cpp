@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -27,6 +28,7 @@ const UnitTable mass_per_length_units = {
 const UnitTable bending_stiffness_units = {
     {"N m^2", 1.0}, {"lbf in^2", pound_force* inch* inch}, {"lbf ft^2", pound_force* foot* foot}};
 const UnitTable rotary_inertia_units = {{"kg m", 1.0}, {"slug ft", slug* foot}};
+const UnitTable shear_stiffness_units = {{"N", 1.0}, {"lbf", pound_force}};
 const UnitTable mass_units = {{"kg", 1.0}, {"lb", pound}, {"lbm", pound}, {"slug", slug}};
 const UnitTable pitch_inertia_units = {
     {"kg m^2", 1.0}, {"slug ft^2", slug* foot* foot}, {"lb ft^2", pound* foot* foot}};
@@ -37,7 +39,8 @@ const std::vector<std::string> root_keys = {
     "name",  "description", "length_unit", "axial_acceleration", "reference_z", "beam",
     "joint", "mass",        "tank"};
 const std::vector<std::string> beam_keys = {
-    "name", "z", "mass_per_length", "bending_stiffness", "rotary_inertia", "elements"};
+    "name",    "z", "mass_per_length", "bending_stiffness", "rotary_inertia", "shear_stiffness",
+    "elements"};
 const std::vector<std::string> array_keys = {"unit", "values"};
 const std::vector<std::string> joint_keys = {"lower", "upper", "translational", "rotational"};
 const std::vector<std::string> mass_keys = {"name", "beam", "z", "mass", "pitch_inertia"};
@@ -139,6 +142,8 @@ VehicleBeam read_beam(const toml::table& t, const std::string& path, double leng
         b.rotary_inertia = station_values(t, "rotary_inertia", rotary_inertia_units, path, me);
     else
         b.rotary_inertia.assign(b.z.size(), 0.0);
+    if (t.get("shear_stiffness"))
+        b.shear_stiffness = station_values(t, "shear_stiffness", shear_stiffness_units, path, me);
     const std::string where = at(path, t) + ": " + me;
     if (b.z.size() < 2)
         throw InputError(where + ": needs at least two stations in 'z'");
@@ -153,12 +158,18 @@ VehicleBeam read_beam(const toml::table& t, const std::string& path, double leng
     same_size(b.mass_per_length, "mass_per_length");
     same_size(b.bending_stiffness, "bending_stiffness");
     same_size(b.rotary_inertia, "rotary_inertia");
+    if (!b.shear_stiffness.empty())
+        same_size(b.shear_stiffness, "shear_stiffness");
     for (std::size_t i = 0; i < b.z.size(); ++i) {
         if (!(b.mass_per_length[i] >= 0) || !(b.rotary_inertia[i] >= 0))
             throw InputError(where + ": masses must not be negative (station " + std::to_string(i) +
                              ")");
         if (!(b.bending_stiffness[i] > 0))
             throw InputError(where + ": bending_stiffness must be positive (station " +
+                             std::to_string(i) + ")");
+        if (!b.shear_stiffness.empty() &&
+            !(b.shear_stiffness[i] > 0 && std::isfinite(b.shear_stiffness[i])))
+            throw InputError(where + ": shear_stiffness must be positive and finite (station " +
                              std::to_string(i) + ")");
     }
     if (const toml::node* e = t.get("elements")) {

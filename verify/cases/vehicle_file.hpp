@@ -16,6 +16,9 @@ struct VehicleBeam {
     /// stiffness EI (N m^2), rotary inertia per length (kg m; zeros when not given). Between
     /// stations the properties vary linearly; each element takes its midpoint's value.
     std::vector<double> z, mass_per_length, bending_stiffness, rotary_inertia;
+    /// Shear stiffness kGA (N) at the stations, empty when not given (Euler-Bernoulli elements;
+    /// given: shear-deformable Timoshenko elements).
+    std::vector<double> shear_stiffness;
     int elements_per_interval = 4;
 };
 

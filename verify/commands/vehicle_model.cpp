@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -123,8 +124,11 @@ fem::BeamStructure build_structure(const VehicleModel& v) {
         const auto& h = heights[b];
         for (std::size_t k = 0; k + 1 < h.size(); ++k) {
             const double mid = 0.5 * (h[k] + h[k + 1]);
+            const double kGA = beam.shear_stiffness.empty()
+                                   ? std::numeric_limits<double>::infinity()
+                                   : at(beam.shear_stiffness, mid);
             s.add_element(nodes[b][k], nodes[b][k + 1], at(beam.mass_per_length, mid),
-                          at(beam.bending_stiffness, mid), at(beam.rotary_inertia, mid));
+                          at(beam.bending_stiffness, mid), at(beam.rotary_inertia, mid), kGA);
         }
     }
     for (const auto& j : v.joints)

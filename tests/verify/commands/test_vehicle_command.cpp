@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "../cli_support.hpp"
@@ -112,6 +113,36 @@ TEST(VehicleCommand, VehicleFilesAreReadStrictly) {
     expect_refused(vehicle("") + "[[mass]]\nbeam = \"cor\"\nz = 1.0\nmass = \"1 kg\"\n",
                    {"no beam 'cor'", "did you mean 'core'"});
     expect_refused("length_unit = \"m\"\n[[beam]]\nname = \"x\"\n", {"axial_acceleration"});
+    expect_refused(vehicle("shear_stiffness = { unit = \"N\", values = [1e8, 0] }\n"),
+                   {"shear_stiffness must be positive", "station 1"});
+    expect_refused(vehicle("shear_stiffness = { unit = \"N/m\", values = [1e8, 1e8] }\n"),
+                   {"unknown shear_stiffness unit 'N/m'"});
+}
+
+// A beam with shear stiffness kGA gets shear-deformable elements: the same vehicle's bending
+// frequency drops (shear adds flexibility), and without the field the output is unchanged by
+// the code path (the Euler-Bernoulli elements, bit-identical: BeamStructure tests).
+TEST(VehicleCommand, ShearStiffnessLowersTheBendingFrequency) {
+    // 10 m beam, EI 1e7 N m^2, kGA 1e8 N: EI / (kGA L^2) = 1e-3, which lowers a free-free
+    // beam's first frequency by about (beta L)^2 EI / (kGA L^2) / 2 = 1 % (first-order shear
+    // correction, beta L = 4.73; measured 0.8 %: the frozen tank's mass is not sheared), asserted
+    // as a drop of at least half that; phi = 0.19 on the 2.5 m elements.
+    const TempFile plain(vehicle("")),
+        shear(vehicle("shear_stiffness = { unit = \"N\", values = [1e8, 1e8] }\n"));
+    auto first_bending = [](const std::string& path) {
+        const auto r = run_slosh("vehicle --preset coarse --liquid frozen --modes 1 --format csv "
+                                 "--model " +
+                                 path);
+        EXPECT_EQ(r.status, 0) << r.err;
+        std::stringstream s(r.out);
+        std::string line;
+        std::getline(s, line);
+        std::getline(s, line);
+        return std::stod(split(line).at(2));
+    };
+    const double a = first_bending(plain.path), b = first_bending(shear.path);
+    std::printf("first bending: %.8g Hz without shear, %.8g Hz with kGA = 1e8 N\n", a, b);
+    EXPECT_LT(b, 0.995 * a);
 }
 
 TEST(VehicleCommand, BadOptionsAreInputErrors) {
