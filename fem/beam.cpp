@@ -11,10 +11,14 @@ namespace {
 // K rigid = 0 holds to the round-off of assembly (a few ulps of the largest entry times the node
 // count); a wrong rigid motion leaves a residual of order one.
 constexpr double rigid_tolerance = 1e-8;
-// omega^2 of the complement below this fraction of the largest is a zero-energy motion (an
-// unconnected part leaves a round-off omega^2 of about machine epsilon times the largest); real
-// structures stay well above it (frequency ratios up to 3e6).
-constexpr double mechanism_tolerance = 1e-13;
+// A zero-energy motion (an unconnected part) is told from the lowest real mode by pass 2 of
+// elastic_modes, not by a ratio to the largest omega^2: real vehicles reach ratios below 1e-13
+// (slosh at 4 (rad/s)^2 under 200 beam elements of 1e14 (rad/s)^2), where pass 1's round-off
+// (machine epsilon times the largest) is already a few per mille of the lowest. Pass 2 resolves
+// the lowest omega^2 to round-off relative to the shift sigma of pass 1: a real mode returns
+// omega^2 close to sigma (within pass 1's error), a zero-energy motion returns about epsilon
+// times sigma. This fraction of sigma, far from both (1e-16 and about 1), separates them.
+constexpr double mechanism_fraction = 1e-6;
 const char* const mechanism = "coupled modes: a zero-frequency motion besides the two rigid-body "
                               "modes (an unconnected part or a missing spring)";
 
@@ -213,7 +217,7 @@ ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
         throw std::runtime_error("coupled modes: the dense eigensolver failed (is the mass matrix "
                                  "positive definite?)");
     const double sigma = first.eigenvalues()(0);
-    if (!(sigma > mechanism_tolerance * first.eigenvalues().maxCoeff()))
+    if (!(sigma > 0))
         throw std::runtime_error(mechanism);
     // Pass 2, shift-invert without mixing K: (K + sigma M) = L L^T (banded Cholesky, accurate
     // to its entries), C = L^-1 M L^-T has eigenvalues nu = 1 / (omega^2 + sigma), the lowest
@@ -247,7 +251,7 @@ ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
             P * es.eigenvectors().col(m - 1 - k));
         out.shapes.col(k) = x / std::sqrt(x.dot(M * x));
     }
-    if (!(out.omega2(0) > mechanism_tolerance * out.omega2(m - 1)))
+    if (!(out.omega2(0) > mechanism_fraction * sigma))
         throw std::runtime_error(mechanism);
     return out;
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "../support.hpp"
@@ -338,5 +339,32 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
             const double flexibility = f[k].omega2 / first_bending;
             EXPECT_LT(relative(q[k].omega2, f[k].omega2), flexibility) << "mode " << k + 1;
         }
+    }
+}
+
+// A fine stiff beam under a low slosh frequency: the lowest omega^2 (20 (rad/s)^2) is 7e-15 of
+// the largest (3e15 (rad/s)^2 at 100 elements of 6 cm), below the old ratio test of the
+// mechanism check (1e-13, which refused the 200-element benchmark vehicle). The modes are found
+// and equal those of 25 elements (whose own discretization error, against 12 elements, is 5e-9)
+// within the dense solver's round-off bound eps omega_max^2 / omega^2 (Weyl's bound for a
+// backward-stable solution, 3e-2 and 7e-3 here; measured 1e-5 and 9e-7: the fine beam's lowest
+// modes do lose digits, growing with the element count).
+TEST(CoupledVehicle, LowSloshOnAFineStiffBeamIsNotAMechanism) {
+    auto all_modes = [](int elements) {
+        fem::CoupledVehicle v(beam(elements, 100.0, 1e9));
+        const int t = v.add_tank("tank");
+        v.attach_analog(t, 0, 1.5, synthetic_analog());
+        return v.modes(0.0);
+    };
+    const auto fine = all_modes(100), coarse = all_modes(25);
+    const double largest = fine.back().omega2;
+    ASSERT_LT(fine[0].omega2, 1e-13 * largest); // the case the old check refused
+    for (int k = 0; k < 2; ++k) {
+        const double bound = std::numeric_limits<double>::epsilon() * largest / fine[k].omega2;
+        std::printf("mode %d: omega^2 %.12g (rad/s)^2 at 100 elements, %.12g at 25; difference "
+                    "%.2e, round-off bound %.2e\n",
+                    k + 1, fine[k].omega2, coarse[k].omega2,
+                    relative(fine[k].omega2, coarse[k].omega2), bound);
+        EXPECT_LT(relative(fine[k].omega2, coarse[k].omega2), bound) << "mode " << k + 1;
     }
 }
