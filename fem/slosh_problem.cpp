@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 
 #include <algorithm>
@@ -89,7 +90,7 @@ const SparseMatrix& SloshProblem::stiffness_of(int m) {
 }
 
 std::string SloshProblem::fill_text() const {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(10);
     os << m_fill << " m";
     return os.str();

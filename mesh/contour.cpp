@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "mesh/contour.hpp"
 
 #include <algorithm>
@@ -19,14 +20,14 @@ constexpr double min_tank_size = 1e-6;
 constexpr double max_coordinate = 1e6;
 
 std::string fmt_point(Point p) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(10);
     os << "(r=" << p.r << " m, z=" << p.z << " m)";
     return os.str();
 }
 
 std::string fmt_length(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(6);
     os << v << " m";
     return os.str();

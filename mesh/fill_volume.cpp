@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "mesh/fill_volume.hpp"
 
 #include <cmath>
@@ -11,7 +12,7 @@ namespace {
 
 // Volumes in messages: the geometry is in cubic metres (SI) inside the tool.
 std::string num(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(10);
     os << v << " m^3";
     return os.str();

@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "mesh/liquid_region.hpp"
 
 #include <algorithm>
@@ -12,7 +13,7 @@ namespace {
 
 // Heights in messages: the geometry is in metres (SI) inside the tool.
 std::string num(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(10);
     os << v << " m";
     return os.str();

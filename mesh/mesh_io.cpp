@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "mesh/mesh_io.hpp"
 
 #include <sstream>
@@ -56,7 +57,7 @@ NodalMesh nodal_mesh(const TriMesh& mesh, int order) {
 
 std::string gmsh_text(const NodalMesh& l, double length_unit) {
     check_order(l);
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(17);
     os << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
     os << "$PhysicalNames\n4\n1 1 \"W\"\n1 2 \"F\"\n1 3 \"A\"\n2 10 \"liquid\"\n$EndPhysicalNames\n";

@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "mesh/vtu_writer.hpp"
 
 #include <zlib.h>
@@ -104,7 +105,7 @@ std::string vtu_text(const VtuGrid& g, VtkEncoding enc) {
     const char* real = bin ? "Float32" : "Float64";
     const char* index = bin ? "Int32" : "Int64";
     Appended app;
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(17);
     os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
           "byte_order=\""

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/contour.hpp"
 #include "mesh/mesher.hpp"
@@ -263,7 +264,7 @@ std::string write_report(const std::string& case_path, const std::string& output
     o.jobs = jobs;
     o.quiet = true;
     o.force = force;
-    std::ostringstream message;
+    slosh::mesh::TextStream message;
     py::gil_scoped_release release;
     verify::run_report(o, message);
     return message.str();

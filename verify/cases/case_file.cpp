@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "verify/cases/fill_level.hpp"
 #include "verify/cases/nearest_name.hpp"
 #include "verify/cases/tank_case.hpp"
@@ -59,7 +60,7 @@ std::vector<std::string> segment_keys(const std::string& type, bool from_file) {
 
 // "a string", "an integer": the TOML type of a node with its article, for messages.
 std::string type_name(const toml::node& n) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os << n.type();
     const std::string t = os.str();
     return (std::string("aeiou").find(t.empty() ? 'x' : t[0]) != std::string::npos ? "an " : "a ") +

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/report/atomic_file.hpp"
@@ -22,7 +23,7 @@ std::string num(double v) {
     std::snprintf(b, sizeof b, "%.10g", v);
     return b;
 }
-void write_findings(std::ostringstream& s, const std::vector<Finding>& findings) {
+void write_findings(slosh::mesh::TextStream& s, const std::vector<Finding>& findings) {
     std::map<std::string, int> counts;
     for (const auto& f : findings)
         ++counts[f.kind];
@@ -41,7 +42,7 @@ void write_findings(std::ostringstream& s, const std::vector<Finding>& findings)
 }
 
 std::string damping_report(const DampingTableCheck& c, const std::string& format) {
-    std::ostringstream s;
+    slosh::mesh::TextStream s;
     if (format == "text") {
         s << "slosh check-table: " << c.table << " (" << c.title << ")\n";
         s << c.rows << " rows, " << c.kept
@@ -139,7 +140,7 @@ int run_check_table(const CheckTableOptions& o, std::ostream& out) {
         return 0;
     }
     const TableCheck c = check_table(o.table);
-    std::ostringstream s;
+    slosh::mesh::TextStream s;
     if (o.format == "text") {
         s << "slosh check-table: " << c.table << " (" << c.title << ")\n";
         s << c.rows << " rows, " << c.checked << " recomputed with the equivalent-cylinder model of NSTS 08209 "

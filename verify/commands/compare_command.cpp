@@ -13,6 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/output_paths.hpp"
@@ -76,7 +77,7 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
                                          {"table", [](const ComparisonRow& r) -> const Triple& { return r.table; }},
                                          {"bessel_series", [](const ComparisonRow& r) -> const Triple& { return r.ritz; }}};
 
-    std::ostringstream text;
+    slosh::mesh::TextStream text;
     if (o.format == "text") {
         text << "slosh compare: " << tank.name << " - " << tank.description << "\n";
         text << "FEM on the real contour (P" << s.problem.element_order << ", error estimate from a mesh 1.5 times "

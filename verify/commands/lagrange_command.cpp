@@ -8,6 +8,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/shapes_file.hpp"
@@ -177,7 +178,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             entries.push_back(entry("B_g", i, j, true, P.B_g(i, j),
                                     error(P.B_g(i, j), m.P.B_g(i, j), c.P.B_g(i, j)), NAN));
 
-    std::ostringstream t;
+    slosh::mesh::TextStream t;
     char b[512];
     const std::string conventions = "coordinates: the shapes' q_a (unit " + L.symbol +
                                     " or rad), then xi_n = "

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "fem/force_distribution.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/quadrature.hpp"
@@ -199,7 +200,7 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
         for (auto* v : {&r.moment, &r.report_moment})
             for (double& x : *v) x /= r.moment_si;
     }
-    std::ostringstream t;
+    slosh::mesh::TextStream t;
     char b[512];
     if (o.format == "text") {
         t << "slosh layers --families: " << tank.name << ", fill " << o.fill << ", " << o.layers
@@ -309,7 +310,7 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
             for (double& c : mode)
                 c *= u;
     const std::string per = "[1/" + un + "]";
-    std::ostringstream t;
+    slosh::mesh::TextStream t;
     char b[256];
     if (o.format == "text") {
         std::snprintf(b, sizeof b, "%.6g %s", h / u, un.c_str());

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <new>
 
+#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
 #include "verify/cases/units.hpp"
@@ -34,7 +35,7 @@ CLI::Validator at_least(double low, bool open = false,
                 return "'" + text + "' is not a number";
             if ((open ? v > low : v >= low) && v <= high)
                 return {};
-            std::ostringstream range;
+            slosh::mesh::TextStream range;
             range << (open ? "(" : "[") << low << ", ";
             if (std::isfinite(high))
                 range << high << "]";

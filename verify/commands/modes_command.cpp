@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
@@ -146,7 +147,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                                        {"inner_radius" + Ls, Lj.from_si(b.inner_radius)},
                                        {"label", b.label}});
     }
-    std::ostringstream table;
+    slosh::mesh::TextStream table;
     table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
     const DisplayUnit &L = system.length, &Vu = system.volume, &Mu = system.mass,
                       &Au = system.acceleration;

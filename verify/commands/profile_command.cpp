@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/report/atomic_file.hpp"
@@ -129,7 +130,7 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         rows.push_back(std::move(row));
     }
 
-    std::ostringstream text;
+    slosh::mesh::TextStream text;
     if (o.format == "csv") {
         for (std::size_t k = 0; k < names.size(); ++k)
             text << (k ? "," : "") << names[k];
@@ -168,14 +169,14 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         const fs::path png = fs::absolute(o.plot);
         const fs::path dir = png.parent_path(), stem = png.stem();
         const std::string data = stem.string() + ".dat", script = stem.string() + ".gp";
-        std::ostringstream d;
+        slosh::mesh::TextStream d;
         for (const auto& row : rows) {
             d << num(row[0]);
             for (int n = 0; n < o.modes; ++n)
                 d << "," << num(row[5 + 2 * n]) << "," << num(row[6 + 2 * n]);
             d << "\n";
         }
-        std::ostringstream gp;
+        slosh::mesh::TextStream gp;
         gp << "set terminal pngcairo size 960,600 font 'sans,11'\nset output '"
            << png.filename().string() << "'\n"
            << "set datafile separator ','\nset grid\nset key outside right\n"

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mesh/text_stream.hpp"
 #include "mesh/mesher.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/report/atomic_file.hpp"
@@ -108,7 +109,7 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
                          const std::vector<SweepColumn>& cols) {
     (void)orders;
     const Units u = units_for(tank);
-    std::ostringstream text;
+    slosh::mesh::TextStream text;
     if (format == "csv") {
         std::vector<std::string> names;
         for (const auto& c : cols) names.push_back(c.name);

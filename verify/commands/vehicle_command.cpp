@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/vehicle_model.hpp"
@@ -119,7 +120,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         structure_mass = R.col(0).dot(s.mass() * R.col(0));
     }
 
-    std::ostringstream t;
+    slosh::mesh::TextStream t;
     char b[512];
     if (o.format == "table") {
         t << "slosh vehicle: " << v.name << " (" << v.path << ")\n";
@@ -287,7 +288,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     }
     if (!o.shapes.empty()) {
         // Mode shapes: one row per coordinate and liquid, a column per mode.
-        std::ostringstream c;
+        slosh::mesh::TextStream c;
         c << "liquid,coordinate,unit,z" << Ls;
         for (int m = 0; m < o.modes; ++m)
             c << ",mode_" << m + 1;

@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/report/damping_section.hpp"
 
 #include <cmath>
@@ -46,7 +47,7 @@ ReportSection damping_section(const TankCase& tank, const fem::ProblemSettings& 
                                  .lexically_normal()
                                  .string();
     const DampingTableCheck c = check_damping_table(path);
-    std::ostringstream h, md;
+    slosh::mesh::TextStream h, md;
     const std::string title = std::filesystem::path(path).filename().string();
     // The damping table is in inches; the section prints in the report's length unit (to 0.1 in
     // in inches, to 1 mm in metres: the table's heights have one decimal).

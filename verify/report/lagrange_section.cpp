@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/report/lagrange_section.hpp"
 
 #include <algorithm>
@@ -127,7 +128,7 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
     auto in_units = [&](const Entry& e) {
         return propellant_entry_unit(e.unit.stiffness, e.unit.angles, sys);
     };
-    std::ostringstream h, md, csv;
+    slosh::mesh::TextStream h, md, csv;
     csv << csv_header({"fill_" + Lname, "matrix", "row_coordinate", "column", "unit", "fem",
                        "report_method", "difference"});
     h << "<h2>8c. Propellant matrices: exact potential flow and the Lockheed report's method</h2>\n"
@@ -220,7 +221,7 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
                        (pp.report > pp.fem ? "the report's higher by " : "the FEM's higher by ") +
                        fmt("%.3g %%", 100 * std::abs(relative(pp.report, pp.fem)));
     }
-    std::ostringstream p;
+    slosh::mesh::TextStream p;
     p << "<p><b>What the differences mean.</b> Translation: both methods give A[y][y] = the "
          "liquid mass (largest relative difference "
       << fmt("%.1e", worst_translation)

@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/report/mode_damping.hpp"
 
 #include <cmath>
@@ -9,7 +10,7 @@ namespace slosh::verify {
 
 namespace {
 std::string metres(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(6);
     os << v << " m";
     return os.str();

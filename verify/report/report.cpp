@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/report/report.hpp"
 
@@ -287,7 +288,7 @@ private:
     void convergence() {
         const char* names[] = {"lambda_1", "slosh_mass_1", "slosh_xcg_1", "lambda_5", "fixed_mass", "fixed_inertia"};
         const char* units[] = {"-", "mass", "length", "-", "mass", "inertia"};
-        std::ostringstream c;
+        slosh::mesh::TextStream c;
         c << "fill_height_" << m_u.l << ",region,quantity,unit,coarse,medium,fine,observed_order,"
              "theoretical_order,richardson_error_of_fine\n";
         for (double h : convergence_fills()) {
@@ -344,7 +345,7 @@ private:
         const auto& mesh = p.triangulation();
         m_rep_triangles = mesh.triangles.size();
         m_rep_unknowns = p.space().size();
-        std::ostringstream e;
+        slosh::mesh::TextStream e;
         for (const auto& t : mesh.triangles) {
             for (int k = 0; k <= 3; ++k) {
                 const auto& v = mesh.vertices[t[k % 3]];
@@ -357,7 +358,7 @@ private:
         const auto& V = p.space();
         std::vector<int> f = V.surface_dofs();
         std::sort(f.begin(), f.end(), [&](int a, int b) { return V.nodes()[a][0] < V.nodes()[b][0]; });
-        std::ostringstream sp;
+        slosh::mesh::TextStream sp;
         sp << "r_" << m_u.l;
         for (const auto& m : p.modes()) sp << ",psi_m" << m.m << "_n" << m.n;
         sp << "\n";
@@ -406,7 +407,7 @@ private:
                         grid[i * nz + j] = l0 * first->psi[t[0]] + l1 * first->psi[t[1]] + l2 * first->psi[t[2]];
                 }
         }
-        std::ostringstream gd;
+        slosh::mesh::TextStream gd;
         for (int i = 0; i < nr; ++i) {
             for (int j = 0; j < nz; ++j) {
                 const double x = (r0 + (r1 - r0) * i / (nr - 1)) / m_u.L, y = (z0 + (z1 - z0) * j / (nz - 1)) / m_u.L;
@@ -418,7 +419,7 @@ private:
         spit(m_stage / "data" / "potential_m1_n1.dat", gd.str());
         m_potential_box = {r0 / m_u.L, r1 / m_u.L, z0 / m_u.L, z1 / m_u.L};
         // Contour of the tank and the fills drawn.
-        std::ostringstream ct;
+        slosh::mesh::TextStream ct;
         for (const auto& lc : m_loop.curves) {
             if (lc.tag == mesh::BoundaryTag::axis) continue;
             const int n = std::max(16, lc.curve->sampling_hint());
@@ -429,7 +430,7 @@ private:
         }
         ct << "\n";
         spit(m_stage / "data" / "contour.dat", ct.str());
-        std::ostringstream fl;
+        slosh::mesh::TextStream fl;
         const std::size_t step = std::max<std::size_t>(1, m_fills.size() / 8);
         for (std::size_t k = 0; k < m_fills.size(); k += step) {
             const auto region = mesh::clip(m_loop, m_fills[k]);
@@ -443,7 +444,7 @@ private:
 
     bool check() {
         m_findings = check_table(table_path());
-        std::ostringstream c;
+        slosh::mesh::TextStream c;
         c << "kind,row,line,column,reason\n";
         for (const auto& f : m_findings.findings) {
             std::string r = f.reason;
@@ -789,7 +790,7 @@ private:
             m_band.push_back({pick[p], larger(change(j[0].value), change(j[1].value)), larger(change(j[3].value), change(j[4].value)),
                               change(j[2].value)});
         }
-        std::ostringstream c;
+        slosh::mesh::TextStream c;
         const std::string L = m_u.l, M = m_u.m;
         std::vector<std::string> names = {"surface_height_" + L, "table_row"};
         for (const std::string q : {"lambda", "slosh_mass", "slosh_xcg_from_surface"}) {
@@ -837,7 +838,7 @@ private:
     }
 
     std::string verdict() const {
-        std::ostringstream s;
+        slosh::mesh::TextStream s;
         const std::string L = m_u.l, M = m_u.m;
         if (!has_table_values()) {
             s << "<p>The case names no published table: the report compares the FEM with the legacy methods only "
@@ -980,7 +981,7 @@ private:
             if (std::isfinite(p) && std::abs(p) > std::abs(worst_rel)) worst_rel = p, at_rel = r.h;
             if (std::isfinite(d) && std::abs(d) > std::abs(worst_abs)) worst_abs = d, at_abs = r.h;
         }
-        std::ostringstream s;
+        slosh::mesh::TextStream s;
         const Tolerances tol;
         s << "at " << where << " the table's liquid volume and the meshed one (the liquid below the surface inside the wall through "
           << "the table's own radius column) differ by more than the table's tolerances allow there (the radius tolerance "
@@ -1028,7 +1029,7 @@ private:
                                          c.key + "_diff_percent", c.key + "_tolerance" + u, c.key + "_pass"})
                 names.push_back(n);
         }
-        std::ostringstream o;
+        slosh::mesh::TextStream o;
         o << csv_header(names);
         auto num = [](double v) { return std::isfinite(v) ? g(v, 10) : std::string(); };
         for (std::size_t k = 0; k < m_rows.size(); ++k) {
@@ -1048,7 +1049,7 @@ private:
         spit(m_stage / "data" / "table_rows.csv", o.str());
     }
 
-    void row_table(std::ostringstream& h, std::ostringstream& md) const {
+    void row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
         const std::string L = m_u.l, V = m_u.v;
         const auto cols = table_columns();
         h << "<h2>5. Values at every fill</h2>\n<p>One row per fill: the table's row number and the line of the source text it "
@@ -1103,7 +1104,7 @@ private:
         md << "\n";
     }
 
-    void band_table(std::ostringstream& h, std::ostringstream& md) const {
+    void band_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
         h << "<h3>Geometry band</h3>\n";
         md << "### Geometry band\n\n";
         if (m_band.empty()) {
@@ -1144,7 +1145,7 @@ private:
     }
 
     std::string conclusions() const {
-        std::ostringstream s;
+        slosh::mesh::TextStream s;
         const std::string L = m_u.l;
         double worst_fem = 0;
         for (const auto& r : m_rows) worst_fem = std::max(worst_fem, r.fem_error.lambda / r.fem.lambda);
@@ -1187,7 +1188,7 @@ private:
 
     void write_documents() {
         const std::string L = m_u.l, M = m_u.m;
-        std::ostringstream h, md;
+        slosh::mesh::TextStream h, md;
         const auto now = std::time(nullptr);
         char date[64];
         std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -1343,7 +1344,7 @@ private:
         return r;
     }
 
-    void figure(std::ostringstream& h, std::ostringstream& md, const std::string& name) {
+    void figure(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md, const std::string& name) {
         const auto it = std::find_if(m_figures.begin(), m_figures.end(), [&](const Figure& f) { return f.name == name; });
         if (it == m_figures.end()) throw std::runtime_error("report: no figure " + name);
         const std::string png = slurp(m_stage / "figures" / (name + ".png"));

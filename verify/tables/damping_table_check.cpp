@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/tables/damping_table_check.hpp"
 
 #include <toml++/toml.h>
@@ -22,7 +23,7 @@ constexpr double miles_decay = 4.6;
 constexpr double percent = 100.0;
 
 std::string fmt(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(6);
     os << v;
     return os.str();

@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/tables/table_check.hpp"
 
 #include <toml++/toml.h>
@@ -38,7 +39,7 @@ double median(std::vector<double> v) {
 }
 
 std::string fmt(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(8);
     os << v;
     return os.str();

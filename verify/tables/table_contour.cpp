@@ -1,3 +1,4 @@
+#include "mesh/text_stream.hpp"
 #include "verify/tables/table_contour.hpp"
 
 #include <cmath>
@@ -11,7 +12,7 @@ namespace slosh::verify {
 
 namespace {
 std::string num(double v) {
-    std::ostringstream os;
+    slosh::mesh::TextStream os;
     os.precision(8);
     os << v;
     return os.str();
