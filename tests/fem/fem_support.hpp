@@ -5,6 +5,7 @@
 #include "fem/assembly.hpp"
 #include "fem/function_space.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
 
 namespace slosh::test {
@@ -15,6 +16,21 @@ inline mesh::TriMesh mesh_of(const mesh::BoundaryLoop& loop, double fill, double
     o.global_size = grading == 0.0 ? size : 4 * size;
     o.grading = grading;
     return mesh::triangulate(mesh::clip(loop, fill), o);
+}
+
+/// The problem's modes set up and solved: each kappa_n and a pointer to its mode shape (into the
+/// problem, which must outlive them), as the propellant matrices take them.
+struct SolvedModes {
+    std::vector<double> kappa;
+    std::vector<const Eigen::VectorXd*> psi;
+};
+inline SolvedModes solved_modes(fem::SloshProblem& p) {
+    p.setup();
+    p.solve();
+    SolvedModes out;
+    for (const auto& m : p.modes())
+        out.kappa.push_back(m.kappa), out.psi.push_back(&m.psi);
+    return out;
 }
 
 /// Nodal interpolant of f.

@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-#include "../support.hpp"
+#include "fem_support.hpp"
 #include "fem/coupled_vehicle.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
@@ -144,12 +144,7 @@ TEST(CoupledVehicle, FemAndAnalogAgreeInPureTranslation) {
     s.orders = {1};
     s.modes = 3;
     fem::SloshProblem p(test::cylinder_loop(1.0, 2.0), h, s);
-    p.setup();
-    p.solve();
-    std::vector<double> kappa;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
-        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const auto [kappa, psi] = test::solved_modes(p);
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
     const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi,
                                             {fem::rigid_translation()}, in);
@@ -197,12 +192,7 @@ TEST(CoupledVehicle, SpanShapesInTranslationGiveTheAnalogFrequencies) {
     s.orders = {1};
     s.modes = 3;
     fem::SloshProblem p(test::cylinder_loop(1.0, 3.0), h, s);
-    p.setup();
-    p.solve();
-    std::vector<double> kappa;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
-        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const auto [kappa, psi] = test::solved_modes(p);
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
     auto translation_frequencies = [&](bool fem_liquid) {
         fem::CoupledVehicle v(beam(6, 50.0, 1.0)); // 1 m elements; EI irrelevant (held rigid)
@@ -265,12 +255,7 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
     s.orders = {1};
     s.modes = slosh_modes;
     fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, s);
-    p.setup();
-    p.solve();
-    std::vector<double> kappa;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
-        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const auto [kappa, psi] = test::solved_modes(p);
     const double zg = p.region().centroid_z();
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
     const auto analog = p.analog(rho, ax);

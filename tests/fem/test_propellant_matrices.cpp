@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../support.hpp"
+#include "fem_support.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/legacy/cylinder_analog.hpp"
@@ -28,12 +28,7 @@ Solved solve(const mesh::BoundaryLoop& loop, double h, int modes,
     s.orders = {1};
     s.modes = modes;
     fem::SloshProblem p(loop, h, s);
-    p.setup();
-    p.solve();
-    std::vector<double> kappa;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
-        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const auto [kappa, psi] = test::solved_modes(p);
     const fem::PropellantInput in{
         rho, ax, h, p.region().volume(), p.region().centroid_z(), weight_reference_z};
     return {fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in),

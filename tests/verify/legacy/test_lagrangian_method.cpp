@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../../support.hpp"
+#include "../../fem/fem_support.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/legacy/bessel.hpp"
@@ -27,12 +27,7 @@ Both both(const mesh::BoundaryLoop& loop, double h, int modes,
     s.orders = {1};
     s.modes = modes;
     fem::SloshProblem p(loop, h, s);
-    p.setup();
-    p.solve();
-    std::vector<double> kappa;
-    std::vector<const Eigen::VectorXd*> psi;
-    for (const auto& m : p.modes())
-        kappa.push_back(m.kappa), psi.push_back(&m.psi);
+    const auto [kappa, psi] = test::solved_modes(p);
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
     return {fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in),
             verify::lagrangian_method(p.space(), h, p.region().surface_radius(), rho, ax, shapes,
