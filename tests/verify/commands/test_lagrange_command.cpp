@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../cli_support.hpp"
+#include "unit_check.hpp"
 #include "../report/nastran_reader.hpp"
 #include "verify/legacy/cylinder_analog.hpp"
 
@@ -18,15 +19,8 @@ using slosh::test::run_slosh;
 using slosh::test::TempFile;
 
 namespace {
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');)
-        f.push_back(x);
-    if (!line.empty() && line.back() == ',')
-        f.emplace_back();
-    return f;
-}
+// One CSV line split as the unit checker splits it (quotes, a trailing empty cell).
+std::vector<std::string> split(const std::string& line) { return slosh::test::units::split_csv_line(line); }
 const std::string cylinder =
     "--case cases/cylinder-flat.toml --fill \"1 m\" --preset coarse --modes 2";
 } // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../cli_support.hpp"
+#include "../commands/unit_check.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/report/lagrange_section.hpp"
@@ -24,15 +25,8 @@ struct Value {
 };
 using Entries = std::map<std::string, Value>; // "matrix row column"
 
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> cells;
-    std::istringstream in(line);
-    for (std::string c; std::getline(in, c, ',');)
-        cells.push_back(c);
-    if (!line.empty() && line.back() == ',')
-        cells.push_back("");
-    return cells;
-}
+// One CSV line split as the unit checker splits it (quotes, a trailing empty cell).
+std::vector<std::string> split(const std::string& line) { return slosh::test::units::split_csv_line(line); }
 
 // A long CSV (matrix, row, column, unit, fem, ..., report_method) by the names of its columns.
 Entries entries_of(const std::string& csv, const std::string& row_name) {
