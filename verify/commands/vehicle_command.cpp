@@ -24,47 +24,6 @@ namespace {
 // the frozen liquid's modes, which have no slosh, with the others').
 constexpr double bending_share = 0.5;
 
-struct Run {
-    LiquidKind kind;
-    std::vector<std::string> labels, units;
-    std::vector<double> coordinate_z; // m (beam coordinates), NaN for slosh coordinates
-    std::vector<fem::CoupledMode> modes;
-};
-
-// The conventions in the output's length unit `L` and mass unit `M`.
-std::string conventions(const std::string& L, const std::string& M) {
-    return "free-free vehicle, lateral motion in one plane; the two rigid-body modes are "
-           "projected out and never listed. No axial-acceleration (weight) terms on the "
-           "structure. Mode shapes are scaled to a largest beam deflection of 1 " +
-           L + " (each coordinate in its unit: " + L +
-           " or rad); the generalized mass is shape^T M shape (" + M +
-           ") in that scaling. Energy shares: the mode's potential energy stored in the "
-           "structure (bending, joint springs) and in each tank's slosh stiffness, summing to "
-           "one. Liquid: fem = exact potential flow (xi_n the free-surface elevation at the "
-           "wall, " +
-           L +
-           "); analog = slosh masses on springs at z_n and the fixed mass m_0 at z_0 with I_0 "
-           "(x_n the mass's lateral displacement, " +
-           L + "); frozen = the liquid as a solid moving with the beam (no slosh).";
-}
-
-Run run_one(const VehicleModel& v, const fem::BeamStructure& s, std::vector<TankSolution>& tanks,
-            LiquidKind kind, int count) {
-    const fem::CoupledVehicle c = couple(v, s, tanks, kind);
-    Run r;
-    r.kind = kind;
-    r.labels = c.labels();
-    r.units = c.units();
-    for (int i = 0; i < c.size(); ++i)
-        r.coordinate_z.push_back(i < s.dof_count() ? s.node_z(i / 2) : NAN);
-    try {
-        r.modes = c.modes(v.reference_z, count);
-    } catch (const std::runtime_error& e) {
-        throw fem::NumericalError(v.path + ": " + liquid_name(kind) + " liquid: " + e.what());
-    }
-    return r;
-}
-
 std::string fixed(double x, const char* format) {
     char b[64];
     std::snprintf(b, sizeof b, format, x + 0.0);
@@ -99,7 +58,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";
     const char *l = L.symbol.c_str(), *mu = Mu.symbol.c_str();
-    const std::string conv = conventions(L.symbol, Mu.symbol);
+    const std::string conv = vehicle_conventions(L.symbol, Mu.symbol);
     // A mode shape's entry in the output units, for a largest deflection of 1 output length unit:
     // deflections and elevations keep their numbers (1 m of 1 m, 1 in of 1 in), rotations scale
     // with the deflection (rad for 1 m to rad for 1 in).
@@ -108,12 +67,12 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     };
     const fem::BeamStructure s = build_structure(v);
     std::vector<TankSolution> tanks = solve_tanks(v, settings);
-    std::vector<Run> runs;
+    std::vector<VehicleRun> runs;
     for (LiquidKind k : kinds)
-        runs.push_back(run_one(v, s, tanks, k, 0)); // all: the frozen matching needs them
+        runs.push_back(solve_vehicle(v, s, tanks, k, 0)); // all: the frozen matching needs them
 
     const std::size_t listed = static_cast<std::size_t>(o.modes);
-    auto shown = [listed](const Run& r) { return std::min(r.modes.size(), listed); };
+    auto shown = [listed](const VehicleRun& r) { return std::min(r.modes.size(), listed); };
     double structure_mass = 0;
     {
         const Eigen::MatrixXd R = s.rigid_modes(0);
@@ -172,7 +131,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             }
         }
         if (runs.size() > 1) {
-            const Run& f = runs[0];
+            const VehicleRun& f = runs[0];
             t << "\ndifferences from fem (relative frequency differences). analog: the k-th mode "
                  "against fem's k-th (both have the same slosh coordinates); frozen: its k-th "
                  "mode against fem's k-th bending mode (a mode whose structure share exceeds the "

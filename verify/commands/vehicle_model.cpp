@@ -241,4 +241,37 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
     return c;
 }
 
+VehicleRun solve_vehicle(const VehicleModel& v, const fem::BeamStructure& structure,
+                         std::vector<TankSolution>& tanks, LiquidKind kind, int count) {
+    const fem::CoupledVehicle c = couple(v, structure, tanks, kind);
+    VehicleRun r;
+    r.kind = kind;
+    r.labels = c.labels();
+    r.units = c.units();
+    for (int i = 0; i < c.size(); ++i)
+        r.coordinate_z.push_back(i < structure.dof_count() ? structure.node_z(i / 2) : NAN);
+    try {
+        r.modes = c.modes(v.reference_z, count);
+    } catch (const std::runtime_error& e) {
+        throw fem::NumericalError(v.path + ": " + liquid_name(kind) + " liquid: " + e.what());
+    }
+    return r;
+}
+
+std::string vehicle_conventions(const std::string& L, const std::string& M) {
+    return "free-free vehicle, lateral motion in one plane; the two rigid-body modes are "
+           "projected out and never listed. No axial-acceleration (weight) terms on the "
+           "structure. Mode shapes are scaled to a largest beam deflection of 1 " +
+           L + " (each coordinate in its unit: " + L +
+           " or rad); the generalized mass is shape^T M shape (" + M +
+           ") in that scaling. Energy shares: the mode's potential energy stored in the "
+           "structure (bending, joint springs) and in each tank's slosh stiffness, summing to "
+           "one. Liquid: fem = exact potential flow (xi_n the free-surface elevation at the "
+           "wall, " +
+           L +
+           "); analog = slosh masses on springs at z_n and the fixed mass m_0 at z_0 with I_0 "
+           "(x_n the mass's lateral displacement, " +
+           L + "); frozen = the liquid as a solid moving with the beam (no slosh).";
+}
+
 } // namespace slosh::verify

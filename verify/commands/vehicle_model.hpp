@@ -43,4 +43,20 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
 fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& structure,
                            std::vector<TankSolution>& tanks, LiquidKind kind);
 
+/// The elastic modes of the vehicle with every tank in one representation, and what labels them.
+struct VehicleRun {
+    LiquidKind kind = LiquidKind::fem;
+    std::vector<std::string> labels, units; // per coordinate (units: m or rad)
+    std::vector<double> coordinate_z;       // m (beam coordinates), NaN for slosh coordinates
+    std::vector<fem::CoupledMode> modes;
+};
+
+/// The `count` lowest elastic modes (all when 0); throws fem::NumericalError naming the file and
+/// the representation when the eigen-solution fails.
+VehicleRun solve_vehicle(const VehicleModel& v, const fem::BeamStructure& structure,
+                         std::vector<TankSolution>& tanks, LiquidKind kind, int count);
+
+/// The conventions of every vehicle output, in the output's length unit `L` and mass unit `M`.
+std::string vehicle_conventions(const std::string& L, const std::string& M);
+
 } // namespace slosh::verify
