@@ -114,6 +114,7 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
     P.A_qx.resize(nq, nx);
     P.A_xx = Eigen::MatrixXd::Zero(nx, nx);
     P.B_xx = Eigen::MatrixXd::Zero(nx, nx);
+    std::vector<double> surface_norm; // N_n = pi s_n, m^2
     for (int n = 0; n < nx; ++n) {
         const Eigen::VectorXd& u = *psi[n];
         double peak = 0;
@@ -130,19 +131,26 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
             P.A_qx(a, n) = rho * pi / kappa[n] * b[a].dot(P.psi.back());
         P.A_xx(n, n) = rho * pi * s_n / kappa[n];
         P.B_xx(n, n) = rho * in.axial_acceleration * pi * s_n;
+        surface_norm.push_back(pi * s_n);
     }
 
     // Weight terms (docs/theory.md): B_g[a][b] = -a_x rho ( int_Omega S_ab(z) dV + Theta_a(h)
     // Theta_b(h) int_F x^2 dA ), S_ab(z) = int_{z_0}^{z} Theta_a Theta_b dz'.
     const LineRule edge = gauss_legendre(V.order() + 4);
+    P.surface_moment.assign(nx, 0.0);
     for (const auto& e : V.boundary()) {
         if (e.tag != mesh::BoundaryTag::free_surface)
             continue;
         for (std::size_t q = 0; q < edge.x.size(); ++q) {
             const EdgePoint p = V.edge_point(e, edge.x[q]);
-            P.surface_area_moment += pi * edge.w[q] * p.r * p.r * p.r * std::abs(p.dr);
+            const double r2dr = pi * edge.w[q] * p.r * p.r * std::abs(p.dr);
+            P.surface_area_moment += r2dr * p.r;
+            for (int n = 0; n < nx; ++n)
+                P.surface_moment[n] += r2dr * p.value(e, P.psi[n], V.order());
         }
     }
+    for (int n = 0; n < nx; ++n)
+        P.tilt_projection.push_back(P.surface_moment[n] / surface_norm[n]);
     const LineRule inner = gauss_legendre(shortening_points);
     const double z0 = in.weight_reference_z, h = in.fill_height;
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nq, nq);
@@ -161,6 +169,24 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
         th[a] = shapes[a].Theta(h);
     P.B_g = -in.axial_acceleration * rho * (S + P.surface_area_moment * th * th.transpose());
     return P;
+}
+
+PropellantMatrices in_vehicle_frame(const PropellantMatrices& P, double fill_height) {
+    const int nq = P.q_count(), nx = P.x_count();
+    if (static_cast<int>(P.tilt_projection.size()) != nx)
+        throw std::invalid_argument("in_vehicle_frame: the matrices carry no tilt projection");
+    // xi_space = xi + D q with D = -c Theta(h)^T.
+    Eigen::MatrixXd D(nx, nq);
+    for (int n = 0; n < nx; ++n)
+        for (int a = 0; a < nq; ++a)
+            D(n, a) = -P.tilt_projection[n] * P.shapes[a].Theta(fill_height);
+    PropellantMatrices out = P;
+    out.A_qq = P.A_qq + P.A_qx * D + D.transpose() * P.A_qx.transpose() +
+               D.transpose() * P.A_xx * D;
+    out.A_qx = P.A_qx + D.transpose() * P.A_xx;
+    // Exactly symmetric (the sum above is, up to the order of the round-off).
+    out.A_qq = 0.5 * (out.A_qq + out.A_qq.transpose()).eval();
+    return out;
 }
 
 } // namespace slosh::fem

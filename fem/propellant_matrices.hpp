@@ -40,6 +40,9 @@ struct PropellantMatrices {
     double liquid_mass = 0;           // kg
     double surface_area_moment = 0;   // m^4: int_F x^2 dA
     double contact_radius = 0;        // m: where xi_n is the elevation
+    /// X_n = pi int_F r^2 psi_n dr (m^3), and c_n = X_n / N_n (m) with N_n = pi s_n: the
+    /// elevation xi_n of mode n in the projection of a surface tilted by 1 rad (eta = -x).
+    std::vector<double> surface_moment, tilt_projection;
     std::vector<Eigen::VectorXd> chi; // rigid-lid responses (nodal, per unit qdot_a)
     std::vector<Eigen::VectorXd> psi; // modes, psi_n = 1 at the contact line
 
@@ -60,5 +63,13 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
                                        const std::vector<const Eigen::VectorXd*>& psi,
                                        const std::vector<DeflectionShape>& shapes,
                                        const PropellantInput& in);
+
+/// The same liquid with each slosh coordinate measured from the plane normal to the beam at the
+/// surface height h instead of the horizontal: xi_space = xi - c theta(h), theta(h) = sum_a
+/// Theta_a(h) q_a, c_n = tilt_projection[n]. The kinetic energy is the same motion in the new
+/// coordinates (A' = T^T A T, T = [I 0; -c Theta(h)^T I]); B_xx is kept and acts on the relative
+/// elevation, the restoring force of an axial acceleration that turns with the vehicle
+/// (docs/theory.md, "Acceleration frame"). A_qq_impulsive, B_g and the fields are unchanged.
+PropellantMatrices in_vehicle_frame(const PropellantMatrices& P, double fill_height);
 
 } // namespace slosh::fem

@@ -1,6 +1,8 @@
 #pragma once
-// Tank contours shared by the tests.
+// Tank contours and the log-log fit shared by the tests.
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "mesh/contour.hpp"
 
@@ -35,6 +37,17 @@ inline mesh::BoundaryLoop torus_loop(double c, double b) {
     k.add(mesh::EllipticalArc::through({c, 0}, b, b, {c, -b}, {c, b}, true));
     k.add(mesh::EllipticalArc::through({c, 0}, b, b, {c, b}, {c, -b}, true));
     return k.close();
+}
+
+/// Least-squares slope of log(y) against log(x): the observed order of y in x.
+inline double fitted_rate(const std::vector<double>& x, const std::vector<double>& y) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = static_cast<double>(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double lx = std::log(x[i]), ly = std::log(y[i]);
+        sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
 } // namespace slosh::test

@@ -12,18 +12,6 @@
 
 using namespace slosh;
 
-namespace {
-// Least-squares slope of log(err) against log(h).
-double fitted_rate(const std::vector<double>& h, const std::vector<double>& err) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double n = static_cast<double>(h.size());
-    for (std::size_t i = 0; i < h.size(); ++i) {
-        const double x = std::log(h[i]), y = std::log(err[i]);
-        sx += x, sy += y, sxx += x * x, sxy += x * y;
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-} // namespace
 
 TEST(Convergence, ObservedOrderIsTwiceTheElementOrder) {
     const double R = 1.0, depth = 1.0;
@@ -53,7 +41,7 @@ TEST(Convergence, ObservedOrderIsTwiceTheElementOrder) {
                 err.push_back(r.kappa[n - 1] / verify::cylinder_kappa(1, n, R, depth) - 1.0);
                 ASSERT_GT(err.back(), 0.0) << "upper bound";
             }
-            const double rate = fitted_rate(h, err);
+            const double rate = test::fitted_rate(h, err);
             std::printf("P%d, mode (1,%d): errors", c.p, n);
             for (double e : err) std::printf(" %.2e", e);
             std::printf("; observed order %.2f (expected %d)\n", rate, 2 * c.p);

@@ -309,6 +309,7 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
         return v.modes(z_ref, slosh_modes + 2);
     };
     const auto f = run(fem_liquid), a = run(program_analog), q = run(inertial_analog);
+
     std::printf("missing slosh mass fraction (M - m_imp - sum m_n) / M = %.3e (%d modes kept)\n",
                 analog.sum_rule_residual / analog.liquid_mass, slosh_modes);
     ASSERT_EQ(f.size(), static_cast<std::size_t>(slosh_modes + 2));
@@ -352,4 +353,53 @@ TEST(CoupledVehicle, LowSloshOnAFineStiffBeamIsNotAMechanism) {
                     relative(fine[k].omega2, coarse[k].omega2), bound);
         EXPECT_LT(relative(fine[k].omega2, coarse[k].omega2), bound) << "mode " << k + 1;
     }
+}
+
+// The same short tank with the acceleration turning with the vehicle (the free surface restores
+// to the plane normal to the beam, fem::in_vehicle_frame): the program's own analog (slosh masses
+// at z_n = h - d_n on springs, m_0 at z_0 with I_0 from the whole series) is then the same model
+// as the FEM up to the truncation: the FEM keeps N modes and carries the rest with a lid fixed in
+// space, the analog's m_0, z_0 and I_0 count every mode. So the difference must fall below the
+// missing slosh-mass fraction for every N and vanish faster than it (fitted exponent > 1;
+// measured: 1e-4 to 1e-6 in omega_1^2 for N = 1..8, exponent 1.57). The space-frame FEM of the
+// test above fails the first claim (1.3e-2 in omega_1^2 at N = 3, missing fraction 4.3e-3).
+TEST(CoupledVehicle, InTheVehicleFrameTheProgramsAnalogMeetsTheFemWithinItsTruncation) {
+    constexpr double rho = 1000.0, ax = 9.80665, R = 1.0, h = 0.75, offset = 2.6, z_ref = 3.0;
+    std::vector<double> missing_fraction, first_difference;
+    double last = INFINITY;
+    for (int N : {1, 2, 3, 4, 6, 8}) {
+        fem::ProblemSettings s = fem::preset("coarse");
+        s.orders = {1};
+        s.modes = N;
+        fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, s);
+        const auto [kappa, psi] = test::solved_modes(p);
+        const double zg = p.region().centroid_z();
+        const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
+        const auto analog = p.analog(rho, ax);
+        fem::CoupledVehicle liquid(beam(12, 400.0, 1e11)), springs(beam(12, 400.0, 1e11));
+        const auto span = liquid.span(0, offset, offset + h, offset);
+        const auto P = fem::in_vehicle_frame(
+            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in), h);
+        liquid.attach_matrices(liquid.add_tank("tank"), span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+        springs.attach_analog(springs.add_tank("tank"), 0, offset, analog);
+        const auto f = liquid.modes(z_ref, N), a = springs.modes(z_ref, N);
+        const double missing = analog.sum_rule_residual / analog.liquid_mass;
+        std::printf("N = %d, missing slosh-mass fraction %.3e; relative omega^2 differences:", N,
+                    missing);
+        for (int k = 0; k < N; ++k) {
+            const double d = relative(a[k].omega2, f[k].omega2);
+            std::printf(" %.3e", d);
+            EXPECT_LT(d, missing) << "N = " << N << ", mode " << k + 1;
+            EXPECT_LT(f[k].structure_share, 1e-3) << "slosh-dominated mode " << k + 1;
+        }
+        std::printf("\n");
+        const double d1 = relative(a[0].omega2, f[0].omega2);
+        EXPECT_LT(d1, last) << "N = " << N;
+        last = d1;
+        missing_fraction.push_back(missing);
+        first_difference.push_back(d1);
+    }
+    const double exponent = test::fitted_rate(missing_fraction, first_difference);
+    std::printf("first mode: difference ~ (missing fraction)^%.3f\n", exponent);
+    EXPECT_GT(exponent, 1.0);
 }

@@ -142,16 +142,14 @@ TEST(PropellantMatrices, RigidLidPitchInertiaConvergesAtTheElementsRate) {
         const double exact = verify::cylinder_rigid_lid_pitch_inertia(R, h) * rho;
         for (int p : {1, 2}) {
             // Least-squares slope of log error against log size over three uniform meshes.
-            const double sizes[3] = {0.2, 0.1, 0.05};
-            double err[3], sx = 0, sy = 0, sxx = 0, sxy = 0;
+            const std::vector<double> sizes = {0.2, 0.1, 0.05};
+            std::vector<double> err(3);
             for (int k = 0; k < 3; ++k) {
                 const auto S = solve(test::cylinder_loop(R, 3 * h), h, 1,
                                      {fem::rigid_rotation(h / 2)}, uniform(p, sizes[k]));
                 err[k] = std::abs(S.P.A_qq(0, 0) - exact) / exact;
-                const double x = std::log(sizes[k]), y = std::log(err[k]);
-                sx += x, sy += y, sxx += x * x, sxy += x * y;
             }
-            const double order = (3 * sxy - sx * sy) / (3 * sxx - sx * sx);
+            const double order = test::fitted_rate(sizes, err);
             std::printf("h/R = %.1f, p = %d: rigid-lid I = %.10g kg m^2, errors %.2e %.2e %.2e, "
                         "fitted order %.2f\n",
                         depth, p, exact, err[0], err[1], err[2], order);
