@@ -8,7 +8,8 @@
 //
 // Convention: no axial-acceleration (weight) terms on the structure: the beam carries no axial
 // load and the liquid's B_g is left out; slosh stiffnesses are those of the liquid's own
-// restoring force (B_xx = rho a_x pi s_n, k_n = m_n omega_n^2).
+// restoring force (B_xx = rho a_x pi s_n, k_n = m_n omega_n^2), in whichever frame the caller
+// wrote the liquid (fem::in_vehicle_frame; the analog's spring heights).
 #include <string>
 #include <vector>
 

@@ -361,9 +361,11 @@ TEST(CoupledVehicle, LowSloshOnAFineStiffBeamIsNotAMechanism) {
 // as the FEM up to the truncation: the FEM keeps N modes and carries the rest with a lid fixed in
 // space, the analog's m_0, z_0 and I_0 count every mode. So the difference must fall below the
 // missing slosh-mass fraction for every N and vanish faster than it (fitted exponent > 1;
-// measured: 1e-4 to 1e-6 in omega_1^2 for N = 1..8, exponent 1.57). The space-frame FEM of the
-// test above fails the first claim (1.3e-2 in omega_1^2 at N = 3, missing fraction 4.3e-3).
-TEST(CoupledVehicle, InTheVehicleFrameTheProgramsAnalogMeetsTheFemWithinItsTruncation) {
+// measured: 1e-4 to 1e-6 in omega_1^2 for N = 1..8, exponent 1.59). The space-frame FEM of the
+// test above fails the first claim (1.3e-2 in omega_1^2 at N = 3, missing fraction 4.3e-3); in
+// the space frame the program's analog with its springs moved to the pendulum hinges
+// z_n + 1/kappa_n (and its own m_0, z_0, I_0) meets it below the missing fraction too.
+TEST(CoupledVehicle, InEitherFrameTheProgramsAnalogMeetsTheFemWithinItsTruncation) {
     constexpr double rho = 1000.0, ax = 9.80665, R = 1.0, h = 0.75, offset = 2.6, z_ref = 3.0;
     std::vector<double> missing_fraction, first_difference;
     double last = INFINITY;
@@ -377,19 +379,33 @@ TEST(CoupledVehicle, InTheVehicleFrameTheProgramsAnalogMeetsTheFemWithinItsTrunc
         const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
         const auto analog = p.analog(rho, ax);
         fem::CoupledVehicle liquid(beam(12, 400.0, 1e11)), springs(beam(12, 400.0, 1e11));
+        fem::CoupledVehicle space_liquid(beam(12, 400.0, 1e11)), hinges(beam(12, 400.0, 1e11));
         const auto span = liquid.span(0, offset, offset + h, offset);
-        const auto P = fem::in_vehicle_frame(
-            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in), h);
-        liquid.attach_matrices(liquid.add_tank("tank"), span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+        const auto P =
+            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in);
+        const auto V = fem::in_vehicle_frame(P, h);
+        liquid.attach_matrices(liquid.add_tank("tank"), span, V.A_qq, V.A_qx, V.A_xx, V.B_xx);
         springs.attach_analog(springs.add_tank("tank"), 0, offset, analog);
+        // In space (slosh vehicle --frame space): the same analog with its springs at the
+        // pendulum hinges, against the FEM's elevations from the horizontal.
+        space_liquid.attach_matrices(space_liquid.add_tank("tank"), span, P.A_qq, P.A_qx, P.A_xx,
+                                     P.B_xx);
+        fem::MechanicalAnalog at_hinges = analog;
+        for (auto& m : at_hinges.modes)
+            m.height += m.pendulum_length;
+        hinges.attach_analog(hinges.add_tank("tank"), 0, offset, at_hinges);
         const auto f = liquid.modes(z_ref, N), a = springs.modes(z_ref, N);
+        const auto fs = space_liquid.modes(z_ref, N), as = hinges.modes(z_ref, N);
         const double missing = analog.sum_rule_residual / analog.liquid_mass;
-        std::printf("N = %d, missing slosh-mass fraction %.3e; relative omega^2 differences:", N,
-                    missing);
+        std::printf("N = %d, missing slosh-mass fraction %.3e; relative omega^2 differences, "
+                    "vehicle frame (space frame):",
+                    N, missing);
         for (int k = 0; k < N; ++k) {
             const double d = relative(a[k].omega2, f[k].omega2);
-            std::printf(" %.3e", d);
+            const double ds = relative(as[k].omega2, fs[k].omega2);
+            std::printf(" %.3e (%.3e)", d, ds);
             EXPECT_LT(d, missing) << "N = " << N << ", mode " << k + 1;
+            EXPECT_LT(ds, missing) << "space frame, N = " << N << ", mode " << k + 1;
             EXPECT_LT(f[k].structure_share, 1e-3) << "slosh-dominated mode " << k + 1;
         }
         std::printf("\n");

@@ -153,7 +153,8 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out);
 
 struct VehicleOptions {
     std::string model;            // vehicle file (TOML)
-    std::string liquid = "fem";   // fem, analog, frozen or all
+    std::string liquid = "fem";   // fem, lagrangian, analog, frozen or all
+    std::string frame = "vehicle"; // where the axial acceleration points: vehicle or space
     int modes = 10;               // elastic system modes listed
     std::string preset = "medium", format = "table", output;
     std::string shapes;           // mode shapes CSV, when given

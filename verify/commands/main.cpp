@@ -229,7 +229,9 @@ int run(int argc, char** argv) {
     verify::VehicleOptions vo;
     auto* vehicle = app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");
     vehicle->add_option("--model", vo.model, "vehicle file (TOML)")->required();
-    vehicle->add_option("--liquid", vo.liquid, "fem, analog, frozen or all");
+    vehicle->add_option("--liquid", vo.liquid, "fem, lagrangian, analog, frozen or all");
+    vehicle->add_option("--frame", vo.frame,
+                        "axial acceleration along the vehicle (vehicle, default) or fixed in space (space)");
     vehicle->add_option("--modes", vo.modes, "elastic system modes listed")->check(positive_count);
     vehicle->add_option("--preset", vo.preset, "tank FEM: coarse, medium, fine")->check(known_preset);
     vehicle->add_option("--format", vo.format, "table, csv or json");

@@ -1,6 +1,7 @@
 // slosh vehicle: coupled modes of a free-free vehicle (beams, joints, lumped masses) with its
-// tanks' liquid in one of three representations (exact potential flow, spring-mass analog,
-// frozen), or all three side by side with their differences.
+// tanks' liquid in one of four representations (exact potential flow, the report's Lagrangian
+// method, spring-mass analog, frozen), or all side by side with their differences, with the axial
+// acceleration along the vehicle or fixed in space.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +31,82 @@ std::string fixed(double x, const char* format) {
     return b;
 }
 
+// Every representation against the first solved (fem when it is there). Those with slosh
+// coordinates have as many modes of the same kind: the k-th against the k-th. Frozen liquid has
+// no slosh: its k-th mode against the first's k-th bending mode (structure share above
+// bending_share).
+std::string differences_table(const std::vector<VehicleRun>& runs, std::size_t listed) {
+    const VehicleRun& f = runs[0];
+    const std::string base = liquid_name(f.kind);
+    std::vector<std::size_t> bending;
+    for (std::size_t m = 0; m < f.modes.size(); ++m)
+        if (f.modes[m].structure_share > bending_share)
+            bending.push_back(m);
+    slosh::mesh::TextStream t;
+    char b[256];
+    t << "\ndifferences from " << base
+      << " (relative frequency differences): a representation with slosh coordinates, its k-th "
+         "mode against "
+      << base << "'s k-th; frozen, its k-th mode against " << base
+      << "'s k-th bending mode (#: that mode's number; in a bending mode the structure holds more "
+         "than the share "
+      << bending_share << " of the energy):\n";
+    std::snprintf(b, sizeof b, "%5s %15s", "mode", (base + " [Hz]").c_str());
+    t << b;
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+        const std::string name = liquid_name(runs[r].kind);
+        if (runs[r].kind == LiquidKind::frozen)
+            std::snprintf(b, sizeof b, " | %18s %15s %14s", (base + " bending [Hz]").c_str(),
+                          (name + " [Hz]").c_str(), "difference [-]");
+        else
+            std::snprintf(b, sizeof b, " | %15s %14s", (name + " [Hz]").c_str(), "difference [-]");
+        t << b;
+    }
+    t << "\n";
+    std::size_t rows = f.modes.size();
+    for (const auto& r : runs)
+        rows = std::max(rows, r.modes.size());
+    rows = std::min(listed, rows);
+    for (std::size_t m = 0; m < rows; ++m) {
+        std::snprintf(b, sizeof b, "%5zu %15s", m + 1,
+                      m < f.modes.size() ? fixed(f.modes[m].frequency, "%.8g").c_str() : "-");
+        t << b;
+        for (std::size_t r = 1; r < runs.size(); ++r) {
+            const auto& other = runs[r].modes;
+            if (runs[r].kind == LiquidKind::frozen) {
+                std::string z1 = "-", z2 = "-", z3 = "-";
+                if (m < bending.size() && m < other.size()) {
+                    const double ff = f.modes[bending[m]].frequency;
+                    z1 = fixed(ff, "%.8g") + " #" + std::to_string(bending[m] + 1);
+                    z2 = fixed(other[m].frequency, "%.8g");
+                    z3 = fixed((other[m].frequency - ff) / ff, "%+.2e");
+                }
+                std::snprintf(b, sizeof b, " | %18s %15s %14s", z1.c_str(), z2.c_str(), z3.c_str());
+            } else {
+                std::string a2 = "-", a3 = "-";
+                if (m < f.modes.size() && m < other.size()) {
+                    a2 = fixed(other[m].frequency, "%.8g");
+                    a3 = fixed((other[m].frequency - f.modes[m].frequency) / f.modes[m].frequency,
+                               "%+.2e");
+                }
+                std::snprintf(b, sizeof b, " | %15s %14s", a2.c_str(), a3.c_str());
+            }
+            t << b;
+        }
+        t << "\n";
+    }
+    t << "Why they differ (docs/theory.md, \"Coupled vehicle modes\"): fem and analog are one "
+         "model up to the analog's truncation (its m_0, z_0 and I_0 count every slosh mode; the "
+         "fem keeps the tank's slosh modes and carries the rest with a rigid lid) where the "
+         "tank moves as a rigid body, in either frame; along a bending span the analog's point masses and springs "
+         "replace the liquid spread over it. The lagrangian liquid moves every layer with the "
+         "beam section like a solid (the rotational inertia of a solid, which the irrotational "
+         "liquid lacks) and its ten-function Ritz modes are a little stiff. Frozen liquid has no "
+         "slosh modes; all of its mass moves with the wall and it carries the pitch inertia of a "
+         "solid, so its bending modes are lower.\n";
+    return t.str();
+}
+
 } // namespace
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out) {
@@ -39,11 +116,18 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         throw InputError("--format must be table, csv or json");
     if (o.modes < 1)
         throw InputError("--modes must be at least 1");
-    std::vector<LiquidKind> kinds;
-    if (o.liquid == "all")
-        kinds = {LiquidKind::fem, LiquidKind::analog, LiquidKind::frozen};
-    else
+    const AccelerationFrame frame = acceleration_frame(o.frame);
+    std::vector<LiquidKind> kinds, left_out;
+    if (o.liquid == "all") {
+        for (LiquidKind k : all_liquid_kinds())
+            (defined_in(k, frame) ? kinds : left_out).push_back(k);
+    } else {
         kinds = {liquid_kind(o.liquid)};
+        if (!defined_in(kinds[0], frame))
+            throw InputError("--liquid " + o.liquid + " --frame " + o.frame + ": the " + o.liquid +
+                             " liquid is written in slosh coordinates relative to the tank (the "
+                             "report's eq. 3.3) and is defined in the vehicle frame only");
+    }
     fem::ProblemSettings settings;
     try {
         settings = fem::preset(o.preset);
@@ -58,7 +142,10 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";
     const char *l = L.symbol.c_str(), *mu = Mu.symbol.c_str();
-    const std::string conv = vehicle_conventions(L.symbol, Mu.symbol);
+    std::string conv = vehicle_conventions(L.symbol, Mu.symbol, frame);
+    for (LiquidKind k : left_out)
+        conv += " The " + liquid_name(k) + " liquid is left out: it is defined in the vehicle "
+                "frame only.";
     // A mode shape's entry in the output units, for a largest deflection of 1 output length unit:
     // deflections and elevations keep their numbers (1 m of 1 m, 1 in of 1 in), rotations scale
     // with the deflection (rad for 1 m to rad for 1 in).
@@ -69,7 +156,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     std::vector<TankSolution> tanks = solve_tanks(v, settings);
     std::vector<VehicleRun> runs;
     for (LiquidKind k : kinds)
-        runs.push_back(solve_vehicle(v, s, tanks, k, 0)); // all: the frozen matching needs them
+        runs.push_back(solve_vehicle(v, s, tanks, k, 0, frame)); // all: the frozen matching needs them
 
     const std::size_t listed = static_cast<std::size_t>(o.modes);
     auto shown = [listed](const VehicleRun& r) { return std::min(r.modes.size(), listed); };
@@ -130,53 +217,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                 t << "\n";
             }
         }
-        if (runs.size() > 1) {
-            const VehicleRun& f = runs[0];
-            t << "\ndifferences from fem (relative frequency differences). analog: the k-th mode "
-                 "against fem's k-th (both have the same slosh coordinates); frozen: its k-th "
-                 "mode against fem's k-th bending mode (a mode whose structure share exceeds the "
-                 "ratio "
-              << bending_share << "):\n";
-            std::snprintf(b, sizeof b, "%5s %15s %15s %14s %8s %15s %15s %14s\n", "mode",
-                          "fem [Hz]", "analog [Hz]", "difference [-]", "| bend", "fem [Hz]",
-                          "frozen [Hz]", "difference [-]");
-            t << b;
-            std::vector<std::size_t> bending;
-            for (std::size_t m = 0; m < f.modes.size(); ++m)
-                if (f.modes[m].structure_share > bending_share)
-                    bending.push_back(m);
-            const std::size_t rows =
-                std::min(listed, std::max(f.modes.size(), runs[2].modes.size()));
-            for (std::size_t m = 0; m < rows; ++m) {
-                std::string a1 = "-", a2 = "-", a3 = "-", z1 = "-", z2 = "-", z3 = "-";
-                if (m < f.modes.size() && m < runs[1].modes.size()) {
-                    a1 = fixed(f.modes[m].frequency, "%.8g");
-                    a2 = fixed(runs[1].modes[m].frequency, "%.8g");
-                    a3 = fixed((runs[1].modes[m].frequency - f.modes[m].frequency) /
-                                   f.modes[m].frequency,
-                               "%+.2e");
-                }
-                if (m < bending.size() && m < runs[2].modes.size()) {
-                    const double ff = f.modes[bending[m]].frequency;
-                    z1 = fixed(ff, "%.8g") + " #" + std::to_string(bending[m] + 1);
-                    z2 = fixed(runs[2].modes[m].frequency, "%.8g");
-                    z3 = fixed((runs[2].modes[m].frequency - ff) / ff, "%+.2e");
-                }
-                std::snprintf(b, sizeof b, "%5zu %15s %15s %14s %8s %15s %15s %14s\n", m + 1,
-                              a1.c_str(), a2.c_str(), a3.c_str(), "|", z1.c_str(), z2.c_str(),
-                              z3.c_str());
-                t << b;
-            }
-            t << "Why they differ: fem and analog are one model in pure translation; in pitch and "
-                 "bending the analog's slosh masses act at z_n through springs (d_n counts the "
-                 "moment of the slosh mass's weight) while the potential flow couples "
-                 "inertially at the pendulum hinge, and the fixed mass's I_0 replaces the "
-                 "distributed rigid-lid inertia along the span (docs/theory.md, \"Coupled "
-                 "vehicle modes\"). Frozen liquid has no slosh modes; all of its mass moves with "
-                 "the "
-                 "wall (above the slosh frequencies the slosh masses hardly move) and it carries "
-                 "the pitch inertia of a solid, so its bending modes are lower.\n";
-        }
+        if (runs.size() > 1)
+            t << differences_table(runs, listed);
     } else if (o.format == "csv") {
         t << "liquid,mode,frequency_hz,omega_rad_per_s,generalized_mass" << Ms
           << ",structure_share";

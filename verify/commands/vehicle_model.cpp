@@ -8,6 +8,7 @@
 
 #include "fem/propellant_matrices.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/legacy/lagrangian_method.hpp"
 
 namespace slosh::verify {
 
@@ -39,6 +40,8 @@ std::string liquid_name(LiquidKind k) {
     switch (k) {
     case LiquidKind::fem:
         return "fem";
+    case LiquidKind::lagrangian:
+        return "lagrangian";
     case LiquidKind::analog:
         return "analog";
     case LiquidKind::frozen:
@@ -47,14 +50,31 @@ std::string liquid_name(LiquidKind k) {
     return "?";
 }
 
+std::vector<LiquidKind> all_liquid_kinds() {
+    return {LiquidKind::fem, LiquidKind::lagrangian, LiquidKind::analog, LiquidKind::frozen};
+}
+
 LiquidKind liquid_kind(const std::string& name) {
-    if (name == "fem")
-        return LiquidKind::fem;
-    if (name == "analog")
-        return LiquidKind::analog;
-    if (name == "frozen")
-        return LiquidKind::frozen;
-    throw InputError("--liquid: '" + name + "' is not fem, analog, frozen or all");
+    for (LiquidKind k : all_liquid_kinds())
+        if (name == liquid_name(k))
+            return k;
+    throw InputError("--liquid: '" + name + "' is not fem, lagrangian, analog, frozen or all");
+}
+
+std::string frame_name(AccelerationFrame f) {
+    return f == AccelerationFrame::vehicle ? "vehicle" : "space";
+}
+
+AccelerationFrame acceleration_frame(const std::string& name) {
+    if (name == "vehicle")
+        return AccelerationFrame::vehicle;
+    if (name == "space")
+        return AccelerationFrame::space;
+    throw InputError("--frame: '" + name + "' is not vehicle or space");
+}
+
+bool defined_in(LiquidKind kind, AccelerationFrame frame) {
+    return kind != LiquidKind::lagrangian || frame == AccelerationFrame::vehicle;
 }
 
 fem::BeamStructure build_structure(const VehicleModel& v) {
@@ -205,27 +225,53 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
 }
 
 fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& structure,
-                           std::vector<TankSolution>& tanks, LiquidKind kind) {
+                           std::vector<TankSolution>& tanks, LiquidKind kind,
+                           AccelerationFrame frame) {
+    if (!defined_in(kind, frame))
+        throw InputError("--frame " + frame_name(frame) + ": the " + liquid_name(kind) +
+                         " liquid is written in slosh coordinates relative to the tank (the "
+                         "report's eq. 3.3) and is defined in the vehicle frame only");
     fem::CoupledVehicle c(structure);
     for (std::size_t i = 0; i < tanks.size(); ++i) {
         auto& t = tanks[i];
         const std::string where = tank_where(v, v.tanks[i]);
         const int k = c.add_tank(t.name);
         try {
-            if (kind == LiquidKind::fem) {
+            if (kind == LiquidKind::fem || kind == LiquidKind::lagrangian) {
                 const auto span =
                     c.span(t.beam, t.z_bottom + t.offset, t.fill_height + t.offset, t.offset);
-                std::vector<const Eigen::VectorXd*> psi;
-                for (const auto& m : t.problem->modes())
-                    psi.push_back(&m.psi);
-                const fem::PropellantInput in{
-                    v.tanks[i].tank.density,      v.axial_acceleration, t.fill_height,
-                    t.problem->region().volume(), t.centroid_z,         t.centroid_z};
-                const auto P = fem::propellant_matrices(
-                    t.problem->space(), t.problem->stiffness_of(1), t.kappa, psi, span.shapes, in);
-                c.attach_matrices(k, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+                const double rho = v.tanks[i].tank.density;
+                if (kind == LiquidKind::fem) {
+                    std::vector<const Eigen::VectorXd*> psi;
+                    for (const auto& m : t.problem->modes())
+                        psi.push_back(&m.psi);
+                    const fem::PropellantInput in{rho,
+                                                  v.axial_acceleration,
+                                                  t.fill_height,
+                                                  t.problem->region().volume(),
+                                                  t.centroid_z,
+                                                  t.centroid_z};
+                    fem::PropellantMatrices P =
+                        fem::propellant_matrices(t.problem->space(), t.problem->stiffness_of(1),
+                                                 t.kappa, psi, span.shapes, in);
+                    if (frame == AccelerationFrame::vehicle)
+                        P = fem::in_vehicle_frame(P, t.fill_height);
+                    c.attach_matrices(k, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+                } else {
+                    const auto L = lagrangian_method(
+                        t.problem->space(), t.fill_height, t.problem->region().surface_radius(),
+                        rho, v.axial_acceleration, span.shapes, static_cast<int>(t.kappa.size()));
+                    c.attach_matrices(k, span, L.A_qq, L.A_qx, L.A_xx, L.B_xx);
+                }
             } else if (kind == LiquidKind::analog) {
-                c.attach_analog(k, t.beam, t.offset, t.analog);
+                fem::MechanicalAnalog a = t.analog;
+                // In space the liquid's force acts at the pendulum hinge (the inertial lever
+                // arm), not at z_n, whose depth d_n counts the moment of the weight of a slosh
+                // mass displaced in a frame that turns with the tank (docs/theory.md).
+                if (frame == AccelerationFrame::space)
+                    for (auto& m : a.modes)
+                        m.height += m.pendulum_length;
+                c.attach_analog(k, t.beam, t.offset, a);
             } else {
                 c.attach_masses(t.beam, t.layers);
             }
@@ -242,10 +288,12 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
 }
 
 VehicleRun solve_vehicle(const VehicleModel& v, const fem::BeamStructure& structure,
-                         std::vector<TankSolution>& tanks, LiquidKind kind, int count) {
-    const fem::CoupledVehicle c = couple(v, structure, tanks, kind);
+                         std::vector<TankSolution>& tanks, LiquidKind kind, int count,
+                         AccelerationFrame frame) {
+    const fem::CoupledVehicle c = couple(v, structure, tanks, kind, frame);
     VehicleRun r;
     r.kind = kind;
+    r.frame = frame;
     r.labels = c.labels();
     r.units = c.units();
     for (int i = 0; i < c.size(); ++i)
@@ -258,10 +306,20 @@ VehicleRun solve_vehicle(const VehicleModel& v, const fem::BeamStructure& struct
     return r;
 }
 
-std::string vehicle_conventions(const std::string& L, const std::string& M) {
+std::string vehicle_conventions(const std::string& L, const std::string& M,
+                                AccelerationFrame frame) {
+    const bool turns = frame == AccelerationFrame::vehicle;
     return "free-free vehicle, lateral motion in one plane; the two rigid-body modes are "
-           "projected out and never listed. No axial-acceleration (weight) terms on the "
-           "structure. Mode shapes are scaled to a largest beam deflection of 1 " +
+           "projected out and never listed. Acceleration frame: " +
+           frame_name(frame) +
+           (turns ? " (the axial acceleration turns with the vehicle: each free surface "
+                    "restores to the plane normal to the beam at its height, and the slosh "
+                    "coordinates are measured from that plane)"
+                  : " (the axial acceleration keeps its direction in space: each free surface "
+                    "restores to the horizontal, and the slosh coordinates are measured from "
+                    "it)") +
+           ". No axial-load (weight) terms on the structure or the liquid (B_g). Mode shapes "
+           "are scaled to a largest beam deflection of 1 " +
            L + " (each coordinate in its unit: " + L +
            " or rad); the generalized mass is shape^T M shape (" + M +
            ") in that scaling. Energy shares: the mode's potential energy stored in the "
@@ -269,9 +327,12 @@ std::string vehicle_conventions(const std::string& L, const std::string& M) {
            "one. Liquid: fem = exact potential flow (xi_n the free-surface elevation at the "
            "wall, " +
            L +
-           "); analog = slosh masses on springs at z_n and the fixed mass m_0 at z_0 with I_0 "
-           "(x_n the mass's lateral displacement, " +
-           L + "); frozen = the liquid as a solid moving with the beam (no slosh).";
+           "); lagrangian = the Lockheed report's method (its ten-function Bessel-series Ritz "
+           "modes, every layer moving with the beam section at its height; xi_n as fem); "
+           "analog = slosh masses on springs " +
+           (turns ? std::string("at z_n") : std::string("at the pendulum hinges z_n + L_n")) +
+           " and the fixed mass m_0 at z_0 with I_0 (x_n the mass's lateral displacement, " + L +
+           "); frozen = the liquid as a solid moving with the beam (no slosh).";
 }
 
 } // namespace slosh::verify

@@ -12,10 +12,27 @@
 
 namespace slosh::verify {
 
-enum class LiquidKind { fem, analog, frozen };
+/// The four representations of a tank's liquid (coupling note, section 5): exact potential flow,
+/// the Lockheed report's Lagrangian method (Bessel-series Ritz modes, layers following the beam),
+/// the spring-mass analog at points, frozen liquid.
+enum class LiquidKind { fem, lagrangian, analog, frozen };
 std::string liquid_name(LiquidKind k);
-/// "fem", "analog", "frozen"; throws InputError naming --liquid.
+/// "fem", "lagrangian", "analog", "frozen"; throws InputError naming --liquid.
 LiquidKind liquid_kind(const std::string& name);
+/// Every representation, in the order of the outputs.
+std::vector<LiquidKind> all_liquid_kinds();
+
+/// Where the axial acceleration points while the vehicle deflects (docs/theory.md, "Acceleration
+/// frame"): along the vehicle (thrust; each free surface restores to the plane normal to the beam
+/// at its height, the frame of the analog's d_n and of the report's method) or fixed in space
+/// (each surface restores to the horizontal; the analog's springs act at the pendulum hinges).
+enum class AccelerationFrame { vehicle, space };
+std::string frame_name(AccelerationFrame f);
+/// "vehicle", "space"; throws InputError naming --frame.
+AccelerationFrame acceleration_frame(const std::string& name);
+/// Whether a representation is defined in a frame: the report's method is written in slosh
+/// coordinates relative to the tank (its eq. 3.3), so only in the vehicle frame.
+bool defined_in(LiquidKind kind, AccelerationFrame frame);
 
 struct TankSolution {
     std::string name;
@@ -41,11 +58,13 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
 
 /// The coupled system with every tank in one representation.
 fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& structure,
-                           std::vector<TankSolution>& tanks, LiquidKind kind);
+                           std::vector<TankSolution>& tanks, LiquidKind kind,
+                           AccelerationFrame frame = AccelerationFrame::vehicle);
 
 /// The elastic modes of the vehicle with every tank in one representation, and what labels them.
 struct VehicleRun {
     LiquidKind kind = LiquidKind::fem;
+    AccelerationFrame frame = AccelerationFrame::vehicle;
     std::vector<std::string> labels, units; // per coordinate (units: m or rad)
     std::vector<double> coordinate_z;       // m (beam coordinates), NaN for slosh coordinates
     std::vector<fem::CoupledMode> modes;
@@ -54,9 +73,11 @@ struct VehicleRun {
 /// The `count` lowest elastic modes (all when 0); throws fem::NumericalError naming the file and
 /// the representation when the eigen-solution fails.
 VehicleRun solve_vehicle(const VehicleModel& v, const fem::BeamStructure& structure,
-                         std::vector<TankSolution>& tanks, LiquidKind kind, int count);
+                         std::vector<TankSolution>& tanks, LiquidKind kind, int count,
+                         AccelerationFrame frame = AccelerationFrame::vehicle);
 
 /// The conventions of every vehicle output, in the output's length unit `L` and mass unit `M`.
-std::string vehicle_conventions(const std::string& L, const std::string& M);
+std::string vehicle_conventions(const std::string& L, const std::string& M,
+                                AccelerationFrame frame = AccelerationFrame::vehicle);
 
 } // namespace slosh::verify

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "../cli_support.hpp"
@@ -33,6 +34,12 @@ std::string vehicle(const std::string& beam_extra, const std::string& tank_z = "
            "bending_stiffness = { unit = \"N m^2\", values = [1e7, 1e7] }\n" +
            beam_extra + "[[tank]]\ncase = \"" + cylinder_case +
            "\"\nbeam = \"core\"\nz = " + tank_z + "\nfill = \"50 %\"\n";
+}
+
+// The short probe vehicle (a flat cylinder half full on a 10 m beam), written once.
+std::string test_vehicle_path() {
+    static const TempFile file(vehicle(""));
+    return file.path;
 }
 
 void expect_refused(const std::string& text, const std::vector<std::string>& fragments) {
@@ -80,7 +87,7 @@ TEST(VehicleCommand, ExampleVehicleSharesSumToOneAndTheOutputIsDeterministic) {
         ++rows;
         fem_rows += f[0] == "fem";
     }
-    EXPECT_EQ(rows, 3 * 8);
+    EXPECT_EQ(rows, 4 * 8); // fem, lagrangian, analog, frozen
     EXPECT_EQ(fem_rows, 8);
 }
 
@@ -89,7 +96,8 @@ TEST(VehicleCommand, TableShowsUnitsAndTheDifferences) {
         "vehicle --model cases/vehicles/example.toml --liquid all --modes 4 --preset coarse");
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* s : {"frequency [Hz]", "generalized mass [kg]", "differences from fem",
-                          "liquid: analog", "liquid: frozen", "Why they differ"})
+                          "liquid: lagrangian", "liquid: analog", "liquid: frozen",
+                          "Acceleration frame: vehicle", "Why they differ"})
         EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
@@ -146,7 +154,42 @@ TEST(VehicleCommand, ShearStiffnessLowersTheBendingFrequency) {
 }
 
 TEST(VehicleCommand, BadOptionsAreInputErrors) {
-    const auto r = run_slosh("vehicle --model cases/vehicles/example.toml --liquid solid");
-    EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--liquid"), std::string::npos) << r.err;
+    for (const char* bad : {"--liquid solid", "--frame sideways", "--frame space --liquid lagrangian"}) {
+        const auto r = run_slosh(std::string("vehicle --model cases/vehicles/example.toml ") + bad);
+        EXPECT_EQ(r.status, 2) << bad;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(std::string(bad).substr(0, 7)), std::string::npos) << r.err;
+    }
+}
+
+// The frame changes the liquids with slosh (fem, analog: the surface restores to another plane)
+// and not the frozen liquid; in space the report's method (tank-relative by construction) is left
+// out of --liquid all, and the output says so.
+TEST(VehicleCommand, TheAccelerationFrameChangesTheSloshingLiquidsOnly) {
+    auto csv = [](const std::string& frame) {
+        const auto r = run_slosh("vehicle --model " + test_vehicle_path() +
+                                 " --liquid all --modes 4 --preset coarse --format csv --frame " +
+                                 frame);
+        EXPECT_EQ(r.status, 0) << r.err;
+        std::map<std::string, std::vector<double>> hz;
+        std::stringstream s(r.out);
+        std::string line;
+        std::getline(s, line);
+        while (std::getline(s, line)) {
+            const auto f = split(line);
+            hz[f[0]].push_back(std::stod(f[2]));
+        }
+        return hz;
+    };
+    const auto vehicle = csv("vehicle"), space = csv("space");
+    EXPECT_EQ(vehicle.size(), 4u);
+    EXPECT_EQ(space.size(), 3u);
+    EXPECT_EQ(space.count("lagrangian"), 0u);
+    EXPECT_EQ(vehicle.at("frozen"), space.at("frozen"));
+    EXPECT_NE(vehicle.at("fem")[0], space.at("fem")[0]);
+    EXPECT_NE(vehicle.at("analog")[0], space.at("analog")[0]);
+    const auto table = run_slosh("vehicle --model " + test_vehicle_path() +
+                                 " --liquid all --modes 2 --preset coarse --frame space");
+    EXPECT_NE(table.out.find("lagrangian liquid is left out"), std::string::npos) << table.out;
+    EXPECT_NE(table.out.find("pendulum hinges"), std::string::npos);
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "../../fem/fem_support.hpp"
+#include "fem/coupled_vehicle.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/legacy/bessel.hpp"
@@ -96,4 +97,53 @@ TEST(LagrangianMethod, RotationCarriesTheSolidInertiaOfTheLayers) {
             "h/R = %.1f: rigid-lid pitch inertia, report %.8g, FEM %.8g kg m^2 (solid %.8g)\n", h,
             b.report.A_qq(1, 1), b.fem.A_qq(1, 1), solid);
     }
+}
+
+// The report's method as a vehicle's liquid (slosh vehicle --liquid lagrangian) on a stiff beam,
+// in the vehicle frame (its slosh coordinates are relative to the tank). On a heavy vehicle the
+// slosh-dominated modes hardly move the tank, so each coupled omega_n^2 differs from the FEM
+// liquid's by the Ritz modes' own kappa_n difference, up to a coupling effect of the order of the
+// liquid-to-vehicle mass ratio (asserted; measured within 5.5e-4 of it at ratios 1.7e-3 to 7e-3).
+// On a light vehicle the layers' solid pitch inertia enters too (printed: 5e-2 at h/R = 1).
+TEST(LagrangianMethod, OnAHeavyVehicleTheCoupledSloshMeetsTheFemWithinTheRitzError) {
+    constexpr double R = 1.0, offset = 1.0, z_ref = 3.0, length = 9.0, EI = 1e11;
+    constexpr int elements = 12, modes = 3;
+    for (double h : {0.5, 1.0, 2.0})
+        for (double mu : {400.0, 1e5}) {
+            auto s = fem::preset("coarse");
+            s.orders = {1};
+            s.modes = modes;
+            fem::SloshProblem p(test::cylinder_loop(R, 3 * h), h, s);
+            const auto [kappa, psi] = test::solved_modes(p);
+            const double zg = p.region().centroid_z();
+            const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
+            auto beam = [mu] {
+                fem::BeamStructure b;
+                for (int i = 0; i <= elements; ++i)
+                    b.add_node(length * i / elements);
+                for (int i = 0; i < elements; ++i)
+                    b.add_element(i, i + 1, mu, EI);
+                return b;
+            };
+            fem::CoupledVehicle exact(beam()), report(beam());
+            const auto span = exact.span(0, offset, offset + h, offset);
+            const auto P = fem::in_vehicle_frame(
+                fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, span.shapes, in),
+                h);
+            exact.attach_matrices(exact.add_tank("t"), span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);
+            const auto L = verify::lagrangian_method(p.space(), h, p.region().surface_radius(), rho,
+                                                     ax, span.shapes, modes);
+            report.attach_matrices(report.add_tank("t"), span, L.A_qq, L.A_qx, L.A_xx, L.B_xx);
+            const auto fe = exact.modes(z_ref, modes), fr = report.modes(z_ref, modes);
+            const double mass_ratio = P.liquid_mass / (mu * length);
+            for (int n = 0; n < modes; ++n) {
+                const double ritz = L.kappa[n] / kappa[n] - 1;
+                const double coupled = fr[n].omega2 / fe[n].omega2 - 1;
+                std::printf("h/R = %.1f, beam %.0f kg/m (liquid/vehicle %.2e), mode %d: Ritz "
+                            "kappa %+.3e, coupled omega^2 %+.3e (relative to the FEM liquid's)\n",
+                            h, mu, mass_ratio, n + 1, ritz, coupled);
+                if (mass_ratio < 1e-2)
+                    EXPECT_LT(std::abs(coupled - ritz), mass_ratio) << "h/R " << h << " mode " << n + 1;
+            }
+        }
 }
