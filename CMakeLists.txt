@@ -143,6 +143,9 @@ add_library(slosh_verify
   verify/report/run_process.cpp
   verify/report/output_paths.cpp
   verify/report/report_folder.cpp
+  verify/report/html_page.cpp
+  verify/report/vehicle_report.cpp
+  verify/commands/vehicle_differences.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

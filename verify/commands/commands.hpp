@@ -158,6 +158,7 @@ struct VehicleOptions {
     std::string preset = "medium", format = "table", output;
     std::string shapes;           // mode shapes CSV, when given
     std::string units;            // si or us; empty: the vehicle file's length_unit's system
+    std::string report;           // HTML report folder (vehicle.html, figures/), when given
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);

@@ -236,6 +236,7 @@ int run(int argc, char** argv) {
     vehicle->add_option("-o,--output", vo.output, "output file");
     vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
     vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
+    vehicle->add_option("--report", vo.report, "write an HTML report with mode-shape figures into this folder");
 
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(

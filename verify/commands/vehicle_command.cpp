@@ -6,23 +6,22 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/vehicle_differences.hpp"
 #include "verify/commands/vehicle_model.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/json_append.hpp"
+#include "verify/report/vehicle_report.hpp"
 
 namespace slosh::verify {
 
 namespace {
-
-// Above this share of the mode's energy in the structure a mode is a bending mode (for matching
-// the frozen liquid's modes, which have no slosh, with the others').
-constexpr double bending_share = 0.5;
 
 std::string fixed(double x, const char* format) {
     char b[64];
@@ -65,6 +64,11 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     auto shape_entry = [&L](double x, const std::string& unit) {
         return unit == "rad" ? x * L.si : x;
     };
+    // The report's folder is decided before the solve (a refused folder costs nothing) and
+    // staged aside: a failing solve leaves no folder.
+    std::optional<VehicleReport> report;
+    if (!o.report.empty())
+        report.emplace(o.report);
     const fem::BeamStructure s = build_structure(v);
     std::vector<TankSolution> tanks = solve_tanks(v, settings);
     std::vector<VehicleRun> runs;
@@ -167,15 +171,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                               z3.c_str());
                 t << b;
             }
-            t << "Why they differ: fem and analog are one model in pure translation; in pitch and "
-                 "bending the analog's slosh masses act at z_n through springs (d_n counts the "
-                 "moment of the slosh mass's weight) while the potential flow couples "
-                 "inertially at the pendulum hinge, and the fixed mass's I_0 replaces the "
-                 "distributed rigid-lid inertia along the span (docs/theory.md, \"Coupled "
-                 "vehicle modes\"). Frozen liquid has no slosh modes; all of its mass moves with "
-                 "the "
-                 "wall (above the slosh frequencies the slosh masses hardly move) and it carries "
-                 "the pitch inertia of a solid, so its bending modes are lower.\n";
+            t << vehicle_differences_note() << "\n";
         }
     } else if (o.format == "csv") {
         t << "liquid,mode,frequency_hz,omega_rad_per_s,generalized_mass" << Ms
@@ -269,6 +265,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             }
         write_file_atomic(o.shapes, c.str());
     }
+    if (report)
+        report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset});
     if (o.output.empty())
         out << t.str();
     else

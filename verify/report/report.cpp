@@ -26,6 +26,7 @@
 #include "mesh/mesher.hpp"
 #include "mesh/version.hpp"
 #include "verify/report/column_names.hpp"
+#include "verify/report/html_page.hpp"
 #include "verify/report/comparison.hpp"
 #include "verify/report/output_error.hpp"
 #include "verify/report/report_folder.hpp"
@@ -62,62 +63,6 @@ Units units_of(const TankCase& t) {
     if (us_output(t))
         return {true, in, slug, ft * ft * ft, slug * ft * ft, "in", "slug", "ft^3", "slug ft^2"};
     return {false, 1, 1, 1, 1, "m", "kg", "m^3", "kg m^2"};
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// The first non-blank line of a program's log, for a one-line error (gnuplot under a memory limit
-// writes several, starting with blank ones); the log itself goes with the staged report.
-std::string first_line_of(const std::string& log) {
-    constexpr std::size_t longest = 200; // characters: a message, not a dump
-    std::istringstream in(log);
-    for (std::string line; std::getline(in, line);) {
-        const auto b = line.find_first_not_of(" \t\r");
-        if (b == std::string::npos)
-            continue;
-        line = line.substr(b, longest);
-        return line.substr(0, line.find_last_not_of(" \t\r") + 1);
-    }
-    return "no message";
-}
-
-void spit(const fs::path& p, const std::string& s) {
-    std::ofstream out(p, std::ios::binary);
-    out << s;
-    if (!out) throw OutputError(p.string() + ": cannot write");
-}
-
-std::string escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else o += c;
-    }
-    return o;
-}
-
-std::string base64(const std::string& in) {
-    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < in.size(); i += 3) {
-        const unsigned n = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
-                           static_cast<unsigned char>(in[i + 2]);
-        out += t[n >> 18], out += t[(n >> 12) & 63], out += t[(n >> 6) & 63], out += t[n & 63];
-    }
-    if (i + 1 == in.size()) {
-        const unsigned n = static_cast<unsigned char>(in[i]) << 16;
-        out += t[n >> 18], out += t[(n >> 12) & 63], out += "==";
-    } else if (i + 2 == in.size()) {
-        const unsigned n = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
-        out += t[n >> 18], out += t[(n >> 12) & 63], out += t[(n >> 6) & 63], out += '=';
-    }
-    return out;
 }
 
 std::string g(double v, int digits = 6) { return short_number(v, digits); }
@@ -465,21 +410,16 @@ private:
         m_figures.push_back({name, caption, body});
     }
 
-    // Every figure's gnuplot, as many at a time as the report's jobs (separate processes, each
-    // writing its own files), then checked in the figures' order.
+    // Every figure's gnuplot, as many at a time as the report's jobs, then checked in the
+    // figures' order.
     void draw_figures() {
-        std::vector<char> drawn(m_figures.size(), 0);
-        fem::parallel_for(m_figures.size(), m_settings.jobs, [&](std::size_t i) {
-            const std::string& name = m_figures[i].name;
-            const fs::path log = m_stage / "figures" / (name + ".log");
-            drawn[i] = run_process({"gnuplot", "figures/" + name + ".gp"}, m_stage, log).succeeded() &&
-                       fs::exists(m_stage / "figures" / (name + ".png"));
-        });
-        for (std::size_t i = 0; i < m_figures.size(); ++i)
-            if (!drawn[i])
-                // An output that cannot be written (exit 5), e.g. gnuplot missing or refused memory.
-                throw OutputError("report: gnuplot could not draw figures/" + m_figures[i].name + ".png: " +
-                                  first_line_of(slurp(m_stage / "figures" / (m_figures[i].name + ".log"))));
+        std::vector<std::string> names;
+        for (const auto& f : m_figures) names.push_back(f.name);
+        try {
+            verify::draw_figures(m_stage, names, "png", m_settings.jobs);
+        } catch (const OutputError& e) {
+            throw OutputError(std::string("report: ") + e.what());
+        }
     }
 
     void plots() {
@@ -1192,14 +1132,7 @@ private:
         const auto now = std::time(nullptr);
         char date[64];
         std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-        h << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>slosh report: " << escape(m_tank.name)
-          << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}"
-             "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}"
-             "th{background:#eef}pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.85em}"
-             "figure{margin:1em 0}figcaption{font-size:0.9em;color:#333}img{max-width:100%}</style>\n"
-             "<script>window.addEventListener('load',function(){var im=document.images,ok=0;for(var i=0;i<im.length;i++)"
-             "if(im[i].complete&&im[i].naturalWidth>0)ok++;document.title=(ok==im.length?'images-ok ':'images-broken ')+ok+'/'+im.length;"
-             "document.body.setAttribute('data-images',ok+'/'+im.length);});</script>\n</head><body>\n";
+        h << html_head("slosh report: " + m_tank.name);
         h << "<h1>Slosh verification report: " << escape(m_tank.name) << "</h1>\n<p>" << escape(m_tank.description)
           << "</p>\n<p>Generated " << date << " by slosh " << SLOSH_REPORT_VERSION << ".</p>\n";
         md << "# Slosh verification report: " << m_tank.name << "\n\n" << m_tank.description << "\n\nGenerated " << date << ".\n\n";
@@ -1347,9 +1280,7 @@ private:
     void figure(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md, const std::string& name) {
         const auto it = std::find_if(m_figures.begin(), m_figures.end(), [&](const Figure& f) { return f.name == name; });
         if (it == m_figures.end()) throw std::runtime_error("report: no figure " + name);
-        const std::string png = slurp(m_stage / "figures" / (name + ".png"));
-        h << "<figure><img alt='" << name << "' src='data:image/png;base64," << base64(png) << "'><figcaption>"
-          << escape(it->caption) << " Data and script: <code>figures/" << name << ".gp</code>.</figcaption></figure>\n";
+        h << figure_html(m_stage, name, "png", it->caption);
         md << "![" << name << "](figures/" << name << ".png)\n\n*" << it->caption << "*\n\n";
     }
 

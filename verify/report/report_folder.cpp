@@ -86,33 +86,34 @@ std::unique_ptr<TemporaryPath> new_stage(const fs::path& parent, const std::stri
         if (fs::create_directory(p, ec))
             return std::make_unique<TemporaryPath>(p);
         if (ec)
-            throw OutputError("-o " + shown + ": cannot create a folder in " + parent.string() +
+            throw OutputError(shown + ": cannot create a folder in " + parent.string() +
                               " (" + ec.message() + ")");
     }
-    throw OutputError("-o " + shown + ": cannot find an unused temporary name in " +
+    throw OutputError(shown + ": cannot find an unused temporary name in " +
                       parent.string());
 }
 
 } // namespace
 
-ReportFolder::ReportFolder(const std::string& dir, bool force) : m_shown(dir) {
+ReportFolder::ReportFolder(const std::string& dir, bool force, const std::string& option)
+    : m_shown(option + " " + dir) {
     if (dir.empty())
-        throw OutputError("report: -o DIR is empty");
+        throw OutputError("report: " + option + " DIR is empty");
     std::error_code ec;
     fs::path p = fs::weakly_canonical(fs::absolute(dir), ec);
     if (ec)
-        throw OutputError("-o " + dir + ": cannot resolve the path (" + ec.message() + ")");
+        throw OutputError(m_shown + ": cannot resolve the path (" + ec.message() + ")");
     if (!p.has_filename())
         p = p.parent_path(); // "DIR/"
     if (p == p.root_path())
-        throw OutputError("-o " + dir + ": the root folder cannot hold a report");
+        throw OutputError(m_shown + ": the root folder cannot hold a report");
     m_target = p;
     const fs::file_status link = fs::symlink_status(p, ec);
     if (fs::is_symlink(link))
-        throw OutputError("-o " + dir + ": is a symbolic link to nothing");
+        throw OutputError(m_shown + ": is a symbolic link to nothing");
     const fs::file_status st = fs::status(p, ec);
     if (fs::exists(st) && !fs::is_directory(st))
-        throw OutputError("-o " + dir +
+        throw OutputError(m_shown +
                           ": exists and is not a folder; give a folder for the report");
     if (fs::is_directory(st)) {
         const auto foreign = foreign_entries(p);
@@ -125,7 +126,7 @@ ReportFolder::ReportFolder(const std::string& dir, bool force) : m_shown(dir) {
             }
             if (foreign.size() > shown_foreign)
                 list += ", ...";
-            throw OutputError("-o " + dir +
+            throw OutputError(m_shown +
                               ": folder is not empty and holds files slosh did not write (" + list +
                               "); choose a new folder, or add --force to write the report's files "
                               "into it, leaving "
@@ -135,12 +136,12 @@ ReportFolder::ReportFolder(const std::string& dir, bool force) : m_shown(dir) {
     } else {
         fs::create_directories(p.parent_path(), ec);
         if (ec)
-            throw OutputError("-o " + dir + ": cannot create folder " + p.parent_path().string() +
+            throw OutputError(m_shown + ": cannot create folder " + p.parent_path().string() +
                               " (" + ec.message() + ")");
     }
     // Merged reports are staged inside the folder: its parent may not be writable (-o .).
-    m_stage = m_merge ? new_stage(p, "slosh-report", dir)
-                      : new_stage(p.parent_path(), p.filename().string(), dir);
+    m_stage = m_merge ? new_stage(p, "slosh-report", m_shown)
+                      : new_stage(p.parent_path(), p.filename().string(), m_shown);
 }
 
 void ReportFolder::commit() {
@@ -151,7 +152,7 @@ void ReportFolder::commit() {
             if (f != report_marker)
                 marker << f << "\n";
         if (!marker.flush())
-            throw OutputError("-o " + m_shown + ": cannot write " + report_marker);
+            throw OutputError(m_shown + ": cannot write " + report_marker);
     }
     if (m_merge)
         return merge();
@@ -160,7 +161,7 @@ void ReportFolder::commit() {
     if (::rename(stage().c_str(), m_target.c_str()) == 0)
         return m_stage->release();
     if (errno != ENOTEMPTY && errno != EEXIST)
-        throw OutputError("-o " + m_shown + ": cannot move the report into place (" +
+        throw OutputError(m_shown + ": cannot move the report into place (" +
                           std::error_code(errno, std::generic_category()).message() + ")");
     if (::renameat2(AT_FDCWD, stage().c_str(), AT_FDCWD, m_target.c_str(), RENAME_EXCHANGE) == 0) {
         m_stage.reset(); // the previous report now has the staging name
@@ -178,7 +179,7 @@ void ReportFolder::commit() {
         std::error_code back;
         if (!fs::exists(m_target))
             fs::rename(old, m_target, back);
-        throw OutputError("-o " + m_shown + ": cannot replace the previous report (" +
+        throw OutputError(m_shown + ": cannot replace the previous report (" +
                           ec.message() + ")");
     }
     m_stage->release();
@@ -192,17 +193,17 @@ void ReportFolder::merge() {
         const fs::path to = m_target / f;
         for (fs::path d = fs::path(f).parent_path(); !d.empty(); d = d.parent_path())
             if (fs::exists(m_target / d, ec) && !fs::is_directory(m_target / d, ec))
-                throw OutputError("-o " + m_shown + ": " + d.generic_string() +
+                throw OutputError(m_shown + ": " + d.generic_string() +
                                   " exists there and is not a folder");
         if (fs::is_directory(fs::symlink_status(to, ec)))
-            throw OutputError("-o " + m_shown + ": " + f + " exists there and is a folder");
+            throw OutputError(m_shown + ": " + f + " exists there and is a folder");
     }
     for (const auto& f : files) {
         std::error_code ec;
         fs::create_directories((m_target / f).parent_path(), ec);
         fs::rename(stage() / f, m_target / f, ec);
         if (ec)
-            throw OutputError("-o " + m_shown + ": cannot move " + f + " into place (" +
+            throw OutputError(m_shown + ": cannot move " + f + " into place (" +
                               ec.message() + ")");
     }
     m_stage.reset();

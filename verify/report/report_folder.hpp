@@ -17,8 +17,9 @@ inline constexpr const char* report_marker = ".slosh-report";
 class ReportFolder {
   public:
     /// Decides, before any work, how the report will reach `dir`; throws OutputError when `dir` is
-    /// not a folder, or (without `force`) a non-empty folder that is not a previous slosh report.
-    ReportFolder(const std::string& dir, bool force);
+    /// not a folder, or (without `force`) a non-empty folder that is not a previous slosh report;
+    /// messages name the folder after the `option` that gave it.
+    ReportFolder(const std::string& dir, bool force, const std::string& option = "-o");
 
     /// An empty staging folder for the report (removed on failure and on signals).
     const std::filesystem::path& stage() const { return m_stage->path(); }

@@ -1,0 +1,121 @@
+#include "verify/report/html_page.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "fem/parallel.hpp"
+#include "verify/report/output_error.hpp"
+#include "verify/report/run_process.hpp"
+
+namespace slosh::verify {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void spit(const fs::path& p, const std::string& s) {
+    std::ofstream out(p, std::ios::binary);
+    out << s;
+    if (!out)
+        throw OutputError(p.string() + ": cannot write");
+}
+
+// gnuplot under a memory limit writes several lines, starting with blank ones; the log itself
+// goes with the staged document.
+std::string first_line_of(const std::string& log) {
+    constexpr std::size_t longest = 200; // characters: a message, not a dump
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        const auto b = line.find_first_not_of(" \t\r");
+        if (b == std::string::npos)
+            continue;
+        line = line.substr(b, longest);
+        return line.substr(0, line.find_last_not_of(" \t\r") + 1);
+    }
+    return "no message";
+}
+
+std::string escape(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '&')
+            o += "&amp;";
+        else
+            o += c;
+    }
+    return o;
+}
+
+std::string base64(const std::string& in) {
+    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    auto byte = [&in](std::size_t i) {
+        return static_cast<unsigned>(static_cast<unsigned char>(in[i]));
+    };
+    std::string out;
+    std::size_t i = 0;
+    for (; i + 2 < in.size(); i += 3) {
+        const unsigned n = (byte(i) << 16) | (byte(i + 1) << 8) | byte(i + 2);
+        out += t[n >> 18], out += t[(n >> 12) & 63], out += t[(n >> 6) & 63], out += t[n & 63];
+    }
+    if (i + 1 == in.size()) {
+        const unsigned n = byte(i) << 16;
+        out += t[n >> 18], out += t[(n >> 12) & 63], out += "==";
+    } else if (i + 2 == in.size()) {
+        const unsigned n = (byte(i) << 16) | (byte(i + 1) << 8);
+        out += t[n >> 18], out += t[(n >> 12) & 63], out += t[(n >> 6) & 63], out += '=';
+    }
+    return out;
+}
+
+std::string html_head(const std::string& title) {
+    return "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>" + escape(title) +
+           "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em "
+           "auto;line-height:1.4}"
+           "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid "
+           "#bbb;padding:2px 6px;text-align:right}"
+           "th{background:#eef}pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0."
+           "85em}"
+           "figure{margin:1em 0}figcaption{font-size:0.9em;color:#333}img{max-width:100%}</"
+           "style>\n"
+           "<script>window.addEventListener('load',function(){var "
+           "im=document.images,ok=0;for(var i=0;i<im.length;i++)"
+           "if(im[i].complete&&im[i].naturalWidth>0)ok++;document.title=(ok==im.length?'images-"
+           "ok ':'images-broken ')+ok+'/'+im.length;"
+           "document.body.setAttribute('data-images',ok+'/'+im.length);});</script>\n</"
+           "head><body>\n";
+}
+
+void draw_figures(const fs::path& stage, const std::vector<std::string>& names,
+                  const std::string& extension, int jobs) {
+    std::vector<char> drawn(names.size(), 0);
+    fem::parallel_for(names.size(), jobs, [&](std::size_t i) {
+        const fs::path log = stage / "figures" / (names[i] + ".log");
+        drawn[i] =
+            run_process({"gnuplot", "figures/" + names[i] + ".gp"}, stage, log).succeeded() &&
+            fs::exists(stage / "figures" / (names[i] + "." + extension));
+    });
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (!drawn[i])
+            // An output that cannot be written (exit 5), e.g. gnuplot refused memory.
+            throw OutputError("gnuplot could not draw figures/" + names[i] + "." + extension +
+                              ": " + first_line_of(slurp(stage / "figures" / (names[i] + ".log"))));
+}
+
+std::string figure_html(const fs::path& stage, const std::string& name,
+                        const std::string& extension, const std::string& caption) {
+    const std::string mime = extension == "svg" ? "image/svg+xml" : "image/" + extension;
+    const std::string image = slurp(stage / "figures" / (name + "." + extension));
+    return "<figure><img alt='" + name + "' src='data:" + mime + ";base64," + base64(image) +
+           "'><figcaption>" + escape(caption) + " Data and script: <code>figures/" + name +
+           ".gp</code>.</figcaption></figure>\n";
+}
+
+} // namespace slosh::verify

@@ -1,0 +1,49 @@
+#pragma once
+// The HTML section of `slosh vehicle --report DIR`: the vehicle, its tanks, the system modes of
+// each liquid representation and their differences, and a figure of every listed mode's shape
+// (beam deflection along the vehicle, the tanks' spans, each slosh coordinate at its tank's free
+// surface), in the look of `slosh report`. The folder appears whole or not at all.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "fem/beam.hpp"
+#include "verify/cases/unit_system.hpp"
+#include "verify/cases/vehicle_file.hpp"
+#include "verify/commands/vehicle_model.hpp"
+#include "verify/report/report_folder.hpp"
+
+namespace slosh::verify {
+
+/// What a vehicle report shows: the solved vehicle in the output units.
+struct VehicleReportData {
+    const VehicleModel& model;
+    const fem::BeamStructure& structure;
+    const std::vector<TankSolution>& tanks;
+    const std::vector<VehicleRun>& runs;
+    const UnitSystem& system;
+    std::size_t listed = 0;    // modes listed per representation
+    double structure_mass = 0; // kg
+    std::string preset;        // the tanks' FEM preset
+};
+
+/// The gnuplot script drawing mode `mode` (0-based) of `run` into figures/<name>.svg, its data
+/// inline: the deflection sampled along every beam element, the tanks' spans, the slosh
+/// coordinates at the tanks' free surfaces.
+std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run, std::size_t mode,
+                              const std::string& name);
+
+class VehicleReport {
+  public:
+    /// Decides how the report reaches `dir` before any work (see ReportFolder); throws
+    /// OutputError naming --report.
+    explicit VehicleReport(const std::string& dir);
+    /// Writes vehicle.html and figures/ into the staging folder, draws the figures when gnuplot
+    /// is installed and moves the folder into place.
+    void write(const VehicleReportData& d);
+
+  private:
+    ReportFolder m_folder;
+};
+
+} // namespace slosh::verify
