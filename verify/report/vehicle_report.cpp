@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <thread>
 
@@ -33,6 +34,8 @@ constexpr double axis_headroom = 1.2;
 // A slosh bar shorter than this fraction of the largest is not named (its name would sit on the
 // axis over the other coordinates of its tank).
 constexpr double named_bar = 0.05;
+// Characters of a title line that fit the figure's width in the title's font.
+constexpr std::size_t title_width = 100;
 // Tank colours, repeated beyond the eighth tank: the slosh bars in the full colour, the span in
 // a pale one (opaque: not every SVG renderer draws transparency).
 constexpr const char* tank_colours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
@@ -54,16 +57,13 @@ std::string quoted(const std::string& s) {
     return o + "'";
 }
 
+// What a representation is, in words (a representation without words here is named only).
 std::string liquid_text(LiquidKind k) {
-    switch (k) {
-    case LiquidKind::fem:
-        return "exact potential flow";
-    case LiquidKind::analog:
-        return "spring-mass analog";
-    case LiquidKind::frozen:
-        return "frozen liquid, no slosh";
-    }
-    return liquid_name(k);
+    static const std::map<std::string, std::string> words = {{"fem", "exact potential flow"},
+                                                             {"analog", "spring-mass analog"},
+                                                             {"frozen", "frozen liquid, no slosh"}};
+    const auto it = words.find(liquid_name(k));
+    return it == words.end() ? liquid_name(k) : it->second;
 }
 
 std::string figure_name(const VehicleRun& r, std::size_t mode) {
@@ -79,11 +79,21 @@ std::pair<std::size_t, std::string> slosh_owner(const std::vector<TankSolution>&
     return {tanks.size(), label};
 }
 
-std::string shares_text(const VehicleReportData& d, const fem::CoupledMode& m) {
-    std::string s = "energy shares: structure " + num(100 * m.structure_share, 3) + " %";
-    for (std::size_t k = 0; k < d.tanks.size() && k < m.tank_shares.size(); ++k)
-        s += ", " + d.tanks[k].name + " " + num(100 * m.tank_shares[k], 3) + " %";
-    return s;
+// The title's lines after the first: the energy shares, broken between owners so that no line
+// is wider than the figure. The tanks' shares only where the liquid has slosh coordinates
+// (frozen liquid stores none).
+std::vector<std::string> shares_lines(const VehicleReportData& d, const VehicleRun& r,
+                                      const fem::CoupledMode& m) {
+    std::vector<std::string> lines = {"energy shares: structure " +
+                                      num(100 * m.structure_share, 3) + " %"};
+    for (std::size_t k = 0; has_slosh(r) && k < d.tanks.size() && k < m.tank_shares.size(); ++k) {
+        const std::string share = d.tanks[k].name + " " + num(100 * m.tank_shares[k], 3) + " %";
+        if (lines.back().size() + share.size() + 2 > title_width)
+            lines.back() += ",", lines.push_back(share);
+        else
+            lines.back() += ", " + share;
+    }
+    return lines;
 }
 
 } // namespace
@@ -99,12 +109,14 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
     g << "set terminal svg size 960,600 font 'sans,11'\nset output 'figures/" << name
       << ".svg'\nset termoption noenhanced\nset datafile separator ','\nset key outside right "
          "top box\nset grid\nset xzeroaxis\n";
-    // Two lines: gnuplot's "\n" in a double-quoted string between the single-quoted texts.
+    // Lines joined by gnuplot's "\n" (a double-quoted string) between the single-quoted texts.
     g << "set title "
       << quoted("mode " + std::to_string(mode + 1) + ", " + liquid_name(run.kind) +
                 " liquid: " + num(m.frequency, table_digits) + " Hz, generalized mass " +
-                num(M.from_si(m.generalized_mass), 6) + " " + M.symbol)
-      << " . \"\\n\" . " << quoted(shares_text(d, m)) << " font ',10'\n";
+                num(M.from_si(m.generalized_mass), 6) + " " + M.symbol);
+    for (const auto& line : shares_lines(d, run, m))
+        g << " . \"\\n\" . " << quoted(line);
+    g << " font ',10'\n";
     g << "set xlabel " << quoted("z [" + L.symbol + "]") << "\nset ylabel "
       << quoted("beam deflection w [" + L.symbol + "]") << "\nset yrange [" << -axis_headroom << ":"
       << axis_headroom << "]\n";
@@ -117,7 +129,7 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
           << num(z1, data_digits) << ",graph 1 behind fc rgb '" << span_colours[k % colour_count]
           << "' fs solid 1.0 noborder\n";
         g << "set label " << k + 1 << " " << quoted(t.name) << " at "
-          << num(0.5 * (z0 + z1), data_digits) << ",graph 0.03 rotate by 90 left font ',8'\n";
+          << num(0.5 * (z0 + z1), data_digits) << ",graph 0.97 rotate by 90 right font ',8'\n";
     }
     // The deflection along each beam (a blank line between beams: a spring joint is a jump).
     g << "$w << EOD\n";

@@ -115,8 +115,9 @@ TEST(VehicleReport, HtmlAndFiguresPassTheUnitCheckerInBothSystems) {
                 ++figures;
             }
         EXPECT_EQ(figures, 3 * listed_modes);
-        // Each title carries a frequency, a generalized mass and seven energy shares.
-        EXPECT_GE(texts, 9 * figures) << system;
+        // Each title carries a frequency, a generalized mass and the structure's energy share,
+        // with slosh coordinates (fem, analog) also the six tanks' shares.
+        EXPECT_GE(texts, listed_modes * (9 + 9 + 3)) << system;
         EXPECT_GE(labels, 2 * figures) << system;
     }
 }
@@ -213,4 +214,43 @@ TEST(VehicleReport, SameFolderOnASecondRunAndAForeignFolderIsRefused) {
     EXPECT_NE(refused.err.find("--report " + foreign.str()), std::string::npos) << refused.err;
     EXPECT_TRUE(mine.unchanged());
     EXPECT_EQ(foreign.listing(), "notes.txt\n");
+}
+
+// The inline SVG figures decode in a browser: the page's script puts "images-ok k/n" in its title
+// when every image loaded.
+TEST(VehicleReport, EveryFigureLoadsInChromium) {
+    if (!fs::exists("/usr/bin/chromium"))
+        GTEST_SKIP() << "chromium is not installed";
+    if (!gnuplot_installed())
+        GTEST_SKIP() << "gnuplot is not installed: no figures drawn";
+    const ScratchDir dir("vehicle_report_chromium");
+    const fs::path out = dir.path / "report";
+    ASSERT_EQ(run_slosh(example + "--liquid all --modes 1 --report " + out.string()).status, 0);
+    const fs::path dom = dir.path / "dom.html";
+    const std::string cmd =
+        "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+        "--no-first-run --disable-background-networking --disable-component-update "
+        "--disable-sync --user-data-dir=" +
+        (dir.path / "profile").string() + " --virtual-time-budget=10000 --dump-dom 'file://" +
+        (out / "vehicle.html").string() + "' > " + dom.string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string after = slurp(dom.string());
+    EXPECT_NE(after.find("<title>images-ok 3/3</title>"), std::string::npos)
+        << after.substr(0, 300);
+}
+
+// Without gnuplot the scripts are still written, the page says the figures were not drawn, and
+// the run succeeds.
+TEST(VehicleReport, WithoutGnuplotTheScriptsAreWrittenAndThePageSaysSo) {
+    const ScratchDir dir("vehicle_report_no_gnuplot");
+    const fs::path out = dir.path / "report";
+    const auto r = slosh::test::run_slosh_in(
+        SLOSH_SOURCE_DIR, example + "--liquid analog --modes 1 --report " + out.string(),
+        "export PATH=/nonexistent; ");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "figures" / "mode_analog_1.gp"));
+    EXPECT_FALSE(fs::exists(out / "figures" / "mode_analog_1.svg"));
+    const std::string html = slurp((out / "vehicle.html").string());
+    EXPECT_NE(html.find("gnuplot is not installed"), std::string::npos);
+    EXPECT_EQ(html.find("<img"), std::string::npos);
 }
