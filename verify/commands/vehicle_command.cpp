@@ -7,23 +7,22 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/vehicle_differences.hpp"
 #include "verify/commands/vehicle_model.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/json_append.hpp"
+#include "verify/report/vehicle_report.hpp"
 
 namespace slosh::verify {
 
 namespace {
-
-// Above this share of the mode's energy in the structure a mode is a bending mode (for matching
-// the frozen liquid's modes, which have no slosh, with the others').
-constexpr double bending_share = 0.5;
 
 std::string fixed(double x, const char* format) {
     char b[64];
@@ -31,79 +30,56 @@ std::string fixed(double x, const char* format) {
     return b;
 }
 
-// Every representation against the first solved (fem when it is there). Those with slosh
-// coordinates have as many modes of the same kind: the k-th against the k-th. Frozen liquid has
-// no slosh: its k-th mode against the first's k-th bending mode (structure share above
-// bending_share).
+// Every representation against the first solved (fem when it is there), as
+// representation_differences matches them: a row per mode of the longest comparison.
 std::string differences_table(const std::vector<VehicleRun>& runs, std::size_t listed) {
     const VehicleRun& f = runs[0];
     const std::string base = liquid_name(f.kind);
-    std::vector<std::size_t> bending;
-    for (std::size_t m = 0; m < f.modes.size(); ++m)
-        if (f.modes[m].structure_share > bending_share)
-            bending.push_back(m);
+    const auto diffs = representation_differences(runs, listed);
     slosh::mesh::TextStream t;
     char b[256];
     t << "\ndifferences from " << base
       << " (relative frequency differences): a representation with slosh coordinates, its k-th "
          "mode against "
-      << base << "'s k-th; frozen, its k-th mode against " << base
+      << base << "'s k-th; one without (frozen), its k-th mode against " << base
       << "'s k-th bending mode (#: that mode's number; in a bending mode the structure holds more "
          "than the share "
       << bending_share << " of the energy):\n";
     std::snprintf(b, sizeof b, "%5s %15s", "mode", (base + " [Hz]").c_str());
     t << b;
-    for (std::size_t r = 1; r < runs.size(); ++r) {
-        const std::string name = liquid_name(runs[r].kind);
-        if (runs[r].kind == LiquidKind::frozen)
+    std::size_t rows = 0;
+    for (const auto& d : diffs) {
+        const std::string name = liquid_name(d.kind);
+        if (d.against_bending)
             std::snprintf(b, sizeof b, " | %18s %15s %14s", (base + " bending [Hz]").c_str(),
                           (name + " [Hz]").c_str(), "difference [-]");
         else
             std::snprintf(b, sizeof b, " | %15s %14s", (name + " [Hz]").c_str(), "difference [-]");
         t << b;
+        rows = std::max(rows, d.rows.size());
     }
     t << "\n";
-    std::size_t rows = f.modes.size();
-    for (const auto& r : runs)
-        rows = std::max(rows, r.modes.size());
-    rows = std::min(listed, rows);
     for (std::size_t m = 0; m < rows; ++m) {
         std::snprintf(b, sizeof b, "%5zu %15s", m + 1,
                       m < f.modes.size() ? fixed(f.modes[m].frequency, "%.8g").c_str() : "-");
         t << b;
-        for (std::size_t r = 1; r < runs.size(); ++r) {
-            const auto& other = runs[r].modes;
-            if (runs[r].kind == LiquidKind::frozen) {
-                std::string z1 = "-", z2 = "-", z3 = "-";
-                if (m < bending.size() && m < other.size()) {
-                    const double ff = f.modes[bending[m]].frequency;
-                    z1 = fixed(ff, "%.8g") + " #" + std::to_string(bending[m] + 1);
-                    z2 = fixed(other[m].frequency, "%.8g");
-                    z3 = fixed((other[m].frequency - ff) / ff, "%+.2e");
-                }
-                std::snprintf(b, sizeof b, " | %18s %15s %14s", z1.c_str(), z2.c_str(), z3.c_str());
+        for (const auto& d : diffs) {
+            const bool has = m < d.rows.size();
+            const std::string hz = has ? fixed(d.rows[m].hz, "%.8g") : "-",
+                              rel = has ? fixed(d.rows[m].relative, "%+.2e") : "-";
+            if (d.against_bending) {
+                const std::string ref = has ? fixed(d.rows[m].reference_hz, "%.8g") + " #" +
+                                                  std::to_string(d.rows[m].reference_mode + 1)
+                                            : "-";
+                std::snprintf(b, sizeof b, " | %18s %15s %14s", ref.c_str(), hz.c_str(), rel.c_str());
             } else {
-                std::string a2 = "-", a3 = "-";
-                if (m < f.modes.size() && m < other.size()) {
-                    a2 = fixed(other[m].frequency, "%.8g");
-                    a3 = fixed((other[m].frequency - f.modes[m].frequency) / f.modes[m].frequency,
-                               "%+.2e");
-                }
-                std::snprintf(b, sizeof b, " | %15s %14s", a2.c_str(), a3.c_str());
+                std::snprintf(b, sizeof b, " | %15s %14s", hz.c_str(), rel.c_str());
             }
             t << b;
         }
         t << "\n";
     }
-    t << "Why they differ (docs/theory.md, \"Coupled vehicle modes\"): fem and analog are one "
-         "model up to the analog's truncation (its m_0, z_0 and I_0 count every slosh mode; the "
-         "fem keeps the tank's slosh modes and carries the rest with a rigid lid) where the "
-         "tank moves as a rigid body, in either frame; along a bending span the analog's point masses and springs "
-         "replace the liquid spread over it. The lagrangian liquid moves every layer with the "
-         "beam section like a solid (the rotational inertia of a solid, which the irrotational "
-         "liquid lacks) and its ten-function Ritz modes are a little stiff. Frozen liquid has no "
-         "slosh modes; all of its mass moves with the wall and it carries the pitch inertia of a "
-         "solid, so its bending modes are lower.\n";
+    t << vehicle_differences_note() << "\n";
     return t.str();
 }
 
@@ -152,6 +128,11 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     auto shape_entry = [&L](double x, const std::string& unit) {
         return unit == "rad" ? x * L.si : x;
     };
+    // The report's folder is decided before the solve (a refused folder costs nothing) and
+    // staged aside: a failing solve leaves no folder.
+    std::optional<VehicleReport> report;
+    if (!o.report.empty())
+        report.emplace(o.report);
     const fem::BeamStructure s = build_structure(v);
     std::vector<TankSolution> tanks = solve_tanks(v, settings);
     std::vector<VehicleRun> runs;
@@ -311,6 +292,8 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
             }
         write_file_atomic(o.shapes, c.str());
     }
+    if (report)
+        report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset});
     if (o.output.empty())
         out << t.str();
     else
