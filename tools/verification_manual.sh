@@ -87,5 +87,21 @@ run() { echo '```'; echo "\$ $*"; "$@" 2>&1; echo '```'; echo; }
     echo '```'
     echo
   done
+  echo "## 10. Coupled vehicle modes"
+  echo
+  echo "Beams against exact roots (free-free Euler-Bernoulli at order h^4, Timoshenko at h^2), a rigid"
+  echo "beam with an analog against the rigid body written by hand, energy shares and the reference"
+  echo "station, the short tank on a stiff beam in both acceleration frames (the program's analog"
+  echo "against the FEM liquid, within the truncation), the report's method on a heavy vehicle"
+  echo "(docs/theory.md, \"Coupled vehicle modes\", \"Acceleration frame\"):"
+  echo
+  run $tests --gtest_brief=0 --gtest_filter='BeamStructure.*:CoupledVehicle.*:LagrangianMethod.OnAHeavy*'
+  echo "The illustrative example vehicle in the four representations (coarse preset):"
+  echo
+  echo '```'
+  echo "\$ $slosh vehicle --model cases/vehicles/example.toml --liquid all --modes 24 --preset coarse | sed -n '/^differences/,\$p'"
+  $slosh vehicle --model cases/vehicles/example.toml --liquid all --modes 24 --preset coarse | sed -n '/^differences/,$p'
+  echo '```'
+  echo
 } > docs/verification.md
 echo "wrote docs/verification.md"
