@@ -47,29 +47,61 @@ bool starts(const std::string& s, const std::string& p) {
 
 } // namespace
 
+std::string acceleration_column_unit(const std::string& column, const std::string& where) {
+    const std::string prefix = "axial_acceleration_";
+    return starts(column, prefix) ? unit_of(column, prefix, where) : "";
+}
+
+std::string load_column_unit(const std::string& column, const std::string& where) {
+    for (const char* p : {"propellant_mass_", "propellant_volume_", "fill_height_"})
+        if (starts(column, p))
+            return unit_of(column, p, where);
+    return column == "fill_percent" ? "%" : "";
+}
+
+FillLevel parse_load(const std::string& column, const std::string& unit, const std::string& cell,
+                     const std::string& where) {
+    // An empty tank is a point of the profile (no slosh), not an error.
+    if (!starts(column, "fill_height_") && parse_number(cell, where) == 0.0)
+        return {FillQuantity::volume, 0.0, "0 " + unit};
+    return parse_fill(cell + " " + unit, where);
+}
+
+std::optional<double> free_surface_height(const TankCase& tank, const mesh::BoundaryLoop& loop,
+                                          const FillLevel& load, const std::string& where,
+                                          std::string& why) {
+    if (load.quantity != FillQuantity::height && load.value == 0.0) {
+        why = "tank empty";
+        return std::nullopt;
+    }
+    try {
+        const double h = fill_height(tank, loop, load, where);
+        mesh::clip(loop, h); // a height outside the tank has no free surface
+        return h;
+    } catch (const InputError& e) {
+        why = std::string("no free surface: ") + e.what();
+    } catch (const mesh::ContourError& e) {
+        why = std::string("no free surface: ") + e.what();
+    }
+    return std::nullopt;
+}
+
 std::vector<ProfilePoint> read_profile(const std::string& path) {
     const CsvTable t = read_csv(path);
     const std::size_t time = t.column("time_s");
     std::size_t accel = t.header.size(), load = t.header.size();
-    std::string accel_unit, load_prefix, load_unit;
+    std::string accel_unit, load_unit;
     for (std::size_t c = 0; c < t.header.size(); ++c) {
         const std::string& h = t.header[c];
-        if (starts(h, "axial_acceleration_")) {
+        if (const std::string u = acceleration_column_unit(h, path); !u.empty()) {
             accel = c;
-            accel_unit = unit_of(h, "axial_acceleration_", path);
+            accel_unit = u;
         }
-        for (const char* p : {"propellant_mass_", "propellant_volume_", "fill_height_"})
-            if (starts(h, p)) {
-                if (load != t.header.size())
-                    throw InputError(path + ": more than one propellant column");
-                load = c;
-                load_unit = unit_of(h, p, path);
-            }
-        if (h == "fill_percent") {
+        if (const std::string u = load_column_unit(h, path); !u.empty()) {
             if (load != t.header.size())
                 throw InputError(path + ": more than one propellant column");
             load = c;
-            load_unit = "%";
+            load_unit = u;
         }
     }
     if (accel == t.header.size())
@@ -86,21 +118,22 @@ std::vector<ProfilePoint> read_profile(const std::string& path) {
         p.time = parse_number(t.rows[i][time], where + ": time_s");
         p.axial_acceleration =
             parse_acceleration(t.rows[i][accel] + " " + accel_unit, where + ": " + t.header[accel]);
-        const std::string amount = t.rows[i][load];
-        // An empty tank is a point of the profile (no slosh), not an error.
-        const bool height = starts(t.header[load], "fill_height_");
-        if (!height && parse_number(amount, where + ": " + t.header[load]) == 0.0)
-            p.load = {FillQuantity::volume, 0.0, "0 " + load_unit};
-        else
-            p.load = parse_fill(amount + " " + load_unit, where + ": " + t.header[load]);
-        if (!points.empty() && p.time < points.back().time)
-            throw InputError(where + ": time_s decreases (" + t.rows[i][time] + " s after " +
-                             std::to_string(points.back().time) + " s)");
+        p.load = parse_load(t.header[load], load_unit, t.rows[i][load],
+                            where + ": " + t.header[load]);
+        check_time_order(points.empty() ? nullptr : &points.back().time, p.time,
+                         t.rows[i][time], where);
         points.push_back(p);
     }
     if (points.empty())
         throw InputError(path + ": no rows");
     return points;
+}
+
+void check_time_order(const double* previous, double time, const std::string& cell,
+                      const std::string& where) {
+    if (previous && time < *previous)
+        throw InputError(where + ": time_s decreases (" + cell + " s after " +
+                         std::to_string(*previous) + " s)");
 }
 
 ProfileRun run_profile(const TankCase& tank, const std::vector<ProfilePoint>& points,
@@ -111,24 +144,15 @@ ProfileRun run_profile(const TankCase& tank, const std::vector<ProfilePoint>& po
     one.progress = false;
     auto solve = [&](const ProfilePoint& p) {
         const std::string where = "profile line " + std::to_string(p.line);
-        if (p.load.quantity != FillQuantity::height && p.load.value == 0.0) {
-            run.skipped.emplace_back(p, "tank empty");
-            return;
-        }
-        double h = 0;
-        try {
-            h = fill_height(tank, loop, p.load, where);
-            mesh::clip(loop, h); // a height outside the tank has no free surface
-        } catch (const InputError& e) {
-            run.skipped.emplace_back(p, std::string("no free surface: ") + e.what());
-            return;
-        } catch (const mesh::ContourError& e) {
-            run.skipped.emplace_back(p, std::string("no free surface: ") + e.what());
+        std::string why;
+        const auto h = free_surface_height(tank, loop, p.load, where, why);
+        if (!h) {
+            run.skipped.emplace_back(p, why);
             return;
         }
         TankCase at = tank;
         at.axial_acceleration = p.axial_acceleration;
-        run.solved.push_back({p, run_sweep(at, {h}, one).front()});
+        run.solved.push_back({p, run_sweep(at, {*h}, one).front()});
     };
     for (std::size_t i = 0; i < points.size(); ++i) {
         solve(points[i]);
