@@ -127,6 +127,7 @@ add_library(slosh_verify
   verify/commands/lagrange_command.cpp
   verify/commands/vehicle_model.cpp
   verify/commands/vehicle_command.cpp
+  verify/commands/vehicle_flight.cpp
   verify/report/report.cpp
   verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp

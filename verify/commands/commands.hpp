@@ -158,8 +158,13 @@ struct VehicleOptions {
     std::string preset = "medium", format = "table", output;
     std::string shapes;           // mode shapes CSV, when given
     std::string units;            // si or us; empty: the vehicle file's length_unit's system
+    std::string profile;          // flight profile CSV: the modes at every time
+    std::string chart;            // with a profile: frequency-time chart (gnuplot script)
+    int jobs = 0;                 // with a profile: times solved at once; 0: every core
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);
+/// slosh vehicle --profile: the system modes at every time of a flight profile.
+int run_vehicle_flight(const VehicleOptions& o, std::ostream& out);
 
 } // namespace slosh::verify

@@ -236,6 +236,9 @@ int run(int argc, char** argv) {
     vehicle->add_option("-o,--output", vo.output, "output file");
     vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
     vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
+    vehicle->add_option("--profile", vo.profile, "flight profile CSV: the modes at every time");
+    vehicle->add_option("--chart", vo.chart, "with --profile: frequency-time chart (gnuplot script; SVG beside it when gnuplot is installed)");
+    vehicle->add_option("-j,--jobs", vo.jobs, "with --profile: times solved at once (default: every core)")->check(jobs_range);
 
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(

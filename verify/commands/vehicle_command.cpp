@@ -35,25 +35,15 @@ std::string fixed(double x, const char* format) {
 int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     if (o.model.empty())
         throw InputError("vehicle: --model FILE is required");
-    if (o.format != "table" && o.format != "csv" && o.format != "json")
-        throw InputError("--format must be table, csv or json");
-    if (o.modes < 1)
-        throw InputError("--modes must be at least 1");
-    std::vector<LiquidKind> kinds;
-    if (o.liquid == "all")
-        kinds = {LiquidKind::fem, LiquidKind::analog, LiquidKind::frozen};
-    else
-        kinds = {liquid_kind(o.liquid)};
-    fem::ProblemSettings settings;
-    try {
-        settings = fem::preset(o.preset);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(std::string("--preset: ") + e.what());
-    }
-    const VehicleModel v = load_vehicle(o.model);
-    TankCase own; // the vehicle file's length unit picks the default system
-    own.length_unit_name = v.length_unit_name;
-    const UnitSystem system = unit_system(o.units, own, "--units");
+    if (!o.profile.empty())
+        return run_vehicle_flight(o, out); // verify/commands/vehicle_flight.cpp
+    if (!o.chart.empty())
+        throw InputError("vehicle: --chart needs --profile (the chart is of a flight)");
+    const VehicleSetup setup = vehicle_setup(o);
+    const std::vector<LiquidKind>& kinds = setup.kinds;
+    const fem::ProblemSettings& settings = setup.settings;
+    const VehicleModel& v = setup.model;
+    const UnitSystem& system = setup.system;
     const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";

@@ -8,6 +8,7 @@
 
 #include "fem/propellant_matrices.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
 
 namespace slosh::verify {
 
@@ -55,6 +56,31 @@ LiquidKind liquid_kind(const std::string& name) {
     if (name == "frozen")
         return LiquidKind::frozen;
     throw InputError("--liquid: '" + name + "' is not fem, analog, frozen or all");
+}
+
+std::vector<LiquidKind> liquid_kinds(const std::string& option) {
+    if (option == "all")
+        return {LiquidKind::fem, LiquidKind::analog, LiquidKind::frozen};
+    return {liquid_kind(option)};
+}
+
+VehicleSetup vehicle_setup(const VehicleOptions& o) {
+    if (o.format != "table" && o.format != "csv" && o.format != "json")
+        throw InputError("--format must be table, csv or json");
+    if (o.modes < 1)
+        throw InputError("--modes must be at least 1");
+    VehicleSetup s;
+    s.kinds = liquid_kinds(o.liquid);
+    try {
+        s.settings = fem::preset(o.preset);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--preset: ") + e.what());
+    }
+    s.model = load_vehicle(o.model);
+    TankCase own; // the vehicle file's length unit picks the default system
+    own.length_unit_name = s.model.length_unit_name;
+    s.system = unit_system(o.units, own, "--units");
+    return s;
 }
 
 fem::BeamStructure build_structure(const VehicleModel& v) {

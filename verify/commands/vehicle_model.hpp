@@ -8,6 +8,7 @@
 
 #include "fem/coupled_vehicle.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/cases/vehicle_file.hpp"
 
 namespace slosh::verify {
@@ -16,6 +17,8 @@ enum class LiquidKind { fem, analog, frozen };
 std::string liquid_name(LiquidKind k);
 /// "fem", "analog", "frozen"; throws InputError naming --liquid.
 LiquidKind liquid_kind(const std::string& name);
+/// The representations `--liquid` asks for: one, or every one for "all" (in LiquidKind order).
+std::vector<LiquidKind> liquid_kinds(const std::string& option);
 
 struct TankSolution {
     std::string name;
@@ -31,6 +34,18 @@ struct TankSolution {
     /// the exact volume (the straight-sided triangles miss a sliver of a curved wall).
     std::vector<fem::CoupledVehicle::PointMass> layers;
 };
+
+struct VehicleOptions; // verify/commands/commands.hpp
+
+/// What every `slosh vehicle` run starts from: the options checked (--format, --modes, --liquid,
+/// --preset, --units; InputError naming the option) and the vehicle file read.
+struct VehicleSetup {
+    std::vector<LiquidKind> kinds;
+    fem::ProblemSettings settings;
+    VehicleModel model;
+    UnitSystem system; // --units, default the vehicle file's length unit's system
+};
+VehicleSetup vehicle_setup(const VehicleOptions& o);
 
 /// The structure of the vehicle file; throws InputError for an inconsistent model.
 fem::BeamStructure build_structure(const VehicleModel& v);
