@@ -373,21 +373,22 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
                 state.append(",").append(fixed(L.from_si(k.fill_height), "%.12g"));
             for (const auto& r : f.runs)
                 for (std::size_t m = 0; m < r.modes.size(); ++m) {
-                    const auto& md = r.modes[m];
-                    std::snprintf(b, sizeof b, ",%s,%zu,%.12g,%.10g", liquid_name(r.kind).c_str(),
-                                  m + 1, md.frequency, md.structure_share);
-                    t << state << b;
-                    for (double sh : md.tank_shares)
+                    // The structure's share, then each tank's: the columns' order.
+                    std::vector<double> shares = {r.modes[m].structure_share};
+                    shares.insert(shares.end(), r.modes[m].tank_shares.begin(),
+                                  r.modes[m].tank_shares.end());
+                    t << state << "," << liquid_name(r.kind) << "," << m + 1 << ","
+                      << fixed(r.modes[m].frequency, "%.12g");
+                    for (double sh : shares)
                         t << "," << fixed(sh, "%.10g");
                     t << "\n";
                 }
         }
     } else {
-        nlohmann::ordered_json j = nlohmann::ordered_json::object();
-        j["vehicle"] = v.name;
-        j["file"] = v.path;
-        j["profile"] = o.profile;
-        j["conventions"] = vehicle_conventions(L.symbol, Mu.symbol);
+        nlohmann::ordered_json j{{"vehicle", v.name},
+                                 {"file", v.path},
+                                 {"profile", o.profile},
+                                 {"conventions", vehicle_conventions(L.symbol, Mu.symbol)}};
         for (const auto& f : times) {
             nlohmann::ordered_json jt{
                 {"time_s", f.point.time},
@@ -418,25 +419,28 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
         }
         t << j.dump(2) << "\n";
     }
-    if (!o.chart.empty()) {
-        const std::filesystem::path gp(o.chart);
-        write_file_atomic(o.chart,
-                          flight_chart_script(v, o.profile, times, svg.filename().string()));
-        const std::filesystem::path folder = gp.has_parent_path() ? gp.parent_path() : ".";
-        if (!run_process({"gnuplot", "--version"}, folder).succeeded()) {
-            std::cerr << "slosh vehicle: gnuplot is not installed: " << o.chart
-                      << " written, not drawn (Debian package gnuplot-nox)\n";
-        } else if (!run_process({"gnuplot", gp.filename().string()}, folder).succeeded()) {
-            std::error_code ignored;
-            std::filesystem::remove(svg, ignored); // never a half-written figure
-            throw OutputError("--chart: gnuplot could not draw " + svg.string() + " from " +
-                              o.chart);
-        }
-    }
+    // The text output and the chart script appear together or not at all; the SVG is drawn
+    // from the written script.
+    OutputFiles files;
+    if (!o.chart.empty())
+        files.add(o.chart, flight_chart_script(v, o.profile, times, svg.filename().string()));
+    if (!o.output.empty())
+        files.add(o.output, t.str());
+    files.commit();
     if (o.output.empty())
         out << t.str();
-    else
-        write_file_atomic(o.output, t.str());
+    if (o.chart.empty())
+        return 0;
+    const std::filesystem::path gp(o.chart);
+    const std::filesystem::path folder = gp.has_parent_path() ? gp.parent_path() : ".";
+    if (!run_process({"gnuplot", "--version"}, folder).succeeded()) {
+        std::cerr << "slosh vehicle: gnuplot is not installed: " << o.chart
+                  << " written, not drawn (Debian package gnuplot-nox)\n";
+    } else if (!run_process({"gnuplot", gp.filename().string()}, folder).succeeded()) {
+        std::error_code ignored;
+        std::filesystem::remove(svg, ignored); // never a half-written figure
+        throw OutputError("--chart: gnuplot could not draw " + svg.string() + " from " + o.chart);
+    }
     return 0;
 }
 
