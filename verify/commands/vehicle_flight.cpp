@@ -217,6 +217,7 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
       << chart_panel_height * std::max<std::size_t>(panels, 1)
       << " dynamic font 'sans,11'\nset output " << gnuplot_quoted(svg_name) << "\n"
       << "set termoption noenhanced\nset key outside right top box\nset grid\n"
+      << "set logscale y # the slosh and the bending frequencies lie decades apart\n"
       << "set xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\n";
     std::vector<std::string> owners = {"structure"};
     for (const auto& k : v.tanks)
