@@ -305,9 +305,9 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
         if (!v.description.empty())
             t << v.description << "\n";
         std::snprintf(b, sizeof b,
-                      "structure: %d nodes, %zu elements; %zu times, %zu solved, %zu skipped; "
-                      "tank preset %s\n",
-                      structure.node_count(), structure.elements().size(), times.size(), solved,
+                      "structure: %d nodes, %zu elements; %zu times in the profile (%zu of them "
+                      "skipped); tank preset %s\n",
+                      structure.node_count(), structure.elements().size(), times.size(),
                       times.size() - solved, o.preset.c_str());
         t << b << vehicle_conventions(L.symbol, Mu.symbol) << "\n\n";
         t << "fills (fill heights in each tank's own heights):\n";
@@ -318,20 +318,23 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
             t << " " << k.name << " fill height [" << L.symbol << "]";
         t << "\n";
         for (const auto& f : times) {
+            if (!f.skipped.empty())
+                continue;
             std::snprintf(b, sizeof b, "%12.6g %28.6g", f.point.time,
                           Au.from_si(f.point.axial_acceleration));
             t << b;
             for (std::size_t k = 0; k < v.tanks.size(); ++k) {
                 const int width = static_cast<int>(v.tanks[k].name.size() + 16 + L.symbol.size());
-                const std::string cell =
-                    f.skipped.empty() ? fixed(L.from_si(f.tanks[k].fill_height), "%.6g") : "-";
-                std::snprintf(b, sizeof b, " %*s", width, cell.c_str());
+                std::snprintf(b, sizeof b, " %*.6g", width, L.from_si(f.tanks[k].fill_height));
                 t << b;
             }
-            if (!f.skipped.empty())
-                t << "  skipped (line " << f.point.line << "): " << f.skipped;
             t << "\n";
         }
+        // Skipped times below the table (no fill heights: some tank has no free surface).
+        for (const auto& f : times)
+            if (!f.skipped.empty())
+                t << "skipped: time " << fixed(f.point.time, "%.10g") << " s (line " << f.point.line
+                  << "): " << f.skipped << "\n";
         for (std::size_t r = 0; r < kinds.size(); ++r) {
             t << "\nliquid: " << liquid_name(kinds[r]) << "\n";
             std::snprintf(b, sizeof b, "%12s %5s %15s %14s", "time [s]", "mode", "frequency [Hz]",

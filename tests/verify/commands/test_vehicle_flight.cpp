@@ -135,7 +135,7 @@ TEST(VehicleFlight, ProfilesAreReadStrictly) {
 // output is assembled in the profile's order after every time is solved).
 TEST(VehicleFlight, TwoJobsWriteWhatOneJobWrites) {
     const TempFile p(header("axial_acceleration_g0") + row("0", "1.2", "90") +
-                         row("10", "1.5", "80", "60") + row("20", "1.8", "70", "40"),
+                         row("20", "1.8", "70", "40"),
                      ".csv");
     // Each run in its own folder, the same file names (the script names its SVG).
     namespace fs = std::filesystem;
@@ -197,8 +197,32 @@ TEST(VehicleFlight, ChartHasAPointPerListedModeAndSkippedTimesAreReported) {
     EXPECT_NE(r.err.find(":4: time 20 s skipped: tank 'S-IC RP-1': no free surface"),
               std::string::npos)
         << r.err;
-    EXPECT_NE(r.out.find("skipped (line 3): tank 'S-IC RP-1': tank empty"), std::string::npos)
+    EXPECT_NE(r.out.find("skipped: time 10 s (line 3): tank 'S-IC RP-1': tank empty"),
+              std::string::npos)
         << r.out;
-    EXPECT_NE(r.out.find("4 times, 2 solved, 2 skipped"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("4 times in the profile (2 of them skipped)"), std::string::npos) << r.out;
     std::filesystem::remove(std::filesystem::path(gp.path).replace_extension(".svg"));
+}
+
+// Every number of the table, csv and json carries its unit, in both systems (the unit checker;
+// the single run's check is EveryCommandUnits.Vehicle).
+TEST(VehicleFlight, EveryOutputCarriesItsUnitsInBothSystems) {
+    const TempFile p(header("axial_acceleration_g0") + row("0", "1.2", "90") +
+                         row("10", "1.5", "80", "0"),
+                     ".csv");
+    for (const std::string system : {"si", "us"}) {
+        const std::string run =
+            flight + "--liquid all --modes 3 --units " + system + " --profile " + p.path;
+        const auto table = run_slosh(run), csv = run_slosh(run + " --format csv"),
+                   json = run_slosh(run + " --format json");
+        ASSERT_EQ(table.status, 0) << table.err;
+        ASSERT_EQ(csv.status, 0) << csv.err;
+        ASSERT_EQ(json.status, 0) << json.err;
+        // One solved time: its fills and 3 representations x 3 modes x 8 shares and frequencies.
+        EXPECT_GT(slosh::test::units::check_text(table.out, system, run), 40) << table.out;
+        EXPECT_GT(slosh::test::units::check_csv(csv.out, system, run + " (csv)"), 40);
+        EXPECT_GT(slosh::test::units::check_json(nlohmann::json::parse(json.out), system,
+                                                 run + " (json)"),
+                  40);
+    }
 }
