@@ -88,32 +88,17 @@ std::string differences_table(const std::vector<VehicleRun>& runs, std::size_t l
 int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     if (o.model.empty())
         throw InputError("vehicle: --model FILE is required");
-    if (o.format != "table" && o.format != "csv" && o.format != "json")
-        throw InputError("--format must be table, csv or json");
-    if (o.modes < 1)
-        throw InputError("--modes must be at least 1");
-    const AccelerationFrame frame = acceleration_frame(o.frame);
-    std::vector<LiquidKind> kinds, left_out;
-    if (o.liquid == "all") {
-        for (LiquidKind k : all_liquid_kinds())
-            (defined_in(k, frame) ? kinds : left_out).push_back(k);
-    } else {
-        kinds = {liquid_kind(o.liquid)};
-        if (!defined_in(kinds[0], frame))
-            throw InputError("--liquid " + o.liquid + " --frame " + o.frame + ": the " + o.liquid +
-                             " liquid is written in slosh coordinates relative to the tank (the "
-                             "report's eq. 3.3) and is defined in the vehicle frame only");
-    }
-    fem::ProblemSettings settings;
-    try {
-        settings = fem::preset(o.preset);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(std::string("--preset: ") + e.what());
-    }
-    const VehicleModel v = load_vehicle(o.model);
-    TankCase own; // the vehicle file's length unit picks the default system
-    own.length_unit_name = v.length_unit_name;
-    const UnitSystem system = unit_system(o.units, own, "--units");
+    if (!o.profile.empty())
+        return run_vehicle_flight(o, out); // verify/commands/vehicle_flight.cpp
+    if (!o.chart.empty())
+        throw InputError("vehicle: --chart needs --profile (the chart is of a flight)");
+    const VehicleSetup setup = vehicle_setup(o);
+    const std::vector<LiquidKind>& kinds = setup.kinds;
+    const fem::ProblemSettings& settings = setup.settings;
+    const VehicleModel& v = setup.model;
+    const UnitSystem& system = setup.system;
+    const AccelerationFrame frame = setup.frame;
+    const std::vector<LiquidKind>& left_out = setup.left_out;
     const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";

@@ -8,6 +8,7 @@
 
 #include "fem/propellant_matrices.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/commands/commands.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 
 namespace slosh::verify {
@@ -75,6 +76,46 @@ AccelerationFrame acceleration_frame(const std::string& name) {
 
 bool defined_in(LiquidKind kind, AccelerationFrame frame) {
     return kind != LiquidKind::lagrangian || frame == AccelerationFrame::vehicle;
+}
+
+std::vector<LiquidKind> liquid_kinds(const std::string& option, AccelerationFrame frame,
+                                     std::vector<LiquidKind>* left_out) {
+    std::vector<LiquidKind> kinds;
+    if (option == "all") {
+        for (LiquidKind k : all_liquid_kinds())
+            if (defined_in(k, frame))
+                kinds.push_back(k);
+            else if (left_out)
+                left_out->push_back(k);
+        return kinds;
+    }
+    const LiquidKind k = liquid_kind(option);
+    if (!defined_in(k, frame))
+        throw InputError("--liquid " + option + " --frame " + frame_name(frame) + ": the " +
+                         option +
+                         " liquid is written in slosh coordinates relative to the tank (the "
+                         "report's eq. 3.3) and is defined in the vehicle frame only");
+    return {k};
+}
+
+VehicleSetup vehicle_setup(const VehicleOptions& o) {
+    if (o.format != "table" && o.format != "csv" && o.format != "json")
+        throw InputError("--format must be table, csv or json");
+    if (o.modes < 1)
+        throw InputError("--modes must be at least 1");
+    VehicleSetup s;
+    s.frame = acceleration_frame(o.frame);
+    s.kinds = liquid_kinds(o.liquid, s.frame, &s.left_out);
+    try {
+        s.settings = fem::preset(o.preset);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--preset: ") + e.what());
+    }
+    s.model = load_vehicle(o.model);
+    TankCase own; // the vehicle file's length unit picks the default system
+    own.length_unit_name = s.model.length_unit_name;
+    s.system = unit_system(o.units, own, "--units");
+    return s;
 }
 
 fem::BeamStructure build_structure(const VehicleModel& v) {

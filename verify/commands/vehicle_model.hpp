@@ -8,6 +8,7 @@
 
 #include "fem/coupled_vehicle.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/cases/unit_system.hpp"
 #include "verify/cases/vehicle_file.hpp"
 
 namespace slosh::verify {
@@ -34,6 +35,12 @@ AccelerationFrame acceleration_frame(const std::string& name);
 /// coordinates relative to the tank (its eq. 3.3), so only in the vehicle frame.
 bool defined_in(LiquidKind kind, AccelerationFrame frame);
 
+/// The representations `--liquid` asks for in a frame: one, or every one defined in it for "all"
+/// (in LiquidKind order; those left out in `left_out`). Throws InputError for an unknown name or
+/// a representation the frame does not define.
+std::vector<LiquidKind> liquid_kinds(const std::string& option, AccelerationFrame frame,
+                                     std::vector<LiquidKind>* left_out = nullptr);
+
 struct TankSolution {
     std::string name;
     int beam = 0;
@@ -48,6 +55,19 @@ struct TankSolution {
     /// the exact volume (the straight-sided triangles miss a sliver of a curved wall).
     std::vector<fem::CoupledVehicle::PointMass> layers;
 };
+
+struct VehicleOptions; // verify/commands/commands.hpp
+
+/// What every `slosh vehicle` run starts from: the options checked (--format, --modes, --liquid,
+/// --preset, --units; InputError naming the option) and the vehicle file read.
+struct VehicleSetup {
+    std::vector<LiquidKind> kinds, left_out; // left out of --liquid all by the frame
+    AccelerationFrame frame = AccelerationFrame::vehicle;
+    fem::ProblemSettings settings;
+    VehicleModel model;
+    UnitSystem system; // --units, default the vehicle file's length unit's system
+};
+VehicleSetup vehicle_setup(const VehicleOptions& o);
 
 /// The structure of the vehicle file; throws InputError for an inconsistent model.
 fem::BeamStructure build_structure(const VehicleModel& v);
