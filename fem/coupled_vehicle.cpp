@@ -243,13 +243,10 @@ std::vector<CoupledMode> CoupledVehicle::modes(double z_ref, int count) const {
     const ElasticModes e = elastic_modes(m_M, m_K, rigid_modes(z_ref));
     const int n = static_cast<int>(e.omega2.size());
     const int kept = count > 0 ? std::min(count, n) : n;
-    std::vector<CoupledMode> out;
+    // Scale each shape: the largest beam deflection is +1 m (the sign fixed for determinism).
+    Eigen::MatrixXd X = e.shapes.leftCols(kept);
     for (int k = 0; k < kept; ++k) {
-        CoupledMode m;
-        m.omega2 = e.omega2(k);
-        m.frequency = std::sqrt(m.omega2) / (2 * std::numbers::pi);
-        Eigen::VectorXd x = e.shapes.col(k);
-        // Scale: the largest beam deflection is +1 m (the sign fixed for determinism).
+        auto x = X.col(k);
         int at = -1;
         double largest = 0;
         for (int i = 0; i < m_structure.node_count(); ++i) {
@@ -260,12 +257,27 @@ std::vector<CoupledMode> CoupledVehicle::modes(double z_ref, int count) const {
         if (!(largest > still_beam_fraction * x.cwiseAbs().maxCoeff()))
             x.cwiseAbs().maxCoeff(&at);
         x /= x(at);
-        m.shape = x;
-        m.generalized_mass = x.dot(m_M * x);
-        const double energy = x.dot(m_K * x);
-        m.structure_share = x.dot(m_K_structure * x) / energy;
-        for (const auto& K : m_K_tank)
-            m.tank_shares.push_back(x.dot(K * x) / energy);
+    }
+    // Energies x^T A x of every mode at once: one matrix product per part (a product per mode
+    // and part was most of a 200-element vehicle's time).
+    auto energies = [&X](const Eigen::MatrixXd& A) -> Eigen::RowVectorXd {
+        return X.cwiseProduct(A * X).colwise().sum();
+    };
+    const Eigen::RowVectorXd mass = energies(m_M), energy = energies(m_K),
+                             structure = energies(m_K_structure);
+    std::vector<Eigen::RowVectorXd> tank;
+    for (const auto& K : m_K_tank)
+        tank.push_back(energies(K));
+    std::vector<CoupledMode> out;
+    for (int k = 0; k < kept; ++k) {
+        CoupledMode m;
+        m.omega2 = e.omega2(k);
+        m.frequency = std::sqrt(m.omega2) / (2 * std::numbers::pi);
+        m.shape = X.col(k);
+        m.generalized_mass = mass(k);
+        m.structure_share = structure(k) / energy(k);
+        for (const auto& t : tank)
+            m.tank_shares.push_back(t(k) / energy(k));
         out.push_back(m);
     }
     return out;

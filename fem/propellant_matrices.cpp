@@ -45,8 +45,11 @@ Eigen::MatrixXd PropellantMatrices::A() const {
 Eigen::MatrixXd PropellantMatrices::B(bool with_weight) const {
     const int nq = q_count(), nx = x_count();
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(nq + nx, nq + nx);
-    if (with_weight)
+    if (with_weight) {
+        if (B_g.rows() != nq)
+            throw std::logic_error("PropellantMatrices::B: the weight terms were not computed");
         b.topLeftCorner(nq, nq) = B_g;
+    }
     b.bottomRightCorner(nx, nx) = B_xx;
     return b;
 }
@@ -134,8 +137,7 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
         surface_norm.push_back(pi * s_n);
     }
 
-    // Weight terms (docs/theory.md): B_g[a][b] = -a_x rho ( int_Omega S_ab(z) dV + Theta_a(h)
-    // Theta_b(h) int_F x^2 dA ), S_ab(z) = int_{z_0}^{z} Theta_a Theta_b dz'.
+    // Surface moments: int_F x^2 dA (for B_g) and X_n (for the tilt projection).
     const LineRule edge = gauss_legendre(V.order() + 4);
     P.surface_moment.assign(nx, 0.0);
     for (const auto& e : V.boundary()) {
@@ -151,6 +153,10 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
     }
     for (int n = 0; n < nx; ++n)
         P.tilt_projection.push_back(P.surface_moment[n] / surface_norm[n]);
+    if (!in.weight_terms)
+        return P;
+    // Weight terms (docs/theory.md): B_g[a][b] = -a_x rho ( int_Omega S_ab(z) dV + Theta_a(h)
+    // Theta_b(h) int_F x^2 dA ), S_ab(z) = int_{z_0}^{z} Theta_a Theta_b dz'.
     const LineRule inner = gauss_legendre(shortening_points);
     const double z0 = in.weight_reference_z, h = in.fill_height;
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nq, nq);

@@ -25,6 +25,9 @@ struct PropellantInput {
     /// Height at which the beam is held axially: the weight terms B_g count the work of the
     /// liquid's weight through the beam's axial shortening above it.
     double weight_reference_z; // m
+    /// Whether to compute B_g (a vehicle that carries no weight terms does not need it: its
+    /// volume integral is the costly part for many shapes). Without it B_g is left empty.
+    bool weight_terms = true;
 };
 
 struct PropellantMatrices {
@@ -35,7 +38,8 @@ struct PropellantMatrices {
     /// The impulsive value of A_qq (phi = 0 on F: the free surface cannot move).
     Eigen::MatrixXd A_qq_impulsive;
     /// B_xx = rho a_x pi s_n (N/m, diagonal); B_g: the liquid's weight on the deflected beam
-    /// (N/m, N or N m), kept apart: vehicle models differ in whether they carry it already.
+    /// (N/m, N or N m), kept apart: vehicle models differ in whether they carry it already
+    /// (empty when PropellantInput::weight_terms is false).
     Eigen::MatrixXd B_xx, B_g;
     double liquid_mass = 0;           // kg
     double surface_area_moment = 0;   // m^4: int_F x^2 dA

@@ -286,12 +286,13 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
                     std::vector<const Eigen::VectorXd*> psi;
                     for (const auto& m : t.problem->modes())
                         psi.push_back(&m.psi);
-                    const fem::PropellantInput in{rho,
-                                                  v.axial_acceleration,
-                                                  t.fill_height,
-                                                  t.problem->region().volume(),
-                                                  t.centroid_z,
-                                                  t.centroid_z};
+                    fem::PropellantInput in{rho,
+                                            v.axial_acceleration,
+                                            t.fill_height,
+                                            t.problem->region().volume(),
+                                            t.centroid_z,
+                                            t.centroid_z};
+                    in.weight_terms = false; // the vehicle carries no weight terms
                     fem::PropellantMatrices P =
                         fem::propellant_matrices(t.problem->space(), t.problem->stiffness_of(1),
                                                  t.kappa, psi, span.shapes, in);
