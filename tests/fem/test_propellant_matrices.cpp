@@ -6,10 +6,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "fem_support.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/legacy/bessel.hpp"
 #include "verify/legacy/cylinder_analog.hpp"
 
 using namespace slosh;
@@ -240,4 +242,43 @@ TEST(PropellantMatrices, WeightTermsOfARigidRotation) {
     const double expected = -ax * (M * (h / 2 - z0) + rho * M_PI * std::pow(R, 4) / 4);
     EXPECT_NEAR(S.P.B_g(1, 1), expected, 1e-10 * std::abs(expected));
     EXPECT_EQ(S.P.B_g(0, 1), 0.0);
+}
+
+// The tilt projections of fem::in_vehicle_frame, c_n = X_n / N_n: X_n c_n = X_n^2 / N_n is the
+// slosh mass over rho kappa_n (the analog's m_n computed apart, to 1e-8), and over all modes the
+// projections of the tilted plane eta = -x rebuild it (completeness of the surface modes):
+// sum_n X_n^2 / N_n = int_F x^2 dA = pi R^4 / 4 for the flat cylinder, whose tail after N modes is
+// the closed form sum_{n > N} 2 pi R^4 / (e_n^2 (e_n^2 - 1)) (e_n the roots of J_1'; the series
+// sums to pi R^4 / 4). The partial sum's shortfall must equal that tail within the FEM's and
+// the Bessel root's accuracy.
+TEST(PropellantMatrices, TiltProjectionsRebuildTheTiltedSurface) {
+    const double R = 1.0, h = 1.0;
+    constexpr int modes = 6;
+    const auto S = solve(test::cylinder_loop(R, 3 * h), h, modes, {fem::rigid_translation()},
+                         fem::preset("medium"));
+    const auto& P = S.P;
+    ASSERT_EQ(P.tilt_projection.size(), static_cast<std::size_t>(modes));
+    const double surface = std::numbers::pi * std::pow(R, 4) / 4;
+    EXPECT_NEAR(P.surface_area_moment, surface, 1e-10 * surface);
+    double partial = 0;
+    for (int n = 0; n < modes; ++n) {
+        const double share = P.surface_moment[n] * P.tilt_projection[n];
+        EXPECT_NEAR(share * rho * P.kappa[n], S.analog.modes[n].mass, 1e-8 * S.analog.modes[n].mass)
+            << "mode " << n + 1;
+        partial += share;
+    }
+    // After tail_terms terms the rest is below 2 / (3 pi^3 tail_terms^3) R^4 = 3e-9 m^4 (the
+    // terms fall like 2 pi / (pi n)^4), 3e-5 of the tail: inside the tolerance below.
+    constexpr int tail_terms = 200;
+    double tail = 0;
+    for (int n = modes + 1; n <= tail_terms; ++n) {
+        const double e = verify::bessel_derivative_root(1, n);
+        tail += 2 * std::numbers::pi * std::pow(R, 4) / (e * e * (e * e - 1));
+    }
+    std::printf("sum of %d projections %.12g m^4, pi R^4/4 %.12g m^4: shortfall %.6e, closed-form "
+                "tail %.6e m^4\n",
+                modes, partial, surface, surface - partial, tail);
+    // The medium-preset modes carry about 1e-7 relative error in their surface moments, 1e-3 of
+    // the tail here (measured: 5e-5 of it).
+    EXPECT_NEAR(surface - partial, tail, 1e-3 * tail);
 }
