@@ -3,6 +3,7 @@
 
 #include "../support.hpp"
 #include "fem/assembly.hpp"
+#include "fem/beam.hpp"
 #include "fem/function_space.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/slosh_problem.hpp"
@@ -31,6 +32,24 @@ inline SolvedModes solved_modes(fem::SloshProblem& p) {
     for (const auto& m : p.modes())
         out.kappa.push_back(m.kappa), out.psi.push_back(&m.psi);
     return out;
+}
+
+/// m = 1 settings of a preset with `modes` slosh modes (what the propellant matrices take).
+inline fem::ProblemSettings m1_settings(const std::string& preset, int modes) {
+    fem::ProblemSettings s = fem::preset(preset);
+    s.orders = {1};
+    s.modes = modes;
+    return s;
+}
+
+/// A uniform beam of `elements` Euler-Bernoulli elements from z = 0 to `length`.
+inline fem::BeamStructure uniform_beam(int elements, double length, double mu, double EI) {
+    fem::BeamStructure b;
+    for (int i = 0; i <= elements; ++i)
+        b.add_node(length * i / elements);
+    for (int i = 0; i < elements; ++i)
+        b.add_element(i, i + 1, mu, EI);
+    return b;
 }
 
 /// Nodal interpolant of f.

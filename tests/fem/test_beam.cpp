@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "fem/beam.hpp"
+#include "fem_support.hpp"
 
 using namespace slosh;
 
@@ -33,14 +34,6 @@ double exact_beta_L(double x) {
     return x;
 }
 
-fem::BeamStructure uniform_beam(int elements, double L, double mu, double EI) {
-    fem::BeamStructure b;
-    for (int i = 0; i <= elements; ++i)
-        b.add_node(L * i / elements);
-    for (int i = 0; i < elements; ++i)
-        b.add_element(i, i + 1, mu, EI);
-    return b;
-}
 
 // beta L of the elastic modes: omega = (beta L)^2 sqrt(EI / (mu L^4)).
 std::vector<double> beta_L(const fem::BeamStructure& b, double L, double mu, double EI, int count) {
@@ -67,7 +60,7 @@ TEST(BeamStructure, UniformFreeFreeBeamConvergesAtOrderFourToThePublishedRoots) 
     std::vector<std::vector<double>> errors(refinements.size());
     std::vector<double> finest, before;
     for (std::size_t r = 0; r < refinements.size(); ++r) {
-        const auto b = beta_L(uniform_beam(refinements[r], L, mu, EI), L, mu, EI, 4);
+        const auto b = beta_L(test::uniform_beam(refinements[r], L, mu, EI), L, mu, EI, 4);
         for (int k = 0; k < 4; ++k)
             errors[r].push_back(std::abs(b[k] - exact_beta_L(published_beta_L[k])));
         before = finest;
@@ -100,7 +93,7 @@ TEST(BeamStructure, UniformFreeFreeBeamConvergesAtOrderFourToThePublishedRoots) 
 // reported shape is M-orthogonal to both rigid motions.
 TEST(BeamStructure, RigidBodyModesAreNeverReported) {
     const double L = 1.0, mu = 1.0, EI = 1.0;
-    const auto b = uniform_beam(20, L, mu, EI);
+    const auto b = test::uniform_beam(20, L, mu, EI);
     const Eigen::MatrixXd M = b.mass(), K = b.stiffness();
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> all(K, M);
     ASSERT_EQ(all.info(), Eigen::Success);
@@ -268,7 +261,7 @@ TEST(BeamStructure, TimoshenkoElementTendsToTheEulerBernoulliOne) {
     EXPECT_LT((fem::beam_element_stiffness(L, EI, phi) - K0).norm(), roundoff * K0.norm());
     EXPECT_LT((fem::beam_element_mass(L, mu, j, phi) - M0).norm(), roundoff * M0.norm());
     // Through the structure: the default kGA and an explicit +infinity are the same matrices.
-    const auto a = uniform_beam(5, 2.0, mu, EI);
+    const auto a = test::uniform_beam(5, 2.0, mu, EI);
     const auto b = uniform_timoshenko(5, 2.0, mu, EI, 0.0, inf);
     EXPECT_EQ(a.mass(), b.mass());
     EXPECT_EQ(a.stiffness(), b.stiffness());

@@ -38,13 +38,7 @@ fem::MechanicalAnalog synthetic_analog() {
 
 // A beam from 0 to 6 m in `elements` elements, uniform.
 fem::BeamStructure beam(int elements, double mu, double EI) {
-    fem::BeamStructure b;
-    constexpr double length = 6.0;
-    for (int i = 0; i <= elements; ++i)
-        b.add_node(length * i / elements);
-    for (int i = 0; i < elements; ++i)
-        b.add_element(i, i + 1, mu, EI);
-    return b;
+    return test::uniform_beam(elements, 6.0, mu, EI);
 }
 
 double relative(double a, double b) {
@@ -251,10 +245,7 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
     constexpr double rho = 1000.0, ax = 9.80665, R = 1.0, h = 0.75, offset = 2.6, z_ref = 3.0;
     constexpr int slosh_modes = 3;
     constexpr double hinge_roundoff = 1e-10; // m
-    fem::ProblemSettings s = fem::preset("coarse");
-    s.orders = {1};
-    s.modes = slosh_modes;
-    fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, s);
+    fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, test::m1_settings("coarse", slosh_modes));
     const auto [kappa, psi] = test::solved_modes(p);
     const double zg = p.region().centroid_z();
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
@@ -370,10 +361,7 @@ TEST(CoupledVehicle, InEitherFrameTheProgramsAnalogMeetsTheFemWithinItsTruncatio
     std::vector<double> missing_fraction, first_difference;
     double last = INFINITY;
     for (int N : {1, 2, 3, 4, 6, 8}) {
-        fem::ProblemSettings s = fem::preset("coarse");
-        s.orders = {1};
-        s.modes = N;
-        fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, s);
+        fem::SloshProblem p(test::cylinder_loop(R, 1.5), h, test::m1_settings("coarse", N));
         const auto [kappa, psi] = test::solved_modes(p);
         const double zg = p.region().centroid_z();
         const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};

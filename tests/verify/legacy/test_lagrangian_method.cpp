@@ -24,10 +24,7 @@ struct Both {
 
 Both both(const mesh::BoundaryLoop& loop, double h, int modes,
           const std::vector<fem::DeflectionShape>& shapes) {
-    auto s = fem::preset("medium");
-    s.orders = {1};
-    s.modes = modes;
-    fem::SloshProblem p(loop, h, s);
+    fem::SloshProblem p(loop, h, test::m1_settings("medium", modes));
     const auto [kappa, psi] = test::solved_modes(p);
     const fem::PropellantInput in{rho, ax, h, p.region().volume(), p.region().centroid_z(), 0.0};
     return {fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in),
@@ -110,21 +107,11 @@ TEST(LagrangianMethod, OnAHeavyVehicleTheCoupledSloshMeetsTheFemWithinTheRitzErr
     constexpr int elements = 12, modes = 3;
     for (double h : {0.5, 1.0, 2.0})
         for (double mu : {400.0, 1e5}) {
-            auto s = fem::preset("coarse");
-            s.orders = {1};
-            s.modes = modes;
-            fem::SloshProblem p(test::cylinder_loop(R, 3 * h), h, s);
+            fem::SloshProblem p(test::cylinder_loop(R, 3 * h), h, test::m1_settings("coarse", modes));
             const auto [kappa, psi] = test::solved_modes(p);
             const double zg = p.region().centroid_z();
             const fem::PropellantInput in{rho, ax, h, p.region().volume(), zg, zg};
-            auto beam = [mu] {
-                fem::BeamStructure b;
-                for (int i = 0; i <= elements; ++i)
-                    b.add_node(length * i / elements);
-                for (int i = 0; i < elements; ++i)
-                    b.add_element(i, i + 1, mu, EI);
-                return b;
-            };
+            auto beam = [mu] { return test::uniform_beam(elements, length, mu, EI); };
             fem::CoupledVehicle exact(beam()), report(beam());
             const auto span = exact.span(0, offset, offset + h, offset);
             const auto P = fem::in_vehicle_frame(
