@@ -73,6 +73,7 @@ add_library(slosh_fem
   fem/lagrange_triangle.cpp
   fem/function_space.cpp
   fem/assembly.cpp
+  fem/condensed_factor.cpp
   fem/eigen_solver.cpp
   fem/analog.cpp
   fem/force_distribution.cpp

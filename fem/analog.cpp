@@ -1,5 +1,7 @@
 #include "fem/analog.hpp"
 
+#include <optional>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -35,7 +37,8 @@ double edge_integral(const FunctionSpace& V, mesh::BoundaryTag tag, const Eigen:
 } // namespace
 
 MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K1, const std::vector<double>& kappa,
-                                   const std::vector<const Eigen::VectorXd*>& psi, const AnalogInput& in) {
+                                   const std::vector<const Eigen::VectorXd*>& psi, const AnalogInput& in,
+                                   const ConstrainedSolver* impulsive) {
     if (kappa.size() != psi.size()) throw std::invalid_argument("mechanical_analog: kappa and modes differ in number");
     MechanicalAnalog a;
     const double rho = in.density, h = in.fill_height;
@@ -71,9 +74,13 @@ MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K
 
     // Impulsive problems: chi (lateral: d chi/dn = n_r on W) and Omega (pitch about z_G:
     // d Omega/dn = (z - z_G) n_r - r n_z on W), both zero on F and on the axis.
-    std::vector<int> fixed = V.surface_dofs();
-    fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
-    const ConstrainedSolver solver(K1, fixed, "impulsive problem");
+    std::optional<ConstrainedSolver> own;
+    if (!impulsive) {
+        std::vector<int> fixed = V.surface_dofs();
+        fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
+        own.emplace(K1, fixed, "impulsive problem");
+    }
+    const ConstrainedSolver& solver = impulsive ? *impulsive : *own;
     const double zg = in.centroid_z;
     const Eigen::VectorXd b_lat = wall_load(V, [](double r, double, double, double dz) { return r * dz; });
     const Eigen::VectorXd b_rot =

@@ -6,6 +6,7 @@
 
 #include "fem/assembly.hpp"
 #include "fem/function_space.hpp"
+#include "fem/wall_problem.hpp"
 
 namespace slosh::fem {
 
@@ -43,7 +44,10 @@ struct MechanicalAnalog {
 
 /// Analog from m = 1 modes (columns Psi_n, s(Psi, Psi) = 1) on the space V with its m = 1
 /// stiffness K1.
+/// `impulsive`, when given, solves K1 u = b with u = 0 on the free surface and the axis (else one
+/// is factored here).
 MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K1, const std::vector<double>& kappa,
-                                   const std::vector<const Eigen::VectorXd*>& psi, const AnalogInput& in);
+                                   const std::vector<const Eigen::VectorXd*>& psi, const AnalogInput& in,
+                                   const ConstrainedSolver* impulsive = nullptr);
 
 } // namespace slosh::fem

@@ -8,8 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "fem/cholmod_quiet.hpp"
+#include "fem/condensed_factor.hpp"
 #include "fem/out_of_memory.hpp"
 
 namespace slosh::fem {
@@ -32,6 +34,8 @@ std::string to_string(EigenStatus s) {
 
 std::string to_string(Ordering o) {
     switch (o) {
+    case Ordering::surface_last:
+        return "surface-last";
     case Ordering::amd:
         return "amd";
     case Ordering::metis:
@@ -91,9 +95,12 @@ class SurfaceOperator {
   public:
     using Scalar = double;
 
-    SurfaceOperator(const Cholesky& A, const Eigen::SimplicialLLT<SparseMatrix>& Sff,
-                    const std::vector<int>& surf, int n_free, const Eigen::VectorXd* deflate)
-        : m_A(A), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
+    // With `condensed` the operator needs only its factor's surface block; otherwise each
+    // application solves with the whole factor `A`.
+    SurfaceOperator(const Cholesky* A, const CondensedFactor* condensed,
+                    const Eigen::SimplicialLLT<SparseMatrix>& Sff, const std::vector<int>& surf,
+                    int n_free, const Eigen::VectorXd* deflate)
+        : m_A(A), m_condensed(condensed), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
 
     Eigen::Index rows() const { return static_cast<Eigen::Index>(m_surf.size()); }
     Eigen::Index cols() const { return rows(); }
@@ -113,11 +120,13 @@ class SurfaceOperator {
         Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m_n);
         for (std::size_t i = 0; i < m_surf.size(); ++i)
             rhs[m_surf[i]] = by[i];
-        Eigen::VectorXd x = m_A.solve(rhs);
+        if (m_condensed)
+            return m_condensed->solve(rhs);
+        Eigen::VectorXd x = m_A->solve(rhs);
         // A failed cholmod_solve leaves x unwritten and only sets info(); its status says why
         // (reading it needs the non-const accessor, nothing is changed).
-        if (m_A.info() != Eigen::Success)
-            throw SolveFailed{const_cast<Cholesky&>(m_A).cholmod().status ==
+        if (m_A->info() != Eigen::Success)
+            throw SolveFailed{const_cast<Cholesky*>(m_A)->cholmod().status ==
                               CHOLMOD_OUT_OF_MEMORY};
         return x;
     }
@@ -125,10 +134,14 @@ class SurfaceOperator {
         Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
         if (m_deflate)
             y -= m_deflate->dot(y) * (*m_deflate);
-        const Eigen::VectorXd z = lift(y);
         Eigen::VectorXd zf(rows());
-        for (std::size_t i = 0; i < m_surf.size(); ++i)
-            zf[i] = z[m_surf[i]];
+        if (m_condensed) {
+            zf = m_condensed->solve_surface(apply_B(y));
+        } else {
+            const Eigen::VectorXd z = lift(y);
+            for (std::size_t i = 0; i < m_surf.size(); ++i)
+                zf[i] = z[m_surf[i]];
+        }
         Eigen::VectorXd out = apply_Bt(zf);
         if (m_deflate)
             out -= m_deflate->dot(out) * (*m_deflate);
@@ -136,7 +149,8 @@ class SurfaceOperator {
     }
 
   private:
-    const Cholesky& m_A;
+    const Cholesky* m_A;
+    const CondensedFactor* m_condensed;
     const Eigen::SimplicialLLT<SparseMatrix>& m_S;
     const std::vector<int>& m_surf;
     int m_n;
@@ -181,9 +195,16 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     const auto t0 = Clock::now();
     SparseMatrix A = Kf - sigma * Sf;
     Cholesky chol;
-    configure(chol, o);
-    silence_cholmod(chol);
-    const FactorOutcome factored = factorize_checked(chol, A);
+    std::shared_ptr<CondensedFactor> condensed;
+    FactorOutcome factored;
+    if (o.ordering == Ordering::surface_last) {
+        condensed = std::make_shared<CondensedFactor>(A, surf);
+        factored = condensed->outcome();
+    } else {
+        configure(chol, o);
+        silence_cholmod(chol);
+        factored = factorize_checked(chol, A);
+    }
     // The surface block of S: positive definite on the surface dofs (weight r > 0 a.e.).
     std::vector<int> surface_of(n_free, -1);
     for (int i = 0; i < nf; ++i)
@@ -208,11 +229,12 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     Eigen::VectorXd constant;
     if (o.deflate_constant) {
         Eigen::VectorXd ones = Eigen::VectorXd::Ones(nf);
-        SurfaceOperator tmp(chol, sllt, surf, n_free, nullptr);
+        SurfaceOperator tmp(&chol, condensed.get(), sllt, surf, n_free, nullptr);
         constant = tmp.apply_Bt(ones);
         constant.normalize();
     }
-    SurfaceOperator op(chol, sllt, surf, n_free, o.deflate_constant ? &constant : nullptr);
+    SurfaceOperator op(&chol, condensed.get(), sllt, surf, n_free,
+                       o.deflate_constant ? &constant : nullptr);
     // Lanczos basis size: the fewest operator applications (solves with the factor) for the
     // first five modes of the LWT LO2 tank at 100, 300 and 500 in, P2-P4 (5,931-23,333 unknowns,
     // 116-232 surface unknowns): nev + 8 takes 30, nev + 20 took 42; below 2 nev + 1 Spectra's
@@ -292,6 +314,10 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
         return res;
     }
     res.status = EigenStatus::converged;
+    if (condensed) {
+        res.factor = condensed;
+        res.factor_rows = free_of;
+    }
     return res;
 }
 

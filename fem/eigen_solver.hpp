@@ -11,6 +11,7 @@
 //
 // For m = 0 the constant is an exact eigenvector of C (K 1 = 0) with nu = -1/sigma, the largest;
 // it is projected out, so it is never returned and the modes satisfy int_F Psi r dr = 0.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,13 @@
 
 namespace slosh::fem {
 
-/// Fill-reducing ordering of the CHOLMOD factorization (cholmod_common.method[0].ordering).
-enum class Ordering { amd, metis, nested_dissection, automatic };
+class CondensedFactor;
+
+/// Fill-reducing ordering of the CHOLMOD factorization. surface_last: CAMD with the free surface
+/// after the interior, whose factor's trailing block is the Schur complement on the surface
+/// (fem/condensed_factor.hpp); the others are cholmod_common.method[0].ordering of one factor
+/// of the whole matrix, kept for `slosh bench --orderings`.
+enum class Ordering { surface_last, amd, metis, nested_dissection, automatic };
 /// CHOLMOD's factor kind: simplicial (column by column) or supernodal (dense blocks, BLAS).
 enum class Factorization { simplicial, supernodal };
 std::string to_string(Ordering o);
@@ -36,7 +42,7 @@ struct EigenOptions {
     /// Remove the constant (m = 0).
     bool deflate_constant = false;
     /// Chosen by `slosh bench --orderings`, see docs/verification.md section 3.
-    Ordering ordering = Ordering::amd;
+    Ordering ordering = Ordering::surface_last;
     Factorization factorization = Factorization::simplicial;
 };
 
@@ -53,6 +59,12 @@ struct EigenResult {
     double orthogonality = 0;      // max |x_i^T S x_j - delta_ij|
     int iterations = 0, operations = 0;
     double factor_seconds = 0, solve_seconds = 0;
+    /// With the surface-last ordering: the factor of K - sigma S on the unfixed dofs and each
+    /// dof's row in it (-1: fixed). Its interior block solves the problems held at zero on the
+    /// free surface and the fixed dofs (the impulsive problems of the analog) without a
+    /// factorization of their own.
+    std::shared_ptr<const CondensedFactor> factor;
+    std::vector<int> factor_rows;
 };
 
 /// Solves on the dofs not in `fixed` (Dirichlet zero). `length_scale` sets the shift.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "fem/quadrature.hpp"
@@ -76,7 +77,9 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
                                        const std::vector<double>& kappa,
                                        const std::vector<const Eigen::VectorXd*>& psi,
                                        const std::vector<DeflectionShape>& shapes,
-                                       const PropellantInput& in) {
+                                       const PropellantInput& in,
+                                       const ConstrainedSolver* rigid_lid,
+                                       const ConstrainedSolver* impulsive) {
     if (kappa.size() != psi.size())
         throw std::invalid_argument("propellant_matrices: kappa and modes differ in number");
     PropellantMatrices P;
@@ -94,14 +97,18 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
         }));
     // Rigid lid: zero flux through F is the natural condition; Psi = 0 on the axis (m = 1). The
     // m = 1 stiffness is positive definite on the rest (its r^2 term), with or without an axis.
-    const ConstrainedSolver lid(K1, V.axis_dofs(), "rigid-lid problem");
-    std::vector<int> fixed = V.surface_dofs();
-    fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
-    const ConstrainedSolver impulsive(K1, fixed, "impulsive problem");
+    std::optional<ConstrainedSolver> own_lid, own_impulsive;
+    if (!rigid_lid)
+        rigid_lid = &own_lid.emplace(K1, V.axis_dofs(), "rigid-lid problem");
+    if (!impulsive) {
+        std::vector<int> fixed = V.surface_dofs();
+        fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
+        impulsive = &own_impulsive.emplace(K1, fixed, "impulsive problem");
+    }
     std::vector<Eigen::VectorXd> omega;
     for (const auto& ba : b) {
-        P.chi.push_back(lid.solve(ba));
-        omega.push_back(impulsive.solve(ba));
+        P.chi.push_back(rigid_lid->solve(ba));
+        omega.push_back(impulsive->solve(ba));
     }
     P.A_qq.resize(nq, nq);
     P.A_qq_impulsive.resize(nq, nq);

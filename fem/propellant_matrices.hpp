@@ -13,6 +13,7 @@
 #include "fem/assembly.hpp"
 #include "fem/deflection_shape.hpp"
 #include "fem/function_space.hpp"
+#include "fem/wall_problem.hpp"
 
 namespace slosh::fem {
 
@@ -66,7 +67,9 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
                                        const std::vector<double>& kappa,
                                        const std::vector<const Eigen::VectorXd*>& psi,
                                        const std::vector<DeflectionShape>& shapes,
-                                       const PropellantInput& in);
+                                       const PropellantInput& in,
+                                       const ConstrainedSolver* rigid_lid = nullptr,
+                                       const ConstrainedSolver* impulsive = nullptr);
 
 /// The same liquid with each slosh coordinate measured from the plane normal to the beam at the
 /// surface height h instead of the horizontal: xi_space = xi - c theta(h), theta(h) = sum_a

@@ -1,5 +1,5 @@
-#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
+#include "mesh/text_stream.hpp"
 
 #include <algorithm>
 #include <array>
@@ -41,7 +41,8 @@ SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemS
     if (m_settings.modes < 1)
         throw std::invalid_argument("number of modes must be at least 1");
     for (int m : m_settings.orders)
-        if (m < 0) throw std::invalid_argument("azimuthal orders must be >= 0");
+        if (m < 0)
+            throw std::invalid_argument("azimuthal orders must be >= 0");
     const int m_max = max_resolved_order(m_settings);
     for (int m : m_settings.orders)
         if (m > m_max)
@@ -104,15 +105,40 @@ MechanicalAnalog SloshProblem::analog(double density, double axial_acceleration)
             kappa.push_back(m.kappa), psi.push_back(&m.psi);
     if (kappa.empty())
         throw std::logic_error("SloshProblem::analog: no m = 1 modes were solved");
-    return mechanical_analog(
-        *m_space, stiffness_of(1), kappa, psi,
-        {density, axial_acceleration, m_fill, m_region.volume(), m_region.centroid_z()});
+    const AnalogInput in{density, axial_acceleration, m_fill, m_region.volume(),
+                         m_region.centroid_z()};
+    return mechanical_analog(*m_space, stiffness_of(1), kappa, psi, in, &impulsive_solver());
+}
+
+const ConstrainedSolver& SloshProblem::impulsive_solver() {
+    if (!m_impulsive) {
+        if (m_factor1) {
+            m_impulsive =
+                std::make_unique<ConstrainedSolver>(m_factor1, m_factor1_rows, "impulsive problem");
+        } else {
+            std::vector<int> fixed = m_space->surface_dofs();
+            fixed.insert(fixed.end(), m_space->axis_dofs().begin(), m_space->axis_dofs().end());
+            m_impulsive =
+                std::make_unique<ConstrainedSolver>(stiffness_of(1), fixed, "impulsive problem");
+        }
+    }
+    return *m_impulsive;
+}
+
+const ConstrainedSolver& SloshProblem::rigid_lid_solver() {
+    if (!m_lid)
+        m_lid = std::make_unique<ConstrainedSolver>(stiffness_of(1), m_space->axis_dofs(),
+                                                    "rigid-lid problem");
+    return *m_lid;
 }
 
 void SloshProblem::solve() {
     if (!m_space)
         setup();
     m_modes.clear();
+    m_factor1.reset();
+    m_factor1_rows.clear();
+    m_impulsive.reset();
     const std::vector<int>& orders = m_settings.orders;
     for (int m : orders)
         stiffness_of(m); // assembled first (each in parallel itself): the map is not thread-safe
@@ -140,6 +166,10 @@ void SloshProblem::solve() {
                                  to_string(r.status) + ": " + r.message);
         for (int k = 0; k < static_cast<int>(r.kappa.size()); ++k)
             m_modes.push_back({m, k + 1, r.kappa[k], r.residuals[k], r.vectors.col(k)});
+        if (m == 1) {
+            m_factor1 = r.factor;
+            m_factor1_rows = r.factor_rows;
+        }
     }
 }
 

@@ -73,6 +73,11 @@ class SloshProblem {
     const SparseMatrix& surface_mass_matrix() const { return m_S; }
     /// The lateral mechanical analog from the m = 1 modes solved (m = 1 must be among the orders).
     MechanicalAnalog analog(double density, double axial_acceleration);
+    /// m = 1 solvers of K1 u = b, made once and kept: held at zero on the free surface and the
+    /// axis (the impulsive problems; through the m = 1 eigen-solution's factor when it has one),
+    /// and on the axis only (the rigid-lid problems).
+    const ConstrainedSolver& impulsive_solver();
+    const ConstrainedSolver& rigid_lid_solver();
 
   private:
     std::string fill_text() const;
@@ -84,6 +89,11 @@ class SloshProblem {
     std::unique_ptr<FunctionSpace> m_space;
     SparseMatrix m_S;
     std::map<int, SparseMatrix> m_K;
+    // The m = 1 eigen-solution's factor, whose interior block serves the analog's impulsive
+    // problems (null with an ordering other than surface-last).
+    std::shared_ptr<const CondensedFactor> m_factor1;
+    std::vector<int> m_factor1_rows;
+    std::unique_ptr<ConstrainedSolver> m_impulsive, m_lid;
     std::vector<Mode> m_modes;
     Timings m_timings;
 };

@@ -43,14 +43,22 @@ ConstrainedSolver::ConstrainedSolver(const SparseMatrix& K, const std::vector<in
     m_n = n;
 }
 
+ConstrainedSolver::ConstrainedSolver(std::shared_ptr<const CondensedFactor> factor,
+                                     std::vector<int> rows, const std::string& what)
+    : m_free(std::move(rows)), m_what(what), m_condensed(std::move(factor)) {
+    if (!m_condensed || m_condensed->outcome() != FactorOutcome::success)
+        throw std::logic_error(what + ": no factor to solve with");
+    m_n = m_condensed->size();
+}
+
 Eigen::VectorXd ConstrainedSolver::solve(const Eigen::VectorXd& b) const {
     Eigen::VectorXd bf(m_n);
     for (std::size_t i = 0; i < m_free.size(); ++i)
         if (m_free[i] >= 0)
             bf[m_free[i]] = b[static_cast<Eigen::Index>(i)];
-    const Eigen::VectorXd uf = m_chol.solve(bf);
+    const Eigen::VectorXd uf = m_condensed ? m_condensed->solve_interior(bf) : m_chol.solve(bf);
     // A failed cholmod_solve (out of memory: the factor is valid) leaves uf unwritten.
-    if (m_chol.info() != Eigen::Success)
+    if (!m_condensed && m_chol.info() != Eigen::Success)
         throw OutOfMemoryError(m_what + ": out of memory in a solve with the Cholesky factor");
     Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_free.size()));
     for (std::size_t i = 0; i < m_free.size(); ++i)

@@ -5,10 +5,12 @@
 // right-hand sides.
 #include <Eigen/CholmodSupport>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "fem/assembly.hpp"
+#include "fem/condensed_factor.hpp"
 #include "fem/function_space.hpp"
 
 namespace slosh::fem {
@@ -26,6 +28,11 @@ class ConstrainedSolver {
     /// `what` names the problem in the error a failed factorization throws.
     ConstrainedSolver(const SparseMatrix& K, const std::vector<int>& fixed,
                       const std::string& what);
+    /// The same problem through the interior block of an eigen-solution's factor of
+    /// K - sigma S (fem/condensed_factor.hpp): `rows` maps each dof to its row of the factor (-1
+    /// fixed); the free surface's rows are held at zero too. No factorization.
+    ConstrainedSolver(std::shared_ptr<const CondensedFactor> factor, std::vector<int> rows,
+                      const std::string& what);
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
   private:
@@ -33,6 +40,7 @@ class ConstrainedSolver {
     std::string m_what;
     int m_n = 0;
     Eigen::CholmodSimplicialLLT<SparseMatrix> m_chol;
+    std::shared_ptr<const CondensedFactor> m_condensed;
 };
 
 } // namespace slosh::fem

@@ -74,43 +74,52 @@ std::set<long> limits_below(long total) {
 
 } // namespace
 
+// Both factor paths: the surface-last factor allocates through CHOLMOD only while it is made
+// (its solves are slosh's own), the whole-matrix factor also in every solve.
 TEST(CholmodMemory, EigenSolverReportsOutOfMemoryAtEveryAllocation) {
     const auto mesh = test::mesh_of(test::cylinder_loop(1.0, 2.0), 1.0, 0.25);
     const FunctionSpace V(mesh, 2);
     const SparseMatrix K = stiffness(V, 1), S = surface_mass(V);
-    EigenOptions o;
-    o.modes = 3;
-    long total = 0;
-    EigenResult base;
-    {
-        const AllocationLimit counting(-1);
-        base = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
-        total = granted;
-    }
-    ASSERT_EQ(base.status, EigenStatus::converged) << base.message;
-    ASSERT_GT(total, 0) << "CHOLMOD did not allocate through SuiteSparse_config";
-    int in_factorization = 0, in_solve = 0;
-    for (long limit : limits_below(total)) {
-        EigenResult r;
+    for (Ordering ordering : {Ordering::surface_last, Ordering::amd}) {
+        EigenOptions o;
+        o.modes = 3;
+        o.ordering = ordering;
+        long total = 0;
+        EigenResult base;
         {
-            const AllocationLimit refuse(limit);
-            r = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
+            const AllocationLimit counting(-1);
+            base = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
+            total = granted;
         }
-        if (r.status == EigenStatus::converged) {
-            // A refused allocation CHOLMOD could do without: the same answer, to the Lanczos
-            // tolerance (1e-12) its residuals are held to.
-            for (int k = 0; k < o.modes; ++k)
-                EXPECT_NEAR(r.kappa[k] / base.kappa[k], 1.0, o.tolerance) << "limit " << limit;
-            continue;
+        ASSERT_EQ(base.status, EigenStatus::converged) << base.message;
+        ASSERT_GT(total, 0) << "CHOLMOD did not allocate through SuiteSparse_config";
+        int in_factorization = 0, in_solve = 0;
+        for (long limit : limits_below(total)) {
+            EigenResult r;
+            {
+                const AllocationLimit refuse(limit);
+                r = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
+            }
+            if (r.status == EigenStatus::converged) {
+                // A refused allocation CHOLMOD could do without: the same answer, to the Lanczos
+                // tolerance (1e-12) its residuals are held to.
+                for (int k = 0; k < o.modes; ++k)
+                    EXPECT_NEAR(r.kappa[k] / base.kappa[k], 1.0, o.tolerance) << "limit " << limit;
+                continue;
+            }
+            ASSERT_EQ(r.status, EigenStatus::out_of_memory)
+                << to_string(ordering) << " limit " << limit << ": " << r.message;
+            EXPECT_NE(r.message.find("out of memory"), std::string::npos) << r.message;
+            in_factorization += r.message.find("factorization") != std::string::npos;
+            in_solve += r.message.find("in a solve") != std::string::npos;
         }
-        ASSERT_EQ(r.status, EigenStatus::out_of_memory) << "limit " << limit << ": " << r.message;
-        EXPECT_NE(r.message.find("out of memory"), std::string::npos) << r.message;
-        in_factorization += r.message.find("factorization") != std::string::npos;
-        in_solve += r.message.find("in a solve") != std::string::npos;
+        // Every exit the path has was reached (the test would otherwise pass without testing it).
+        EXPECT_GT(in_factorization, 0) << to_string(ordering);
+        if (ordering == Ordering::amd)
+            EXPECT_GT(in_solve, 0);
+        else
+            EXPECT_EQ(in_solve, 0) << "the surface-last solves do not go through CHOLMOD";
     }
-    // Both exits were reached (the test would otherwise pass without testing them).
-    EXPECT_GT(in_factorization, 0);
-    EXPECT_GT(in_solve, 0);
 }
 
 TEST(CholmodMemory, ConstrainedSolverThrowsOutOfMemory) {

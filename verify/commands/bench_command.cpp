@@ -35,11 +35,12 @@ mesh::BoundaryLoop cylinder(double radius, double height) {
 }
 
 fem::Ordering ordering_of(const std::string& name) {
-    for (auto o : {fem::Ordering::amd, fem::Ordering::metis, fem::Ordering::nested_dissection,
-                   fem::Ordering::automatic})
+    for (auto o : {fem::Ordering::surface_last, fem::Ordering::amd, fem::Ordering::metis,
+                   fem::Ordering::nested_dissection, fem::Ordering::automatic})
         if (name == fem::to_string(o))
             return o;
-    throw InputError("--orderings: unknown ordering '" + name + "' (amd, metis, nesdis, auto)");
+    throw InputError("--orderings: unknown ordering '" + name +
+                     "' (surface-last, amd, metis, nesdis, auto)");
 }
 
 fem::Factorization factorization_of(const std::string& name) {
@@ -127,6 +128,10 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
         for (double hs : o.sizes)
             for (fem::Ordering ordering : orderings)
                 for (fem::Factorization factorization : factorizations) {
+                    // The condensed factor is simplicial: one row, not one per factor kind.
+                    if (ordering == fem::Ordering::surface_last &&
+                        factorization != factorizations.front())
+                        continue;
                     fem::ProblemSettings s;
                     s.element_order = p;
                     s.mesh.surface_size = hs;

@@ -33,9 +33,10 @@ struct BenchOptions {
     std::vector<int> element_orders = {2, 3, 4};
     std::vector<double> sizes = {0.2, 0.1, 0.05};
     int repeats = 3;
-    /// CHOLMOD fill-reducing orderings and factor kinds to compare (amd, metis, nesdis, auto;
-    /// simplicial, supernodal), and threads of the stiffness assembly.
-    std::vector<std::string> orderings = {"amd"};
+    /// CHOLMOD fill-reducing orderings and factor kinds to compare (surface-last, amd, metis,
+    /// nesdis, auto; simplicial, supernodal: surface-last is always simplicial), and threads of
+    /// the stiffness assembly.
+    std::vector<std::string> orderings = {"surface-last"};
     std::vector<std::string> factorizations = {"simplicial"};
     int threads = 1;
     /// When set: time a full sweep over every kept row of this case's table instead.

@@ -66,7 +66,8 @@ Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
                                   p.region().volume(), out.centroid_z,          z0};
     try {
         out.P =
-            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in);
+            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in,
+                                     &p.rigid_lid_solver(), &p.impulsive_solver());
         out.analog = p.analog(tank.density, tank.axial_acceleration);
         if (report)
             *report = lagrangian_method(p.space(), h, out.surface_radius, tank.density,

@@ -73,7 +73,8 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
         kappa.push_back(m.kappa), psi.push_back(&m.psi);
     const fem::PropellantInput in{
         tank.density, tank.axial_acceleration, h, p.region().volume(), zg, zg};
-    const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in);
+    const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in,
+                                            &p.rigid_lid_solver(), &p.impulsive_solver());
     const auto R =
         lagrangian_method(p.space(), h, a, tank.density, tank.axial_acceleration, shapes, o.modes);
     const double rho = tank.density, pi = std::numbers::pi;

@@ -127,7 +127,7 @@ int run(int argc, char** argv) {
         ->check(positive_count);
     bench
         ->add_option("--orderings", bo.orderings,
-                     "CHOLMOD orderings to compare: amd, metis, nesdis, auto")
+                     "orderings to compare: surface-last (default; simplicial only), amd, metis, nesdis, auto")
         ->delimiter(',');
     bench
         ->add_option("--factorizations", bo.factorizations,

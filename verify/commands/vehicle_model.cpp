@@ -295,7 +295,9 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
                     in.weight_terms = false; // the vehicle carries no weight terms
                     fem::PropellantMatrices P =
                         fem::propellant_matrices(t.problem->space(), t.problem->stiffness_of(1),
-                                                 t.kappa, psi, span.shapes, in);
+                                                 t.kappa, psi, span.shapes, in,
+                                                 &t.problem->rigid_lid_solver(),
+                                                 &t.problem->impulsive_solver());
                     if (frame == AccelerationFrame::vehicle)
                         P = fem::in_vehicle_frame(P, t.fill_height);
                     c.attach_matrices(k, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);

@@ -59,7 +59,8 @@ AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
     const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
                                   p.region().volume(), out.centroid_z,          out.centroid_z};
     const fem::PropellantMatrices P =
-        fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in);
+        fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in,
+                                 &p.rigid_lid_solver(), &p.impulsive_solver());
     const LagrangianMethod R = lagrangian_method(p.space(), h, out.surface_radius, tank.density,
                                                  tank.axial_acceleration, shapes, settings.modes);
     out.mass = P.liquid_mass;

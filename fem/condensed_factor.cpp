@@ -1,0 +1,172 @@
+#include "fem/condensed_factor.hpp"
+
+#include <cholmod.h>
+
+#include <Eigen/CholmodSupport>
+
+namespace slosh::fem {
+
+namespace {
+
+// CHOLMOD's workspace for one factorization, released on every path out.
+struct Common {
+    cholmod_common c;
+    Common() {
+        cholmod_start(&c);
+        c.print = 0; // failures are reported through the outcome (fem/cholmod_quiet.hpp)
+    }
+    ~Common() { cholmod_finish(&c); }
+    FactorOutcome failure() const {
+        return c.status == CHOLMOD_OUT_OF_MEMORY ? FactorOutcome::out_of_memory
+                                                 : FactorOutcome::failed;
+    }
+};
+
+} // namespace
+
+CondensedFactor::CondensedFactor(const SparseMatrix& A, const std::vector<int>& surface)
+    : m_n(static_cast<int>(A.rows())), m_nf(static_cast<int>(surface.size())), m_ni(m_n - m_nf) {
+    Common common;
+    cholmod_common& c = common.c;
+    SparseMatrix lower = A.triangularView<Eigen::Lower>();
+    lower.makeCompressed();
+    cholmod_sparse view = Eigen::viewAsCholmod(lower);
+    view.stype = -1; // symmetric, lower triangle stored
+
+    // CAMD with two constraint sets: the interior (0) before the surface (1).
+    std::vector<int> member(static_cast<std::size_t>(m_n), 0), perm(static_cast<std::size_t>(m_n));
+    for (int s : surface)
+        member[static_cast<std::size_t>(s)] = 1;
+    if (!cholmod_camd(&view, nullptr, 0, member.data(), perm.data(), &c)) {
+        m_outcome = common.failure();
+        return;
+    }
+    // That order as given; no postordering, which may move surface unknowns before interior
+    // ones (a simplicial factor does not need it).
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    c.postorder = 0;
+    c.supernodal = CHOLMOD_SIMPLICIAL;
+    c.final_ll = 1;
+    cholmod_factor* L = cholmod_analyze_p(&view, perm.data(), nullptr, 0, &c);
+    if (L == nullptr) {
+        m_outcome = common.failure();
+        return;
+    }
+    const bool factored = cholmod_factorize(&view, L, &c) && c.status == CHOLMOD_OK &&
+                          L->minor == static_cast<std::size_t>(m_n) && L->is_ll;
+    if (!factored) {
+        m_outcome = c.status == CHOLMOD_NOT_POSDEF ? FactorOutcome::failed : common.failure();
+        cholmod_free_factor(&L, &c);
+        return;
+    }
+    const int* P = static_cast<const int*>(L->Perm);
+    const int* Lp = static_cast<const int*>(L->p);
+    const int* Li = static_cast<const int*>(L->i);
+    const int* Lnz = static_cast<const int*>(L->nz);
+    const double* Lx = static_cast<const double*>(L->x);
+    m_position.assign(static_cast<std::size_t>(m_n), 0);
+    for (int k = 0; k < m_n; ++k)
+        m_position[static_cast<std::size_t>(P[k])] = k;
+    m_surface_position.resize(surface.size());
+    bool surface_last = true;
+    for (std::size_t i = 0; i < surface.size(); ++i) {
+        m_surface_position[i] = m_position[static_cast<std::size_t>(surface[i])];
+        surface_last &= m_surface_position[i] >= m_ni;
+    }
+    if (!surface_last) { // the constraint was not kept: the blocks are not the factors above
+        cholmod_free_factor(&L, &c);
+        m_outcome = FactorOutcome::failed;
+        return;
+    }
+    m_start.resize(static_cast<std::size_t>(m_n) + 1);
+    m_start[0] = 0;
+    for (int j = 0; j < m_n; ++j)
+        m_start[static_cast<std::size_t>(j) + 1] = m_start[static_cast<std::size_t>(j)] + Lnz[j];
+    m_row.resize(static_cast<std::size_t>(m_start.back()));
+    m_value.resize(m_row.size());
+    m_LFF = Eigen::MatrixXd::Zero(m_nf, m_nf);
+    for (int j = 0; j < m_n; ++j) {
+        auto out = static_cast<std::size_t>(m_start[static_cast<std::size_t>(j)]);
+        for (int p = Lp[j]; p < Lp[j] + Lnz[j]; ++p, ++out) {
+            m_row[out] = Li[p];
+            m_value[out] = Lx[p];
+            if (j >= m_ni)
+                m_LFF(Li[p] - m_ni, j - m_ni) = Lx[p];
+        }
+    }
+    cholmod_free_factor(&L, &c);
+    m_outcome = FactorOutcome::success;
+}
+
+CondensedFactor::~CondensedFactor() = default;
+
+long CondensedFactor::factor_entries() const {
+    return m_start.empty() ? 0 : m_start.back();
+}
+
+namespace {
+
+// L y = b then L^T x = y over the factor's first `columns` columns (rows past them are skipped:
+// the leading block is a factor of its own). The diagonal is each column's first entry.
+void triangular_solves(const std::vector<int>& start, const std::vector<int>& row,
+                       const std::vector<double>& value, int columns, Eigen::VectorXd& y) {
+    for (int j = 0; j < columns; ++j) {
+        const auto b = static_cast<std::size_t>(start[static_cast<std::size_t>(j)]),
+                   e = static_cast<std::size_t>(start[static_cast<std::size_t>(j) + 1]);
+        const double yj = y[j] /= value[b];
+        for (std::size_t p = b + 1; p < e; ++p)
+            if (row[p] < columns)
+                y[row[p]] -= value[p] * yj;
+    }
+    for (int j = columns - 1; j >= 0; --j) {
+        const auto b = static_cast<std::size_t>(start[static_cast<std::size_t>(j)]),
+                   e = static_cast<std::size_t>(start[static_cast<std::size_t>(j) + 1]);
+        double s = y[j];
+        for (std::size_t p = b + 1; p < e; ++p)
+            if (row[p] < columns)
+                s -= value[p] * y[row[p]];
+        y[j] = s / value[b];
+    }
+}
+
+} // namespace
+
+Eigen::VectorXd CondensedFactor::solve(const Eigen::VectorXd& b) const {
+    Eigen::VectorXd y(m_n);
+    for (int i = 0; i < m_n; ++i)
+        y[m_position[static_cast<std::size_t>(i)]] = b[i];
+    triangular_solves(m_start, m_row, m_value, m_n, y);
+    Eigen::VectorXd x(m_n);
+    for (int i = 0; i < m_n; ++i)
+        x[i] = y[m_position[static_cast<std::size_t>(i)]];
+    return x;
+}
+
+Eigen::VectorXd CondensedFactor::solve_interior(const Eigen::VectorXd& b) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(m_n);
+    for (int i = 0; i < m_n; ++i) {
+        const int k = m_position[static_cast<std::size_t>(i)];
+        if (k < m_ni)
+            y[k] = b[i];
+    }
+    triangular_solves(m_start, m_row, m_value, m_ni, y);
+    Eigen::VectorXd x(m_n);
+    for (int i = 0; i < m_n; ++i)
+        x[i] = y[m_position[static_cast<std::size_t>(i)]];
+    return x;
+}
+
+Eigen::VectorXd CondensedFactor::solve_surface(const Eigen::VectorXd& y) const {
+    Eigen::VectorXd w(m_nf);
+    for (int i = 0; i < m_nf; ++i)
+        w[m_surface_position[static_cast<std::size_t>(i)] - m_ni] = y[i];
+    m_LFF.triangularView<Eigen::Lower>().solveInPlace(w);
+    m_LFF.transpose().triangularView<Eigen::Upper>().solveInPlace(w);
+    Eigen::VectorXd x(m_nf);
+    for (int i = 0; i < m_nf; ++i)
+        x[i] = w[m_surface_position[static_cast<std::size_t>(i)] - m_ni];
+    return x;
+}
+
+} // namespace slosh::fem
