@@ -42,7 +42,7 @@ struct EigenOptions {
     /// Remove the constant (m = 0).
     bool deflate_constant = false;
     /// Chosen by `slosh bench --orderings`, see docs/verification.md section 3.
-    Ordering ordering = Ordering::surface_last;
+    Ordering ordering = Ordering::amd;
     Factorization factorization = Factorization::simplicial;
 };
 

@@ -147,6 +147,8 @@ void SloshProblem::solve() {
     parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {
         const int m = orders[i];
         EigenOptions eo = m_settings.eigen;
+        if (m == 1 && m_settings.impulsive_from_factor)
+            eo.ordering = Ordering::surface_last;
         eo.modes = m_settings.modes;
         eo.deflate_constant = m == 0;
         const std::vector<int> none;

@@ -31,6 +31,12 @@ struct ProblemSettings {
     EigenOptions eigen;
     /// Threads inside one solve (stiffness assembly, the orders m); results do not depend on it.
     int threads = 1;
+    /// The m = 1 factor in the surface-last ordering, which also solves the analog's impulsive
+    /// problems (fem/condensed_factor.hpp). It costs about twice the factorization flops of AMD
+    /// and saves the impulsive factorization and most of the Lanczos solves: worth it where the
+    /// analog follows (the LWT LO2 sweep: 0.74 of the time), not for modes alone (the flat
+    /// cylinder's ten modes, P4: 1.2 times the time). Results agree to rounding either way.
+    bool impulsive_from_factor = true;
 };
 
 struct Mode {

@@ -65,8 +65,8 @@ TEST(EigenSolver, OrderingsAndFactorKindsAgree) {
     o.modes = 5;
     const auto base = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
     ASSERT_EQ(base.status, EigenStatus::converged) << base.message;
-    for (Ordering ordering :
-         {Ordering::amd, Ordering::metis, Ordering::nested_dissection, Ordering::automatic})
+    for (Ordering ordering : {Ordering::surface_last, Ordering::amd, Ordering::metis,
+                              Ordering::nested_dissection, Ordering::automatic})
         for (Factorization f : {Factorization::simplicial, Factorization::supernodal}) {
             o.ordering = ordering;
             o.factorization = f;

@@ -48,3 +48,38 @@ TEST(SloshProblem, TwoThreadsGiveBitIdenticalModes) {
         EXPECT_EQ(one.modes()[k].psi, two.modes()[k].psi);
     }
 }
+
+// The analog through the m = 1 eigen-solution's surface-last factor (its interior block solves
+// the impulsive problems) against the AMD factor and an impulsive factorization of its own: the
+// same quantities to rounding. Relative 1e-10: two factorizations in different orders, each
+// solution's rounding amplified by the condition number of K (about 1e4 on this mesh); the
+// sum-rule residual and the fixed inertia, differences, against what they are differences of.
+TEST(SloshProblem, TheAnalogIsTheSameThroughEitherFactor) {
+    constexpr double two_factors = 1e-10;
+    fem::ProblemSettings s = fem::preset("medium");
+    s.modes = 4;
+    const double rho = 1000.0, g = 9.81;
+    fem::SloshProblem shared(test::sphere_loop(1.0), 0.3, s);
+    shared.solve();
+    const fem::MechanicalAnalog a = shared.analog(rho, g);
+    s.impulsive_from_factor = false;
+    fem::SloshProblem own(test::sphere_loop(1.0), 0.3, s);
+    own.solve();
+    const fem::MechanicalAnalog b = own.analog(rho, g);
+    auto same = [&](double x, double y, const char* what) {
+        EXPECT_LT(std::abs(x - y), two_factors * std::abs(y)) << what << ": " << x << " " << y;
+    };
+    same(a.impulsive_mass, b.impulsive_mass, "impulsive mass");
+    same(a.impulsive_height, b.impulsive_height, "impulsive height");
+    same(a.impulsive_pitch_inertia, b.impulsive_pitch_inertia, "impulsive pitch inertia");
+    // The sphere's fixed inertia vanishes (the wall pushes through the centre): a difference of
+    // inertias, compared against them.
+    EXPECT_LT(std::abs(a.fixed_inertia - b.fixed_inertia),
+              two_factors * b.impulsive_pitch_inertia);
+    EXPECT_LT(std::abs(a.sum_rule_residual - b.sum_rule_residual), two_factors * a.liquid_mass);
+    ASSERT_EQ(a.modes.size(), b.modes.size());
+    for (std::size_t k = 0; k < a.modes.size(); ++k) {
+        same(a.modes[k].mass, b.modes[k].mass, "slosh mass");
+        same(a.modes[k].depth, b.modes[k].depth, "slosh depth");
+    }
+}

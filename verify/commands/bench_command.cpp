@@ -140,6 +140,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
                     s.modes = o.modes;
                     s.threads = o.threads;
                     s.eigen.ordering = ordering;
+                    s.impulsive_from_factor = false; // modes only: the ordering asked for
                     s.eigen.factorization = factorization;
                     fem::Timings best{1e300, 1e300, 1e300, 1e300};
                     double best_total = 1e300, err = 0;

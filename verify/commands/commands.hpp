@@ -36,7 +36,7 @@ struct BenchOptions {
     /// CHOLMOD fill-reducing orderings and factor kinds to compare (surface-last, amd, metis,
     /// nesdis, auto; simplicial, supernodal: surface-last is always simplicial), and threads of
     /// the stiffness assembly.
-    std::vector<std::string> orderings = {"surface-last"};
+    std::vector<std::string> orderings = {"amd"};
     std::vector<std::string> factorizations = {"simplicial"};
     int threads = 1;
     /// When set: time a full sweep over every kept row of this case's table instead.

@@ -127,7 +127,7 @@ int run(int argc, char** argv) {
         ->check(positive_count);
     bench
         ->add_option("--orderings", bo.orderings,
-                     "orderings to compare: surface-last (default; simplicial only), amd, metis, nesdis, auto")
+                     "orderings to compare: amd, surface-last (simplicial only), metis, nesdis, auto")
         ->delimiter(',');
     bench
         ->add_option("--factorizations", bo.factorizations,

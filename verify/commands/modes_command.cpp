@@ -102,6 +102,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     settings.modes = o.modes;
     // One fill at a time, so both cores go inside the solve (results do not depend on it).
     settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Modes only, no analog: the factor that also serves the impulsive problems does not pay.
+    settings.impulsive_from_factor = false;
 
     const UnitSystem system = unit_system(o.units, tank, "--units");
     mesh::VtkEncoding encoding;
