@@ -179,6 +179,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         if (o.tolerance != 0) {
             SweepSettings ss;
             ss.problem = settings;
+            ss.problem.impulsive_from_factor = true; // the estimates include the analog's
             request_tolerance(ss, o.tolerance, o.element_order);
             ss.jobs = 1;
             const auto r = run_sweep(tank, {h}, ss);
