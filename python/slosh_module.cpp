@@ -111,8 +111,10 @@ py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::stri
     verify::check_orders(orders, settings, "orders");
     settings.orders = orders;
     settings.modes = n_modes;
-    // As the CLI: one fill at a time, every core inside the solve (results do not depend on it).
+    // As the CLI: one fill at a time, every core inside the solve (results do not depend on it),
+    // and, without an analog, the AMD factor (the same doubles as `slosh modes`).
     settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    settings.impulsive_from_factor = false;
     const double ax = acceleration.empty()
                           ? tank.axial_acceleration
                           : verify::parse_acceleration(acceleration, "acceleration");
