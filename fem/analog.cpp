@@ -75,11 +75,8 @@ MechanicalAnalog mechanical_analog(const FunctionSpace& V, const SparseMatrix& K
     // Impulsive problems: chi (lateral: d chi/dn = n_r on W) and Omega (pitch about z_G:
     // d Omega/dn = (z - z_G) n_r - r n_z on W), both zero on F and on the axis.
     std::optional<ConstrainedSolver> own;
-    if (!impulsive) {
-        std::vector<int> fixed = V.surface_dofs();
-        fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
-        own.emplace(K1, fixed, "impulsive problem");
-    }
+    if (!impulsive)
+        own.emplace(K1, surface_and_axis_dofs(V), "impulsive problem");
     const ConstrainedSolver& solver = impulsive ? *impulsive : *own;
     const double zg = in.centroid_z;
     const Eigen::VectorXd b_lat = wall_load(V, [](double r, double, double, double dz) { return r * dz; });

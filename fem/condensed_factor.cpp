@@ -132,29 +132,28 @@ void triangular_solves(const std::vector<int>& start, const std::vector<int>& ro
 
 } // namespace
 
-Eigen::VectorXd CondensedFactor::solve(const Eigen::VectorXd& b) const {
-    Eigen::VectorXd y(m_n);
-    for (int i = 0; i < m_n; ++i)
-        y[m_position[static_cast<std::size_t>(i)]] = b[i];
-    triangular_solves(m_start, m_row, m_value, m_n, y);
+// With the factor's first `columns` columns: all of them solve A, the interior ones A_II (the
+// surface rows, past them, are left at zero).
+Eigen::VectorXd CondensedFactor::solve_leading(const Eigen::VectorXd& b, int columns) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(m_n);
+    for (int i = 0; i < m_n; ++i) {
+        const int k = m_position[static_cast<std::size_t>(i)];
+        if (k < columns)
+            y[k] = b[i];
+    }
+    triangular_solves(m_start, m_row, m_value, columns, y);
     Eigen::VectorXd x(m_n);
     for (int i = 0; i < m_n; ++i)
         x[i] = y[m_position[static_cast<std::size_t>(i)]];
     return x;
 }
 
+Eigen::VectorXd CondensedFactor::solve(const Eigen::VectorXd& b) const {
+    return solve_leading(b, m_n);
+}
+
 Eigen::VectorXd CondensedFactor::solve_interior(const Eigen::VectorXd& b) const {
-    Eigen::VectorXd y = Eigen::VectorXd::Zero(m_n);
-    for (int i = 0; i < m_n; ++i) {
-        const int k = m_position[static_cast<std::size_t>(i)];
-        if (k < m_ni)
-            y[k] = b[i];
-    }
-    triangular_solves(m_start, m_row, m_value, m_ni, y);
-    Eigen::VectorXd x(m_n);
-    for (int i = 0; i < m_n; ++i)
-        x[i] = y[m_position[static_cast<std::size_t>(i)]];
-    return x;
+    return solve_leading(b, m_ni);
 }
 
 Eigen::VectorXd CondensedFactor::solve_surface(const Eigen::VectorXd& y) const {

@@ -47,6 +47,8 @@ class CondensedFactor {
     Eigen::VectorXd solve_surface(const Eigen::VectorXd& y) const;
 
   private:
+    Eigen::VectorXd solve_leading(const Eigen::VectorXd& b, int columns) const;
+
     int m_n = 0, m_nf = 0, m_ni = 0;
     FactorOutcome m_outcome = FactorOutcome::failed;
     // Position in the factor's order of each row of A, and of each surface entry.

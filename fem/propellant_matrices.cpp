@@ -100,11 +100,8 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
     std::optional<ConstrainedSolver> own_lid, own_impulsive;
     if (!rigid_lid)
         rigid_lid = &own_lid.emplace(K1, V.axis_dofs(), "rigid-lid problem");
-    if (!impulsive) {
-        std::vector<int> fixed = V.surface_dofs();
-        fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
-        impulsive = &own_impulsive.emplace(K1, fixed, "impulsive problem");
-    }
+    if (!impulsive)
+        impulsive = &own_impulsive.emplace(K1, surface_and_axis_dofs(V), "impulsive problem");
     std::vector<Eigen::VectorXd> omega;
     for (const auto& ba : b) {
         P.chi.push_back(rigid_lid->solve(ba));

@@ -116,10 +116,8 @@ const ConstrainedSolver& SloshProblem::impulsive_solver() {
             m_impulsive =
                 std::make_unique<ConstrainedSolver>(m_factor1, m_factor1_rows, "impulsive problem");
         } else {
-            std::vector<int> fixed = m_space->surface_dofs();
-            fixed.insert(fixed.end(), m_space->axis_dofs().begin(), m_space->axis_dofs().end());
-            m_impulsive =
-                std::make_unique<ConstrainedSolver>(stiffness_of(1), fixed, "impulsive problem");
+            m_impulsive = std::make_unique<ConstrainedSolver>(
+                stiffness_of(1), surface_and_axis_dofs(*m_space), "impulsive problem");
         }
     }
     return *m_impulsive;

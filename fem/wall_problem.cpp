@@ -25,6 +25,12 @@ Eigen::VectorXd wall_load(const FunctionSpace& V, const WallData& g) {
     return b;
 }
 
+std::vector<int> surface_and_axis_dofs(const FunctionSpace& V) {
+    std::vector<int> fixed = V.surface_dofs();
+    fixed.insert(fixed.end(), V.axis_dofs().begin(), V.axis_dofs().end());
+    return fixed;
+}
+
 ConstrainedSolver::ConstrainedSolver(const SparseMatrix& K, const std::vector<int>& fixed,
                                      const std::string& what)
     : m_free(static_cast<std::size_t>(K.rows()), 0), m_what(what) {

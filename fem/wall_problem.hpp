@@ -19,6 +19,9 @@ namespace slosh::fem {
 /// normal: n_r ds = dz dt, n_z ds = -dr dt along the counter-clockwise boundary).
 using WallData = std::function<double(double r, double z, double dr, double dz)>;
 
+/// The dofs the impulsive problems hold at zero: the free surface and the axis.
+std::vector<int> surface_and_axis_dofs(const FunctionSpace& V);
+
 /// b_i = int_W N_i g dt on the isoparametric wall edges.
 Eigen::VectorXd wall_load(const FunctionSpace& V, const WallData& g);
 

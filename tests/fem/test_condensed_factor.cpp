@@ -115,8 +115,7 @@ TEST(CondensedFactor, ImpulsiveProblemsNeedNoFactorizationOfTheirOwn) {
     const Problem p(3);
     auto F = std::make_shared<const CondensedFactor>(p.A, p.surface);
     ASSERT_EQ(F->outcome(), FactorOutcome::success);
-    std::vector<int> fixed = p.V.surface_dofs();
-    fixed.insert(fixed.end(), p.V.axis_dofs().begin(), p.V.axis_dofs().end());
+    const std::vector<int> fixed = surface_and_axis_dofs(p.V);
     const ConstrainedSolver own(stiffness(p.V, 1), fixed, "impulsive problem");
     const ConstrainedSolver shared(F, p.free_of, "impulsive problem");
     const Eigen::VectorXd b =
