@@ -111,15 +111,9 @@ MechanicalAnalog SloshProblem::analog(double density, double axial_acceleration)
 }
 
 const ConstrainedSolver& SloshProblem::impulsive_solver() {
-    if (!m_impulsive) {
-        if (m_factor1) {
-            m_impulsive =
-                std::make_unique<ConstrainedSolver>(m_factor1, m_factor1_rows, "impulsive problem");
-        } else {
-            m_impulsive = std::make_unique<ConstrainedSolver>(
-                stiffness_of(1), surface_and_axis_dofs(*m_space), "impulsive problem");
-        }
-    }
+    if (!m_impulsive)
+        m_impulsive = std::make_unique<ConstrainedSolver>(
+            stiffness_of(1), surface_and_axis_dofs(*m_space), "impulsive problem");
     return *m_impulsive;
 }
 
@@ -134,8 +128,6 @@ void SloshProblem::solve() {
     if (!m_space)
         setup();
     m_modes.clear();
-    m_factor1.reset();
-    m_factor1_rows.clear();
     m_impulsive.reset();
     const std::vector<int>& orders = m_settings.orders;
     for (int m : orders)
@@ -166,10 +158,9 @@ void SloshProblem::solve() {
                                  to_string(r.status) + ": " + r.message);
         for (int k = 0; k < static_cast<int>(r.kappa.size()); ++k)
             m_modes.push_back({m, k + 1, r.kappa[k], r.residuals[k], r.vectors.col(k)});
-        if (m == 1) {
-            m_factor1 = r.factor;
-            m_factor1_rows = r.factor_rows;
-        }
+        if (m == 1 && r.factor) // its interior block: no factorization of their own
+            m_impulsive =
+                std::make_unique<ConstrainedSolver>(r.factor, r.factor_rows, "impulsive problem");
     }
 }
 

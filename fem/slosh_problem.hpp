@@ -95,10 +95,8 @@ class SloshProblem {
     std::unique_ptr<FunctionSpace> m_space;
     SparseMatrix m_S;
     std::map<int, SparseMatrix> m_K;
-    // The m = 1 eigen-solution's factor, whose interior block serves the analog's impulsive
-    // problems (null with an ordering other than surface-last).
-    std::shared_ptr<const CondensedFactor> m_factor1;
-    std::vector<int> m_factor1_rows;
+    // m_impulsive is made by solve() from the m = 1 factor when it is surface-last, else on first
+    // use with a factorization of its own.
     std::unique_ptr<ConstrainedSolver> m_impulsive, m_lid;
     std::vector<Mode> m_modes;
     Timings m_timings;
