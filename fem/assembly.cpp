@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "fem/lagrange_triangle.hpp"
@@ -18,30 +20,45 @@ namespace {
 constexpr int axis_points = 10;
 constexpr double near_axis_diameters = 4.0;
 
-// A quadrature rule with the shape functions of every order evaluated at its points: the same
-// for every element, so computed once.
-struct TabulatedRule {
-    TriangleRule rule;
-    std::vector<ShapeValues> shape[max_order + 1]; // by element order (index 0 unused)
+// A quadrature rule with the shape functions of an element order evaluated at its points: the
+// same for every element, so computed once, and only for the rules and orders a run uses (all
+// 48 rules for all six orders cost a tenth of a small solve's process time).
+class TabulatedRule {
+  public:
+    explicit TabulatedRule(TriangleRule r) : m_rule(std::move(r)) {}
+    const TriangleRule& rule() const { return m_rule; }
+    /// The shape functions of order p at every point (thread-safe first call; an allocation
+    /// failure leaves the table unset, to be made by the next call).
+    const std::vector<ShapeValues>& shapes(int p) const {
+        const auto k = static_cast<std::size_t>(p);
+        std::call_once(m_once[k], [&] {
+            std::vector<ShapeValues> values;
+            values.reserve(m_rule.bary.size());
+            for (const auto& b : m_rule.bary)
+                values.push_back(lagrange(p).shape(b));
+            m_shape[k] = std::move(values);
+        });
+        return m_shape[k];
+    }
+
+  private:
+    TriangleRule m_rule;
+    mutable std::once_flag m_once[max_order + 1];
+    mutable std::vector<ShapeValues> m_shape[max_order + 1]; // by element order (0 unused)
 };
 
 const TabulatedRule& cached_rule(int n, int apex) {
     constexpr int max_points = 16;
-    static const std::vector<TabulatedRule> cache = [] {
-        std::vector<TabulatedRule> c;
+    static const std::vector<std::unique_ptr<TabulatedRule>> cache = [] {
+        std::vector<std::unique_ptr<TabulatedRule>> c;
         for (int k = 1; k <= max_points; ++k)
-            for (int a = 0; a < 3; ++a) {
-                TabulatedRule t{collapsed_gauss(k, a), {}};
-                for (int p = 1; p <= max_order; ++p)
-                    for (const auto& b : t.rule.bary)
-                        t.shape[p].push_back(lagrange(p).shape(b));
-                c.push_back(std::move(t));
-            }
+            for (int a = 0; a < 3; ++a)
+                c.push_back(std::make_unique<TabulatedRule>(collapsed_gauss(k, a)));
         return c;
     }();
     if (n < 1 || n > max_points)
         throw std::invalid_argument("quadrature: unsupported number of points");
-    return cache[static_cast<std::size_t>((n - 1) * 3 + apex)];
+    return *cache[static_cast<std::size_t>((n - 1) * 3 + apex)];
 }
 
 } // namespace
@@ -70,12 +87,14 @@ void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<El
     if (m != 0)
         n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
     const TabulatedRule& tab = cached_rule(n, apex);
-    const TriangleRule& rule = tab.rule;
+    const TriangleRule& rule = tab.rule();
+    const std::vector<ShapeValues>& shape = tab.shapes(p);
+    const std::vector<ShapeValues>& geometry = tab.shapes(curved ? p : 1);
     const int nn = node_count(p);
     out.resize(rule.w.size());
     for (std::size_t q = 0; q < rule.w.size(); ++q) {
-        const ShapeValues& s = tab.shape[p][q];
-        const ShapeValues& g = tab.shape[curved ? p : 1][q];
+        const ShapeValues& s = shape[q];
+        const ShapeValues& g = geometry[q];
         double r = 0, z = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0;
         for (int a = 0; a < g.n; ++a) {
             const auto& x = X[en[a]];

@@ -54,7 +54,7 @@ ShapeValues LagrangeTriangle::shape(const std::array<double, 3>& b) const {
 const LagrangeTriangle& lagrange(int order) {
     static const LagrangeTriangle elements[max_order] = {LagrangeTriangle(1), LagrangeTriangle(2),
                                                          LagrangeTriangle(3), LagrangeTriangle(4),
-                                                         LagrangeTriangle(5)};
+                                                         LagrangeTriangle(5), LagrangeTriangle(6)};
     if (order < 1 || order > max_order)
         throw std::invalid_argument("element order must be 1.." + std::to_string(max_order));
     return elements[order - 1];

@@ -1,5 +1,5 @@
 #pragma once
-// Lagrange triangles of order p = 1..5 on the equispaced lattice of the reference triangle, in
+// Lagrange triangles of order p = 1..6 on the equispaced lattice of the reference triangle, in
 // barycentric coordinates (l0, l1, l2) = (1 - xi - eta, xi, eta). Local node order: the three
 // vertices; then the p - 1 interior nodes of edges (0 1), (1 2), (2 0), each from its first vertex
 // to its second; then the interior nodes.
@@ -8,9 +8,9 @@
 
 namespace slosh::fem {
 
-// Solutions use orders 1..4 (max_element_order); order 5 exists for the error estimate of a P4
-// solution, which compares it with P3 and P5 on the same mesh (docs/theory.md, "Error estimates").
-inline constexpr int max_element_order = 4;
+// Solutions use orders 1..5 (max_element_order); order 6 exists for the error estimate of a P5
+// solution, which compares it with P4 and P6 on the same mesh (docs/theory.md, "Error estimates").
+inline constexpr int max_element_order = 5;
 inline constexpr int max_order = max_element_order + 1;
 inline constexpr int max_nodes = (max_order + 1) * (max_order + 2) / 2;
 
@@ -37,7 +37,7 @@ private:
     std::vector<std::array<int, 3>> m_index;
 };
 
-/// The element of order p (shared instances for p = 1..4).
+/// The element of order p (shared instances for p = 1..max_order).
 const LagrangeTriangle& lagrange(int order);
 
 /// 1-D Lagrange basis of order p on [0, 1] with nodes ordered 0, 1, 1/p, ..., (p-1)/p: the trace

@@ -22,8 +22,8 @@ double seconds_since(Clock::time_point t0) {
 // coarse, medium and fine presets (errors 5e-4 at m = 10 for p = 2, 1.5e-3 at m = 60 for p = 3,
 // 9e-4 at m = 160 for p = 4). P1 never reaches 1e-3 on these meshes; its limit keeps the error
 // within three times its m = 1 error (1.7e-2 at m = 5 with size 0.1).
-// Order 5 (only for error estimates, on a P4 mesh) claims no more than P4.
-constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0, 6.4, 6.4};
+// Orders 5 and 6 (6 only for error estimates, on a P5 mesh) claim no more than P4: not measured.
+constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0, 6.4, 6.4, 6.4};
 
 } // namespace
 

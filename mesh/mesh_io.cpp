@@ -3,6 +3,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "mesh/quadratic_nodes.hpp"
 
@@ -10,25 +11,34 @@ namespace slosh::mesh {
 
 namespace {
 
-constexpr int max_order = 4;
+constexpr int max_order = 5;
 
 // Gmsh 2.2 element types of lines and triangles by order (Gmsh reference manual, section
-// "MSH file format version 2": 1, 8, 26, 27 lines; 2, 9, 21, 23 triangles).
-constexpr int gmsh_line[max_order + 1] = {0, 1, 8, 26, 27};
-constexpr int gmsh_triangle[max_order + 1] = {0, 2, 9, 21, 23};
+// "MSH file format version 2": 1, 8, 26, 27, 28 lines; 2, 9, 21, 23, 25 complete triangles).
+constexpr int gmsh_line[max_order + 1] = {0, 1, 8, 26, 27, 28};
+constexpr int gmsh_triangle[max_order + 1] = {0, 2, 9, 21, 23, 25};
 
 void check_order(const NodalMesh& m) {
     if (m.order < 1 || m.order > max_order)
-        throw std::invalid_argument("mesh export: order must be 1..4");
+        throw std::invalid_argument("mesh export: order must be 1.." + std::to_string(max_order));
 }
 
 // VTK and Gmsh both order a triangle's interior nodes recursively, as a triangle of order
-// p - 3 (vertices first); the lattice order differs from that only at p = 4, where the three
-// interior nodes (2,1,1), (1,1,2), (1,2,1) are the inner triangle's vertices 0, 2, 1.
+// p - 3 (its vertices, then its edges' nodes). The lattice order (rows of constant l1) differs
+// from that from p = 4 on. p = 4: the interior nodes (2,1,1), (1,1,2), (1,2,1) (local 12, 13,
+// 14) are the inner triangle's vertices 0, 2, 1. p = 5: the six interior nodes (3,1,1),
+// (2,1,2), (1,1,3), (2,2,1), (1,2,2), (1,3,1) (local 15 to 20) are the inner P2 triangle's
+// vertex 0, edge (2 0), vertex 2, edge (0 1), edge (1 2), vertex 1.
 std::vector<int> file_order(const std::vector<int>& t, int order) {
     std::vector<int> n = t;
     if (order == 4)
         std::swap(n[13], n[14]);
+    if (order == 5) {
+        constexpr std::size_t first_interior = 15;
+        constexpr std::size_t interior_in_file_order[] = {15, 20, 17, 18, 19, 16};
+        for (std::size_t k = 0; k < 6; ++k)
+            n[first_interior + k] = t[interior_in_file_order[k]];
+    }
     return n;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// A triangle mesh with every node of its Lagrange elements of order p = 1..4: the layout the
+// A triangle mesh with every node of its Lagrange elements of order p = 1..5: the layout the
 // mesh files (.msh, .vtu) are written from, so that they carry the element order solved.
 #include <array>
 #include <vector>

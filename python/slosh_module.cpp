@@ -52,8 +52,8 @@ fem::ProblemSettings problem_settings(const std::string& preset, int element_ord
         throw InputError(std::string("preset: ") + e.what());
     }
     if (element_order != 0) {
-        if (element_order < 1 || element_order > fem::max_order)
-            throw InputError("element_order must be 1.." + std::to_string(fem::max_order));
+        if (element_order < 1 || element_order > fem::max_element_order)
+            throw InputError("element_order must be 1.." + std::to_string(fem::max_element_order));
         s.element_order = element_order;
     }
     return s;

@@ -9,7 +9,8 @@
 #   - four LWT LO2 fills (cases/et-lwt-lo2.toml), first 5 modes, 1e-4 against each tool's own
 #     fine reference (FreeFem meshes the table rows as a polyline, slosh its shape-preserving
 #     cubic: the two walls differ between the rows, so each tool is held to its own geometry).
-# Each tool gets, for each element order P2..P4, the coarsest mesh of a fixed refinement sequence
+# Each tool gets, for each element order it has (slosh P2..P5, FreeFem P2..P4: Debian's plugins
+# end at Element_P4), the coarsest mesh of a fixed refinement sequence
 # that meets the accuracy; the fastest of those is then timed over several whole-process runs
 # (median wall time, largest peak RSS, by /usr/bin/time). FreeFem is tuned fairly: MUMPS
 # (sparsesolver after load "MUMPS_seq"), quadrature order 10, P2..P4 (Element_P3/P4), ARPACK
@@ -185,7 +186,8 @@ def row(problem, tol, s, f):
     ratio = "%6.1f" % (f[3] / s[3]) if s and f else "     -"
     print("%-22s %6.0e | %s | %s | %s" % (problem, tol, cell(s), cell(f), ratio), flush=True)
 
-orders = ["P2", "P3", "P4"]
+orders = ["P2", "P3", "P4"]          # FreeFem's
+slosh_orders = orders + ["P5"]
 slosh_sizes = ["0.5", "0.35", "0.25", "0.18", "0.125", "0.09", "0.0625", "0.045", "0.03", "0.02", "0.014", "0.01"]
 ff_n = [4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512]
 
@@ -207,7 +209,7 @@ def ff_of(kind, modes, geometry="-"):
 problems = os.environ.get("PROBLEMS", "cylinder sphere lwt").split()
 cyl = ["--case", "cases/cylinder-flat.toml", "--fill", "1 m"]
 for tol in (1e-4, 1e-6, 1e-8) if "cylinder" in problems else ():
-    s = cheapest([(P, slosh_sizes) for P in orders], cylinder_exact, tol, slosh_of(cyl, 10))
+    s = cheapest([(P, slosh_sizes) for P in slosh_orders], cylinder_exact, tol, slosh_of(cyl, 10))
     f = cheapest([(P, ff_n) for P in orders], cylinder_exact, tol, ff_of("cylinder", 10))
     row("cylinder h/R=1, 10", tol, s, f)
 
@@ -217,7 +219,7 @@ ref_out = "" if "sphere" not in problems else subprocess.run(
     capture_output=True, text=True, check=True).stdout
 for tol in (1e-4, 1e-6) if "sphere" in problems else ():
     sphere_ref = [md["kappa_per_m"] for md in json.loads(ref_out)["fills"][0]["modes"]]
-    s = cheapest([(P, slosh_sizes) for P in orders], sphere_ref, tol, slosh_of(sph, 5))
+    s = cheapest([(P, slosh_sizes) for P in slosh_orders], sphere_ref, tol, slosh_of(sph, 5))
     f = cheapest([(P, ff_n) for P in orders], sphere_ref, tol, ff_of("sphere", 5))
     row("half sphere, 5", tol, s, f)
 
@@ -250,7 +252,7 @@ for h in lwt_fills_in if "lwt" in problems else ():
                          check=True).stdout
     s_ref = [md["kappa_per_m"] for md in json.loads(out)["fills"][0]["modes"]]
     f_ref = freefem("polyline", ff_ref[0], ff_ref[1], 5, geometry)[1]
-    s = cheapest([(P, slosh_sizes) for P in orders], s_ref, lwt_tol, slosh_of(base, 5))
+    s = cheapest([(P, slosh_sizes) for P in slosh_orders], s_ref, lwt_tol, slosh_of(base, 5))
     f = cheapest([(P, ff_n[:ff_n.index(ff_ref[1])]) for P in orders], f_ref, lwt_tol,
                  ff_of("polyline", 5, geometry))
     row("LWT LO2 %g in, 5" % h, lwt_tol, s, f)

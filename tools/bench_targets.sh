@@ -9,7 +9,8 @@
 # The targets are for a quiet two-core machine: the load average printed first says how quiet
 # this one was.
 # Usage: tools/bench_targets.sh [runs] [build dir]   (from the top of the tree, after building)
-# Environment: WARMUP=0 skips the warm-up run of each command (default 1).
+# Environment: WARMUP=0 skips the warm-up run of each command (default 1); CYLINDER_1E8
+# ("order:size ...", default "4:0.02 5:0.045") the fixed cylinder meshes.
 set -euo pipefail
 runs=${1:-5}
 build=${2:-build}
@@ -29,9 +30,12 @@ measure "sweep LWT LO2, every table row, -j 2" 5 \
   "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows -j 2 -q -o "$work/out.csv"
 measure "modes cylinder h/R = 1, 10 modes, --tol 1e-8" 0.15 \
   "$slosh" modes --case cases/cylinder-flat.toml --fill "1 m" --orders 1 --modes 10 --tol 1e-8
-# The fixed mesh: P4 at this relative surface size is the coarsest of scripts/bench-vs-freefem.sh's
-# sequence whose 10 modes are within 1e-8 of the exact roots (see docs/verification.md).
-cylinder_1e8_size=${CYLINDER_1E8_SIZE:-0.02}
-measure "modes cylinder h/R = 1, 10 modes, P4 size $cylinder_1e8_size" 0.15 \
-  "$slosh" modes --case cases/cylinder-flat.toml --fill "1 m" --orders 1 --modes 10 \
-  --element-order 4 --mesh-size "$cylinder_1e8_size"
+# The fixed meshes: at these relative surface sizes P4 and P5 are the coarsest of
+# scripts/bench-vs-freefem.sh's sequence whose 10 modes are within 1e-8 of the exact roots
+# (6.9e-10 and 3.5e-9; see docs/verification.md).
+for order_size in ${CYLINDER_1E8:-4:0.02 5:0.045}; do
+  order=${order_size%%:*} size=${order_size##*:}
+  measure "modes cylinder h/R = 1, 10 modes, P$order size $size" 0.15 \
+    "$slosh" modes --case cases/cylinder-flat.toml --fill "1 m" --orders 1 --modes 10 \
+    --element-order "$order" --mesh-size "$size"
+done

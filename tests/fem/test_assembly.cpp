@@ -133,7 +133,11 @@ TEST(PatchTest, HarmonicPolynomialsGiveTheirBoundaryFlux) {
                 if (patch.m > 0)
                     for (int i : V.axis_dofs())
                         d[i] = 0;
-                EXPECT_LT(d.lpNorm<Eigen::Infinity>(), 1e-12 * (K * u).lpNorm<Eigen::Infinity>())
+                // Relative to the sizes of the terms summed, |K| |u| (the componentwise scale of
+                // round-off in K u): P6's equispaced basis sums larger terms of both signs than
+                // P1-P5 (its residual was 1.1e-12 of |K u|, 2.4e-14 absolute).
+                const Eigen::VectorXd scale = SparseMatrix(K.cwiseAbs()) * u.cwiseAbs();
+                EXPECT_LT(d.lpNorm<Eigen::Infinity>(), 1e-12 * scale.lpNorm<Eigen::Infinity>())
                     << name << " P" << p << " u = " << patch.name;
             }
         }

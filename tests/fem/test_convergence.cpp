@@ -20,20 +20,23 @@ TEST(Convergence, ObservedOrderIsTwiceTheElementOrder) {
         int p;
         std::vector<double> sizes;
         double lo, hi;
+        std::vector<int> modes = {1, 2};
     };
-    // Expected rates 2p; the bands allow for the irregularity of unstructured meshes.
+    // Expected rates 2p; the bands allow for the irregularity of unstructured meshes. P5 is near
+    // round-off on mode (1,1) from the first mesh on (3.6e-12): modes (1,2) and (1,3) carry it.
     const std::vector<Case> cases = {{1, {0.2, 0.14, 0.1, 0.07}, 1.7, 2.4},
                                      {2, {0.4, 0.28, 0.2, 0.14}, 3.5, 4.6},
                                      {3, {0.5, 0.35, 0.25}, 5.2, 7.0},
-                                     {4, {0.5, 0.35, 0.25}, 7.0, 9.2}};
+                                     {4, {0.5, 0.35, 0.25}, 7.0, 9.2},
+                                     {5, {0.5, 0.35, 0.25}, 8.5, 11.5, {2, 3}}};
     for (const auto& c : cases)
-        for (int n : {1, 2}) {
+        for (int n : c.modes) {
             std::vector<double> h, err;
             for (double s : c.sizes) {
                 const auto mesh = test::mesh_of(loop, depth, s);
                 const fem::FunctionSpace V(mesh, c.p);
                 fem::EigenOptions o;
-                o.modes = 2;
+                o.modes = c.modes.back();
                 const auto r = fem::lowest_modes(fem::stiffness(V, 1), fem::surface_mass(V), V.axis_dofs(),
                                                  V.surface_dofs(), 1.0, o);
                 ASSERT_EQ(r.status, fem::EigenStatus::converged);

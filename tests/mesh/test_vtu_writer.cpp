@@ -2,7 +2,10 @@
 
 #include <zlib.h>
 
+#include <array>
 #include <cstring>
+#include <sstream>
+#include <vector>
 
 #include "../support.hpp"
 #include "mesh/liquid_region.hpp"
@@ -98,4 +101,55 @@ TEST(MeshIo, GmshWritesTheOrderGiven) {
     EXPECT_NE(msh.find("\n1 26 2 1 1 1 2 4 5\n"), std::string::npos) << msh;
     EXPECT_NE(msh.find("\n2 21 2 10 10 1 2 3 4 5 6 7 8 9 10\n"), std::string::npos) << msh;
     EXPECT_NE(msh.find("\n10 9 0 0\n"), std::string::npos) << msh; // x = 4.5 m in units of 0.5 m
+}
+
+// Fifth order: 21-node triangles (type 25) and 6-node lines (type 28). Gmsh numbers a triangle's
+// interior nodes recursively, as a triangle of order p - 3 = 2 (Gmsh reference manual, "Node
+// ordering"): the inner triangle's vertices, near the outer vertices 0, 1, 2, then the nodes of
+// its edges (0 1), (1 2), (2 0). The test places each node of slosh's lattice layout at its
+// barycentric point and checks the written element against that rule, stated here by position.
+TEST(MeshIo, GmshOrdersTheFifthOrderInteriorRecursively) {
+    constexpr int p = 5;
+    // slosh's layout (fem/lagrange_triangle.hpp): vertices, edge nodes from first to second
+    // vertex, interior nodes row by row of constant l1.
+    std::vector<std::array<int, 3>> lattice = {{p, 0, 0}, {0, p, 0}, {0, 0, p}};
+    for (int e = 0; e < 3; ++e)
+        for (int q = 1; q < p; ++q) {
+            std::array<int, 3> idx{0, 0, 0};
+            idx[e] = p - q;
+            idx[(e + 1) % 3] = q;
+            lattice.push_back(idx);
+        }
+    for (int j = 1; j < p; ++j)
+        for (int k = 1; j + k < p; ++k)
+            lattice.push_back({p - j - k, j, k});
+    ASSERT_EQ(lattice.size(), 21u);
+    NodalMesh n;
+    n.order = p;
+    std::vector<int> all;
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+        n.nodes.push_back({static_cast<double>(lattice[i][1]), static_cast<double>(lattice[i][2])});
+        all.push_back(static_cast<int>(i));
+    }
+    n.triangles.push_back(all);
+    n.lines.push_back({0, 1, 3, 4, 5, 6});
+    n.line_tags.push_back(BoundaryTag::wall);
+    const std::string msh = gmsh_text(n, 1.0);
+    EXPECT_NE(msh.find("\n1 28 2 1 1 1 2 4 5 6 7\n"), std::string::npos) << msh;
+    const auto at = msh.find("\n2 25 2 10 10 ");
+    ASSERT_NE(at, std::string::npos) << msh;
+    std::istringstream line(msh.substr(at + 14));
+    std::vector<std::array<int, 3>> written;
+    for (int k = 0; k < 21; ++k) {
+        int id = 0;
+        line >> id;
+        written.push_back(lattice[static_cast<std::size_t>(id - 1)]);
+    }
+    // Vertices and edge nodes keep slosh's order; the interior follows the recursion.
+    for (std::size_t k = 0; k < 15; ++k)
+        EXPECT_EQ(written[k], lattice[k]) << "node " << k;
+    const std::vector<std::array<int, 3>> interior = {{3, 1, 1}, {1, 3, 1}, {1, 1, 3},
+                                                      {2, 2, 1}, {1, 2, 2}, {2, 1, 2}};
+    for (std::size_t k = 0; k < interior.size(); ++k)
+        EXPECT_EQ(written[15 + k], interior[k]) << "interior node " << k;
 }

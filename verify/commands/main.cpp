@@ -93,7 +93,7 @@ int run(int argc, char** argv) {
         ->check(known_preset);
     modes
         ->add_option("--element-order", mo.element_order,
-                     "Lagrange element order 1..4 (overrides preset)")
+                     "Lagrange element order 1..5 (overrides preset)")
         ->check(element_order_range);
     modes
         ->add_option("--mesh-size", mo.mesh_size,
@@ -160,7 +160,7 @@ int run(int argc, char** argv) {
         ->check(azimuthal_order);
     sweep->add_option("--modes", so.modes, "modes per order")->check(positive_count);
     sweep->add_option("--preset", so.preset, "coarse, medium, fine")->check(known_preset);
-    sweep->add_option("--element-order", so.element_order, "Lagrange order 1..4")
+    sweep->add_option("--element-order", so.element_order, "Lagrange order 1..5")
         ->check(element_order_range);
     sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)")->check(jobs_range);
     sweep->add_option("--tol", so.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");

@@ -134,7 +134,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration" + As] = system.acceleration.from_si(ax);
-    const int element_order = o.tolerance != 0 && o.element_order == 0 ? fem::max_element_order : settings.element_order;
+    const int element_order = o.tolerance != 0 && o.element_order == 0 ? verify::tolerance_element_order : settings.element_order;
     json["element_order"] = element_order;
     if (o.tolerance != 0) json["tolerance"] = o.tolerance;
     json["damping_method"] = method;

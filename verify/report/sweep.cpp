@@ -169,8 +169,7 @@ void request_tolerance(SweepSettings& s, double relative, int element_order) {
     if (!(relative > 0.0) || !(relative <= loosest))
         throw InputError("--tol must be in (0, 0.01] (relative)");
     s.tolerance = relative;
-    // P4 by default: the cheapest per digit on every verification tank (docs/theory.md).
-    s.problem.element_order = element_order != 0 ? element_order : fem::max_element_order;
+    s.problem.element_order = element_order != 0 ? element_order : tolerance_element_order;
     s.problem.mesh.element_order = s.problem.element_order;
 }
 

@@ -92,8 +92,15 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std
                          const std::vector<FillResult>& results, const std::string& format,
                          const std::vector<SweepColumn>& columns);
 
+/// The element order of a `--tol` run that names none: P4, the order whose error estimates the
+/// coverage study of docs/verification.md ("Error estimates") measured against true errors on
+/// every verification tank. P5 solves are cheaper per digit on smooth tanks but their estimates
+/// (from P4 and P6) have no such study yet.
+inline constexpr int tolerance_element_order = 4;
+
 /// Asks `s` for relative accuracy `relative` (the command-line option `--tol`): P4 elements
-/// unless `element_order` (non-zero) says otherwise. Throws InputError outside (0, 0.01].
+/// (tolerance_element_order) unless `element_order` (non-zero) says otherwise. Throws InputError
+/// outside (0, 0.01].
 void request_tolerance(SweepSettings& s, double relative, int element_order);
 
 /// One line per fill whose requested values did not all reach the tolerance (empty when all

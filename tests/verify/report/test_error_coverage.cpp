@@ -66,7 +66,8 @@ verify::FillResult truth_of(const verify::TankCase& tank, double h, const fem::P
         return t;
     fem::SloshProblem p4(tank.contour.close(), h, s);
     p4.setup();
-    auto p = p4.with_element_order(fem::max_order);
+    constexpr int truth_order = 5;
+    auto p = p4.with_element_order(truth_order);
     p4.solve();
     p.solve();
     t.modes = p.modes();

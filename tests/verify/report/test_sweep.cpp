@@ -46,6 +46,58 @@ TEST(Sweep, ErrorEstimatesBoundTheTrueErrorOnTheCylinder) {
     }
 }
 
+// Fifth-order solutions take their estimates from P4 and P6 on the same mesh. On the coarse
+// preset's meshes they are accurate to 1e-6..1e-12; each estimate must still cover the true
+// error where it is known exactly: the cylinder (Bessel roots, closed-form analog), the
+// 45-degree cone (kappa_11 a = 1 and m_1 = 3/4 M: quadratic, so only round-off is left) and the
+// sphere (every hinge at the centre: d_1 = h + 1/kappa_1).
+TEST(Sweep, FifthOrderEstimatesBoundTheExactErrors) {
+    const std::string dir = std::string(SLOSH_SOURCE_DIR) + "/cases/";
+    struct Check {
+        std::string what;
+        double value, estimate, truth;
+    };
+    const auto solve = [&](const std::string& file, const std::vector<double>& fills) {
+        verify::SweepSettings s;
+        s.problem = fem::preset("coarse");
+        s.problem.element_order = 5;
+        s.problem.mesh.element_order = 5;
+        s.problem.orders = {1};
+        s.problem.modes = 3;
+        s.jobs = 2;
+        return verify::run_sweep(verify::load_case(dir + file), fills, s);
+    };
+    std::vector<Check> checks;
+    const double R = 1.0;
+    for (const auto& f : solve("cylinder-flat.toml", {0.5, 1.0})) {
+        const double h = f.fill_height;
+        ASSERT_EQ(f.element_order, 5);
+        for (int n = 1; n <= 3; ++n)
+            checks.push_back({"cylinder kappa n=" + std::to_string(n), f.kappa[n - 1].value,
+                              f.kappa[n - 1].error, verify::cylinder_kappa(1, n, R, h)});
+        checks.push_back({"cylinder slosh mass", f.slosh_mass[0].value, f.slosh_mass[0].error,
+                          verify::cylinder_slosh_mass_fraction(1, R, h) * f.liquid_mass});
+        checks.push_back({"cylinder slosh depth", f.slosh_depth[0].value, f.slosh_depth[0].error,
+                          verify::cylinder_slosh_depth(1, R, h)});
+    }
+    constexpr double cone_mass_fraction = 0.75;
+    for (const auto& f : solve("cone-45.toml", {0.5, 1.5})) {
+        checks.push_back(
+            {"cone kappa", f.kappa[0].value, f.kappa[0].error, 1.0 / f.surface_radius});
+        checks.push_back({"cone slosh mass", f.slosh_mass[0].value, f.slosh_mass[0].error,
+                          cone_mass_fraction * f.liquid_mass});
+    }
+    for (const auto& f : solve("sphere.toml", {-0.4, 0.4}))
+        checks.push_back({"sphere hinge depth", f.slosh_depth[0].value, f.slosh_depth[0].error,
+                          f.fill_height + 1.0 / f.kappa[0].value});
+    for (const auto& c : checks) {
+        const double err = std::abs(c.value - c.truth);
+        std::printf("%-22s error %.2e, estimate %.2e\n", c.what.c_str(), err, c.estimate);
+        EXPECT_LE(err, c.estimate) << c.what;
+        EXPECT_LE(c.estimate, 1e-4 * std::abs(c.truth)) << c.what << ": estimate too pessimistic";
+    }
+}
+
 namespace {
 std::string tmp(const std::string& name) {
     return (std::filesystem::temp_directory_path() / name).string();
