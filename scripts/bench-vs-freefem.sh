@@ -12,7 +12,9 @@
 # Each tool gets, for each element order it has (slosh P2..P5, FreeFem P2..P4: Debian's plugins
 # end at Element_P4), the coarsest mesh of a fixed refinement sequence
 # that meets the accuracy; the fastest of those is then timed over several whole-process runs
-# (median wall time, largest peak RSS, by /usr/bin/time). FreeFem is tuned fairly: MUMPS
+# (median wall time, largest peak RSS, by /usr/bin/time), the two tools' runs in turn, and the
+# ratio is the median of the pair-by-pair ratios: a machine whose speed drifts (a shared host)
+# moves both runs of a pair alike. FreeFem is tuned fairly: MUMPS
 # (sparsesolver after load "MUMPS_seq"), quadrature order 10, P2..P4 (Element_P3/P4), ARPACK
 # shift-invert at the same shift as slosh, a mesh graded toward the free surface.
 #
@@ -146,16 +148,20 @@ def max_rel(kap, ref):
         return math.inf
     return max(abs(k / r - 1.0) for k, r in zip(kap, ref))
 
-def median_timing(run):
-    walls, rss = [], 0.0
+def paired_timing(run_a, run_b):
+    """runs of A and B in turn (A B A B ...): the median wall of each, the largest peak RSS of
+    each, and the median of the pair-by-pair ratios B/A (robust to the machine's drift)."""
+    walls_a, walls_b, ratios, rss_a, rss_b = [], [], [], 0.0, 0.0
     for _ in range(runs):
-        d, k, w, r = run()
-        walls.append(w); rss = max(rss, r)
-    return statistics.median(walls), rss
+        wa, ra = run_a()[2:]
+        wb, rb = run_b()[2:]
+        walls_a.append(wa); walls_b.append(wb); ratios.append(wb / max(wa, 1e-3))
+        rss_a, rss_b = max(rss_a, ra), max(rss_b, rb)
+    return (statistics.median(walls_a), rss_a), (statistics.median(walls_b), rss_b), statistics.median(ratios)
 
 def cheapest(candidates, ref, tol, run_of):
     """candidates: per element order, an increasing refinement sequence. The coarsest meeting tol
-    per order, then the fastest of those (one run each), then its median over `runs`."""
+    per order, then the fastest of those (one run each): (P, parameter, unknowns, error, run)."""
     best = None
     for P, seq in candidates:
         for par in seq:
@@ -174,17 +180,29 @@ def cheapest(candidates, ref, tol, run_of):
     if best is None:
         return None
     P, par, d, _, err = best
-    wall, rss = median_timing(lambda: run_of(P, par))
-    return P, par, d, wall, rss, err
+    return P, par, d, err, lambda: run_of(P, par)
 
 def row(problem, tol, s, f):
-    def cell(x):
+    """Times the two tools' choices in turn (paired_timing) and prints one line."""
+    def timed_alone(x):
+        walls, rss = [], 0.0
+        for _ in range(runs):
+            w, r = x[4]()[2:]
+            walls.append(w); rss = max(rss, r)
+        return statistics.median(walls), rss
+    ratio = None
+    if s and f:
+        ts, tf, ratio = paired_timing(s[4], f[4])
+    else:
+        ts = timed_alone(s) if s else None
+        tf = timed_alone(f) if f else None
+    def cell(x, t):
         if x is None:
             return "%-34s" % "not reached"
-        P, par, d, wall, rss, err = x
-        return "%s %-7s %8d %8.3f s %7.1f MiB %8.1e" % (P, par, d, wall, rss, err)
-    ratio = "%6.1f" % (f[3] / s[3]) if s and f else "     -"
-    print("%-22s %6.0e | %s | %s | %s" % (problem, tol, cell(s), cell(f), ratio), flush=True)
+        P, par, d, err = x[:4]
+        return "%s %-7s %8d %8.3f s %7.1f MiB %8.1e" % (P, par, d, t[0], t[1], err)
+    text = "%6.1f" % ratio if ratio is not None else "     -"
+    print("%-22s %6.0e | %s | %s | %s" % (problem, tol, cell(s, ts), cell(f, tf), text), flush=True)
 
 orders = ["P2", "P3", "P4"]          # FreeFem's
 slosh_orders = orders + ["P5"]
@@ -258,5 +276,6 @@ for h in lwt_fills_in if "lwt" in problems else ():
     row("LWT LO2 %g in, 5" % h, lwt_tol, s, f)
 print("errors: largest relative error of the modes against the exact roots (cylinder), slosh "
       "--tol 1e-9 P4 (sphere), each tool's own reference (LWT: slosh --tol %s; FreeFem %s n = %d "
-      "on the polyline). FF/sl: ratio of median wall times." % (slosh_ref_tol, ff_ref[0], ff_ref[1]))
+      "on the polyline). FF/sl: median of the pair-by-pair ratios of wall times (the two tools run in "
+      "turn)." % (slosh_ref_tol, ff_ref[0], ff_ref[1]))
 PYTHON
