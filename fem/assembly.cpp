@@ -124,22 +124,32 @@ void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<El
 
 namespace {
 
-// Upper triangle (a <= b, row by row) of the element stiffness of element e into Ke.
-void element_stiffness(const FunctionSpace& V, std::size_t e, int m,
-                       std::vector<ElementPoint>& points, double* Ke) {
-    const double m2 = static_cast<double>(m) * m;
+// Upper triangles (a <= b, row by row) of the element stiffness of element e for each order of
+// `ms` into Ke[i]. The orders share one quadrature rule (element_points chooses it by m != 0 only),
+// so the points and the gradient term are computed once for all of them; each matrix entry is
+// the sum, in the same order, of the same terms as an assembly of that order alone.
+void element_stiffness(const FunctionSpace& V, std::size_t e, const std::vector<int>& ms,
+                       std::vector<ElementPoint>& points, double* const* Ke) {
     const int nn = V.nodes_per_element();
     const int upper = nn * (nn + 1) / 2;
-    std::fill(Ke, Ke + upper, 0.0);
-    element_points(V, e, m, points);
+    const std::size_t k_count = ms.size();
+    for (std::size_t i = 0; i < k_count; ++i)
+        std::fill(Ke[i], Ke[i] + upper, 0.0);
+    element_points(V, e, ms.front(), points);
+    double wm[max_stiffness_orders];
     for (const auto& ep : points) {
         const double wr = ep.weight * ep.r;
-        const double wm = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
-        double* k = Ke;
+        for (std::size_t i = 0; i < k_count; ++i) {
+            const double m2 = static_cast<double>(ms[i]) * ms[i];
+            wm[i] = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
+        }
+        int k = 0;
         for (int a = 0; a < nn; ++a)
-            for (int b = a; b < nn; ++b)
-                *k++ +=
-                    wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) + wm * ep.N[a] * ep.N[b];
+            for (int b = a; b < nn; ++b, ++k) {
+                const double gradient = wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]);
+                for (std::size_t i = 0; i < k_count; ++i)
+                    Ke[i][k] += gradient + wm[i] * ep.N[a] * ep.N[b];
+            }
     }
 }
 
@@ -167,18 +177,20 @@ void scatter(const FunctionSpace& V, std::size_t e, const double* Ke, SparseMatr
 // `slosh bench`: about 0.1 ms to start and join against 10-20 us per P2-P4 element).
 constexpr std::size_t min_elements_per_thread = 200;
 
-} // namespace
-
-SparseMatrix stiffness(const FunctionSpace& V, int m, int threads) {
-    if (m < 0)
-        throw std::invalid_argument("azimuthal order m must be >= 0");
+SparseMatrix empty_stiffness(const FunctionSpace& V) {
     const DofCoupling& c = V.coupling();
     SparseMatrix K(V.size(), V.size());
     K.resizeNonZeros(static_cast<Eigen::Index>(c.rows.size()));
     std::copy(c.start.begin(), c.start.end(), K.outerIndexPtr());
     std::copy(c.rows.begin(), c.rows.end(), K.innerIndexPtr());
     std::fill(K.valuePtr(), K.valuePtr() + c.rows.size(), 0.0);
+    return K;
+}
 
+// The stiffness of each order of `ms` (orders of one quadrature rule: all zero or all non-zero).
+std::vector<SparseMatrix> stiffness_of_one_rule(const FunctionSpace& V, const std::vector<int>& ms,
+                                                int threads) {
+    std::vector<SparseMatrix> K(ms.size(), empty_stiffness(V));
     const int nn = V.nodes_per_element();
     const std::size_t upper = static_cast<std::size_t>(nn * (nn + 1) / 2),
                       count = V.element_count();
@@ -186,24 +198,64 @@ SparseMatrix stiffness(const FunctionSpace& V, int m, int threads) {
         count / min_elements_per_thread, 1, static_cast<std::size_t>(std::max(threads, 1)));
     if (parts == 1) {
         std::vector<ElementPoint> points;
-        double Ke[max_nodes * (max_nodes + 1) / 2];
+        std::vector<double> local(ms.size() * upper);
+        std::vector<double*> Ke(ms.size());
+        for (std::size_t i = 0; i < ms.size(); ++i)
+            Ke[i] = local.data() + i * upper;
         for (std::size_t e = 0; e < count; ++e) {
-            element_stiffness(V, e, m, points, Ke);
-            scatter(V, e, Ke, K);
+            element_stiffness(V, e, ms, points, Ke.data());
+            for (std::size_t i = 0; i < ms.size(); ++i)
+                scatter(V, e, Ke[i], K[i]);
         }
         return K;
     }
     // Element matrices in parallel over contiguous ranges, then summed in element order: the
     // same additions in the same order as the one-thread loop.
-    std::vector<double> local(count * upper);
+    std::vector<double> local(ms.size() * count * upper);
     parallel_for(parts, static_cast<int>(parts), [&](std::size_t part) {
         std::vector<ElementPoint> points;
-        for (std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e)
-            element_stiffness(V, e, m, points, local.data() + e * upper);
+        std::vector<double*> Ke(ms.size());
+        for (std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e) {
+            for (std::size_t i = 0; i < ms.size(); ++i)
+                Ke[i] = local.data() + (i * count + e) * upper;
+            element_stiffness(V, e, ms, points, Ke.data());
+        }
     });
-    for (std::size_t e = 0; e < count; ++e)
-        scatter(V, e, local.data() + e * upper, K);
+    for (std::size_t i = 0; i < ms.size(); ++i)
+        for (std::size_t e = 0; e < count; ++e)
+            scatter(V, e, local.data() + (i * count + e) * upper, K[i]);
     return K;
+}
+
+} // namespace
+
+std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
+                                    int threads) {
+    std::vector<int> axial, rotational; // m = 0, and m != 0 (their own quadrature rule)
+    for (int m : orders) {
+        if (m < 0)
+            throw std::invalid_argument("azimuthal order m must be >= 0");
+        (m == 0 ? axial : rotational).push_back(m);
+    }
+    std::vector<SparseMatrix> out(orders.size());
+    for (const std::vector<int>* group : {&axial, &rotational})
+        for (std::size_t first = 0; first < group->size(); first += max_stiffness_orders) {
+            const std::vector<int> ms(
+                group->begin() + static_cast<std::ptrdiff_t>(first),
+                group->begin() + static_cast<std::ptrdiff_t>(
+                                     std::min(group->size(), first + max_stiffness_orders)));
+            std::vector<SparseMatrix> K = stiffness_of_one_rule(V, ms, threads);
+            // Back to the caller's positions (an order given twice gets the same matrix twice).
+            for (std::size_t i = 0; i < ms.size(); ++i)
+                for (std::size_t j = 0; j < orders.size(); ++j)
+                    if (orders[j] == ms[i] && out[j].size() == 0)
+                        out[j] = K[i];
+        }
+    return out;
+}
+
+SparseMatrix stiffness(const FunctionSpace& V, int m, int threads) {
+    return std::move(stiffness(V, std::vector<int>{m}, threads).front());
 }
 
 SparseMatrix boundary_mass(const FunctionSpace& V, mesh::BoundaryTag tag) {

@@ -4,6 +4,8 @@
 //   surface_mass: s(Psi, v) = int_F Psi v r dr
 #include <Eigen/SparseCore>
 
+#include <vector>
+
 #include "fem/function_space.hpp"
 #include "fem/lagrange_triangle.hpp"
 
@@ -15,6 +17,16 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 /// With threads > 1 the element matrices are computed over element ranges in parallel and summed
 /// in element order, so the result is bit-identical to the one-thread assembly.
 SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
+
+/// The most orders m one pass over the elements assembles together (their element matrices
+/// are held at once).
+inline constexpr std::size_t max_stiffness_orders = 8;
+
+/// The stiffness of every order in `orders` (same positions), each bit-identical to
+/// stiffness(V, m, threads): the orders m != 0 share their quadrature points and gradient terms,
+/// computed once per element for all of them.
+std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
+                                    int threads = 1);
 
 /// Free-surface mass over all dofs (non-zero only on F).
 SparseMatrix surface_mass(const FunctionSpace& V);

@@ -54,6 +54,7 @@ SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemS
 void SloshProblem::setup() {
     const auto t0 = Clock::now();
     m_region = mesh::clip(m_tank, m_fill);
+    m_integrals = m_region.integrals();
     m_mesh = mesh::triangulate(m_region, m_settings.mesh);
     m_timings.meshing = seconds_since(t0);
     const auto t1 = Clock::now();
@@ -72,6 +73,7 @@ SloshProblem SloshProblem::with_element_order(int element_order) const {
     SloshProblem out(m_tank, m_fill, m_settings);
     out.m_settings.element_order = element_order;
     out.m_region = m_region;
+    out.m_integrals = m_integrals;
     out.m_mesh = m_mesh;
     const auto t0 = Clock::now();
     out.m_space = std::make_unique<FunctionSpace>(out.m_mesh, element_order);
@@ -105,8 +107,8 @@ MechanicalAnalog SloshProblem::analog(double density, double axial_acceleration)
             kappa.push_back(m.kappa), psi.push_back(&m.psi);
     if (kappa.empty())
         throw std::logic_error("SloshProblem::analog: no m = 1 modes were solved");
-    const AnalogInput in{density, axial_acceleration, m_fill, m_region.volume(),
-                         m_region.centroid_z()};
+    const AnalogInput in{density, axial_acceleration, m_fill, m_integrals.volume,
+                         m_integrals.centroid_z};
     return mechanical_analog(*m_space, stiffness_of(1), kappa, psi, in, &impulsive_solver());
 }
 
@@ -130,8 +132,19 @@ void SloshProblem::solve() {
     m_modes.clear();
     m_impulsive.reset();
     const std::vector<int>& orders = m_settings.orders;
+    // Assembled first, together (the orders m != 0 share their quadrature work), each in
+    // parallel itself: the map is not thread-safe.
+    std::vector<int> missing;
     for (int m : orders)
-        stiffness_of(m); // assembled first (each in parallel itself): the map is not thread-safe
+        if (!m_K.contains(m) && std::find(missing.begin(), missing.end(), m) == missing.end())
+            missing.push_back(m);
+    if (!missing.empty()) {
+        const auto t0 = Clock::now();
+        std::vector<SparseMatrix> K = stiffness(*m_space, missing, m_settings.threads);
+        for (std::size_t i = 0; i < missing.size(); ++i)
+            m_K[missing[i]] = std::move(K[i]);
+        m_timings.assembly += seconds_since(t0);
+    }
     // The orders are independent eigenproblems: solved in parallel, gathered in their order.
     std::vector<EigenResult> results(orders.size());
     parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {

@@ -69,6 +69,9 @@ class SloshProblem {
     SloshProblem with_element_order(int element_order) const;
 
     const mesh::LiquidRegion& region() const { return m_region; }
+    /// The region's volume and centroid height, integrated once by setup() (every element
+    /// order of one mesh shares them).
+    const mesh::RegionIntegrals& region_integrals() const { return m_integrals; }
     const mesh::TriMesh& triangulation() const { return m_mesh; }
     const FunctionSpace& space() const { return *m_space; }
     const std::vector<Mode>& modes() const { return m_modes; }
@@ -91,6 +94,7 @@ class SloshProblem {
     double m_fill;
     ProblemSettings m_settings;
     mesh::LiquidRegion m_region;
+    mesh::RegionIntegrals m_integrals;
     mesh::TriMesh m_mesh;
     std::unique_ptr<FunctionSpace> m_space;
     SparseMatrix m_S;

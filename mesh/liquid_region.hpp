@@ -12,6 +12,11 @@ struct BoundaryPiece {
     BoundaryTag tag;
 };
 
+/// The region's volume and centroid height, from one pass along its boundary.
+struct RegionIntegrals {
+    double volume = 0, centroid_z = 0;
+};
+
 struct LiquidRegion {
     /// Closed counter-clockwise loops (one per separate pool).
     std::vector<std::vector<BoundaryPiece>> loops;
@@ -23,8 +28,9 @@ struct LiquidRegion {
     /// Largest free-surface radius a (physics.md section 1).
     double surface_radius() const;
     /// Meridian-section integrals by the divergence theorem along the exact boundary.
-    double volume() const;          // 2 pi int r dr dz
-    double centroid_z() const;      // z_G
+    double volume() const;             // 2 pi int r dr dz
+    double centroid_z() const;         // z_G
+    RegionIntegrals integrals() const; // both, for the cost of one
 };
 
 /// Clips the tank at fill height h. Throws ContourError when h is outside the tank, or lies

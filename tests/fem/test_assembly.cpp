@@ -159,10 +159,12 @@ TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
                 for (const auto& ep : element_points(V, e, m))
                     for (int a = 0; a < nn; ++a)
                         for (int b = 0; b < nn; ++b)
-                            Ke(a, b) += ep.weight * ep.r * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) +
-                                        (m == 0 ? 0.0 : ep.weight * m * m / ep.r * ep.N[a] * ep.N[b]);
+                            Ke(a, b) +=
+                                ep.weight * ep.r * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]) +
+                                (m == 0 ? 0.0 : ep.weight * m * m / ep.r * ep.N[a] * ep.N[b]);
                 for (int a = 0; a < nn; ++a)
-                    for (int b = 0; b < nn; ++b) t.emplace_back(en[a], en[b], Ke(a, b));
+                    for (int b = 0; b < nn; ++b)
+                        t.emplace_back(en[a], en[b], Ke(a, b));
             }
             SparseMatrix reference(V.size(), V.size());
             reference.setFromTriplets(t.begin(), t.end());
@@ -178,6 +180,31 @@ TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
             }
         }
     }
+}
+
+// Several orders in one pass (the orders m != 0 share their quadrature points and gradient
+// terms): each matrix bit for bit that order's own assembly, in the caller's positions, on
+// straight and curved elements, with one and two threads.
+TEST(AssemblyPaths, OrdersAssembledTogetherMatchTheirOwnAssemblyBitForBit) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
+    for (int p : {1, 3}) {
+        const FunctionSpace V(mesh, p);
+        const std::vector<int> orders = {2, 0, 1, 5, 1};
+        for (int threads : {1, 2}) {
+            const std::vector<SparseMatrix> together = stiffness(V, orders, threads);
+            ASSERT_EQ(together.size(), orders.size());
+            for (std::size_t i = 0; i < orders.size(); ++i) {
+                const SparseMatrix alone = stiffness(V, orders[i], 1);
+                ASSERT_EQ(together[i].nonZeros(), alone.nonZeros());
+                for (Eigen::Index k = 0; k < alone.nonZeros(); ++k) {
+                    ASSERT_EQ(together[i].valuePtr()[k], alone.valuePtr()[k])
+                        << "P" << p << " m=" << orders[i] << " threads " << threads;
+                    ASSERT_EQ(together[i].innerIndexPtr()[k], alone.innerIndexPtr()[k]);
+                }
+            }
+        }
+    }
+    EXPECT_THROW(stiffness(FunctionSpace(mesh, 2), std::vector<int>{1, -1}), std::invalid_argument);
 }
 
 // The column-by-column copy (order kept) against the general path (a permutation).

@@ -14,7 +14,8 @@ TEST(LiquidRegion, CylinderVolumeAndSurface) {
     EXPECT_DOUBLE_EQ(g.surface_radius(), 2.0);
     ASSERT_EQ(g.loops.size(), 1u);
     int fs = 0;
-    for (const auto& p : g.loops[0]) fs += p.tag == BoundaryTag::free_surface;
+    for (const auto& p : g.loops[0])
+        fs += p.tag == BoundaryTag::free_surface;
     EXPECT_EQ(fs, 1);
 }
 
@@ -32,6 +33,21 @@ TEST(LiquidRegion, ConeVolume) {
     const auto g = clip(slosh::test::cone45_loop(2.0), 1.2);
     EXPECT_NEAR(g.volume(), pi * std::pow(1.2, 3) / 3, 1e-12);
     EXPECT_NEAR(g.centroid_z(), 0.75 * 1.2, 1e-12);
+}
+
+// The one-pass integrals: exact for the spherical cap (V = pi h^2 (3R - h) / 3, centroid of the
+// cap z_G = -3 (2R - h)^2 / (4 (3R - h)) from the sphere's centre), and the very numbers of
+// volume() and centroid_z().
+TEST(LiquidRegion, OnePassIntegralsAreTheVolumeAndCentroid) {
+    const double R = 1.3;
+    for (double h : {0.1, 0.7, 2.2}) {
+        const auto g = clip(slosh::test::sphere_loop(R), h - R);
+        const RegionIntegrals i = g.integrals();
+        EXPECT_NEAR(i.volume, pi * h * h * (3 * R - h) / 3, 1e-12) << h;
+        EXPECT_NEAR(i.centroid_z, -3 * (2 * R - h) * (2 * R - h) / (4 * (3 * R - h)), 1e-12) << h;
+        EXPECT_EQ(i.volume, g.volume());
+        EXPECT_EQ(i.centroid_z, g.centroid_z());
+    }
 }
 
 TEST(LiquidRegion, TorusHasAnAnnularSurface) {

@@ -8,21 +8,21 @@
 #include <ostream>
 #include <sstream>
 
-#include "mesh/text_stream.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
+#include "mesh/text_stream.hpp"
 #include "verify/cases/shapes_file.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
-#include "verify/report/error_estimate.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/error_estimate.hpp"
+#include "verify/report/json_append.hpp"
 #include "verify/report/nastran_bulk.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/report/sweep.hpp"
-#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -38,12 +38,12 @@ struct Solved {
     int unknowns = 0;
 };
 
-Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
-             const TankCase& tank, const ShapeSet& shapes, LagrangianMethod* report) {
+Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s, const TankCase& tank,
+             const ShapeSet& shapes, LagrangianMethod* report) {
     p.solve();
     Solved out;
     out.surface_radius = p.region().surface_radius();
-    out.centroid_z = p.region().centroid_z();
+    out.centroid_z = p.region_integrals().centroid_z;
     out.unknowns = p.space().size();
     out.zmin = h;
     for (const auto& v : p.space().nodes())
@@ -62,12 +62,11 @@ Solved solve(fem::SloshProblem& p, double h, const fem::ProblemSettings& s,
     }
     const double z0 =
         std::isnan(shapes.weight_reference_z) ? out.centroid_z : shapes.weight_reference_z;
-    const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
-                                  p.region().volume(), out.centroid_z,          z0};
+    const fem::PropellantInput in{
+        tank.density, tank.axial_acceleration, h, p.region_integrals().volume, out.centroid_z, z0};
     try {
-        out.P =
-            fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes, in,
-                                     &p.rigid_lid_solver(), &p.impulsive_solver());
+        out.P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes.shapes,
+                                         in, &p.rigid_lid_solver(), &p.impulsive_solver());
         out.analog = p.analog(tank.density, tank.axial_acceleration);
         if (report)
             *report = lagrangian_method(p.space(), h, out.surface_radius, tank.density,
@@ -171,8 +170,8 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             entries.push_back(
                 entry("A", i, j, false, A(i, j), error(A(i, j), Am(i, j), Ac(i, j)), RA(i, j)));
             if (i >= nq && j >= nq)
-                entries.push_back(entry("B", i, j, true, B(i, j),
-                                        error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)));
+                entries.push_back(
+                    entry("B", i, j, true, B(i, j), error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)));
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
@@ -183,7 +182,9 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     char b[512];
     const std::string conventions = "coordinates: the shapes' q_a (unit " + L.symbol +
                                     " or rad), then xi_n = "
-                                    "free-surface elevation (" + L.symbol + ") at the outer contact "
+                                    "free-surface elevation (" +
+                                    L.symbol +
+                                    ") at the outer contact "
                                     "line r = a of m = 1 mode n; T = qdot^T A qdot / 2, P = q^T B "
                                     "q / 2. A and B without the weight terms; "
                                     "B_g (FEM) holds the liquid's weight on the deflected beam "
@@ -277,19 +278,23 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (int i = 0; i < n; ++i)
             json_append(j, "coordinates", {{"name", labels[i]}, {"unit", shown_units[i]}});
         for (int k = 0; k < P.x_count(); ++k)
-            json_append(j, "kappa_per" + Ls, 
-                {{"fem", P.kappa[k] * L.si}, {"report_method", R.kappa[k] * L.si}});
+            json_append(j, "kappa_per" + Ls,
+                        {{"fem", P.kappa[k] * L.si}, {"report_method", R.kappa[k] * L.si}});
         for (const auto& e : entries) {
-            nlohmann::ordered_json je{{"matrix", e.matrix},    {"row", labels[e.i]},
-                                      {"column", labels[e.j]}, {"unit", e.unit},
-                                      {"fem", e.fem},          {"fem_error", e.error.error},
+            nlohmann::ordered_json je{{"matrix", e.matrix},
+                                      {"row", labels[e.i]},
+                                      {"column", labels[e.j]},
+                                      {"unit", e.unit},
+                                      {"fem", e.fem},
+                                      {"fem_error", e.error.error},
                                       {"fem_error_rule", to_string(e.error.rule)}};
             if (!std::isnan(e.report))
                 je["report_method"] = e.report;
             json_append(j, "entries", je);
         }
         for (const auto& nt : R.named)
-            json_append(j, "named_terms", 
+            json_append(
+                j, "named_terms",
                 {{"name", nt.name}, {"equation", nt.where}, {"unit", "1"}, {"value", nt.value}});
         // The analog with the sweep's column names (slug ft^2 and lbf/ft as NSTS 08209 prints
         // them in US units).
@@ -301,11 +306,11 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                         system.inertia.from_si(an.fixed_inertia)}};
         const double spring_si = us ? system.force.si / foot : 1.0;
         for (const auto& s : an.modes)
-            json_append(j["analog"], "modes", 
-                {{"n", s.n},
-                 {"mass" + Ms, Mu.from_si(s.mass)},
-                 {us ? "spring_lbf_per_ft" : "spring_n_per_m", s.spring / spring_si},
-                 {"height" + Ls, L.from_si(s.height)}});
+            json_append(j["analog"], "modes",
+                        {{"n", s.n},
+                         {"mass" + Ms, Mu.from_si(s.mass)},
+                         {us ? "spring_lbf_per_ft" : "spring_n_per_m", s.spring / spring_si},
+                         {"height" + Ls, L.from_si(s.height)}});
         t << j.dump(2) << "\n";
     }
     OutputFiles files; // written together, only when everything succeeded
@@ -332,9 +337,9 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                 files.add(o.nastran, nastran_matrices(nm, ids));
             }
             if (!o.nastran_analog.empty())
-                files.add(o.nastran_analog,
-                          nastran_analog(f.analog, tank_grid_height(shapes.shapes, z0), header,
-                                         ids));
+                files.add(
+                    o.nastran_analog,
+                    nastran_analog(f.analog, tank_grid_height(shapes.shapes, z0), header, ids));
         } catch (const std::runtime_error& e) {
             throw fem::NumericalError(e.what());
         }

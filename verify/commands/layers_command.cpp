@@ -7,11 +7,11 @@
 #include <ostream>
 #include <sstream>
 
-#include "mesh/text_stream.hpp"
 #include "fem/force_distribution.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/slosh_problem.hpp"
+#include "mesh/text_stream.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
@@ -63,7 +63,7 @@ double section_radius(const fem::FunctionSpace& V, double z) {
 
 std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshProblem& p, double h,
                      const std::vector<double>& tops, const UnitSystem& system) {
-    const double a = p.region().surface_radius(), zg = p.region().centroid_z();
+    const double a = p.region().surface_radius(), zg = p.region_integrals().centroid_z;
     const double z_ref = o.about.empty() ? zg : parse_length(o.about, "--about");
     const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"),
                                                    fem::rigid_rotation(z_ref, "angular")};
@@ -72,7 +72,7 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
     for (const auto& m : p.modes())
         kappa.push_back(m.kappa), psi.push_back(&m.psi);
     const fem::PropellantInput in{
-        tank.density, tank.axial_acceleration, h, p.region().volume(), zg, zg};
+        tank.density, tank.axial_acceleration, h, p.region_integrals().volume, zg, zg};
     const auto P = fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in,
                                             &p.rigid_lid_solver(), &p.impulsive_solver());
     const auto R =
@@ -197,9 +197,11 @@ std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshPro
         else
             r.unit = M_L, r.si = Mu.si / u, r.moment_unit = M, r.moment_si = Mu.si;
         for (auto* v : {&r.fem, &r.report})
-            for (double& x : *v) x /= r.si;
+            for (double& x : *v)
+                x /= r.si;
         for (auto* v : {&r.moment, &r.report_moment})
-            for (double& x : *v) x /= r.moment_si;
+            for (double& x : *v)
+                x /= r.moment_si;
     }
     slosh::mesh::TextStream t;
     char b[512];
@@ -336,7 +338,8 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
             for (int k = 0; k < o.layers; ++k) {
                 const double f = fem_c[n][k], fp = k ? fem_c[n][k - 1] : 0.0;
                 const bool has = n < static_cast<int>(ritz_c.size());
-                const double r = has ? ritz_c[n][k] : NAN, rp = has ? (k ? ritz_c[n][k - 1] : 0.0) : NAN;
+                const double r = has ? ritz_c[n][k] : NAN,
+                             rp = has ? (k ? ritz_c[n][k - 1] : 0.0) : NAN;
                 std::snprintf(b, sizeof b, "%14.6g %16.9g %16.9g %16.9g %16.9g", tops[k] / u, f,
                               f - fp, r, r - rp);
                 t << b;

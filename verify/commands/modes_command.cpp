@@ -6,20 +6,20 @@
 #include <sstream>
 #include <thread>
 
-#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/text_stream.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/commands/mode_fields.hpp"
 #include "verify/commands/order_check.hpp"
 #include "verify/report/atomic_file.hpp"
+#include "verify/report/json_append.hpp"
 #include "verify/report/mode_damping.hpp"
 #include "verify/report/output_paths.hpp"
 #include "verify/report/sweep.hpp"
-#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 
@@ -55,9 +55,11 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         o.case_path.empty() ? load_contour_file(o.contour_path) : load_case(o.case_path);
     const std::string source = o.case_path.empty() ? o.contour_path : o.case_path;
     std::vector<NamedPath> inputs{{"--case", o.case_path}, {"--contour", o.contour_path}};
-    for (const auto& in : case_inputs(tank)) inputs.push_back(in);
+    for (const auto& in : case_inputs(tank))
+        inputs.push_back(in);
     check_outputs({{"-o", o.output}, {"--vtu", o.vtu}, {"--msh", o.msh}}, inputs);
-    if (!o.acceleration.empty()) tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
+    if (!o.acceleration.empty())
+        tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
     std::vector<std::string> given; // the fill as the user wrote it, when not a height
     for (const auto& f : o.fills) {
@@ -69,7 +71,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         given = tank.fill_given;
     }
     given.resize(fills.size());
-    if (fills.empty()) throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
+    if (fills.empty())
+        throw InputError(source + ": no fill height: give --fill \"<value> <unit>\"");
     if ((!o.vtu.empty() || !o.msh.empty()) && fills.size() != 1)
         throw InputError("--vtu/--msh need exactly one fill height");
 
@@ -88,7 +91,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     }
     if (o.element_order != 0) {
         if (o.element_order < 1 || o.element_order > fem::max_element_order)
-            throw InputError("--element-order must be 1.." + std::to_string(fem::max_element_order));
+            throw InputError("--element-order must be 1.." +
+                             std::to_string(fem::max_element_order));
         settings.element_order = o.element_order;
     }
     if (o.mesh_size != 0) {
@@ -128,15 +132,19 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const std::string nus = us ? "_ft2_per_s" : "_m2_per_s";
     const DisplayUnit& Lj = system.length;
 
-    // Objects made whole before they are filled, arrays by json_append (verify/report/json_append.hpp:
-    // a null value turned into a container crashes under an allocation failure; tests/alloc).
+    // Objects made whole before they are filled, arrays by json_append
+    // (verify/report/json_append.hpp: a null value turned into a container crashes under an
+    // allocation failure; tests/alloc).
     nlohmann::ordered_json json = nlohmann::ordered_json::object();
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration" + As] = system.acceleration.from_si(ax);
-    const int element_order = o.tolerance != 0 && o.element_order == 0 ? verify::tolerance_element_order : settings.element_order;
+    const int element_order = o.tolerance != 0 && o.element_order == 0
+                                  ? verify::tolerance_element_order
+                                  : settings.element_order;
     json["element_order"] = element_order;
-    if (o.tolerance != 0) json["tolerance"] = o.tolerance;
+    if (o.tolerance != 0)
+        json["tolerance"] = o.tolerance;
     json["damping_method"] = method;
     if (tank.kinematic_viscosity > 0)
         json["kinematic_viscosity" + nus] = nu_unit.from_si(tank.kinematic_viscosity);
@@ -144,13 +152,15 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         // 0: the amplitude-free form of Miles's relation
         json["wave_amplitude" + Ls] = Lj.from_si(amplitude);
         for (const auto& b : tank.baffles)
-            json_append(json, "baffles", {{"height" + Ls, Lj.from_si(b.height)},
-                                       {"width" + Ls, Lj.from_si(b.width)},
-                                       {"inner_radius" + Ls, Lj.from_si(b.inner_radius)},
-                                       {"label", b.label}});
+            json_append(json, "baffles",
+                        {{"height" + Ls, Lj.from_si(b.height)},
+                         {"width" + Ls, Lj.from_si(b.width)},
+                         {"inner_radius" + Ls, Lj.from_si(b.inner_radius)},
+                         {"label", b.label}});
     }
     slosh::mesh::TextStream table;
-    table << "slosh modes: " << tank.name << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
+    table << "slosh modes: " << tank.name
+          << (tank.description.empty() ? "" : " - " + tank.description) << "\n";
     const DisplayUnit &L = system.length, &Vu = system.volume, &Mu = system.mass,
                       &Au = system.acceleration;
     table << format_row("axial acceleration %.6g %s, P%d elements\n", Au.from_si(ax),
@@ -207,7 +217,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
             throw fem::NumericalError("case " + tank.name + ": " + e.what());
         }
         const double a = problem.region().surface_radius();
-        const double V = problem.region().volume();
+        const double V = problem.region_integrals().volume;
         table << "\n"
               << (given[i].empty() ? "" : "fill " + given[i] + ": ")
               << format_row("fill h = %.6g %s, free-surface radius a = %.6g %s, liquid volume %.6g "
@@ -222,8 +232,9 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
               << format_row("mesh: %zu triangles, %d unknowns\n",
                             problem.triangulation().triangles.size(), problem.space().size())
               << accuracy
-              << format_row("   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]",
-                            ("kappa [1/" + L.symbol + "]").c_str())
+              << format_row(
+                     "   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]",
+                     ("kappa [1/" + L.symbol + "]").c_str())
               << (damping ? "  zeta_wall [-]  zeta_baffles [-]" : "") << "\n";
         const std::vector<ModeDamping> zeta =
             damping ? mode_damping(tank, problem, h, amplitude)
@@ -240,7 +251,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["triangles"] = problem.triangulation().triangles.size();
         jf["unknowns"] = problem.space().size();
         jf["status"] = "converged";
-        if (o.tolerance != 0) jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
+        if (o.tolerance != 0)
+            jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
         for (std::size_t k = 0; k < problem.modes().size(); ++k) {
             const auto& md = problem.modes()[k];
             const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
@@ -281,9 +293,11 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         }
     }
     const std::string text = o.format == "json" ? json.dump(2) + "\n" : table.str();
-    if (!o.output.empty()) outputs.add(o.output, text);
+    if (!o.output.empty())
+        outputs.add(o.output, text);
     outputs.commit();
-    if (o.output.empty()) out << text;
+    if (o.output.empty())
+        out << text;
     return 0;
 }
 

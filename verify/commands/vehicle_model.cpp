@@ -237,7 +237,7 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
             s.kappa.push_back(m.kappa);
         s.analog = s.problem->analog(rho, ax);
         s.liquid_mass = s.analog.liquid_mass;
-        s.centroid_z = s.problem->region().centroid_z();
+        s.centroid_z = s.problem->region_integrals().centroid_z;
         // Frozen layers.
         const auto& mesh = s.problem->triangulation();
         double mesh_volume = 0;
@@ -257,7 +257,7 @@ std::vector<TankSolution> solve_tanks(const VehicleModel& v, const fem::ProblemS
                 s.layers.push_back({z + t.offset, rho * dV, rho * dV * r * r / 2});
             }
         }
-        const double scale = s.problem->region().volume() / mesh_volume;
+        const double scale = s.problem->region_integrals().volume / mesh_volume;
         for (auto& p : s.layers)
             p.mass *= scale, p.pitch_inertia *= scale;
         out.push_back(std::move(s));
@@ -286,18 +286,13 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
                     std::vector<const Eigen::VectorXd*> psi;
                     for (const auto& m : t.problem->modes())
                         psi.push_back(&m.psi);
-                    fem::PropellantInput in{rho,
-                                            v.axial_acceleration,
-                                            t.fill_height,
-                                            t.problem->region().volume(),
-                                            t.centroid_z,
-                                            t.centroid_z};
+                    fem::PropellantInput in{rho,           v.axial_acceleration,
+                                            t.fill_height, t.problem->region_integrals().volume,
+                                            t.centroid_z,  t.centroid_z};
                     in.weight_terms = false; // the vehicle carries no weight terms
-                    fem::PropellantMatrices P =
-                        fem::propellant_matrices(t.problem->space(), t.problem->stiffness_of(1),
-                                                 t.kappa, psi, span.shapes, in,
-                                                 &t.problem->rigid_lid_solver(),
-                                                 &t.problem->impulsive_solver());
+                    fem::PropellantMatrices P = fem::propellant_matrices(
+                        t.problem->space(), t.problem->stiffness_of(1), t.kappa, psi, span.shapes,
+                        in, &t.problem->rigid_lid_solver(), &t.problem->impulsive_solver());
                     if (frame == AccelerationFrame::vehicle)
                         P = fem::in_vehicle_frame(P, t.fill_height);
                     c.attach_matrices(k, span, P.A_qq, P.A_qx, P.A_xx, P.B_xx);

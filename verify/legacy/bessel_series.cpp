@@ -24,11 +24,13 @@ struct Basis {
     // Values and (r, z) derivatives of every function at (r, z).
     void eval(double r, double z, Eigen::VectorXd& f, Eigen::VectorXd& fr,
               Eigen::VectorXd& fz) const {
-        const double R = r / a, Z = (z - h) / a;
-        for (int j = 1; j <= shallow; ++j) {
+        const double R = r / a, Z = (z - h) / a, R2 = R * R;
+        // R^(2j-1) and its derivative by products: pow was a fifth of the report's Ritz time.
+        double odd_power = R, even_power = 1; // R^k and R^(k-1), k = 2j - 1
+        for (int j = 1; j <= shallow; ++j, odd_power *= R2, even_power *= R2) {
             const int k = 2 * j - 1;
-            f[j - 1] = std::pow(R, k);
-            fr[j - 1] = k * std::pow(R, k - 1) / a;
+            f[j - 1] = odd_power;
+            fr[j - 1] = k * even_power / a;
             fz[j - 1] = 0;
         }
         for (int j = 1; j <= deep; ++j) {
@@ -83,17 +85,19 @@ double bessel_series_mode(const Eigen::VectorXd& c, const BesselSeriesOptions& o
     return f.dot(c);
 }
 
-void bessel_series_modes_at(const Eigen::MatrixXd& c, const BesselSeriesOptions& o, double h, double a,
-                            const std::vector<std::array<double, 2>>& points, Eigen::MatrixXd& value,
-                            Eigen::MatrixXd& d_r, Eigen::MatrixXd& d_z) {
+void bessel_series_modes_at(const Eigen::MatrixXd& c, const BesselSeriesOptions& o, double h,
+                            double a, const std::vector<std::array<double, 2>>& points,
+                            Eigen::MatrixXd& value, Eigen::MatrixXd& d_r, Eigen::MatrixXd& d_z) {
     Basis b{o.shallow, o.deep, a, h, {}};
-    for (int j = 1; j <= o.deep; ++j) b.e.push_back(bessel_derivative_root(1, j));
+    for (int j = 1; j <= o.deep; ++j)
+        b.e.push_back(bessel_derivative_root(1, j));
     const auto np = static_cast<Eigen::Index>(points.size());
     value.resize(np, c.cols()), d_r.resize(np, c.cols()), d_z.resize(np, c.cols());
     Eigen::VectorXd f(b.size()), fr(b.size()), fz(b.size());
     for (Eigen::Index k = 0; k < np; ++k) {
         b.eval(points[k][0], points[k][1], f, fr, fz);
-        value.row(k) = f.transpose() * c, d_r.row(k) = fr.transpose() * c, d_z.row(k) = fz.transpose() * c;
+        value.row(k) = f.transpose() * c, d_r.row(k) = fr.transpose() * c,
+        d_z.row(k) = fz.transpose() * c;
     }
 }
 
@@ -108,13 +112,22 @@ BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), S = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd f(n), fr(n), fz(n);
     // Volume integrals with the FEM's element rules for m = 1 (collapsed at the axis).
-    for (std::size_t e = 0; e < V.element_count(); ++e)
-        for (const auto& ep : fem::element_points(V, e, 1)) {
+    // The lower triangle summed point by point (no temporaries: the outer products of the
+    // expression form each allocated a matrix per quadrature point), mirrored after.
+    std::vector<fem::ElementPoint> points;
+    for (std::size_t e = 0; e < V.element_count(); ++e) {
+        fem::element_points(V, e, 1, points);
+        for (const auto& ep : points) {
             b.eval(ep.r, ep.z, f, fr, fz);
-            const double w = ep.weight * ep.r;
-            K.noalias() +=
-                w * (fr * fr.transpose() + fz * fz.transpose() + f * f.transpose() / (ep.r * ep.r));
+            const double w = ep.weight * ep.r, w_axial = w / (ep.r * ep.r);
+            for (int j = 0; j < n; ++j)
+                for (int i = j; i < n; ++i)
+                    K(i, j) += w * (fr[i] * fr[j] + fz[i] * fz[j]) + w_axial * f[i] * f[j];
         }
+    }
+    for (int j = 0; j < n; ++j)
+        for (int i = j + 1; i < n; ++i)
+            K(j, i) = K(i, j);
     const EdgeValues surface = edge_values(V, mesh::BoundaryTag::free_surface, b);
     const EdgeValues wall = edge_values(V, mesh::BoundaryTag::wall, b);
     for (std::size_t i = 0; i < surface.r.size(); ++i) {

@@ -1,5 +1,5 @@
-#include "mesh/text_stream.hpp"
 #include "verify/report/lagrange_section.hpp"
+#include "mesh/text_stream.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -48,7 +48,7 @@ AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
     p.solve();
     AtFill out;
     out.h = h;
-    out.centroid_z = p.region().centroid_z();
+    out.centroid_z = p.region_integrals().centroid_z;
     out.surface_radius = p.region().surface_radius();
     const std::vector<fem::DeflectionShape> shapes = {fem::rigid_translation("y"),
                                                       fem::rigid_rotation(out.centroid_z, "pitch")};
@@ -56,8 +56,9 @@ AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
     std::vector<const Eigen::VectorXd*> psi;
     for (const auto& m : p.modes())
         kappa.push_back(m.kappa), psi.push_back(&m.psi);
-    const fem::PropellantInput in{tank.density,        tank.axial_acceleration, h,
-                                  p.region().volume(), out.centroid_z,          out.centroid_z};
+    const fem::PropellantInput in{
+        tank.density,   tank.axial_acceleration, h, p.region_integrals().volume,
+        out.centroid_z, out.centroid_z};
     const fem::PropellantMatrices P =
         fem::propellant_matrices(p.space(), p.stiffness_of(1), kappa, psi, shapes, in,
                                  &p.rigid_lid_solver(), &p.impulsive_solver());
@@ -80,8 +81,8 @@ AtFill solve_at(const TankCase& tank, const mesh::BoundaryLoop& loop, double h,
         }
     for (int i = 0; i < nq; ++i)
         for (int j = i; j < nq; ++j)
-            out.entries.push_back({"B_g", labels[i], labels[j], {true, angle(i) + angle(j)},
-                                   P.B_g(i, j), NAN});
+            out.entries.push_back(
+                {"B_g", labels[i], labels[j], {true, angle(i) + angle(j)}, P.B_g(i, j), NAN});
     return out;
 }
 
@@ -163,12 +164,14 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
        << (us ? "entries in slug, in, lbf (as slosh lagrange --units us)" : "SI units")
        << ". Fills: quartiles and "
           "median of the report's fills ("
-       << s.fills.size() << " of " << fills.size() << " fills, " << fmt("%.2g", s.seconds) << " s).\n\n";
+       << s.fills.size() << " of " << fills.size() << " fills, " << fmt("%.2g", s.seconds)
+       << " s).\n\n";
     for (const auto& f : at) {
         h << "<h3>Fill h = " << fmt("%.6g", f.h / L) << " " << Lname << "</h3>\n<p>Liquid mass "
           << fmt("%.10g", sys.mass.from_si(f.mass)) << " " << sys.mass.symbol
-          << ", centre of mass z = " << fmt("%.6g", f.centroid_z / L) << " " << Lname << ", surface radius "
-          << fmt("%.6g", f.surface_radius / L) << " " << Lname << "; kappa_n FEM / Ritz:";
+          << ", centre of mass z = " << fmt("%.6g", f.centroid_z / L) << " " << Lname
+          << ", surface radius " << fmt("%.6g", f.surface_radius / L) << " " << Lname
+          << "; kappa_n FEM / Ritz:";
         for (std::size_t k = 0; k < f.kappa_fem.size(); ++k)
             h << (k ? ";" : "") << " " << fmt("%.8g", f.kappa_fem[k] * L) << " / "
               << fmt("%.8g", f.kappa_ritz[k] * L) << " 1/" << Lname << " (relative difference "
@@ -187,15 +190,16 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
                               rel =
                                   has && e.fem != 0 ? fmt("%+.2e", relative(e.report, e.fem)) : "-";
             h << "<tr><td>" << e.matrix << "</td><td>" << e.row << "</td><td>" << e.column
-              << "</td><td>" << u.symbol << "</td><td>" << fmt("%.10g", u.from_si(e.fem)) << "</td><td>" << rep
-              << "</td><td>" << diff << "</td><td>" << rel << "</td></tr>\n";
+              << "</td><td>" << u.symbol << "</td><td>" << fmt("%.10g", u.from_si(e.fem))
+              << "</td><td>" << rep << "</td><td>" << diff << "</td><td>" << rel << "</td></tr>\n";
             md << "| " << e.matrix << " | " << e.row << " | " << e.column << " | " << u.symbol
-               << " | " << fmt("%.10g", u.from_si(e.fem)) << " | " << rep << " | " << diff << " | " << rel
-               << " |\n";
-            csv << fmt("%.10g", f.h / L) << "," << e.matrix << "," << e.row << "," << e.column << ","
-                << u.symbol << "," << fmt("%.12g", u.from_si(e.fem)) << ",";
+               << " | " << fmt("%.10g", u.from_si(e.fem)) << " | " << rep << " | " << diff << " | "
+               << rel << " |\n";
+            csv << fmt("%.10g", f.h / L) << "," << e.matrix << "," << e.row << "," << e.column
+                << "," << u.symbol << "," << fmt("%.12g", u.from_si(e.fem)) << ",";
             if (has)
-                csv << fmt("%.12g", u.from_si(e.report)) << "," << fmt("%.12g", u.from_si(e.report - e.fem));
+                csv << fmt("%.12g", u.from_si(e.report)) << ","
+                    << fmt("%.12g", u.from_si(e.report - e.fem));
             else
                 csv << ",";
             csv << "\n";
@@ -218,7 +222,8 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
                 worst_slosh = std::max(worst_slosh, std::abs(relative(e->report, e->fem)));
         }
         const Entry& pp = entry(f, "A", "pitch", "pitch");
-        pitch_signs += (pitch_signs.empty() ? "" : ", ") + fmt("%.6g", f.h / L) + " " + Lname + ": " +
+        pitch_signs += (pitch_signs.empty() ? "" : ", ") + fmt("%.6g", f.h / L) + " " + Lname +
+                       ": " +
                        (pp.report > pp.fem ? "the report's higher by " : "the FEM's higher by ") +
                        fmt("%.3g %%", 100 * std::abs(relative(pp.report, pp.fem)));
     }
@@ -226,7 +231,8 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
     p << "<p><b>What the differences mean.</b> Translation: both methods give A[y][y] = the "
          "liquid mass (largest relative difference "
       << fmt("%.1e", worst_translation)
-      << " here), because a uniform lateral velocity of the layers is itself the potential flow. The "
+      << " here), because a uniform lateral velocity of the layers is itself the potential flow. "
+         "The "
          "slosh couplings A[y][xi_n] and the slosh block A[xi][xi], B[xi][xi] differ by the "
          "error of the ten-function Ritz basis (its kappa_n differ from the FEM's by up to "
       << fmt("%.1e", worst_ritz) << " relative, these entries by up to " << fmt("%.1e", worst_slosh)

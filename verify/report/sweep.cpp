@@ -15,7 +15,9 @@
 
 namespace slosh::verify {
 
-int default_jobs() { return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs); }
+int default_jobs() {
+    return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, max_jobs);
+}
 
 namespace {
 
@@ -33,17 +35,19 @@ Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz
     p.solve();
     Solved s;
     s.modes = p.modes();
-    s.volume = p.region().volume();
+    s.volume = p.region_integrals().volume;
     s.radius = p.region().surface_radius();
     s.unknowns = p.space().size();
     s.residual = 0;
     for (const auto& m : s.modes)
         s.residual = std::max(s.residual, m.residual);
     s.analog = p.analog(tank.density, tank.axial_acceleration);
-    if (ritz) s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
+    if (ritz)
+        s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     if (damping_method(tank) != "none")
         s.damping = mode_damping(tank, p, h, 0.0);
-    for (auto& m : s.modes) m.psi.resize(0); // not needed past this point; keeps sweeps small
+    for (auto& m : s.modes)
+        m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
 }
 
@@ -114,7 +118,8 @@ FillResult estimate(const Hierarchy& hierarchy, int element_order) {
     r.fixed_inertia = est(f.analog.fixed_inertia, m.analog.fixed_inertia, c.analog.fixed_inertia);
     r.damping = m.damping;
     for (std::size_t k = 0; k < m.damping.size(); ++k)
-        r.damping_ratio.push_back(est(f.damping[k].total(), m.damping[k].total(), c.damping[k].total()));
+        r.damping_ratio.push_back(
+            est(f.damping[k].total(), m.damping[k].total(), c.damping[k].total()));
     return r;
 }
 
@@ -193,14 +198,18 @@ std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
     return out;
 }
 
-std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s) {
-    if (fills.empty()) throw InputError("sweep: no fill levels");
+std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills,
+                                  const SweepSettings& s) {
+    if (fills.empty())
+        throw InputError("sweep: no fill levels");
     const mesh::BoundaryLoop loop = tank.contour.close();
     // Every fill must lie inside the tank before any work starts (ContourError names it).
-    for (double h : fills) mesh::clip(loop, h);
+    for (double h : fills)
+        mesh::clip(loop, h);
     fem::ProblemSettings fine = s.problem;
     bool has_m1 = false;
-    for (int m : fine.orders) has_m1 |= m == 1;
+    for (int m : fine.orders)
+        has_m1 |= m == 1;
     if (!has_m1)
         fine.orders.push_back(1);
     std::vector<FillResult> out(fills.size());
@@ -218,7 +227,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
             if (s.progress) {
                 std::lock_guard<std::mutex> lock(print);
                 std::fprintf(stderr, "\rsweep: %zu/%zu fills", d, fills.size());
-                if (d == fills.size()) std::fprintf(stderr, "\n");
+                if (d == fills.size())
+                    std::fprintf(stderr, "\n");
             }
         }
     };
@@ -237,7 +247,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
                             e.code().message() + "): give fewer with -j");
     }
     worker();
-    for (auto& t : pool) t.join();
+    for (auto& t : pool)
+        t.join();
     for (std::size_t i = 0; i < fills.size(); ++i)
         if (errors[i]) {
             char at[64];

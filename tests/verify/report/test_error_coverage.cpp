@@ -87,7 +87,9 @@ verify::FillResult truth_of(const verify::TankCase& tank, double h, const fem::P
 }
 
 // Whether an estimate is its round-off floor: the overestimate claim holds above the floor only.
-bool at_floor(const verify::Estimate& e) { return e.error <= e.floor; }
+bool at_floor(const verify::Estimate& e) {
+    return e.error <= e.floor;
+}
 
 // The values of one fill, with the truth from the exact solution where one exists.
 using ExactFn =
@@ -138,7 +140,7 @@ std::vector<Value> values_of(const std::string& tank, const verify::FillResult& 
 
 struct Coverage {
     int total = 0, bounded = 0;
-    int undecided = 0; // true error below the round-off floor or the truth's uncertainty
+    int undecided = 0;          // true error below the round-off floor or the truth's uncertainty
     int estimates_at_floor = 0; // estimates that are their round-off floor (no overestimate claim)
     double worst_under = 0, worst_over = 0; // true / estimate, estimate / true (above the floor)
     std::string under_at, over_at;
@@ -176,15 +178,16 @@ void print(const char* title, const std::vector<Value>& values, const Coverage& 
         const double err = std::abs(v.value - v.truth);
         const double floor = std::max(verify::round_off_floor(v.truth), v.truth_uncertainty);
         std::printf("%-44s %16.10g %10.2e %10.2e %10.2e %8s\n", v.name.c_str(), v.value, err,
-                    v.estimate, v.truth_uncertainty, err <= std::max(v.estimate, floor) ? "yes" : "NO");
+                    v.estimate, v.truth_uncertainty,
+                    err <= std::max(v.estimate, floor) ? "yes" : "NO");
     }
     std::printf("%s: bounded %d of %d (%.1f %%; %d with a true error below the round-off floor or "
                 "the truth's uncertainty); worst true/estimate %.3g (%s); worst estimate/true %.3g "
                 "(%s; %d estimates at their round-off floor not counted); worst lambda relative "
                 "error %.2e (%s)\n",
                 title, c.bounded, c.total, 100.0 * c.bounded / c.total, c.undecided, c.worst_under,
-                c.under_at.c_str(), c.worst_over, c.over_at.c_str(), c.estimates_at_floor, c.worst_lambda,
-                c.lambda_at.c_str());
+                c.under_at.c_str(), c.worst_over, c.over_at.c_str(), c.estimates_at_floor,
+                c.worst_lambda, c.lambda_at.c_str());
 }
 
 } // namespace
@@ -229,7 +232,7 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         {{"toroid", {-0.15, 0.15}, {1}}, nullptr},
         {{"et-lwt-lo2", {20, 60, 100, 200, 300, 400, 500, 560}, {1}}, nullptr},
     };
-    std::vector<Value> at_default, at_tolerance;
+    std::vector<Value> at_default, at_coarse, at_tolerance;
     int cases = 0;
     for (const auto& t : tanks) {
         const auto tank = verify::load_case(dir + t.tank.file + ".toml");
@@ -242,6 +245,10 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         s.problem = fem::preset("medium"); // the commands' default
         s.problem.orders = t.tank.orders;
         s.problem.modes = lambdas;
+        verify::SweepSettings coarse = s; // the report's default
+        coarse.problem = fem::preset("coarse");
+        coarse.problem.orders = t.tank.orders;
+        coarse.problem.modes = lambdas;
         verify::SweepSettings tol = s;
         verify::request_tolerance(tol, requested_tolerance, 0);
         auto truth = truth_settings();
@@ -255,6 +262,7 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         });
         const auto t1 = std::chrono::steady_clock::now();
         const auto rd = verify::run_sweep(tank, fills, s);
+        const auto rc = verify::run_sweep(tank, fills, coarse);
         const auto rr = verify::run_sweep(tank, fills, tol);
         const auto t2 = std::chrono::steady_clock::now();
         int tol_unknowns = 0;
@@ -268,6 +276,8 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         for (std::size_t i = 0; i < fills.size(); ++i) {
             for (auto& v : values_of(t.tank.file, rd[i], rt[i], t.tank.orders, t.exact))
                 at_default.push_back(v);
+            for (auto& v : values_of(t.tank.file, rc[i], rt[i], t.tank.orders, t.exact))
+                at_coarse.push_back(v);
             for (auto& v : values_of(t.tank.file, rr[i], rt[i], t.tank.orders, t.exact))
                 at_tolerance.push_back(v);
             // The truth run's own error where the exact value is known.
@@ -280,8 +290,10 @@ TEST(SlowErrorCoverage, EstimatesBoundTheTrueErrorOnTheVerificationTanks) {
         }
     }
     EXPECT_GE(cases, 30);
-    for (const auto& [title, values] : {std::pair{"default settings (preset medium)", &at_default},
-                                        std::pair{"--tol 1e-6", &at_tolerance}}) {
+    for (const auto& [title, values] :
+         {std::pair{"default settings (preset medium)", &at_default},
+          std::pair{"preset coarse (the report's default)", &at_coarse},
+          std::pair{"--tol 1e-6", &at_tolerance}}) {
         const Coverage c = tally(*values);
         print(title, *values, c);
         EXPECT_GE(c.bounded, required_bounded * c.total) << title;
@@ -340,7 +352,8 @@ TEST(ErrorCoverage, ObservedOrdersAtAReEntrantCornerAndOnTheTableWall) {
             constexpr double truth_share = 0.05;
             ASSERT_GT(truth_share * err, truth_contraction * t.kappa[0].error / exact)
                 << run.file << ": truth not fine enough";
-            const double x = -0.5 * std::log(static_cast<double>(pr.space().size())), y = std::log(err);
+            const double x = -0.5 * std::log(static_cast<double>(pr.space().size())),
+                         y = std::log(err);
             sx += x, sy += y, sxx += x * x, sxy += x * y;
             std::printf("%s at %g %s: P%d scale %.4f, %d unknowns, kappa_1 relative error %.3e\n",
                         run.file, run.fill, tank.length_unit_name.c_str(), p, s.mesh.scale,
