@@ -150,13 +150,15 @@ void SloshProblem::solve() {
     parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {
         const int m = orders[i];
         EigenOptions eo = m_settings.eigen;
-        if (m == 1 && m_settings.impulsive_from_factor)
+        if (m_settings.surface_last_factors)
             eo.ordering = Ordering::surface_last;
         eo.modes = m_settings.modes;
         eo.deflate_constant = m == 0;
         const std::vector<int> none;
         results[i] = lowest_modes(m_K.at(m), m_S, m == 0 ? none : m_space->axis_dofs(),
                                   m_space->surface_dofs(), m_region.surface_radius(), eo);
+        if (m != 1)
+            results[i].factor.reset(); // only the m = 1 factor serves on (the analog)
     });
     for (std::size_t i = 0; i < orders.size(); ++i) {
         const int m = orders[i];

@@ -31,12 +31,15 @@ struct ProblemSettings {
     EigenOptions eigen;
     /// Threads inside one solve (stiffness assembly, the orders m); results do not depend on it.
     int threads = 1;
-    /// The m = 1 factor in the surface-last ordering, which also solves the analog's impulsive
-    /// problems (fem/condensed_factor.hpp). It costs about twice the factorization flops of AMD
-    /// and saves the impulsive factorization and most of the Lanczos solves: worth it where the
-    /// analog follows (the LWT LO2 sweep: 0.74 of the time), not for modes alone (the flat
-    /// cylinder's ten modes, P4: 1.2 times the time). Results agree to rounding either way.
-    bool impulsive_from_factor = true;
+    /// Every order's factor in the surface-last ordering (fem/condensed_factor.hpp): the
+    /// Lanczos operator is then the dense surface block, and the m = 1 factor also solves the
+    /// analog's impulsive problems. It costs about twice the factorization flops of AMD and saves
+    /// most of the Lanczos solves (and, for m = 1, the impulsive factorization): worth it where
+    /// the analog follows (the LWT LO2 sweep, m = 1: 0.74 of the time; the report's sweep of
+    /// m = 0, 1, 2 at the coarse preset: 0.90 of the time with it for m = 0 and 2 too), not for
+    /// modes alone (the flat cylinder's ten modes, P4: 1.2 times the time). Results agree to
+    /// rounding either way.
+    bool surface_last_factors = true;
 };
 
 struct Mode {

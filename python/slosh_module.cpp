@@ -16,10 +16,10 @@
 #include <thread>
 #include <vector>
 
-#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/contour.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/text_stream.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
@@ -114,7 +114,7 @@ py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::stri
     // As the CLI: one fill at a time, every core inside the solve (results do not depend on it),
     // and, without an analog, the AMD factor (the same doubles as `slosh modes`).
     settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    settings.impulsive_from_factor = false;
+    settings.surface_last_factors = false;
     const double ax = acceleration.empty()
                           ? tank.axial_acceleration
                           : verify::parse_acceleration(acceleration, "acceleration");
@@ -322,6 +322,6 @@ PYBIND11_MODULE(slosh, m) {
           py::arg("preset") = "medium", py::arg("element_order") = 0, py::arg("jobs") = 0,
           "The m = 1 mechanical analog at one fill (SI) with its error estimates.");
     m.def("write_report", &write_report, py::arg("case_path"), py::arg("output_dir"),
-          py::arg("preset") = "medium", py::arg("modes") = 5, py::arg("jobs") = 0,
+          py::arg("preset") = verify::report_preset, py::arg("modes") = 5, py::arg("jobs") = 0,
           py::arg("force") = false, "Writes the verification report (as `slosh report`).");
 }

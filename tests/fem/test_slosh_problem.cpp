@@ -1,4 +1,5 @@
-// Threads inside one solve change nothing; the highest azimuthal order a preset accepts is still accurate, and the next one is refused:
+// Threads inside one solve change nothing; the highest azimuthal order a preset accepts is still
+// accurate, and the next one is refused:
 // `--orders 1000` returned kappa with a relative error of 1.85 and a residual of 2e-16.
 #include <gtest/gtest.h>
 
@@ -62,7 +63,7 @@ TEST(SloshProblem, TheAnalogIsTheSameThroughEitherFactor) {
     fem::SloshProblem shared(test::sphere_loop(1.0), 0.3, s);
     shared.solve();
     const fem::MechanicalAnalog a = shared.analog(rho, g);
-    s.impulsive_from_factor = false;
+    s.surface_last_factors = false;
     fem::SloshProblem own(test::sphere_loop(1.0), 0.3, s);
     own.solve();
     const fem::MechanicalAnalog b = own.analog(rho, g);
@@ -74,8 +75,7 @@ TEST(SloshProblem, TheAnalogIsTheSameThroughEitherFactor) {
     same(a.impulsive_pitch_inertia, b.impulsive_pitch_inertia, "impulsive pitch inertia");
     // The sphere's fixed inertia vanishes (the wall pushes through the centre): a difference of
     // inertias, compared against them.
-    EXPECT_LT(std::abs(a.fixed_inertia - b.fixed_inertia),
-              two_factors * b.impulsive_pitch_inertia);
+    EXPECT_LT(std::abs(a.fixed_inertia - b.fixed_inertia), two_factors * b.impulsive_pitch_inertia);
     EXPECT_LT(std::abs(a.sum_rule_residual - b.sum_rule_residual), two_factors * a.liquid_mass);
     ASSERT_EQ(a.modes.size(), b.modes.size());
     for (std::size_t k = 0; k < a.modes.size(); ++k) {

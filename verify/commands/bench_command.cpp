@@ -118,8 +118,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     std::snprintf(line, sizeof line,
                   "slosh bench: flat-bottom cylinder R = %g %s, h/R = %g, m = %d, first %d modes, "
                   "best of %d runs, assembly on %d thread%s\n",
-                  L.from_si(radius), L.symbol.c_str(), o.depth_ratio, o.m, o.modes, o.repeats, o.threads,
-                  o.threads == 1 ? "" : "s");
+                  L.from_si(radius), L.symbol.c_str(), o.depth_ratio, o.m, o.modes, o.repeats,
+                  o.threads, o.threads == 1 ? "" : "s");
     out << line;
     out << "   P  size [a]  triangles  unknowns  ordering      factor  mesh [s]  assembly [s]  "
            "factor [s]  eigen [s]"
@@ -140,7 +140,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
                     s.modes = o.modes;
                     s.threads = o.threads;
                     s.eigen.ordering = ordering;
-                    s.impulsive_from_factor = false; // modes only: the ordering asked for
+                    s.surface_last_factors = false; // modes only: the ordering asked for
                     s.eigen.factorization = factorization;
                     fem::Timings best{1e300, 1e300, 1e300, 1e300};
                     double best_total = 1e300, err = 0;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "verify/report/report.hpp"
+
 namespace slosh::verify {
 
 struct ModesOptions {
@@ -13,9 +15,9 @@ struct ModesOptions {
     std::vector<int> orders = {1};
     int modes = 5;
     std::string preset = "medium";
-    int element_order = 0;  // 0: from the preset
-    double mesh_size = 0;   // relative surface size; 0: from the preset
-    double tolerance = 0;   // relative accuracy asked for (--tol); 0: the preset as it is
+    int element_order = 0;    // 0: from the preset
+    double mesh_size = 0;     // relative surface size; 0: from the preset
+    double tolerance = 0;     // relative accuracy asked for (--tol); 0: the preset as it is
     std::string acceleration; // overrides the case
     std::string format = "table";
     std::string output, vtu, msh;
@@ -48,8 +50,8 @@ struct BenchOptions {
 int run_bench(const BenchOptions& o, std::ostream& out);
 
 struct CasesOptions {
-    std::string dir;  // empty: ./cases, else the installed cases (default_cases_dir())
-    std::string show; // one case file to describe in detail
+    std::string dir;   // empty: ./cases, else the installed cases (default_cases_dir())
+    std::string show;  // one case file to describe in detail
     std::string units; // si or us for --show; empty: the case's own
 };
 
@@ -65,8 +67,8 @@ struct SweepOptions {
     int modes = 5;
     std::string preset = "medium";
     int element_order = 0;
-    double tolerance = 0;   // --tol
-    int jobs = 0;           // 0: every core
+    double tolerance = 0; // --tol
+    int jobs = 0;         // 0: every core
     bool quiet = false;
     std::string format = "csv";
     std::string columns; // comma-separated subset, in order
@@ -123,7 +125,7 @@ struct LagrangeOptions {
 int run_lagrange(const LagrangeOptions& o, std::ostream& out);
 
 struct ReportCommandOptions {
-    std::string case_path, output_dir, preset = "medium";
+    std::string case_path, output_dir, preset = report_preset;
     double tolerance = 0; // --tol
     int modes = 5, jobs = 0;
     bool quiet = false, force = false;
@@ -153,17 +155,17 @@ struct ProfileOptions {
 int run_profile_command(const ProfileOptions& o, std::ostream& out);
 
 struct VehicleOptions {
-    std::string model;            // vehicle file (TOML)
-    std::string liquid = "fem";   // fem, lagrangian, analog, frozen or all
+    std::string model;             // vehicle file (TOML)
+    std::string liquid = "fem";    // fem, lagrangian, analog, frozen or all
     std::string frame = "vehicle"; // where the axial acceleration points: vehicle or space
-    int modes = 10;               // elastic system modes listed
+    int modes = 10;                // elastic system modes listed
     std::string preset = "medium", format = "table", output;
-    std::string shapes;           // mode shapes CSV, when given
-    std::string units;            // si or us; empty: the vehicle file's length_unit's system
-    std::string report;           // HTML report folder (vehicle.html, figures/), when given
-    std::string profile;          // flight profile CSV: the modes at every time
-    std::string chart;            // with a profile: frequency-time chart (gnuplot script)
-    int jobs = 0;                 // with a profile: times solved at once; 0: every core
+    std::string shapes;  // mode shapes CSV, when given
+    std::string units;   // si or us; empty: the vehicle file's length_unit's system
+    std::string report;  // HTML report folder (vehicle.html, figures/), when given
+    std::string profile; // flight profile CSV: the modes at every time
+    std::string chart;   // with a profile: frequency-time chart (gnuplot script)
+    int jobs = 0;        // with a profile: times solved at once; 0: every core
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);

@@ -7,12 +7,12 @@
 #include <cstring>
 #include <iostream>
 #include <limits>
-#include <sstream>
 #include <new>
+#include <sstream>
 
-#include "mesh/text_stream.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/text_stream.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/exit_codes.hpp"
@@ -99,7 +99,9 @@ int run(int argc, char** argv) {
         ->add_option("--mesh-size", mo.mesh_size,
                      "element size at the free surface, relative to its radius")
         ->check(relative_size);
-    modes->add_option("--tol", mo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
+    modes->add_option("--tol", mo.tolerance,
+                      "relative accuracy: refine until every value's error estimate is below it "
+                      "(P4 unless --element-order)");
     modes->add_option("--accel", mo.acceleration, "axial acceleration with unit, e.g. \"3 g0\"");
     modes->add_option("--format", mo.format, "table or json");
     modes->add_option("-o,--output", mo.output, "write the result to this file instead of stdout");
@@ -126,8 +128,9 @@ int run(int argc, char** argv) {
     bench->add_option("--repeats", bo.repeats, "runs per setting (best is reported)")
         ->check(positive_count);
     bench
-        ->add_option("--orderings", bo.orderings,
-                     "orderings to compare: amd, surface-last (simplicial only), metis, nesdis, auto")
+        ->add_option(
+            "--orderings", bo.orderings,
+            "orderings to compare: amd, surface-last (simplicial only), metis, nesdis, auto")
         ->delimiter(',');
     bench
         ->add_option("--factorizations", bo.factorizations,
@@ -140,7 +143,8 @@ int run(int argc, char** argv) {
     bench->add_option("--units", bo.units, "si (default) or us: the cylinder's radius");
 
     verify::CasesOptions co;
-    auto* cases = app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
+    auto* cases =
+        app.add_subcommand("cases", "list the tank cases, or describe one with its table checks");
     cases->add_option("--dir", co.dir,
                       "folder of case files (default: ./cases, else the installed cases)");
     cases->add_option("--show", co.show, "describe this case file");
@@ -163,7 +167,9 @@ int run(int argc, char** argv) {
     sweep->add_option("--element-order", so.element_order, "Lagrange order 1..5")
         ->check(element_order_range);
     sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)")->check(jobs_range);
-    sweep->add_option("--tol", so.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4 unless --element-order)");
+    sweep->add_option("--tol", so.tolerance,
+                      "relative accuracy: refine until every value's error estimate is below it "
+                      "(P4 unless --element-order)");
     sweep->add_flag("-q,--quiet", so.quiet, "no progress on the terminal");
     sweep->add_option("--format", so.format, "csv or json");
     sweep->add_option("--columns", so.columns, "output only these columns, in this order");
@@ -193,7 +199,9 @@ int run(int argc, char** argv) {
     compare->add_option("--preset", cmo.preset, "FEM discretisation: coarse, medium, fine")
         ->check(known_preset);
     compare->add_option("-j,--jobs", cmo.jobs, "threads (default: every core)")->check(jobs_range);
-    compare->add_option("--tol", cmo.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
+    compare->add_option(
+        "--tol", cmo.tolerance,
+        "relative accuracy: refine until every value's error estimate is below it (P4)");
     compare->add_flag("-q,--quiet", cmo.quiet, "no progress on the terminal");
     compare->add_option("--format", cmo.format, "text, csv or json");
     compare->add_option("-o,--output", cmo.output, "output file");
@@ -210,11 +218,16 @@ int run(int argc, char** argv) {
     layers->add_option("--format", lo.format, "text or csv");
     layers->add_option("--units", lo.units, "si or us (default: the case's own)");
     layers->add_option("-o,--output", lo.output, "output file");
-    layers->add_flag("--families", lo.families, "the three coefficient families (lateral, angular, slosh), FEM and report's method");
-    layers->add_option("--about", lo.about, "rotation centre of the angular family, with unit (default: centre of mass)");
+    layers->add_flag(
+        "--families", lo.families,
+        "the three coefficient families (lateral, angular, slosh), FEM and report's method");
+    layers->add_option(
+        "--about", lo.about,
+        "rotation centre of the angular family, with unit (default: centre of mass)");
 
     verify::LagrangeOptions lgo;
-    auto* lagrange = app.add_subcommand("lagrange", "propellant mass and stiffness matrices in the vehicle's coordinates");
+    auto* lagrange = app.add_subcommand(
+        "lagrange", "propellant mass and stiffness matrices in the vehicle's coordinates");
     lagrange->add_option("--case", lgo.case_path, "tank case file")->required();
     lagrange->add_option("--fill", lgo.fill, "fill height with unit")->required();
     lagrange->add_option("--shapes", lgo.shapes_path, "deflection shapes file (TOML)")->required();
@@ -223,34 +236,47 @@ int run(int argc, char** argv) {
     lagrange->add_option("--format", lgo.format, "table, csv or json");
     lagrange->add_option("-o,--output", lgo.output, "output file");
     lagrange->add_option("--nastran", lgo.nastran, "NASTRAN bulk data of the FEM matrices (DMIG)");
-    lagrange->add_option("--nastran-analog", lgo.nastran_analog, "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
-    lagrange->add_option("--units", lgo.units, "si or us (default: the case's own; NASTRAN files stay SI)");
+    lagrange->add_option("--nastran-analog", lgo.nastran_analog,
+                         "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
+    lagrange->add_option("--units", lgo.units,
+                         "si or us (default: the case's own; NASTRAN files stay SI)");
 
     verify::VehicleOptions vo;
-    auto* vehicle = app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");
+    auto* vehicle =
+        app.add_subcommand("vehicle", "coupled slosh and bending modes of a free-free vehicle");
     vehicle->add_option("--model", vo.model, "vehicle file (TOML)")->required();
     vehicle->add_option("--liquid", vo.liquid, "fem, lagrangian, analog, frozen or all");
-    vehicle->add_option("--frame", vo.frame,
-                        "axial acceleration along the vehicle (vehicle, default) or fixed in space (space)");
+    vehicle->add_option(
+        "--frame", vo.frame,
+        "axial acceleration along the vehicle (vehicle, default) or fixed in space (space)");
     vehicle->add_option("--modes", vo.modes, "elastic system modes listed")->check(positive_count);
-    vehicle->add_option("--preset", vo.preset, "tank FEM: coarse, medium, fine")->check(known_preset);
+    vehicle->add_option("--preset", vo.preset, "tank FEM: coarse, medium, fine")
+        ->check(known_preset);
     vehicle->add_option("--format", vo.format, "table, csv or json");
     vehicle->add_option("-o,--output", vo.output, "output file");
     vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
     vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
-    vehicle->add_option("--report", vo.report, "write an HTML report with mode-shape figures into this folder");
+    vehicle->add_option("--report", vo.report,
+                        "write an HTML report with mode-shape figures into this folder");
     vehicle->add_option("--profile", vo.profile, "flight profile CSV: the modes at every time");
-    vehicle->add_option("--chart", vo.chart, "with --profile: frequency-time chart (gnuplot script; SVG beside it when gnuplot is installed)");
-    vehicle->add_option("-j,--jobs", vo.jobs, "with --profile: times solved at once (default: every core)")->check(jobs_range);
+    vehicle->add_option("--chart", vo.chart,
+                        "with --profile: frequency-time chart (gnuplot script; SVG beside it when "
+                        "gnuplot is installed)");
+    vehicle
+        ->add_option("-j,--jobs", vo.jobs,
+                     "with --profile: times solved at once (default: every core)")
+        ->check(jobs_range);
 
     verify::ReportCommandOptions ro;
     auto* report = app.add_subcommand(
         "report", "verification report of a case (HTML, Markdown, figures, data)");
     report->add_option("--case", ro.case_path, "tank case file")->required();
     report->add_option("-o,--output", ro.output_dir, "output folder")->required();
-    report->add_option("--preset", ro.preset, "FEM discretisation: coarse, medium, fine")
+    report->add_option("--preset", ro.preset, "FEM discretisation: coarse (default), medium, fine")
         ->check(known_preset);
-    report->add_option("--tol", ro.tolerance, "relative accuracy: refine until every value's error estimate is below it (P4)");
+    report->add_option(
+        "--tol", ro.tolerance,
+        "relative accuracy: refine until every value's error estimate is below it (P4)");
     report->add_option("--modes", ro.modes, "m = 1 modes in the analog");
     report->add_option("-j,--jobs", ro.jobs, "threads (default: every core)")->check(jobs_range);
     report->add_flag("-q,--quiet", ro.quiet, "no progress on the terminal");

@@ -107,7 +107,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     // One fill at a time, so both cores go inside the solve (results do not depend on it).
     settings.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     // Modes only, no analog: the factor that also serves the impulsive problems does not pay.
-    settings.impulsive_from_factor = false;
+    settings.surface_last_factors = false;
 
     const UnitSystem system = unit_system(o.units, tank, "--units");
     mesh::VtkEncoding encoding;
@@ -189,7 +189,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         if (o.tolerance != 0) {
             SweepSettings ss;
             ss.problem = settings;
-            ss.problem.impulsive_from_factor = true; // the estimates include the analog's
+            ss.problem.surface_last_factors = true; // the estimates include the analog's
             request_tolerance(ss, o.tolerance, o.element_order);
             ss.jobs = 1;
             const auto r = run_sweep(tank, {h}, ss);

@@ -7,9 +7,14 @@
 
 namespace slosh::verify {
 
+/// The report's default discretisation preset.
+inline constexpr const char* report_preset = "coarse";
+
 struct ReportOptions {
     std::string case_path, output_dir;
-    std::string preset = "medium";
+    /// The report checks printed tables: "coarse" (P2, estimates from P1 and P3) resolves
+    /// them with a wide margin (docs/user-guide.md, "slosh report") at a tenth of medium's cost.
+    std::string preset = report_preset;
     double tolerance = 0; // relative accuracy asked for (--tol); 0: the preset as it is
     int modes = 5;
     int jobs = 0;
