@@ -2,7 +2,7 @@
 # Whole-process figures against the issue 17 acceptance targets, by /usr/bin/time over several
 # runs (median wall time, largest peak RSS):
 #   - slosh report on LWT LO2 (with its error estimates), -j 2          target: under 10 s
-#   - LWT LO2 sweep of every table row, -j 2                             target: under 5 s
+#   - LWT LO2 sweep of every table row, -j 2 (default and coarse preset) target: under 5 s
 #   - flat cylinder h/R = 1, first 10 m = 1 modes at 1e-8 (--tol 1e-8, and the fixed P4 mesh
 #     that reaches 1e-8 against the exact roots, as scripts/bench-vs-freefem.sh finds it)
 #                                                                        target: under 0.15 s
@@ -28,6 +28,9 @@ echo "slosh whole-process figures, $(date -u '+%Y-%m-%d %H:%M UTC'), host $(host
 measure "report LWT LO2, -j 2" 10 "$slosh" report --case cases/et-lwt-lo2.toml -j 2 -q -o "$work/out"
 measure "sweep LWT LO2, every table row, -j 2" 5 \
   "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows -j 2 -q -o "$work/out.csv"
+# The same at the report's preset (coarse: estimates under the table's printed digits).
+measure "sweep LWT LO2, every table row, --preset coarse, -j 2" 5 \
+  "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows --preset coarse -j 2 -q -o "$work/out.csv"
 measure "modes cylinder h/R = 1, 10 modes, --tol 1e-8" 0.15 \
   "$slosh" modes --case cases/cylinder-flat.toml --fill "1 m" --orders 1 --modes 10 --tol 1e-8
 # The fixed meshes: at these relative surface sizes P4 and P5 are the coarsest of

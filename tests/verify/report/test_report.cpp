@@ -246,12 +246,14 @@ TEST(Report, ReachesAVerdictAReviewerCanSign) {
     }
 }
 
-// A case without a published table: no figure names the table in its legend.
+// A case without a published table: no figure names the table in its legend. Run without
+// --preset: the settings name the report's default, the coarse preset (P2), as the user guide says.
 TEST(Report, NoLegendEntryForAbsentData) {
     const fs::path dir = fs::temp_directory_path() / ("slosh_test_report_plain_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    const auto r = slosh::test::run_slosh("report --case cases/cylinder-flat.toml --preset coarse -o " + dir.string());
+    const auto r = slosh::test::run_slosh("report --case cases/cylinder-flat.toml -o " + dir.string());
     ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(slosh::test::slurp((dir / "report.md").string()).find("Preset coarse, P2,"), std::string::npos);
     int scripts = 0;
     for (const auto& e : fs::directory_iterator(dir / "figures"))
         if (e.path().extension() == ".gp") {
