@@ -1617,16 +1617,7 @@ class Report {
         std::istringstream in(html);
         for (std::string line; std::getline(in, line);) {
             const bool item = line.starts_with("<li>");
-            std::string t;
-            bool tag = false;
-            for (char c : line) {
-                if (c == '<')
-                    tag = true;
-                else if (c == '>')
-                    tag = false;
-                else if (!tag)
-                    t += c;
-            }
+            std::string t = outside_tags(line);
             for (auto [from, to] :
                  {std::pair<std::string, std::string>{"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}})
                 for (std::size_t at; (at = t.find(from)) != std::string::npos;)
@@ -1637,7 +1628,8 @@ class Report {
         return r;
     }
 
-    static std::string strip_tags(const std::string& s) {
+    // The text of an HTML fragment without its tags.
+    static std::string outside_tags(const std::string& s) {
         std::string o;
         bool tag = false;
         for (char c : s) {
@@ -1648,6 +1640,11 @@ class Report {
             else if (!tag)
                 o += c;
         }
+        return o;
+    }
+
+    static std::string strip_tags(const std::string& s) {
+        const std::string o = outside_tags(s);
         std::string r;
         std::istringstream in(o);
         for (std::string line; std::getline(in, line);)

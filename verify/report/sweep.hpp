@@ -12,8 +12,6 @@
 #include "verify/cases/tank_case.hpp"
 #include "verify/legacy/bessel_series.hpp"
 #include "verify/report/error_estimate.hpp"
-#include "verify/cases/tank_case.hpp"
-#include "verify/legacy/bessel_series.hpp"
 #include "verify/report/mode_damping.hpp"
 
 namespace slosh::verify {
@@ -32,7 +30,7 @@ class ResourceError : public std::runtime_error {
 };
 
 struct SweepSettings {
-    fem::ProblemSettings problem;       // orders (m = 1 is always solved), modes, mesh, element
+    fem::ProblemSettings problem; // orders (m = 1 is always solved), modes, mesh, element
     /// A tolerance run's meshes are each finer by this factor in every size than the last.
     double coarsening = 1.5;
     /// Relative accuracy asked for (0: none, the preset is used as it is). Every lambda and the
@@ -57,16 +55,16 @@ struct Estimate {
 
 struct FillResult {
     double fill_height = 0, volume = 0, surface_radius = 0, liquid_mass = 0;
-    double axial_acceleration = 0;      // m/s^2, the one the analog's springs use
-    std::vector<fem::Mode> modes;       // every m, fine mesh
-    std::vector<Estimate> kappa;        // per mode, same order
-    fem::MechanicalAnalog analog;       // fine mesh
+    double axial_acceleration = 0; // m/s^2, the one the analog's springs use
+    std::vector<fem::Mode> modes;  // every m, fine mesh
+    std::vector<Estimate> kappa;   // per mode, same order
+    fem::MechanicalAnalog analog;  // fine mesh
     // Error estimates of the analog (same layout as analog.modes).
     std::vector<Estimate> slosh_mass, slosh_depth;
     Estimate fixed_mass, fixed_height, impulsive_mass, fixed_inertia;
     int unknowns = 0;          // of the reported solution
     int estimate_unknowns = 0; // of all solutions its error estimate solved
-    double mesh_scale = 1; // of the reported (finest) mesh, relative to the settings' sizes
+    double mesh_scale = 1;     // of the reported (finest) mesh, relative to the settings' sizes
     int element_order = 0;
     /// With a tolerance: the requested values whose estimate did not reach it (name and
     /// relative estimate reached), empty when all did.
@@ -85,12 +83,13 @@ struct SweepColumn {
 };
 
 /// The columns of `slosh sweep` for this case (imperial units for cases in in or ft).
-std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders);
+std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s,
+                                       const std::vector<int>& orders);
 
 /// The sweep as CSV or JSON text.
-std::string format_sweep(const TankCase& tank, const SweepSettings& s, const std::vector<int>& orders,
-                         const std::vector<FillResult>& results, const std::string& format,
-                         const std::vector<SweepColumn>& columns);
+std::string format_sweep(const TankCase& tank, const SweepSettings& s,
+                         const std::vector<int>& orders, const std::vector<FillResult>& results,
+                         const std::string& format, const std::vector<SweepColumn>& columns);
 
 /// The element order of a `--tol` run that names none: P4, the order whose error estimates the
 /// coverage study of docs/verification.md ("Error estimates") measured against true errors on
@@ -110,7 +109,8 @@ std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
 
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it,
 /// and ResourceError (after the started workers finished) when a worker thread cannot be created.
-std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills, const SweepSettings& s);
+std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills,
+                                  const SweepSettings& s);
 
 } // namespace slosh::verify
 
