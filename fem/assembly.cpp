@@ -231,25 +231,26 @@ std::vector<SparseMatrix> stiffness_of_one_rule(const FunctionSpace& V, const st
 
 std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
                                     int threads) {
-    std::vector<int> axial, rotational; // m = 0, and m != 0 (their own quadrature rule)
+    // Each distinct order once, grouped by quadrature rule: m = 0, and m != 0.
+    std::vector<int> axial, rotational;
     for (int m : orders) {
         if (m < 0)
             throw std::invalid_argument("azimuthal order m must be >= 0");
-        (m == 0 ? axial : rotational).push_back(m);
+        std::vector<int>& group = m == 0 ? axial : rotational;
+        if (std::find(group.begin(), group.end(), m) == group.end())
+            group.push_back(m);
     }
     std::vector<SparseMatrix> out(orders.size());
     for (const std::vector<int>* group : {&axial, &rotational})
         for (std::size_t first = 0; first < group->size(); first += max_stiffness_orders) {
+            const auto begin = group->begin() + static_cast<std::ptrdiff_t>(first);
             const std::vector<int> ms(
-                group->begin() + static_cast<std::ptrdiff_t>(first),
-                group->begin() + static_cast<std::ptrdiff_t>(
-                                     std::min(group->size(), first + max_stiffness_orders)));
-            std::vector<SparseMatrix> K = stiffness_of_one_rule(V, ms, threads);
-            // Back to the caller's positions (an order given twice gets the same matrix twice).
-            for (std::size_t i = 0; i < ms.size(); ++i)
-                for (std::size_t j = 0; j < orders.size(); ++j)
-                    if (orders[j] == ms[i] && out[j].size() == 0)
-                        out[j] = K[i];
+                begin, begin + static_cast<std::ptrdiff_t>(
+                                   std::min(group->size() - first, max_stiffness_orders)));
+            const std::vector<SparseMatrix> K = stiffness_of_one_rule(V, ms, threads);
+            for (std::size_t j = 0; j < orders.size(); ++j) // back to the caller's positions
+                if (const auto at = std::find(ms.begin(), ms.end(), orders[j]); at != ms.end())
+                    out[j] = K[static_cast<std::size_t>(at - ms.begin())];
         }
     return out;
 }

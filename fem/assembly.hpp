@@ -22,9 +22,9 @@ SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
 /// are held at once).
 inline constexpr std::size_t max_stiffness_orders = 8;
 
-/// The stiffness of every order in `orders` (same positions), each bit-identical to
-/// stiffness(V, m, threads): the orders m != 0 share their quadrature points and gradient terms,
-/// computed once per element for all of them.
+/// The stiffness of every order in `orders` (same positions; an order listed twice is assembled
+/// once), each bit-identical to stiffness(V, m, threads): the orders m != 0 share their
+/// quadrature points and gradient terms, computed once per element for all of them.
 std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
                                     int threads = 1);
 

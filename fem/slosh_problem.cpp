@@ -136,8 +136,8 @@ void SloshProblem::solve() {
     // parallel itself: the map is not thread-safe.
     std::vector<int> missing;
     for (int m : orders)
-        if (!m_K.contains(m) && std::find(missing.begin(), missing.end(), m) == missing.end())
-            missing.push_back(m);
+        if (!m_K.contains(m))
+            missing.push_back(m); // an order listed twice is assembled once
     if (!missing.empty()) {
         const auto t0 = Clock::now();
         std::vector<SparseMatrix> K = stiffness(*m_space, missing, m_settings.threads);
