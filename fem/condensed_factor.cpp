@@ -4,6 +4,8 @@
 
 #include <Eigen/CholmodSupport>
 
+#include <algorithm>
+
 namespace slosh::fem {
 
 namespace {
@@ -24,17 +26,17 @@ struct Common {
 
 } // namespace
 
-CondensedFactor::CondensedFactor(const SparseMatrix& A, const std::vector<int>& surface)
-    : m_n(static_cast<int>(A.rows())), m_nf(static_cast<int>(surface.size())), m_ni(m_n - m_nf) {
+CondensedAnalysis::CondensedAnalysis(const SparseMatrix& lower, const std::vector<int>& surface)
+    : m_outer(lower.outerIndexPtr(), lower.outerIndexPtr() + lower.outerSize() + 1),
+      m_inner(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros()), m_surface(surface) {
     Common common;
     cholmod_common& c = common.c;
-    SparseMatrix lower = A.triangularView<Eigen::Lower>();
-    lower.makeCompressed();
-    cholmod_sparse view = Eigen::viewAsCholmod(lower);
+    SparseMatrix pattern = lower; // CHOLMOD's view takes a non-const matrix; it reads only
+    cholmod_sparse view = Eigen::viewAsCholmod(pattern);
     view.stype = -1; // symmetric, lower triangle stored
-
+    const auto n = static_cast<std::size_t>(lower.rows());
     // CAMD with two constraint sets: the interior (0) before the surface (1).
-    std::vector<int> member(static_cast<std::size_t>(m_n), 0), perm(static_cast<std::size_t>(m_n));
+    std::vector<int> member(n, 0), perm(n);
     for (int s : surface)
         member[static_cast<std::size_t>(s)] = 1;
     if (!cholmod_camd(&view, nullptr, 0, member.data(), perm.data(), &c)) {
@@ -47,8 +49,62 @@ CondensedFactor::CondensedFactor(const SparseMatrix& A, const std::vector<int>& 
     c.method[0].ordering = CHOLMOD_GIVEN;
     c.postorder = 0;
     c.supernodal = CHOLMOD_SIMPLICIAL;
+    m_symbolic = cholmod_analyze_p(&view, perm.data(), nullptr, 0, &c);
+    m_outcome = m_symbolic != nullptr ? FactorOutcome::success : common.failure();
+}
+
+CondensedAnalysis::~CondensedAnalysis() {
+    if (m_symbolic != nullptr) {
+        Common common;
+        cholmod_free_factor(&m_symbolic, &common.c);
+    }
+}
+
+bool CondensedAnalysis::serves(const SparseMatrix& lower, const std::vector<int>& surface) const {
+    const auto outer = static_cast<std::size_t>(lower.outerSize()) + 1;
+    const auto inner = static_cast<std::size_t>(lower.nonZeros());
+    return m_outer.size() == outer && m_inner.size() == inner && m_surface == surface &&
+           std::equal(m_outer.begin(), m_outer.end(), lower.outerIndexPtr()) &&
+           std::equal(m_inner.begin(), m_inner.end(), lower.innerIndexPtr());
+}
+
+std::shared_ptr<const CondensedAnalysis> CondensedAnalyses::of(const SparseMatrix& lower,
+                                                               const std::vector<int>& surface) {
+    // Held while an analysis is made: a second factor of the same pattern waits for it rather
+    // than repeating it (the analysis is a third of a factorization).
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    for (const auto& a : m_analyses)
+        if (a->serves(lower, surface))
+            return a;
+    auto made = std::make_shared<const CondensedAnalysis>(lower, surface);
+    if (made->outcome() == FactorOutcome::success)
+        m_analyses.push_back(made);
+    return made;
+}
+
+std::size_t CondensedAnalyses::size() const {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_analyses.size();
+}
+
+CondensedFactor::CondensedFactor(const SparseMatrix& A, const std::vector<int>& surface,
+                                 CondensedAnalyses* analyses)
+    : m_n(static_cast<int>(A.rows())), m_nf(static_cast<int>(surface.size())), m_ni(m_n - m_nf) {
+    SparseMatrix lower = A.triangularView<Eigen::Lower>();
+    lower.makeCompressed();
+    const std::shared_ptr<const CondensedAnalysis> analysis =
+        analyses != nullptr ? analyses->of(lower, surface)
+                            : std::make_shared<const CondensedAnalysis>(lower, surface);
+    if (analysis->outcome() != FactorOutcome::success) {
+        m_outcome = analysis->outcome();
+        return;
+    }
+    Common common;
+    cholmod_common& c = common.c;
+    cholmod_sparse view = Eigen::viewAsCholmod(lower);
+    view.stype = -1;
     c.final_ll = 1;
-    cholmod_factor* L = cholmod_analyze_p(&view, perm.data(), nullptr, 0, &c);
+    cholmod_factor* L = cholmod_copy_factor(const_cast<cholmod_factor*>(analysis->symbolic()), &c);
     if (L == nullptr) {
         m_outcome = common.failure();
         return;

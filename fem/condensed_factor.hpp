@@ -15,6 +15,7 @@
 // the eigen-solution needs only that block; the impulsive problems need only the leading block.
 // The price is the constraint on the ordering: a few tenths more fill than unconstrained AMD.
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -22,13 +23,55 @@
 #include "fem/assembly.hpp"
 #include "fem/cholmod_quiet.hpp"
 
+struct cholmod_factor_struct;
+
 namespace slosh::fem {
+
+/// What a surface-last factorization takes from the matrix's pattern alone: the CAMD ordering and
+/// CHOLMOD's symbolic factor. Both are structural, so a factor made from a shared analysis is,
+/// bit for bit, the one its own analysis would give: the orders m >= 1 of one mesh (one pattern,
+/// other values) analyse once.
+class CondensedAnalysis {
+  public:
+    /// Analyses the lower triangle `lower` (compressed) with `surface` ordered last.
+    CondensedAnalysis(const SparseMatrix& lower, const std::vector<int>& surface);
+    ~CondensedAnalysis();
+    CondensedAnalysis(const CondensedAnalysis&) = delete;
+    CondensedAnalysis& operator=(const CondensedAnalysis&) = delete;
+    FactorOutcome outcome() const { return m_outcome; }
+    /// Whether it is the analysis of this pattern and these surface rows.
+    bool serves(const SparseMatrix& lower, const std::vector<int>& surface) const;
+    /// The symbolic factor, to be copied (cholmod_copy_factor) for each numeric factorization.
+    const cholmod_factor_struct* symbolic() const { return m_symbolic; }
+
+  private:
+    FactorOutcome m_outcome = FactorOutcome::failed;
+    std::vector<int> m_outer, m_inner, m_surface; // the pattern analysed
+    cholmod_factor_struct* m_symbolic = nullptr;
+};
+
+/// The analyses of one set of factorizations (one mesh's orders), shared between threads: the
+/// first factor of a pattern makes its analysis, the others with that pattern wait for it and
+/// reuse it; any other pattern gets one of its own.
+class CondensedAnalyses {
+  public:
+    std::shared_ptr<const CondensedAnalysis> of(const SparseMatrix& lower,
+                                                const std::vector<int>& surface);
+    /// How many analyses were made (a test's view of the sharing).
+    std::size_t size() const;
+
+  private:
+    mutable std::mutex m_mutex;
+    std::vector<std::shared_ptr<const CondensedAnalysis>> m_analyses;
+};
 
 class CondensedFactor {
   public:
     /// Factors the symmetric A (both triangles stored); `surface` lists A's surface rows. The
     /// outcome says whether it succeeded (a matrix that is not positive definite, or memory).
-    CondensedFactor(const SparseMatrix& A, const std::vector<int>& surface);
+    /// With `analyses`, the ordering and symbolic factor come from there (made once per pattern).
+    CondensedFactor(const SparseMatrix& A, const std::vector<int>& surface,
+                    CondensedAnalyses* analyses = nullptr);
     ~CondensedFactor();
     CondensedFactor(const CondensedFactor&) = delete;
     CondensedFactor& operator=(const CondensedFactor&) = delete;

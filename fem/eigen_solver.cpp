@@ -198,7 +198,7 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     std::shared_ptr<CondensedFactor> condensed;
     FactorOutcome factored;
     if (o.ordering == Ordering::surface_last) {
-        condensed = std::make_shared<CondensedFactor>(A, surf);
+        condensed = std::make_shared<CondensedFactor>(A, surf, o.analyses);
         factored = condensed->outcome();
     } else {
         configure(chol, o);

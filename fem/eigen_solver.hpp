@@ -22,6 +22,7 @@
 namespace slosh::fem {
 
 class CondensedFactor;
+class CondensedAnalyses;
 
 /// Fill-reducing ordering of the CHOLMOD factorization. surface_last: CAMD with the free surface
 /// after the interior, whose factor's trailing block is the Schur complement on the surface
@@ -44,6 +45,9 @@ struct EigenOptions {
     /// Chosen by `slosh bench --orderings`, see docs/verification.md section 3.
     Ordering ordering = Ordering::amd;
     Factorization factorization = Factorization::simplicial;
+    /// With surface_last: where the orderings of a set of solves are shared (the orders of one
+    /// mesh); none, each factor analyses its own matrix.
+    CondensedAnalyses* analyses = nullptr;
 };
 
 /// out_of_memory: CHOLMOD ran out of memory (a resource failure, not a numerical one).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "fem/condensed_factor.hpp"
 #include "fem/parallel.hpp"
 #include "mesh/mesher.hpp"
 
@@ -146,12 +147,16 @@ void SloshProblem::solve() {
         m_timings.assembly += seconds_since(t0);
     }
     // The orders are independent eigenproblems: solved in parallel, gathered in their order.
+    // The orders m >= 1 share one pattern (the axis held), hence one ordering and symbolic factor.
     std::vector<EigenResult> results(orders.size());
+    CondensedAnalyses analyses;
     parallel_for(orders.size(), m_settings.threads, [&](std::size_t i) {
         const int m = orders[i];
         EigenOptions eo = m_settings.eigen;
-        if (m_settings.surface_last_factors)
+        if (m_settings.surface_last_factors) {
             eo.ordering = Ordering::surface_last;
+            eo.analyses = &analyses;
+        }
         eo.modes = m_settings.modes;
         eo.deflate_constant = m == 0;
         const std::vector<int> none;

@@ -22,11 +22,11 @@ constexpr double backward_error = 1e-14;
 // number (about 1e4 here) times the rounding of each.
 constexpr double two_factors = 1e-10;
 
-// The order-1 eigenproblem's shifted matrix on a sphere filled to z = 0.3 R, the axis removed.
+// The order-m eigenproblem's shifted matrix on a sphere filled to z = 0.3 R, the axis removed.
 struct Problem {
-    explicit Problem(int order)
+    explicit Problem(int order, int m = 1)
         : mesh(test::mesh_of(test::sphere_loop(1.0), 0.3, 0.1)), V(mesh, order) {
-        const SparseMatrix K = stiffness(V, 1), S = surface_mass(V);
+        const SparseMatrix K = stiffness(V, m), S = surface_mass(V);
         free_of.assign(static_cast<std::size_t>(V.size()), 0);
         for (int i : V.axis_dofs())
             free_of[static_cast<std::size_t>(i)] = -1;
@@ -124,6 +124,30 @@ TEST(CondensedFactor, ImpulsiveProblemsNeedNoFactorizationOfTheirOwn) {
     EXPECT_LT((a - c).norm() / a.norm(), two_factors);
     for (int i : fixed)
         EXPECT_EQ(c[i], 0.0) << i;
+}
+
+// The orders m = 1 and 2 of one mesh have one pattern: one analysis serves both, and each factor
+// is the one its own analysis gives (the ordering is structural), to the last bit. Another
+// element order (another pattern) gets an analysis of its own.
+TEST(CondensedFactor, OrdersOfOneMeshShareOneAnalysisAndKeepTheirOwnFactor) {
+    const Problem p1(3, 1), p2(3, 2), q(2, 1);
+    ASSERT_EQ(p1.surface, p2.surface);
+    CondensedAnalyses shared;
+    const CondensedFactor F1(p1.A, p1.surface, &shared), F2(p2.A, p2.surface, &shared);
+    ASSERT_EQ(F1.outcome(), FactorOutcome::success);
+    ASSERT_EQ(F2.outcome(), FactorOutcome::success);
+    EXPECT_EQ(shared.size(), 1u);
+    const CondensedFactor own(p2.A, p2.surface);
+    EXPECT_EQ(F2.factor_entries(), own.factor_entries());
+    const Eigen::VectorXd b = pattern(p2.n, 3.0);
+    const Eigen::VectorXd x = F2.solve(b), y = own.solve(b);
+    for (int i = 0; i < p2.n; ++i)
+        ASSERT_EQ(x[i], y[i]) << i;
+    const CondensedFactor G(q.A, q.surface, &shared);
+    ASSERT_EQ(G.outcome(), FactorOutcome::success);
+    EXPECT_EQ(shared.size(), 2u);
+    const Eigen::VectorXd c = pattern(q.n, 4.0), z = G.solve(c);
+    EXPECT_LT((q.A * z - c).norm() / (q.A.norm() * z.norm() + c.norm()), backward_error);
 }
 
 TEST(CondensedFactor, ReportsAMatrixThatIsNotPositiveDefinite) {
