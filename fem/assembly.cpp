@@ -69,7 +69,12 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
     return out;
 }
 
-void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out) {
+namespace {
+
+// element_points, with the shape-function gradients only where asked for (the inverse-radius
+// term reads the values alone: the gradients were half of its cost).
+void points_of(const FunctionSpace& V, std::size_t e, int m, bool gradients,
+               std::vector<ElementPoint>& out) {
     const auto en = V.element(e);
     const auto& X = V.nodes();
     const int p = V.order();
@@ -113,53 +118,70 @@ void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<El
         ep.z = z;
         ep.weight = rule.w[q] * det;
         ep.n = nn;
-        for (int a = 0; a < nn; ++a) {
-            ep.N[a] = s.N[a];
-            // grad N = J^{-T} (dN/dxi, dN/deta)
-            ep.dNr[a] = (j22 * s.dxi[a] - j21 * s.deta[a]) / det;
-            ep.dNz[a] = (-j12 * s.dxi[a] + j11 * s.deta[a]) / det;
-        }
-    }
-}
-
-namespace {
-
-// Upper triangles (a <= b, row by row) of the element stiffness of element e for each order of
-// `ms` into Ke[i]. The orders share one quadrature rule (element_points chooses it by m != 0 only),
-// so the points and the gradient term are computed once for all of them; each matrix entry is
-// the sum, in the same order, of the same terms as an assembly of that order alone.
-void element_stiffness(const FunctionSpace& V, std::size_t e, const std::vector<int>& ms,
-                       std::vector<ElementPoint>& points, double* const* Ke) {
-    const int nn = V.nodes_per_element();
-    const int upper = nn * (nn + 1) / 2;
-    const std::size_t k_count = ms.size();
-    for (std::size_t i = 0; i < k_count; ++i)
-        std::fill(Ke[i], Ke[i] + upper, 0.0);
-    element_points(V, e, ms.front(), points);
-    double wm[max_stiffness_orders];
-    for (const auto& ep : points) {
-        const double wr = ep.weight * ep.r;
-        for (std::size_t i = 0; i < k_count; ++i) {
-            const double m2 = static_cast<double>(ms[i]) * ms[i];
-            wm[i] = m2 == 0.0 ? 0.0 : ep.weight * m2 / ep.r;
-        }
-        int k = 0;
         for (int a = 0; a < nn; ++a)
-            for (int b = a; b < nn; ++b, ++k) {
-                const double gradient = wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]);
-                for (std::size_t i = 0; i < k_count; ++i)
-                    Ke[i][k] += gradient + wm[i] * ep.N[a] * ep.N[b];
+            ep.N[a] = s.N[a];
+        if (gradients)
+            for (int a = 0; a < nn; ++a) {
+                // grad N = J^{-T} (dN/dxi, dN/deta)
+                ep.dNr[a] = (j22 * s.dxi[a] - j21 * s.deta[a]) / det;
+                ep.dNz[a] = (-j12 * s.dxi[a] + j11 * s.deta[a]) / det;
             }
     }
 }
 
-// Adds element e's matrix (upper triangle Ke) into K, whose pattern is the space's coupling.
-void scatter(const FunctionSpace& V, std::size_t e, const double* Ke, SparseMatrix& K) {
+} // namespace
+
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out) {
+    points_of(V, e, m, true, out);
+}
+
+namespace {
+
+// The two element integrals every order's stiffness is made of (upper triangles, a <= b, row by
+// row, into Ke):
+//   gradient:       G_ab = int r grad N_a . grad N_b dr dz
+//   inverse radius: R_ab = int N_a N_b / r dr dz,        K_m = G + m^2 R.
+// G is a polynomial on straight elements, integrated exactly by the rule of m = 0 (and on curved
+// ones as accurately as m = 0 itself is); only the rational R needs the rule that resolves 1/r
+// near the axis, and it needs no gradients.
+void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<ElementPoint>& points,
+                      double* Ke) {
+    const int nn = V.nodes_per_element();
+    std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
+    points_of(V, e, 0, true, points);
+    for (const auto& ep : points) {
+        const double wr = ep.weight * ep.r;
+        int k = 0;
+        for (int a = 0; a < nn; ++a)
+            for (int b = a; b < nn; ++b, ++k)
+                Ke[k] += wr * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]);
+    }
+}
+
+void element_inverse_radius(const FunctionSpace& V, std::size_t e,
+                            std::vector<ElementPoint>& points, double* Ke) {
+    const int nn = V.nodes_per_element();
+    std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
+    points_of(V, e, 1, false, points);
+    for (const auto& ep : points) {
+        const double w = ep.weight / ep.r;
+        int k = 0;
+        for (int a = 0; a < nn; ++a) {
+            const double wa = w * ep.N[a];
+            for (int b = a; b < nn; ++b, ++k)
+                Ke[k] += wa * ep.N[b];
+        }
+    }
+}
+
+// Adds element e's matrices (upper triangles Ke[t]) into K[t], t < terms, whose patterns are the
+// space's coupling: each entry's position is searched once for all of them.
+void scatter(const FunctionSpace& V, std::size_t e, const double* const* Ke, std::size_t terms,
+             std::vector<SparseMatrix>& K) {
     const int nn = V.nodes_per_element();
     const auto en = V.element(e);
-    const int* outer = K.outerIndexPtr();
-    const int* inner = K.innerIndexPtr();
-    double* values = K.valuePtr();
+    const int* outer = K.front().outerIndexPtr();
+    const int* inner = K.front().innerIndexPtr();
     int upper_row[max_nodes]; // offset of row a of the upper triangle
     for (int a = 0, o = 0; a < nn; o += nn - a, ++a)
         upper_row[a] = o - a;
@@ -167,8 +189,10 @@ void scatter(const FunctionSpace& V, std::size_t e, const double* Ke, SparseMatr
         const int* col = inner + outer[en[b]];
         const int* end = inner + outer[en[b] + 1];
         for (int a = 0; a < nn; ++a) {
-            const int* at = std::lower_bound(col, end, en[a]);
-            values[at - inner] += a <= b ? Ke[upper_row[a] + b] : Ke[upper_row[b] + a];
+            const auto at = std::lower_bound(col, end, en[a]) - inner;
+            const int k = a <= b ? upper_row[a] + b : upper_row[b] + a;
+            for (std::size_t t = 0; t < terms; ++t)
+                K[t].valuePtr()[at] += Ke[t][k];
         }
     }
 }
@@ -187,43 +211,45 @@ SparseMatrix empty_stiffness(const FunctionSpace& V) {
     return K;
 }
 
-// The stiffness of each order of `ms` (orders of one quadrature rule: all zero or all non-zero).
-std::vector<SparseMatrix> stiffness_of_one_rule(const FunctionSpace& V, const std::vector<int>& ms,
-                                                int threads) {
-    std::vector<SparseMatrix> K(ms.size(), empty_stiffness(V));
+// The element integrals G and, with `terms` = 2, R over the space (upper triangles scattered into
+// the space's coupling pattern).
+std::vector<SparseMatrix> assemble(const FunctionSpace& V, int threads, std::size_t terms) {
+    std::vector<SparseMatrix> K(terms, empty_stiffness(V));
     const int nn = V.nodes_per_element();
     const std::size_t upper = static_cast<std::size_t>(nn * (nn + 1) / 2),
                       count = V.element_count();
+    auto element = [&](std::size_t e, std::vector<ElementPoint>& points, double* const* Ke) {
+        element_gradient(V, e, points, Ke[0]);
+        if (terms > 1)
+            element_inverse_radius(V, e, points, Ke[1]);
+    };
     const std::size_t parts = std::clamp<std::size_t>(
         count / min_elements_per_thread, 1, static_cast<std::size_t>(std::max(threads, 1)));
     if (parts == 1) {
         std::vector<ElementPoint> points;
-        std::vector<double> local(ms.size() * upper);
-        std::vector<double*> Ke(ms.size());
-        for (std::size_t i = 0; i < ms.size(); ++i)
-            Ke[i] = local.data() + i * upper;
+        std::vector<double> local(terms * upper);
+        double* const Ke[] = {local.data(), local.data() + (terms - 1) * upper};
         for (std::size_t e = 0; e < count; ++e) {
-            element_stiffness(V, e, ms, points, Ke.data());
-            for (std::size_t i = 0; i < ms.size(); ++i)
-                scatter(V, e, Ke[i], K[i]);
+            element(e, points, Ke);
+            scatter(V, e, Ke, terms, K);
         }
         return K;
     }
     // Element matrices in parallel over contiguous ranges, then summed in element order: the
     // same additions in the same order as the one-thread loop.
-    std::vector<double> local(ms.size() * count * upper);
+    std::vector<double> local(terms * count * upper);
+    auto at = [&](std::size_t t, std::size_t e) { return local.data() + (t * count + e) * upper; };
     parallel_for(parts, static_cast<int>(parts), [&](std::size_t part) {
         std::vector<ElementPoint> points;
-        std::vector<double*> Ke(ms.size());
         for (std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e) {
-            for (std::size_t i = 0; i < ms.size(); ++i)
-                Ke[i] = local.data() + (i * count + e) * upper;
-            element_stiffness(V, e, ms, points, Ke.data());
+            double* const Ke[] = {at(0, e), at(terms - 1, e)};
+            element(e, points, Ke);
         }
     });
-    for (std::size_t i = 0; i < ms.size(); ++i)
-        for (std::size_t e = 0; e < count; ++e)
-            scatter(V, e, local.data() + (i * count + e) * upper, K[i]);
+    for (std::size_t e = 0; e < count; ++e) {
+        const double* const Ke[] = {at(0, e), at(terms - 1, e)};
+        scatter(V, e, Ke, terms, K);
+    }
     return K;
 }
 
@@ -231,27 +257,25 @@ std::vector<SparseMatrix> stiffness_of_one_rule(const FunctionSpace& V, const st
 
 std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
                                     int threads) {
-    // Each distinct order once, grouped by quadrature rule: m = 0, and m != 0.
-    std::vector<int> axial, rotational;
+    bool rotational = false;
     for (int m : orders) {
         if (m < 0)
             throw std::invalid_argument("azimuthal order m must be >= 0");
-        std::vector<int>& group = m == 0 ? axial : rotational;
-        if (std::find(group.begin(), group.end(), m) == group.end())
-            group.push_back(m);
+        rotational |= m != 0;
     }
-    std::vector<SparseMatrix> out(orders.size());
-    for (const std::vector<int>* group : {&axial, &rotational})
-        for (std::size_t first = 0; first < group->size(); first += max_stiffness_orders) {
-            const auto begin = group->begin() + static_cast<std::ptrdiff_t>(first);
-            const std::vector<int> ms(
-                begin, begin + static_cast<std::ptrdiff_t>(
-                                   std::min(group->size() - first, max_stiffness_orders)));
-            const std::vector<SparseMatrix> K = stiffness_of_one_rule(V, ms, threads);
-            for (std::size_t j = 0; j < orders.size(); ++j) // back to the caller's positions
-                if (const auto at = std::find(ms.begin(), ms.end(), orders[j]); at != ms.end())
-                    out[j] = K[static_cast<std::size_t>(at - ms.begin())];
-        }
+    const std::vector<SparseMatrix> GR = assemble(V, threads, rotational ? 2 : 1);
+    const SparseMatrix& G = GR.front();
+    // G and R share the coupling pattern: K_m = G + m^2 R entry by entry.
+    std::vector<SparseMatrix> out(orders.size(), G);
+    for (std::size_t i = 0; i < orders.size(); ++i) {
+        if (orders[i] == 0)
+            continue;
+        const double m2 = static_cast<double>(orders[i]) * orders[i];
+        double* k = out[i].valuePtr();
+        const double* r = GR.back().valuePtr();
+        for (Eigen::Index j = 0; j < G.nonZeros(); ++j)
+            k[j] += m2 * r[j];
+    }
     return out;
 }
 

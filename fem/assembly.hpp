@@ -13,18 +13,15 @@ namespace slosh::fem {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// Stiffness of azimuthal order m over all dofs (axis conditions are applied by the solver).
+/// Stiffness of azimuthal order m over all dofs (axis conditions are applied by the solver):
+/// K_m = G + m^2 R, the gradient term G_ab = int r grad N_a . grad N_b at the rule of m = 0 and
+/// the inverse-radius term R_ab = int N_a N_b / r at the rule that resolves 1/r near the axis.
 /// With threads > 1 the element matrices are computed over element ranges in parallel and summed
 /// in element order, so the result is bit-identical to the one-thread assembly.
 SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
 
-/// The most orders m one pass over the elements assembles together (their element matrices
-/// are held at once).
-inline constexpr std::size_t max_stiffness_orders = 8;
-
-/// The stiffness of every order in `orders` (same positions; an order listed twice is assembled
-/// once), each bit-identical to stiffness(V, m, threads): the orders m != 0 share their
-/// quadrature points and gradient terms, computed once per element for all of them.
+/// The stiffness of every order in `orders` (same positions), each bit-identical to
+/// stiffness(V, m, threads): G and R assembled once for all of them.
 std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
                                     int threads = 1);
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "fem_support.hpp"
 
 using namespace slosh;
@@ -182,9 +184,9 @@ TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
     }
 }
 
-// Several orders in one pass (the orders m != 0 share their quadrature points and gradient
-// terms): each matrix bit for bit that order's own assembly, in the caller's positions, on
-// straight and curved elements, with one and two threads.
+// Several orders in one pass (K_m = G + m^2 R, G and R assembled once for all of them): each
+// matrix bit for bit that order's own assembly, in the caller's positions, on straight and curved
+// elements, with one and two threads.
 TEST(AssemblyPaths, OrdersAssembledTogetherMatchTheirOwnAssemblyBitForBit) {
     const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.2);
     for (int p : {1, 3}) {
@@ -205,6 +207,28 @@ TEST(AssemblyPaths, OrdersAssembledTogetherMatchTheirOwnAssemblyBitForBit) {
         }
     }
     EXPECT_THROW(stiffness(FunctionSpace(mesh, 2), std::vector<int>{1, -1}), std::invalid_argument);
+}
+
+// The stiffness is affine in m^2 (K_m = G + m^2 R): the second difference in m^2 vanishes, and
+// R = (K_2 - K_1) / 3 is symmetric and positive semi-definite with a positive diagonal (its form
+// int Psi v / r dr dz, R_aa = int N_a^2 / r).
+TEST(AssemblyPaths, StiffnessIsAffineInMSquared) {
+    const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.3, 0.3);
+    for (int p : {1, 3}) {
+        const FunctionSpace V(mesh, p);
+        const std::vector<SparseMatrix> K = stiffness(V, std::vector<int>{0, 1, 2, 3});
+        const SparseMatrix R = (K[2] - K[1]) / 3.0;
+        const Eigen::MatrixXd second = Eigen::MatrixXd(K[3] - K[0] - 9.0 * (K[1] - K[0]));
+        // Differences of sums of the same terms: round-off of the largest entry.
+        const double scale = Eigen::MatrixXd(K[3]).cwiseAbs().maxCoeff();
+        EXPECT_LT(second.cwiseAbs().maxCoeff(), 1e-12 * scale) << "P" << p;
+        const Eigen::MatrixXd Rd(R);
+        EXPECT_LT((Rd - Rd.transpose()).cwiseAbs().maxCoeff(), 1e-14 * Rd.cwiseAbs().maxCoeff());
+        const Eigen::VectorXd lambda =
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Rd).eigenvalues();
+        EXPECT_GT(lambda.minCoeff(), -1e-12 * lambda.maxCoeff()) << "P" << p;
+        EXPECT_GT(Rd.diagonal().minCoeff(), 0.0) << "P" << p;
+    }
 }
 
 // The column-by-column copy (order kept) against the general path (a permutation).
