@@ -63,18 +63,16 @@ const TabulatedRule& cached_rule(int n, int apex) {
 
 } // namespace
 
-std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m) {
-    std::vector<ElementPoint> out;
-    element_points(V, e, m, out);
-    return out;
-}
-
 namespace {
 
-// element_points, with the shape-function gradients only where asked for (the inverse-radius
-// term reads the values alone: the gradients were half of its cost).
-void points_of(const FunctionSpace& V, std::size_t e, int m, bool gradients,
-               std::vector<ElementPoint>& out) {
+// The rule element e is integrated with for order m (chosen by m != 0 only) and the shape
+// functions of its geometry: those of its order where it is curved, the linear ones otherwise.
+struct ElementRule {
+    const TabulatedRule* tab;
+    const std::vector<ShapeValues>* geometry;
+};
+
+ElementRule rule_of(const FunctionSpace& V, std::size_t e, int m) {
     const auto en = V.element(e);
     const auto& X = V.nodes();
     const int p = V.order();
@@ -92,47 +90,70 @@ void points_of(const FunctionSpace& V, std::size_t e, int m, bool gradients,
     if (m != 0)
         n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
     const TabulatedRule& tab = cached_rule(n, apex);
-    const TriangleRule& rule = tab.rule();
-    const std::vector<ShapeValues>& shape = tab.shapes(p);
-    const std::vector<ShapeValues>& geometry = tab.shapes(curved ? p : 1);
-    const int nn = node_count(p);
-    out.resize(rule.w.size());
-    for (std::size_t q = 0; q < rule.w.size(); ++q) {
-        const ShapeValues& s = shape[q];
-        const ShapeValues& g = geometry[q];
-        double r = 0, z = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0;
-        for (int a = 0; a < g.n; ++a) {
-            const auto& x = X[en[a]];
-            r += g.N[a] * x[0];
-            z += g.N[a] * x[1];
-            j11 += g.dxi[a] * x[0];
-            j12 += g.deta[a] * x[0];
-            j21 += g.dxi[a] * x[1];
-            j22 += g.deta[a] * x[1];
-        }
-        const double det = j11 * j22 - j12 * j21;
-        if (!(det > 0.0))
-            throw std::runtime_error("element " + std::to_string(e) + " is inverted");
-        ElementPoint& ep = out[q];
-        ep.r = r;
-        ep.z = z;
-        ep.weight = rule.w[q] * det;
-        ep.n = nn;
-        for (int a = 0; a < nn; ++a)
-            ep.N[a] = s.N[a];
-        if (gradients)
-            for (int a = 0; a < nn; ++a) {
-                // grad N = J^{-T} (dN/dxi, dN/deta)
-                ep.dNr[a] = (j22 * s.dxi[a] - j21 * s.deta[a]) / det;
-                ep.dNz[a] = (-j12 * s.dxi[a] + j11 * s.deta[a]) / det;
-            }
+    return {&tab, &tab.shapes(curved ? p : 1)};
+}
+
+// The position and the Jacobian of the element's map at one point of its rule.
+struct PointGeometry {
+    double r = 0, z = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0, det = 0;
+};
+
+PointGeometry geometry_at(const FunctionSpace& V, std::size_t e, const ShapeValues& g) {
+    const auto en = V.element(e);
+    const auto& X = V.nodes();
+    PointGeometry pg;
+    for (int a = 0; a < g.n; ++a) {
+        const auto& x = X[en[a]];
+        pg.r += g.N[a] * x[0];
+        pg.z += g.N[a] * x[1];
+        pg.j11 += g.dxi[a] * x[0];
+        pg.j12 += g.deta[a] * x[0];
+        pg.j21 += g.dxi[a] * x[1];
+        pg.j22 += g.deta[a] * x[1];
     }
+    pg.det = pg.j11 * pg.j22 - pg.j12 * pg.j21;
+    if (!(pg.det > 0.0))
+        throw std::runtime_error("element " + std::to_string(e) + " is inverted");
+    return pg;
 }
 
 } // namespace
 
-void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out) {
-    points_of(V, e, m, true, out);
+std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m,
+                                         PointData data) {
+    std::vector<ElementPoint> out;
+    element_points(V, e, m, out, data);
+    return out;
+}
+
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out,
+                    PointData data) {
+    const ElementRule er = rule_of(V, e, m);
+    const TriangleRule& rule = er.tab->rule();
+    const int p = V.order();
+    const std::vector<ShapeValues>& shape = er.tab->shapes(p);
+    const int nn = node_count(p);
+    out.resize(rule.w.size());
+    for (std::size_t q = 0; q < rule.w.size(); ++q) {
+        const PointGeometry pg = geometry_at(V, e, (*er.geometry)[q]);
+        ElementPoint& ep = out[q];
+        ep.r = pg.r;
+        ep.z = pg.z;
+        ep.weight = rule.w[q] * pg.det;
+        ep.n = nn;
+        if (data == PointData::geometry)
+            continue;
+        const ShapeValues& s = shape[q];
+        for (int a = 0; a < nn; ++a)
+            ep.N[a] = s.N[a];
+        if (data == PointData::values)
+            continue;
+        for (int a = 0; a < nn; ++a) {
+            // grad N = J^{-T} (dN/dxi, dN/deta)
+            ep.dNr[a] = (pg.j22 * s.dxi[a] - pg.j21 * s.deta[a]) / pg.det;
+            ep.dNz[a] = (-pg.j12 * s.dxi[a] + pg.j11 * s.deta[a]) / pg.det;
+        }
+    }
 }
 
 namespace {
@@ -148,7 +169,7 @@ void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<Element
                       double* Ke) {
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
-    points_of(V, e, 0, true, points);
+    element_points(V, e, 0, points);
     for (const auto& ep : points) {
         const double wr = ep.weight * ep.r;
         int k = 0;
@@ -158,18 +179,24 @@ void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<Element
     }
 }
 
-void element_inverse_radius(const FunctionSpace& V, std::size_t e,
-                            std::vector<ElementPoint>& points, double* Ke) {
+void element_inverse_radius(const FunctionSpace& V, std::size_t e, std::vector<ElementPoint>&,
+                            double* Ke) {
+    // Straight from the tabulated values: a copy of them into ElementPoints per point cost more
+    // than the products themselves.
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
-    points_of(V, e, 1, false, points);
-    for (const auto& ep : points) {
-        const double w = ep.weight / ep.r;
+    const ElementRule er = rule_of(V, e, 1);
+    const TriangleRule& rule = er.tab->rule();
+    const std::vector<ShapeValues>& shape = er.tab->shapes(V.order());
+    for (std::size_t q = 0; q < rule.w.size(); ++q) {
+        const PointGeometry pg = geometry_at(V, e, (*er.geometry)[q]);
+        const double w = (rule.w[q] * pg.det) / pg.r;
+        const double* N = shape[q].N.data();
         int k = 0;
         for (int a = 0; a < nn; ++a) {
-            const double wa = w * ep.N[a];
+            const double wa = w * N[a];
             for (int b = a; b < nn; ++b, ++k)
-                Ke[k] += wa * ep.N[b];
+                Ke[k] += wa * N[b];
         }
     }
 }

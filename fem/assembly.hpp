@@ -42,9 +42,14 @@ struct ElementPoint {
     int n;
 };
 
+/// What element_points fills in: r, z and weight; and the shape values N; and their gradients.
+enum class PointData { geometry, values, gradients };
+
 /// Evaluates element e at the points of the rule chosen for order m (shared by post-processing).
-std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m);
+std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, int m,
+                                         PointData data = PointData::gradients);
 /// The same into `out`, a workspace reused from element to element (no allocation per element).
-void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out);
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out,
+                    PointData data = PointData::gradients);
 
 } // namespace slosh::fem

@@ -166,7 +166,7 @@ PropellantMatrices propellant_matrices(const FunctionSpace& V, const SparseMatri
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nq, nq);
     Eigen::VectorXd th(nq);
     for (std::size_t e = 0; e < V.element_count(); ++e)
-        for (const auto& ep : element_points(V, e, 0)) {
+        for (const auto& ep : element_points(V, e, 0, PointData::geometry)) {
             const double dV = 2 * pi * ep.r * ep.weight;
             for (std::size_t k = 0; k < inner.x.size(); ++k) {
                 const double z = z0 + (ep.z - z0) * inner.x[k];

@@ -116,7 +116,7 @@ BesselSeriesResult bessel_series(const fem::FunctionSpace& V, double h, double a
     // expression form each allocated a matrix per quadrature point), mirrored after.
     std::vector<fem::ElementPoint> points;
     for (std::size_t e = 0; e < V.element_count(); ++e) {
-        fem::element_points(V, e, 1, points);
+        fem::element_points(V, e, 1, points, fem::PointData::geometry);
         for (const auto& ep : points) {
             b.eval(ep.r, ep.z, f, fr, fz);
             const double w = ep.weight * ep.r, w_axial = w / (ep.r * ep.r);

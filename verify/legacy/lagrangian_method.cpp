@@ -62,7 +62,7 @@ LagrangianMethod lagrangian_method(const fem::FunctionSpace& V, double h, double
     for (int q = 0; q < nq; ++q)
         T[q] = shapes[q].layer_rotation;
     for (std::size_t e = 0; e < V.element_count(); ++e) {
-        const auto pts = fem::element_points(V, e, 1);
+        const auto pts = fem::element_points(V, e, 1, fem::PointData::geometry);
         std::vector<std::array<double, 2>> xy;
         for (const auto& p : pts)
             xy.push_back({p.r, p.z});
