@@ -16,9 +16,13 @@ namespace {
 
 // Points of the collapsed rule: polynomial integrands need n = order + 2 (degree 2n - 2 >= the
 // degree 2 order + 1 of r-weighted products); the rational m^2 Psi v / r term needs more near
-// the axis, where 1/r varies on the element's own scale.
+// the axis, where 1/r varies on the element's own scale. Within one diameter of the axis it gets
+// 10 points a direction: the first five kappa of m = 1, 2 are then those of a 16-point rule on
+// every element to 2e-14 (InverseRadiusRule test; so were they with 10 points within four
+// diameters, which cost a third more points on a coarse LWT mesh, and with 10 points on the
+// elements touching the axis only; p + 2 beyond one diameter is off by 7e-11).
 constexpr int axis_points = 10;
-constexpr double near_axis_diameters = 4.0;
+constexpr double near_axis_diameters = 1.0;
 
 // A quadrature rule with the shape functions of an element order evaluated at its points: the
 // same for every element, so computed once, and only for the rules and orders a run uses (all
@@ -47,8 +51,10 @@ class TabulatedRule {
     mutable std::vector<ShapeValues> m_shape[max_order + 1]; // by element order (0 unused)
 };
 
+constexpr int max_rule_points = 16;
+
 const TabulatedRule& cached_rule(int n, int apex) {
-    constexpr int max_points = 16;
+    constexpr int max_points = max_rule_points;
     static const std::vector<std::unique_ptr<TabulatedRule>> cache = [] {
         std::vector<std::unique_ptr<TabulatedRule>> c;
         for (int k = 1; k <= max_points; ++k)
@@ -72,7 +78,7 @@ struct ElementRule {
     const std::vector<ShapeValues>* geometry;
 };
 
-ElementRule rule_of(const FunctionSpace& V, std::size_t e, int m) {
+ElementRule rule_of(const FunctionSpace& V, std::size_t e, int m, int forced_points = 0) {
     const auto en = V.element(e);
     const auto& X = V.nodes();
     const int p = V.order();
@@ -89,6 +95,8 @@ ElementRule rule_of(const FunctionSpace& V, std::size_t e, int m) {
     int n = p + 2 + (curved ? 2 : 0);
     if (m != 0)
         n = rmin < near_axis_diameters * diam ? std::max(axis_points, p + 6) : p + 4;
+    if (forced_points > 0)
+        n = forced_points;
     const TabulatedRule& tab = cached_rule(n, apex);
     return {&tab, &tab.shapes(curved ? p : 1)};
 }
@@ -179,13 +187,12 @@ void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<Element
     }
 }
 
-void element_inverse_radius(const FunctionSpace& V, std::size_t e, std::vector<ElementPoint>&,
-                            double* Ke) {
+void element_inverse_radius(const FunctionSpace& V, std::size_t e, int forced_points, double* Ke) {
     // Straight from the tabulated values: a copy of them into ElementPoints per point cost more
     // than the products themselves.
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
-    const ElementRule er = rule_of(V, e, 1);
+    const ElementRule er = rule_of(V, e, 1, forced_points);
     const TriangleRule& rule = er.tab->rule();
     const std::vector<ShapeValues>& shape = er.tab->shapes(V.order());
     for (std::size_t q = 0; q < rule.w.size(); ++q) {
@@ -238,17 +245,23 @@ SparseMatrix empty_stiffness(const FunctionSpace& V) {
     return K;
 }
 
-// The element integrals G and, with `terms` = 2, R over the space (upper triangles scattered into
-// the space's coupling pattern).
-std::vector<SparseMatrix> assemble(const FunctionSpace& V, int threads, std::size_t terms) {
+// The element integrals of `terms` (G, R or both; R at `r_points` a direction where that is
+// positive) over the space: upper triangles scattered into the space's coupling pattern.
+enum class Term { gradient, inverse_radius };
+
+std::vector<SparseMatrix> assemble(const FunctionSpace& V, int threads,
+                                   const std::vector<Term>& what, int r_points = 0) {
+    const std::size_t terms = what.size();
     std::vector<SparseMatrix> K(terms, empty_stiffness(V));
     const int nn = V.nodes_per_element();
     const std::size_t upper = static_cast<std::size_t>(nn * (nn + 1) / 2),
                       count = V.element_count();
     auto element = [&](std::size_t e, std::vector<ElementPoint>& points, double* const* Ke) {
-        element_gradient(V, e, points, Ke[0]);
-        if (terms > 1)
-            element_inverse_radius(V, e, points, Ke[1]);
+        for (std::size_t t = 0; t < terms; ++t)
+            if (what[t] == Term::gradient)
+                element_gradient(V, e, points, Ke[t]);
+            else
+                element_inverse_radius(V, e, r_points, Ke[t]);
     };
     const std::size_t parts = std::clamp<std::size_t>(
         count / min_elements_per_thread, 1, static_cast<std::size_t>(std::max(threads, 1)));
@@ -290,7 +303,9 @@ std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<in
             throw std::invalid_argument("azimuthal order m must be >= 0");
         rotational |= m != 0;
     }
-    const std::vector<SparseMatrix> GR = assemble(V, threads, rotational ? 2 : 1);
+    const std::vector<SparseMatrix> GR =
+        rotational ? assemble(V, threads, {Term::gradient, Term::inverse_radius})
+                   : assemble(V, threads, {Term::gradient});
     const SparseMatrix& G = GR.front();
     // G and R share the coupling pattern: K_m = G + m^2 R entry by entry.
     std::vector<SparseMatrix> out(orders.size(), G);
@@ -304,6 +319,14 @@ std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<in
             k[j] += m2 * r[j];
     }
     return out;
+}
+
+SparseMatrix inverse_radius_mass(const FunctionSpace& V, int points) {
+    if (points < 0 || points > max_rule_points)
+        throw std::invalid_argument("inverse_radius_mass: points a direction must be 0 (the "
+                                    "stiffness's rule) or 1.." +
+                                    std::to_string(max_rule_points));
+    return std::move(assemble(V, 1, {Term::inverse_radius}, points).front());
 }
 
 SparseMatrix stiffness(const FunctionSpace& V, int m, int threads) {

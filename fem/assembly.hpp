@@ -25,6 +25,11 @@ SparseMatrix stiffness(const FunctionSpace& V, int m, int threads = 1);
 std::vector<SparseMatrix> stiffness(const FunctionSpace& V, const std::vector<int>& orders,
                                     int threads = 1);
 
+/// The inverse-radius term R_ab = int N_a N_b / r dr dz of K_m = G + m^2 R, at the rule the
+/// stiffness uses; with `points` in 1..16, at that many points a direction on every element (to
+/// check that rule against a finer one).
+SparseMatrix inverse_radius_mass(const FunctionSpace& V, int points = 0);
+
 /// Free-surface mass over all dofs (non-zero only on F).
 SparseMatrix surface_mass(const FunctionSpace& V);
 

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Eigenvalues>
 
+#include "fem/eigen_solver.hpp"
 #include "fem_support.hpp"
 
 using namespace slosh;
@@ -229,6 +231,49 @@ TEST(AssemblyPaths, StiffnessIsAffineInMSquared) {
         EXPECT_GT(lambda.minCoeff(), -1e-12 * lambda.maxCoeff()) << "P" << p;
         EXPECT_GT(Rd.diagonal().minCoeff(), 0.0) << "P" << p;
     }
+}
+
+// The rule of the inverse-radius term (10 points a direction within a few diameters of the axis,
+// p + 4 beyond) against 16 points a direction on every element: on the flat cylinder (P5),
+// the sphere (P4, curved wall) and the 45-degree cone (P3), the first five kappa of m = 1 and 2
+// agree to 1e-12 relative, four digits below the 1e-8 that `--tol` runs reach, so the rule's
+// error is never part of a reported error. (Its element entries are off by up to 1e-8 relative
+// near the axis, where the modes, like r^m, carry little of the energy.)
+TEST(InverseRadiusRule, EigenvaluesAreThoseOfASixteenPointRule) {
+    struct Case {
+        const char* name;
+        mesh::BoundaryLoop loop;
+        double fill, size;
+        int order;
+    };
+    const Case cases[] = {{"cylinder", test::cylinder_loop(1.0, 2.0), 1.0, 0.12, 5},
+                          {"sphere", test::sphere_loop(1.0), 0.4, 0.15, 4},
+                          {"cone", test::cone45_loop(2.0), 1.0, 0.1, 3}};
+    constexpr double rule_error = 1e-12;
+    for (const Case& c : cases) {
+        const FunctionSpace V(test::mesh_of(c.loop, c.fill, c.size), c.order);
+        const SparseMatrix G = stiffness(V, 0), S = surface_mass(V);
+        const SparseMatrix R16 = inverse_radius_mass(V, 16);
+        EigenOptions eo;
+        eo.modes = 5;
+        double worst = 0;
+        for (int m : {1, 2}) {
+            const SparseMatrix fine = G + double(m * m) * R16;
+            const EigenResult a =
+                lowest_modes(stiffness(V, m), S, V.axis_dofs(), V.surface_dofs(), 1.0, eo);
+            const EigenResult b = lowest_modes(fine, S, V.axis_dofs(), V.surface_dofs(), 1.0, eo);
+            ASSERT_EQ(a.status, EigenStatus::converged) << a.message;
+            ASSERT_EQ(b.status, EigenStatus::converged) << b.message;
+            for (int k = 0; k < eo.modes; ++k)
+                worst = std::max(worst, std::abs(a.kappa[k] - b.kappa[k]) / b.kappa[k]);
+        }
+        std::printf("%s P%d: largest kappa difference from the 16-point rule %.2e\n", c.name,
+                    c.order, worst);
+        EXPECT_LT(worst, rule_error) << c.name;
+    }
+    EXPECT_THROW(
+        inverse_radius_mass(FunctionSpace(test::mesh_of(test::sphere_loop(1.0), 0.3, 0.3), 1), 17),
+        std::invalid_argument);
 }
 
 // The column-by-column copy (order kept) against the general path (a permutation).
