@@ -188,8 +188,8 @@ void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<Element
 }
 
 void element_inverse_radius(const FunctionSpace& V, std::size_t e, int forced_points, double* Ke) {
-    // Straight from the tabulated values: a copy of them into ElementPoints per point cost more
-    // than the products themselves.
+    // The values read from the rule's table, not copied into an ElementPoint per point: a term
+    // of one product per pair, where the copy would be a good part of the work.
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
     const ElementRule er = rule_of(V, e, 1, forced_points);
@@ -252,6 +252,9 @@ enum class Term { gradient, inverse_radius };
 std::vector<SparseMatrix> assemble(const FunctionSpace& V, int threads,
                                    const std::vector<Term>& what, int r_points = 0) {
     const std::size_t terms = what.size();
+    constexpr std::size_t max_terms = 2; // the element matrices below are held in pairs
+    if (terms == 0 || terms > max_terms)
+        throw std::logic_error("assemble: one or two terms");
     std::vector<SparseMatrix> K(terms, empty_stiffness(V));
     const int nn = V.nodes_per_element();
     const std::size_t upper = static_cast<std::size_t>(nn * (nn + 1) / 2),
