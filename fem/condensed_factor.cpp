@@ -31,8 +31,8 @@ CondensedAnalysis::CondensedAnalysis(const SparseMatrix& lower, const std::vecto
       m_inner(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros()), m_surface(surface) {
     Common common;
     cholmod_common& c = common.c;
-    SparseMatrix pattern = lower; // CHOLMOD's view takes a non-const matrix; it reads only
-    cholmod_sparse view = Eigen::viewAsCholmod(pattern);
+    // CHOLMOD's view takes a non-const matrix; CAMD and the analysis only read it.
+    cholmod_sparse view = Eigen::viewAsCholmod(const_cast<SparseMatrix&>(lower));
     view.stype = -1; // symmetric, lower triangle stored
     const auto n = static_cast<std::size_t>(lower.rows());
     // CAMD with two constraint sets: the interior (0) before the surface (1).
