@@ -298,3 +298,47 @@ TEST(AssemblyPaths, RestrictionKeepingTheOrderMatchesTheGeneralOne) {
             EXPECT_EQ(B.coeff(reversed[i], reversed[j]), expected);
         }
 }
+
+// On straight elements the gradient term comes from nine reference matrices per order (the map is
+// affine, r linear: assembly.cpp), on curved ones from the rule of m = 0. Both integrate the same
+// polynomial exactly, so every entry of the assembled m = 0 stiffness is the quadrature's to
+// roundoff: checked against element_points' rule summed in triplets, entry by entry, relative to
+// its row's largest entry (measured at most 1.2e-15, P1-P5, cylinder and sphere).
+TEST(AssemblyPaths, AffineGradientIsTheQuadratureOfItsElements) {
+    constexpr double roundoff = 1e-13;
+    const std::vector<mesh::TriMesh> meshes = {
+        test::mesh_of(test::cylinder_loop(1.0, 2.0), 1.0, 0.1), // straight elements only
+        test::mesh_of(test::sphere_loop(1.0), 0.3, 0.15)};      // curved ones along the wall
+    for (const auto& mesh : meshes)
+        for (int p = 1; p <= max_element_order; ++p) {
+            const FunctionSpace V(mesh, p);
+            const int nn = V.nodes_per_element();
+            std::vector<Eigen::Triplet<double>> t;
+            for (std::size_t e = 0; e < V.element_count(); ++e) {
+                const auto en = V.element(e);
+                Eigen::MatrixXd Ke = Eigen::MatrixXd::Zero(nn, nn);
+                for (const auto& ep : element_points(V, e, 0))
+                    for (int a = 0; a < nn; ++a)
+                        for (int b = 0; b < nn; ++b)
+                            Ke(a, b) +=
+                                ep.weight * ep.r * (ep.dNr[a] * ep.dNr[b] + ep.dNz[a] * ep.dNz[b]);
+                for (int a = 0; a < nn; ++a)
+                    for (int b = 0; b < nn; ++b)
+                        t.emplace_back(en[a], en[b], Ke(a, b));
+            }
+            SparseMatrix reference(V.size(), V.size());
+            reference.setFromTriplets(t.begin(), t.end());
+            // Symmetric: each column is a row.
+            const SparseMatrix G = stiffness(V, 0, 1), D = G - reference;
+            double worst = 0;
+            for (Eigen::Index j = 0; j < G.outerSize(); ++j) {
+                double largest = 0, off = 0;
+                for (SparseMatrix::InnerIterator it(reference, j); it; ++it)
+                    largest = std::max(largest, std::abs(it.value()));
+                for (SparseMatrix::InnerIterator it(D, j); it; ++it)
+                    off = std::max(off, std::abs(it.value()));
+                worst = std::max(worst, off / largest);
+            }
+            EXPECT_LT(worst, roundoff) << "P" << p << ", " << V.element_count() << " elements";
+        }
+}
