@@ -26,11 +26,12 @@ echo "slosh whole-process figures, $(date -u '+%Y-%m-%d %H:%M UTC'), host $(host
 . "$(dirname "$0")/measure.sh"
 
 measure "report LWT LO2, -j 2" 10 "$slosh" report --case cases/et-lwt-lo2.toml -j 2 -q -o "$work/out"
+# --table-rows runs the report's preset (coarse: estimates under the table's printed digits)
+# unless --preset says otherwise; medium, the default of other sweeps, for comparison.
 measure "sweep LWT LO2, every table row, -j 2" 5 \
   "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows -j 2 -q -o "$work/out.csv"
-# The same at the report's preset (coarse: estimates under the table's printed digits).
-measure "sweep LWT LO2, every table row, --preset coarse, -j 2" 5 \
-  "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows --preset coarse -j 2 -q -o "$work/out.csv"
+measure "sweep LWT LO2, every table row, --preset medium, -j 2" 5 \
+  "$slosh" sweep --case cases/et-lwt-lo2.toml --table-rows --preset medium -j 2 -q -o "$work/out.csv"
 measure "modes cylinder h/R = 1, 10 modes, --tol 1e-8" 0.15 \
   "$slosh" modes --case cases/cylinder-flat.toml --fill "1 m" --orders 1 --modes 10 --tol 1e-8
 # The fixed meshes: at these relative surface sizes P4 and P5 are the coarsest of

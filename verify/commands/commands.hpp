@@ -65,7 +65,9 @@ struct SweepOptions {
     std::string accelerations; // "1 g0,3 g0": the sweep at each, in turn (default: the case's)
     std::vector<int> orders = {1};
     int modes = 5;
-    std::string preset = "medium";
+    /// Empty: the report's preset for --table-rows (the same check of a printed table), medium
+    /// otherwise.
+    std::string preset;
     int element_order = 0;
     double tolerance = 0; // --tol
     int jobs = 0;         // 0: every core
@@ -77,6 +79,8 @@ struct SweepOptions {
 };
 
 int run_sweep_command(const SweepOptions& o, std::ostream& out);
+/// The preset a sweep runs: the one asked for, else the default its fills call for.
+std::string sweep_preset(const SweepOptions& o);
 
 struct CheckTableOptions {
     std::string table, format = "text", output;

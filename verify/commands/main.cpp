@@ -163,7 +163,11 @@ int run(int argc, char** argv) {
         ->delimiter(',')
         ->check(azimuthal_order);
     sweep->add_option("--modes", so.modes, "modes per order")->check(positive_count);
-    sweep->add_option("--preset", so.preset, "coarse, medium, fine")->check(known_preset);
+    sweep
+        ->add_option("--preset", so.preset,
+                     "coarse, medium, fine (default: " + std::string(verify::report_preset) +
+                         " with --table-rows, as the report; medium otherwise)")
+        ->check(known_preset);
     sweep->add_option("--element-order", so.element_order, "Lagrange order 1..5")
         ->check(element_order_range);
     sweep->add_option("-j,--jobs", so.jobs, "threads (default: every core)")->check(jobs_range);

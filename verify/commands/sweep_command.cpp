@@ -165,6 +165,12 @@ std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings
     return c;
 }
 
+std::string sweep_preset(const SweepOptions& o) {
+    if (!o.preset.empty())
+        return o.preset;
+    return o.table_rows ? report_preset : "medium";
+}
+
 int run_sweep_command(const SweepOptions& o, std::ostream& out) {
     if (o.case_path.empty()) throw InputError("sweep: --case FILE is required");
     if (o.format != "csv" && o.format != "json") throw InputError("--format must be 'csv' or 'json'");
@@ -177,7 +183,7 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
 
     SweepSettings s;
     try {
-        s.problem = fem::preset(o.preset);
+        s.problem = fem::preset(sweep_preset(o));
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("--preset: ") + e.what());
     }
