@@ -173,89 +173,8 @@ namespace {
 // G is a polynomial on straight elements, integrated exactly by the rule of m = 0 (and on curved
 // ones as accurately as m = 0 itself is); only the rational R needs the rule that resolves 1/r
 // near the axis, and it needs no gradients.
-//
-// On a straight element G has a closed form. The map is affine, so its Jacobian J is constant and
-// r = sum_i r_i l_i is linear in the barycentrics l_i; with g_a = (dN_a/dxi, dN_a/deta),
-//     G_ab = sum_i r_i / det J (c_xx T^i_xx + c_xe T^i_xe + c_ee T^i_ee)_ab,
-//     T^i_xx = int l_i g_a,xi g_b,xi,  T^i_xe = int l_i (g_a,xi g_b,eta + g_a,eta g_b,xi),
-//     T^i_ee = int l_i g_a,eta g_b,eta  (over the reference triangle),
-// where det^2 J^-1 J^-T = [c_xx c_xe; c_xe c_ee]. The nine reference matrices of an order are
-// integrated once, by a rule exact for their degree 2p - 1: an element then costs nine sums of
-// its upper triangle where the rule of m = 0 cost (p + 2)^2 points of gradients and products.
-class AffineGradient {
-  public:
-    static constexpr int parts = 9; // (vertex i, xx / xe / ee)
-
-    explicit AffineGradient(int p) : m_upper(node_count(p) * (node_count(p) + 1) / 2) {
-        const int nn = node_count(p);
-        // Degree 2p - 1 <= 2n - 2 (collapsed_gauss): n = p + 1 is exact; one more to spare.
-        const TriangleRule rule = collapsed_gauss(p + 2);
-        m_t.assign(static_cast<std::size_t>(parts * m_upper), 0.0);
-        for (std::size_t q = 0; q < rule.w.size(); ++q) {
-            const ShapeValues s = lagrange(p).shape(rule.bary[q]);
-            for (int i = 0; i < 3; ++i) {
-                const double wl = rule.w[q] * rule.bary[q][static_cast<std::size_t>(i)];
-                double* xx = part(3 * i);
-                double* xe = part(3 * i + 1);
-                double* ee = part(3 * i + 2);
-                int k = 0;
-                for (int a = 0; a < nn; ++a)
-                    for (int b = a; b < nn; ++b, ++k) {
-                        xx[k] += wl * s.dxi[a] * s.dxi[b];
-                        xe[k] += wl * (s.dxi[a] * s.deta[b] + s.deta[a] * s.dxi[b]);
-                        ee[k] += wl * s.deta[a] * s.deta[b];
-                    }
-            }
-        }
-    }
-    int upper() const { return m_upper; }
-    const double* part(int j) const { return m_t.data() + static_cast<std::size_t>(j * m_upper); }
-
-  private:
-    double* part(int j) { return m_t.data() + static_cast<std::size_t>(j * m_upper); }
-    int m_upper;
-    std::vector<double> m_t;
-};
-
-const AffineGradient& affine_gradient(int p) {
-    static std::once_flag once[max_order + 1];
-    static std::unique_ptr<AffineGradient> table[max_order + 1];
-    const auto k = static_cast<std::size_t>(p);
-    std::call_once(once[k], [&] { table[k] = std::make_unique<AffineGradient>(p); });
-    return *table[k];
-}
-
-void affine_element_gradient(const FunctionSpace& V, std::size_t e, double* Ke) {
-    const auto en = V.element(e);
-    const auto& X = V.nodes();
-    const auto& x0 = X[en[0]];
-    const auto& x1 = X[en[1]];
-    const auto& x2 = X[en[2]];
-    // J = d(r, z)/d(xi, eta) with xi = l1, eta = l2 (geometry_at with the linear shapes).
-    const double j11 = x1[0] - x0[0], j12 = x2[0] - x0[0], j21 = x1[1] - x0[1], j22 = x2[1] - x0[1];
-    const double det = j11 * j22 - j12 * j21;
-    if (!(det > 0.0))
-        throw std::runtime_error("element " + std::to_string(e) + " is inverted");
-    const double c[3] = {j12 * j12 + j22 * j22, -(j11 * j12 + j21 * j22), j11 * j11 + j21 * j21};
-    const double r[3] = {x0[0], x1[0], x2[0]};
-    const AffineGradient& t = affine_gradient(V.order());
-    const int upper = t.upper();
-    std::fill(Ke, Ke + upper, 0.0);
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-            const double f = r[i] * c[j] / det;
-            const double* T = t.part(3 * i + j);
-            for (int k = 0; k < upper; ++k)
-                Ke[k] += f * T[k];
-        }
-}
-
 void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<ElementPoint>& points,
                       double* Ke) {
-    if (!V.curved(e)) {
-        affine_element_gradient(V, e, Ke);
-        return;
-    }
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
     element_points(V, e, 0, points);
