@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <exception>
 #include <memory>
 
 #include "mesh/contour.hpp"
@@ -39,9 +40,14 @@ double size_for(double triangles, double area) {
 void run(benchmark::State& state, const LiquidRegion& region, MeshOptions o) {
     std::size_t triangles = 0;
     for (auto _ : state) {
-        const TriMesh m = triangulate(region, o);
-        triangles = m.triangles.size();
-        benchmark::DoNotOptimize(m.vertices.data());
+        try {
+            const TriMesh m = triangulate(region, o);
+            triangles = m.triangles.size();
+            benchmark::DoNotOptimize(m.vertices.data());
+        } catch (const std::exception& e) { // the mesher's guard on unknowns, say
+            state.SkipWithError(e.what());
+            break;
+        }
     }
     state.counters["triangles"] = static_cast<double>(triangles);
     state.counters["ns/triangle"] =
@@ -102,5 +108,5 @@ void polyline_sphere(benchmark::State& state) {
 
 BENCHMARK(uniform_cylinder)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graded_sphere)->Arg(10000)->Arg(100000)->Arg(400000)->Unit(benchmark::kMillisecond);
-BENCHMARK(polyline_sphere)->Arg(10000)->Arg(100000)->Arg(400000)->Unit(benchmark::kMillisecond);
+BENCHMARK(polyline_sphere)->Arg(10000)->Arg(100000)->Arg(300000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -194,6 +194,115 @@ class ChordGrid {
     std::map<std::pair<long, long>, std::vector<std::size_t>> m_cells;
 };
 
+// The boundary chords bucketed on a uniform grid in compressed rows, for the question "is any
+// chord within d of p": the interior seeds keep clear of the boundary.
+class ClearanceGrid {
+  public:
+    ClearanceGrid(const std::vector<Chord>& chords, double cell) : m_chords(&chords), m_cell(cell) {
+        m_lo = m_hi = chords.front().a;
+        for (const auto& c : chords)
+            for (const Point q : {c.a, c.b}) {
+                m_lo = {std::min(m_lo.r, q.r), std::min(m_lo.z, q.z)};
+                m_hi = {std::max(m_hi.r, q.r), std::max(m_hi.z, q.z)};
+            }
+        m_nr = index(m_hi.r - m_lo.r) + 1;
+        m_nz = index(m_hi.z - m_lo.z) + 1;
+        std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(m_nr * m_nz));
+        for (std::size_t i = 0; i < chords.size(); ++i) {
+            const auto& c = chords[i];
+            for (long r = index(std::min(c.a.r, c.b.r) - m_lo.r);
+                 r <= index(std::max(c.a.r, c.b.r) - m_lo.r); ++r)
+                for (long z = index(std::min(c.a.z, c.b.z) - m_lo.z);
+                     z <= index(std::max(c.a.z, c.b.z) - m_lo.z); ++z)
+                    cells[static_cast<std::size_t>(z * m_nr + r)].push_back(i);
+        }
+        m_start.push_back(0);
+        for (const auto& c : cells) {
+            m_items.insert(m_items.end(), c.begin(), c.end());
+            m_start.push_back(m_items.size());
+        }
+    }
+    bool any_within(Point p, double d) const {
+        const long r0 = std::max(0L, index(p.r - d - m_lo.r)),
+                   r1 = std::min(m_nr - 1, index(p.r + d - m_lo.r));
+        const long z0 = std::max(0L, index(p.z - d - m_lo.z)),
+                   z1 = std::min(m_nz - 1, index(p.z + d - m_lo.z));
+        for (long z = z0; z <= z1; ++z)
+            for (long r = r0; r <= r1; ++r) {
+                const auto k = static_cast<std::size_t>(z * m_nr + r);
+                for (std::size_t j = m_start[k]; j < m_start[k + 1]; ++j) {
+                    const Chord& c = (*m_chords)[m_items[j]];
+                    const double s = std::clamp(projection(p, c), 0.0, 1.0);
+                    if (distance(p, c.a + s * (c.b - c.a)) < d)
+                        return true;
+                }
+            }
+        return false;
+    }
+
+  private:
+    long index(double x) const { return static_cast<long>(std::floor(x / m_cell)); }
+    const std::vector<Chord>* m_chords;
+    double m_cell;
+    Point m_lo{}, m_hi{};
+    long m_nr = 0, m_nz = 0;
+    std::vector<std::size_t> m_start, m_items;
+};
+
+// Interior points laid in rows before the refinement, for large meshes. Refining from the
+// boundary alone, CGAL keeps every bad face in an ordered queue: at 1e6 triangles most of the
+// time went into that queue's comparisons and cache misses, and the cost per triangle grew four
+// times from 1e4 (docs/verification.md, section 3.2). Seeded, the refinement queue holds only the
+// faces of the band along the boundary and of the graded neighbourhoods.
+//
+// The rows run from the free surface down, a row (sqrt 3)/2 of its spacing below the previous,
+// alternate rows shifted half a spacing: near-equilateral triangles whose edges are
+// `seed_spacing` times the local size, which gives about the density CGAL's own refinement
+// reaches (6 triangles per size^2, as the element estimate above counts). A row takes its spacing
+// from the size on the vertical through the free surface's middle (the depth-graded field); a
+// point where the local size is smaller (a contact line's grading) is left to the refinement, and
+// so is the band within `seed_clearance` sizes of the boundary, which keeps every seed outside
+// the diametral circle of the boundary chords (CGAL would split them).
+constexpr double seed_spacing = 0.68, seed_clearance = 0.6, seed_min_size_ratio = 0.8;
+
+std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeField& size,
+                                   double r_mid) {
+    double mean = 0, zlo = chords.front().a.z, zhi = zlo;
+    for (const auto& c : chords) {
+        mean += distance(c.a, c.b);
+        zlo = std::min({zlo, c.a.z, c.b.z});
+        zhi = std::max({zhi, c.a.z, c.b.z});
+    }
+    mean /= static_cast<double>(chords.size());
+    const ClearanceGrid grid(chords, mean);
+    std::vector<CPoint> seeds;
+    std::vector<double> cross;
+    const double row_factor = 0.5 * std::sqrt(3.0);
+    bool shifted = false;
+    for (double z = zhi - seed_spacing * row_factor * size(Point{r_mid, zhi}); z > zlo;
+         shifted = !shifted) {
+        const double row_size = size(Point{r_mid, z});
+        const double step = seed_spacing * row_size;
+        // The row's crossings with the boundary (half-open in z, so a station on the row counts
+        // once) bound the intervals inside the section.
+        cross.clear();
+        for (const auto& c : chords)
+            if ((c.a.z > z) != (c.b.z > z))
+                cross.push_back(c.a.r + (z - c.a.z) * (c.b.r - c.a.r) / (c.b.z - c.a.z));
+        std::sort(cross.begin(), cross.end());
+        for (std::size_t k = 0; k + 1 < cross.size(); k += 2)
+            for (double r = cross[k] + (shifted ? 0.5 : 1.0) * step; r < cross[k + 1];) {
+                const Point p{r, z};
+                const double h = size(p);
+                if (h >= seed_min_size_ratio * row_size && !grid.any_within(p, seed_clearance * h))
+                    seeds.emplace_back(r, z);
+                r += seed_spacing * std::max(h, seed_min_size_ratio * row_size);
+            }
+        z -= row_factor * step;
+    }
+    return seeds;
+}
+
 } // namespace
 
 TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
@@ -203,9 +312,10 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
     // 1/size^2 over the section, with the size taken at each depth on the vertical through the
     // middle of a free-surface interval (away from the graded contact lines). By Green's theorem
     // the integral of f(z) over the section is the contour integral of r f(z) dz.
+    const auto& fs = region.free_surface.front();
+    const double r_mid = 0.5 * (fs.first + fs.second);
+    double triangles = 0;
     {
-        const auto& fs = region.free_surface.front();
-        const double r_mid = 0.5 * (fs.first + fs.second);
         double area = 0, cells = 0;
         for (const auto& loop : region.loops)
             for (const auto& piece : loop) {
@@ -221,7 +331,7 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         // CGAL's triangles per size^2 under this field (its longest edges stay below the size):
         // 23,595 triangles for the 1e-3 m layer of the flat-bottom cylinder (area / h^2 = 4000).
         constexpr double triangles_per_size_squared = 6.0;
-        const double triangles = triangles_per_size_squared * std::abs(cells);
+        triangles = triangles_per_size_squared * std::abs(cells);
         area = std::abs(area);
         // Degree-p Lagrange triangles carry about p^2/2 unknowns each (2.3 measured at p = 2). The
         // 1e-4 m layer at P3 (1.1e6 unknowns by this estimate) took more than 450 MB and a minute
@@ -264,6 +374,17 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         }
     }
 
+    // Below this many triangles (by the estimate above) CGAL's refinement from the boundary is
+    // fast (2.2 us a triangle at 8e3) and its meshes are those every verification result was
+    // made with: seeding changes the mesh, so only large meshes get it.
+    constexpr double seeded_from_triangles = 20000;
+    using Seeding = MeshOptions::Seeding;
+    if (options.seeding == Seeding::always ||
+        (options.seeding == Seeding::automatic && triangles >= seeded_from_triangles)) {
+        const std::vector<CPoint> seeds = interior_seeds(chords, size, r_mid);
+        // Spatially sorted by CGAL, each located from the last.
+        cdt.insert(seeds.begin(), seeds.end());
+    }
     CGAL::refine_Delaunay_mesh_2(cdt, LocalSizeCriteria(options.shape_bound, size));
 
     TriMesh mesh;

@@ -57,3 +57,33 @@ TEST(Cone45, FirstLateralModeIsExact) {
             EXPECT_NEAR(psi[i] * nodes[ref][0] * nodes[ref][1], psi[ref] * nodes[i][0] * nodes[i][1], 1e-9);
     }
 }
+
+// Seeded meshes (mesher.cpp: interior rows before CGAL's refinement, automatic above 20,000
+// triangles) are as accurate as refined ones: on the cylinder, the first five kappa of m = 0..2
+// on a P2 mesh of each kind against the Bessel roots, the seeded mesh's worst error within 1.5
+// times the refined one's (the two are meshes of one size field, about as many triangles; errors
+// 1.1e-4 measured, seeded 0.94 of refined), and every FEM eigenvalue above the exact one.
+TEST(CylinderSeeded, SeededMeshIsAsAccurateAsTheRefinedOne) {
+    const double R = 1.0, h = 1.0;
+    double worst[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        auto s = fem::preset("coarse");
+        s.mesh.surface_size = 0.03;
+        s.mesh.seeding =
+            k == 0 ? mesh::MeshOptions::Seeding::never : mesh::MeshOptions::Seeding::always;
+        s.orders = {0, 1, 2};
+        s.modes = 5;
+        fem::SloshProblem p(test::cylinder_loop(R, 2.0), h, s);
+        p.setup();
+        p.solve();
+        ASSERT_EQ(p.modes().size(), 15u);
+        for (const auto& md : p.modes()) {
+            const double rel = md.kappa / verify::cylinder_kappa(md.m, md.n, R, h) - 1.0;
+            EXPECT_GT(rel, -1e-12) << "m=" << md.m << " n=" << md.n;
+            worst[k] = std::max(worst[k], std::abs(rel));
+        }
+    }
+    std::printf("P2 cylinder: worst kappa error %.3g refined, %.3g seeded (%.2f)\n", worst[0],
+                worst[1], worst[1] / worst[0]);
+    EXPECT_LT(worst[1], 1.5 * worst[0]);
+}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "../support.hpp"
 #include "mesh/mesh_io.hpp"
@@ -116,4 +117,58 @@ TEST(MeshIo, GmshAndVtuCountNodesAndElements) {
     const std::string vtu = vtu_text(m, 1, {{"f", std::vector<double>(m.vertices.size(), 1.0)}});
     EXPECT_NE(vtu.find("NumberOfCells=\"" + std::to_string(m.triangles.size()) + "\""), std::string::npos);
     EXPECT_THROW(vtu_text(m, 1, {{"f", {1.0}}}), std::invalid_argument);
+}
+
+// Large meshes are seeded with interior rows before CGAL's refinement (mesher.cpp): the same
+// size field must give about the same mesh density (the presets' accuracy is calibrated on it), the
+// same angle bound and the same tiling, on a straight section and on a sphere's graded contact
+// lines. Measured: 0.996 and 1.009 of the triangles, smallest angles 30.0 and 21.2 degrees.
+TEST(Mesher, SeededMeshesHaveTheDensityAndAnglesOfRefinedOnes) {
+    const double min_angle_degrees = std::asin(std::sqrt(0.125)) * 180.0 / 3.141592653589793;
+    struct Case {
+        const char* name;
+        LiquidRegion region;
+        double size, grading, exact_area, area_tolerance;
+    };
+    // The section of the unit sphere below z = 0.5 (half a circular segment of height 1.5).
+    const double d = 1.5,
+                 sphere_area = 0.5 * (std::acos(1.0 - d) - (1.0 - d) * std::sqrt(2.0 * d - d * d));
+    // Uniform on the cylinder; graded with depth and into the contact lines on the sphere.
+    const Case cases[] = {
+        {"cylinder", clip(slosh::test::cylinder_loop(1.0, 2.0), 1.0), 0.012, 0.0, 1.0, 1e-12},
+        {"sphere", clip(slosh::test::sphere_loop(1.0), 0.5), 0.012, 4.0, sphere_area, 1e-4}};
+    for (const auto& c : cases) {
+        MeshOptions o;
+        o.surface_size = c.size;
+        o.global_size = 2.5 * c.size;
+        o.grading = c.grading;
+        o.seeding = MeshOptions::Seeding::never;
+        const TriMesh refined = triangulate(c.region, o);
+        o.seeding = MeshOptions::Seeding::always;
+        const TriMesh seeded = triangulate(c.region, o);
+        ASSERT_GT(refined.triangles.size(), 20000u) << c.name; // where seeding is automatic
+        const double ratio = double(seeded.triangles.size()) / double(refined.triangles.size());
+        EXPECT_GT(ratio, 0.9) << c.name;
+        EXPECT_LT(ratio, 1.1) << c.name;
+        // CGAL's bound holds on both (no input angle below 90 degrees here); 0.1 degree for the
+        // vertices moved onto the curved wall.
+        double smallest = 180;
+        for (const auto& t : seeded.triangles)
+            for (int k = 0; k < 3; ++k) {
+                const auto &p = seeded.vertices[t[k]], &q = seeded.vertices[t[(k + 1) % 3]],
+                           &r = seeded.vertices[t[(k + 2) % 3]];
+                const double ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
+                smallest =
+                    std::min(smallest, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) *
+                                           180.0 / 3.141592653589793);
+            }
+        EXPECT_GT(smallest, min_angle_degrees - 0.1) << c.name;
+        // Straight chords tile the cylinder exactly; along the sphere's wall they cut off about
+        // h^3 / 12 a chord (h up to 2.5 sizes at depth): 1e-4 of the area bounds both meshes
+        // (3.9e-5 and 3.7e-5 measured).
+        EXPECT_NEAR(area(seeded), c.exact_area, c.area_tolerance * c.exact_area) << c.name;
+        EXPECT_NEAR(area(refined), c.exact_area, c.area_tolerance * c.exact_area) << c.name;
+        std::printf("%s: %zu triangles seeded, %zu refined (%.3f); smallest angle %.2f degrees\n",
+                    c.name, seeded.triangles.size(), refined.triangles.size(), ratio, smallest);
+    }
 }
