@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <stdexcept>
 
 #include "fem/lagrange_triangle.hpp"
@@ -219,11 +220,18 @@ void scatter(const FunctionSpace& V, std::size_t e, const double* const* Ke, std
     int upper_row[max_nodes]; // offset of row a of the upper triangle
     for (int a = 0, o = 0; a < nn; o += nn - a, ++a)
         upper_row[a] = o - a;
+    // The element's nodes in ascending global index: each column's rows are sorted, so one
+    // forward walk down the column finds them all (a binary search per entry took twice as long).
+    int by_index[max_nodes];
+    std::iota(by_index, by_index + nn, 0);
+    std::sort(by_index, by_index + nn, [&](int x, int y) { return en[x] < en[y]; });
     for (int b = 0; b < nn; ++b) {
-        const int* col = inner + outer[en[b]];
-        const int* end = inner + outer[en[b] + 1];
-        for (int a = 0; a < nn; ++a) {
-            const auto at = std::lower_bound(col, end, en[a]) - inner;
+        const int* row = inner + outer[en[b]];
+        for (int i = 0; i < nn; ++i) {
+            const int a = by_index[i];
+            while (*row < en[a]) // every node of the element is in the column (the coupling)
+                ++row;
+            const auto at = row - inner;
             const int k = a <= b ? upper_row[a] + b : upper_row[b] + a;
             for (std::size_t t = 0; t < terms; ++t)
                 K[t].valuePtr()[at] += Ke[t][k];
