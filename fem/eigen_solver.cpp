@@ -157,6 +157,39 @@ class SurfaceOperator {
     const Eigen::VectorXd* m_deflate;
 };
 
+// K - sigma S, entry by entry as Eigen's difference computes it (k - sigma s, and k where S has no
+// entry), but in K's own pattern when it holds S's (the surface mass couples the nodes of one
+// element's edge, which K couples too): a copy and a pass over S, where the general expression
+// merged the two patterns column by column.
+SparseMatrix shifted(const SparseMatrix& K, double sigma, const SparseMatrix& S) {
+    SparseMatrix A = K;
+    if (!A.isCompressed() || !S.isCompressed())
+        return K - sigma * S;
+    for (Eigen::Index j = 0; j < S.outerSize(); ++j) {
+        const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[j];
+        const int* end = A.innerIndexPtr() + A.outerIndexPtr()[j + 1];
+        for (SparseMatrix::InnerIterator it(S, j); it; ++it) {
+            const int* at = std::lower_bound(begin, end, static_cast<int>(it.row()));
+            if (at == end || *at != it.row())
+                return K - sigma * S; // S has an entry K does not: the general difference
+            A.valuePtr()[at - A.innerIndexPtr()] -= sigma * it.value();
+        }
+    }
+    return A;
+}
+
+// (A X^T)^T for a symmetric A and the rows of X, in one pass over A: column j of A is row j, so
+// entry (k, j) is the sum over A's rows i of A_ij X_ki, in ascending i, the products and the
+// order in which A * x sums them for each row of X (bit for bit, A's stored triangles being
+// equal). Ten sparse products, one per mode, read A ten times.
+Eigen::MatrixXd symmetric_times(const SparseMatrix& A, const Eigen::MatrixXd& X) {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(X.rows(), A.cols());
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it)
+            out.col(j) += it.value() * X.col(it.row());
+    return out;
+}
+
 EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
                                   const std::vector<int>& fixed, const std::vector<int>& surface,
                                   double length_scale, const EigenOptions& o) {
@@ -193,7 +226,7 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     const double sigma = o.relative_shift / length_scale;
 
     const auto t0 = Clock::now();
-    SparseMatrix A = Kf - sigma * Sf;
+    SparseMatrix A = shifted(Kf, sigma, Sf);
     Cholesky chol;
     std::shared_ptr<CondensedFactor> condensed;
     FactorOutcome factored;
@@ -258,6 +291,7 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     const Eigen::VectorXd nu = eigs.eigenvalues();
     const Eigen::MatrixXd Y = eigs.eigenvectors();
     res.vectors.resize(n, nev);
+    Eigen::MatrixXd Xf(nev, n_free); // the modes on the free dofs, one a row
     for (int k = 0; k < nev; ++k) {
         const double kappa = sigma + 1.0 / nu[k];
         Eigen::VectorXd xf = op.lift(Y.col(k));
@@ -274,9 +308,13 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
             x[full_of[i]] = xf[i];
         res.kappa.push_back(kappa);
         res.vectors.col(k) = x;
-        const Eigen::VectorXd kx = Kf * xf, sx = Sf * xf;
-        res.residuals.push_back((kx - kappa * sx).norm() /
-                                (kx.norm() + std::abs(kappa) * sx.norm()));
+        Xf.row(k) = xf;
+    }
+    const Eigen::MatrixXd KX = symmetric_times(Kf, Xf);
+    for (int k = 0; k < nev; ++k) {
+        const Eigen::VectorXd kx = KX.row(k).transpose(), sx = Sf * Xf.row(k).transpose();
+        res.residuals.push_back((kx - res.kappa[k] * sx).norm() /
+                                (kx.norm() + std::abs(res.kappa[k]) * sx.norm()));
     }
     res.solve_seconds = seconds_since(t1);
     // Guard rails: every value finite, ascending, residuals and S-orthogonality at the level the
