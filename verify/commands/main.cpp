@@ -10,6 +10,10 @@
 #include <new>
 #include <sstream>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
@@ -393,7 +397,23 @@ int run(int argc, char** argv) {
 
 } // namespace
 
+// glibc maps every block above 128 KiB afresh and unmaps it when freed, and gives the top of the
+// heap back above 128 KiB free: each matrix copy, factor and solve's vectors of a run paid their
+// page faults again (a fifth of a small `modes` process was the kernel's). Kept in the heap
+// instead: 0.93-0.97 of the time of `modes` and `report`, for about 14 MiB more at the report's
+// peak (docs/verification.md, 3.9).
+namespace {
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+    constexpr int mmap_threshold = 32 << 20, trim_threshold = 64 << 20;
+    mallopt(M_MMAP_THRESHOLD, mmap_threshold);
+    mallopt(M_TRIM_THRESHOLD, trim_threshold);
+#endif
+}
+} // namespace
+
 int main(int argc, char** argv) {
+    keep_freed_memory();
     try {
         slosh::verify::remove_temporaries_on_signals();
         return checked_stdout(run(argc, argv));
