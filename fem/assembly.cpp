@@ -239,9 +239,18 @@ void scatter(const FunctionSpace& V, std::size_t e, const double* const* Ke, std
     }
 }
 
-// Below this many elements a second thread costs more to start than it saves (measured with
-// `slosh bench`: about 0.1 ms to start and join against 10-20 us per P2-P4 element).
+// A thread pays when it gets at least this many P2 elements' work: about 0.1 ms to start and
+// join against 10-20 us per P2 element (measured with `slosh bench`). An element's cost grows
+// like the square of its node count (its matrix entries times its rule's points, both about
+// linear in it): a P5 element is about twelve P2 ones, so 332 of them (ten cylinder modes at
+// 1e-7) had one thread for 15 ms of assembly.
 constexpr std::size_t min_elements_per_thread = 200;
+
+std::size_t elements_per_thread(int nodes) {
+    constexpr std::size_t p2_nodes = 6;
+    const auto n = static_cast<std::size_t>(nodes);
+    return std::max<std::size_t>(1, min_elements_per_thread * p2_nodes * p2_nodes / (n * n));
+}
 
 SparseMatrix empty_stiffness(const FunctionSpace& V) {
     const DofCoupling& c = V.coupling();
@@ -275,7 +284,7 @@ std::vector<SparseMatrix> assemble(const FunctionSpace& V, int threads,
                 element_inverse_radius(V, e, r_points, Ke[t]);
     };
     const std::size_t parts = std::clamp<std::size_t>(
-        count / min_elements_per_thread, 1, static_cast<std::size_t>(std::max(threads, 1)));
+        count / elements_per_thread(nn), 1, static_cast<std::size_t>(std::max(threads, 1)));
     if (parts == 1) {
         std::vector<ElementPoint> points;
         std::vector<double> local(terms * upper);
