@@ -108,7 +108,7 @@ EOF
 done
 
 SLOSH="$slosh" WORK="$work" RUNS="$runs" python3 - <<'PYTHON'
-import json, os, statistics, subprocess, sys, datetime, platform
+import json, os, statistics, subprocess, sys, datetime, platform, time
 
 slosh, work, runs = os.environ["SLOSH"], os.environ["WORK"], int(os.environ["RUNS"])
 ff_max_unknowns = int(os.environ.get("FF_MAX_UNKNOWNS", "700000"))
@@ -121,14 +121,18 @@ import math
 cylinder_exact = [e * math.tanh(e) for e in e1]  # R = 1 m, h = 1 m: kappa in 1/m
 
 def timed(cmd):
-    """One whole-process run: (stdout, wall s, peak RSS MiB)."""
+    """One whole-process run: (stdout, wall s, peak RSS MiB). The wall time is a monotonic clock
+    read around the run (/usr/bin/time prints it to 10 ms, a fifth of a small slosh run); the peak
+    RSS is /usr/bin/time's."""
     tf = os.path.join(work, "time.txt")
-    p = subprocess.run(["/usr/bin/time", "-f", "%e %M", "-o", tf] + cmd,
+    t0 = time.perf_counter()
+    p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", tf] + cmd,
                        capture_output=True, text=True)
+    wall = time.perf_counter() - t0
     if p.returncode != 0:
         raise RuntimeError(" ".join(cmd) + ": exit " + str(p.returncode) + ": " + p.stderr[-400:])
-    wall, rss = open(tf).read().split()[-2:]
-    return p.stdout, float(wall), float(rss) / 1024.0
+    rss = open(tf).read().split()[-1]
+    return p.stdout, wall, float(rss) / 1024.0
 
 def freefem(kind, P, n, modes, geometry="-"):
     out, wall, rss = timed(["FreeFem++", "-nw", "-v", "0", os.path.join(work, f"slosh_{P}.edp"),
