@@ -274,7 +274,16 @@ std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeF
         zhi = std::max({zhi, c.a.z, c.b.z});
     }
     mean /= static_cast<double>(chords.size());
-    const ClearanceGrid grid(chords, mean);
+    // Cells of the mean chord, but at most this many a side: a contact line graded to 1e-4 of
+    // the radius makes many short chords, and the grid's cells would outnumber the triangles.
+    constexpr double max_cells_a_side = 1024;
+    double rlo = chords.front().a.r, rhi = rlo;
+    for (const auto& c : chords) {
+        rlo = std::min({rlo, c.a.r, c.b.r});
+        rhi = std::max({rhi, c.a.r, c.b.r});
+    }
+    const ClearanceGrid grid(chords,
+                             std::max(mean, std::max(rhi - rlo, zhi - zlo) / max_cells_a_side));
     std::vector<CPoint> seeds;
     std::vector<double> cross;
     const double row_factor = 0.5 * std::sqrt(3.0);
