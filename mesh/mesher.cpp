@@ -195,16 +195,24 @@ class ChordGrid {
 };
 
 // The boundary chords bucketed on a uniform grid in compressed rows, for the question "is any
-// chord within d of p": the interior seeds keep clear of the boundary.
+// chord within d of p": the interior seeds keep clear of the boundary. Cells of the mean chord,
+// but at most max_cells_a_side a side: a contact line graded to 1e-4 of the radius makes many
+// short chords, and the grid's cells would outnumber the triangles.
 class ClearanceGrid {
   public:
-    ClearanceGrid(const std::vector<Chord>& chords, double cell) : m_chords(&chords), m_cell(cell) {
+    explicit ClearanceGrid(const std::vector<Chord>& chords) : m_chords(&chords) {
+        constexpr double max_cells_a_side = 1024;
         m_lo = m_hi = chords.front().a;
-        for (const auto& c : chords)
+        double mean = 0;
+        for (const auto& c : chords) {
+            mean += distance(c.a, c.b);
             for (const Point q : {c.a, c.b}) {
                 m_lo = {std::min(m_lo.r, q.r), std::min(m_lo.z, q.z)};
                 m_hi = {std::max(m_hi.r, q.r), std::max(m_hi.z, q.z)};
             }
+        }
+        mean /= static_cast<double>(chords.size());
+        m_cell = std::max(mean, std::max(m_hi.r - m_lo.r, m_hi.z - m_lo.z) / max_cells_a_side);
         m_nr = index(m_hi.r - m_lo.r) + 1;
         m_nz = index(m_hi.z - m_lo.z) + 1;
         std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(m_nr * m_nz));
@@ -240,10 +248,14 @@ class ClearanceGrid {
         return false;
     }
 
+    /// The corners of the chords' bounding box.
+    Point lo() const { return m_lo; }
+    Point hi() const { return m_hi; }
+
   private:
     long index(double x) const { return static_cast<long>(std::floor(x / m_cell)); }
     const std::vector<Chord>* m_chords;
-    double m_cell;
+    double m_cell = 1;
     Point m_lo{}, m_hi{};
     long m_nr = 0, m_nz = 0;
     std::vector<std::size_t> m_start, m_items;
@@ -267,23 +279,8 @@ constexpr double seed_spacing = 0.68, seed_clearance = 0.6, seed_min_size_ratio 
 
 std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeField& size,
                                    double r_mid) {
-    double mean = 0, zlo = chords.front().a.z, zhi = zlo;
-    for (const auto& c : chords) {
-        mean += distance(c.a, c.b);
-        zlo = std::min({zlo, c.a.z, c.b.z});
-        zhi = std::max({zhi, c.a.z, c.b.z});
-    }
-    mean /= static_cast<double>(chords.size());
-    // Cells of the mean chord, but at most this many a side: a contact line graded to 1e-4 of
-    // the radius makes many short chords, and the grid's cells would outnumber the triangles.
-    constexpr double max_cells_a_side = 1024;
-    double rlo = chords.front().a.r, rhi = rlo;
-    for (const auto& c : chords) {
-        rlo = std::min({rlo, c.a.r, c.b.r});
-        rhi = std::max({rhi, c.a.r, c.b.r});
-    }
-    const ClearanceGrid grid(chords,
-                             std::max(mean, std::max(rhi - rlo, zhi - zlo) / max_cells_a_side));
+    const ClearanceGrid grid(chords);
+    const double zlo = grid.lo().z, zhi = grid.hi().z;
     std::vector<CPoint> seeds;
     std::vector<double> cross;
     const double row_factor = 0.5 * std::sqrt(3.0);
