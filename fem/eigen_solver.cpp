@@ -54,7 +54,11 @@ std::string to_string(Factorization f) {
 
 namespace {
 
-using Cholesky = Eigen::CholmodDecomposition<SparseMatrix>;
+// Eigen's CHOLMOD wrapper with its factor in reach, for the subset solves of SurfaceSolve.
+class Cholesky : public Eigen::CholmodDecomposition<SparseMatrix> {
+  public:
+    cholmod_factor* factor() const { return m_cholmodFactor; }
+};
 
 // One ordering only (nmethods = 1): CHOLMOD's default (nmethods = 0) tries AMD and, when the fill
 // is high, METIS too, paying for both orderings.
@@ -90,6 +94,57 @@ struct SolveFailed {
     bool out_of_memory;
 };
 
+// x_F = [A^-1 b]_F for a b that vanishes off the free surface F. The Lanczos products need no
+// more, and CHOLMOD's subset solve (cholmod_solve2 with Bset) gives it from the rows of L that F
+// reaches in the elimination tree (the ancestors of F's rows: the only rows the forward solve
+// makes non-zero, and the only ones the back solve of an F row reads), not the whole factor.
+class SurfaceSolve {
+  public:
+    SurfaceSolve(const Cholesky& A, const std::vector<int>& surf)
+        : m_L(A.factor()), m_c(&const_cast<Cholesky&>(A).cholmod()), m_surf(surf) {
+        const int n = static_cast<int>(m_L->n), nf = static_cast<int>(surf.size());
+        m_Bset = cholmod_allocate_sparse(n, 1, nf, 1, 1, 0, CHOLMOD_PATTERN, m_c);
+        m_B = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, m_c);
+        if (!m_Bset || !m_B)
+            throw SolveFailed{true};
+        std::vector<int> rows(surf);
+        std::sort(rows.begin(), rows.end());
+        auto* p = static_cast<int*>(m_Bset->p);
+        p[0] = 0;
+        p[1] = nf;
+        std::copy(rows.begin(), rows.end(), static_cast<int*>(m_Bset->i));
+    }
+    ~SurfaceSolve() {
+        cholmod_free_sparse(&m_Bset, m_c);
+        cholmod_free_sparse(&m_Xset, m_c);
+        cholmod_free_dense(&m_B, m_c);
+        cholmod_free_dense(&m_X, m_c);
+        cholmod_free_dense(&m_Y, m_c);
+        cholmod_free_dense(&m_E, m_c);
+    }
+    SurfaceSolve(const SurfaceSolve&) = delete;
+    SurfaceSolve& operator=(const SurfaceSolve&) = delete;
+
+    // b_F indexed like `surf`; the rows of b off F are never read.
+    void solve(const Eigen::VectorXd& bf, Eigen::VectorXd& xf) {
+        auto* b = static_cast<double*>(m_B->x);
+        for (std::size_t i = 0; i < m_surf.size(); ++i)
+            b[m_surf[i]] = bf[i];
+        if (!cholmod_solve2(CHOLMOD_A, m_L, m_B, m_Bset, &m_X, &m_Xset, &m_Y, &m_E, m_c))
+            throw SolveFailed{m_c->status == CHOLMOD_OUT_OF_MEMORY};
+        const auto* x = static_cast<const double*>(m_X->x);
+        for (std::size_t i = 0; i < m_surf.size(); ++i)
+            xf[i] = x[m_surf[i]];
+    }
+
+  private:
+    cholmod_factor* m_L;
+    cholmod_common* m_c;
+    const std::vector<int>& m_surf;
+    cholmod_sparse *m_Bset = nullptr, *m_Xset = nullptr;
+    cholmod_dense *m_B = nullptr, *m_X = nullptr, *m_Y = nullptr, *m_E = nullptr;
+};
+
 // y = B^T [A^-1]_FF B x on the free-surface unknowns, optionally with the constant projected out.
 class SurfaceOperator {
   public:
@@ -99,8 +154,9 @@ class SurfaceOperator {
     // application solves with the whole factor `A`.
     SurfaceOperator(const Cholesky* A, const CondensedFactor* condensed,
                     const Eigen::SimplicialLLT<SparseMatrix>& Sff, const std::vector<int>& surf,
-                    int n_free, const Eigen::VectorXd* deflate)
-        : m_A(A), m_condensed(condensed), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate) {}
+                    int n_free, const Eigen::VectorXd* deflate, SurfaceSolve* subset = nullptr)
+        : m_A(A), m_condensed(condensed), m_S(Sff), m_surf(surf), m_n(n_free), m_deflate(deflate),
+          m_subset(subset) {}
 
     Eigen::Index rows() const { return static_cast<Eigen::Index>(m_surf.size()); }
     Eigen::Index cols() const { return rows(); }
@@ -114,15 +170,21 @@ class SurfaceOperator {
         Eigen::VectorXd px = m_S.permutationP() * x;
         return m_S.matrixU() * px;
     }
-    // Full free-dof solution A^-1 pad(B y).
-    Eigen::VectorXd lift(const Eigen::VectorXd& y) const {
-        const Eigen::VectorXd by = apply_B(y);
-        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m_n);
-        for (std::size_t i = 0; i < m_surf.size(); ++i)
-            rhs[m_surf[i]] = by[i];
-        if (m_condensed)
-            return m_condensed->solve(rhs);
-        Eigen::VectorXd x = m_A->solve(rhs);
+    // Full free-dof solutions A^-1 pad(B y), one a column of Y: with the whole factor, one solve
+    // of all the columns, which reads L once for them all.
+    Eigen::MatrixXd lift(const Eigen::MatrixXd& Y) const {
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m_n, Y.cols());
+        for (Eigen::Index k = 0; k < Y.cols(); ++k) {
+            const Eigen::VectorXd by = apply_B(Y.col(k));
+            for (std::size_t i = 0; i < m_surf.size(); ++i)
+                rhs(m_surf[i], k) = by[i];
+        }
+        if (m_condensed) {
+            for (Eigen::Index k = 0; k < Y.cols(); ++k)
+                rhs.col(k) = m_condensed->solve(rhs.col(k));
+            return rhs;
+        }
+        Eigen::MatrixXd x = m_A->solve(rhs);
         // A failed cholmod_solve leaves x unwritten and only sets info(); its status says why
         // (reading it needs the non-const accessor, nothing is changed).
         if (m_A->info() != Eigen::Success)
@@ -137,8 +199,10 @@ class SurfaceOperator {
         Eigen::VectorXd zf(rows());
         if (m_condensed) {
             zf = m_condensed->solve_surface(apply_B(y));
+        } else if (m_subset) {
+            m_subset->solve(apply_B(y), zf);
         } else {
-            const Eigen::VectorXd z = lift(y);
+            const Eigen::VectorXd z = lift(y).col(0);
             for (std::size_t i = 0; i < m_surf.size(); ++i)
                 zf[i] = z[m_surf[i]];
         }
@@ -155,6 +219,7 @@ class SurfaceOperator {
     const std::vector<int>& m_surf;
     int m_n;
     const Eigen::VectorXd* m_deflate;
+    SurfaceSolve* m_subset;
 };
 
 // K - sigma S, entry by entry as Eigen's difference computes it (k - sigma s, and k where S has no
@@ -266,8 +331,11 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
         constant = tmp.apply_Bt(ones);
         constant.normalize();
     }
+    std::unique_ptr<SurfaceSolve> subset;
+    if (!condensed && o.factorization == Factorization::simplicial)
+        subset = std::make_unique<SurfaceSolve>(chol, surf);
     SurfaceOperator op(&chol, condensed.get(), sllt, surf, n_free,
-                       o.deflate_constant ? &constant : nullptr);
+                       o.deflate_constant ? &constant : nullptr, subset.get());
     // Lanczos basis size: the fewest operator applications (solves with the factor) for the
     // first five modes of the LWT LO2 tank at 100, 300 and 500 in, P2-P4 (5,931-23,333 unknowns,
     // 116-232 surface unknowns): nev + 8 takes 30, nev + 20 took 42; below 2 nev + 1 Spectra's
@@ -292,9 +360,10 @@ EigenResult lowest_modes_or_throw(const SparseMatrix& K, const SparseMatrix& S,
     const Eigen::MatrixXd Y = eigs.eigenvectors();
     res.vectors.resize(n, nev);
     Eigen::MatrixXd Xf(nev, n_free); // the modes on the free dofs, one a row
+    const Eigen::MatrixXd lifted = op.lift(Y);
     for (int k = 0; k < nev; ++k) {
         const double kappa = sigma + 1.0 / nu[k];
-        Eigen::VectorXd xf = op.lift(Y.col(k));
+        Eigen::VectorXd xf = lifted.col(k);
         // Normalise s(x, x) = 1; sign: the largest surface value is positive (deterministic).
         xf /= std::sqrt(xf.dot(Sf * xf));
         int peak = surf[0];

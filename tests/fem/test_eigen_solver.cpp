@@ -58,6 +58,7 @@ TEST(EigenSolver, ReportsTooFewSurfaceUnknowns) {
 // Another ordering or factor kind changes only the rounding of the factor: the eigenvalues, whose
 // residuals are below 1e-12 (the Lanczos tolerance), agree to that level.
 TEST(EigenSolver, OrderingsAndFactorKindsAgree) {
+    constexpr double mode_tolerance = 1e-10;
     const auto mesh = test::mesh_of(test::sphere_loop(1.0), 0.2, 0.08);
     const FunctionSpace V(mesh, 3);
     const SparseMatrix K = stiffness(V, 1), S = surface_mass(V);
@@ -73,8 +74,18 @@ TEST(EigenSolver, OrderingsAndFactorKindsAgree) {
             const auto r = lowest_modes(K, S, V.axis_dofs(), V.surface_dofs(), 1.0, o);
             ASSERT_EQ(r.status, EigenStatus::converged)
                 << to_string(ordering) << " " << to_string(f);
-            for (int k = 0; k < o.modes; ++k)
+            for (int k = 0; k < o.modes; ++k) {
                 EXPECT_NEAR(r.kappa[k] / base.kappa[k], 1.0, 1e-12)
                     << to_string(ordering) << " " << to_string(f);
+                // The modes too (the simplicial AMD base solves its Lanczos products on the rows
+                // the surface reaches only and lifts all modes in one solve; the supernodal
+                // factors solve with the whole factor, one vector at a time): the Lanczos
+                // tolerance 1e-12 over the modes' relative gaps (at least 0.1 here) bounds the
+                // difference.
+                const double peak = base.vectors.col(k).cwiseAbs().maxCoeff();
+                EXPECT_LT((r.vectors.col(k) - base.vectors.col(k)).cwiseAbs().maxCoeff(),
+                          mode_tolerance * peak)
+                    << to_string(ordering) << " " << to_string(f) << " mode " << k + 1;
+            }
         }
 }
