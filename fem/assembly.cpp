@@ -135,9 +135,10 @@ std::vector<ElementPoint> element_points(const FunctionSpace& V, std::size_t e, 
     return out;
 }
 
-void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out,
-                    PointData data) {
-    const ElementRule er = rule_of(V, e, m);
+namespace {
+
+void points_of_rule(const FunctionSpace& V, std::size_t e, const ElementRule& er,
+                    std::vector<ElementPoint>& out, PointData data) {
     const TriangleRule& rule = er.tab->rule();
     const int p = V.order();
     const std::vector<ShapeValues>& shape = er.tab->shapes(p);
@@ -165,20 +166,30 @@ void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<El
     }
 }
 
+} // namespace
+
+void element_points(const FunctionSpace& V, std::size_t e, int m, std::vector<ElementPoint>& out,
+                    PointData data) {
+    points_of_rule(V, e, rule_of(V, e, m), out, data);
+}
+
 namespace {
 
 // The two element integrals every order's stiffness is made of (upper triangles, a <= b, row by
 // row, into Ke):
 //   gradient:       G_ab = int r grad N_a . grad N_b dr dz
 //   inverse radius: R_ab = int N_a N_b / r dr dz,        K_m = G + m^2 R.
-// G is a polynomial on straight elements, integrated exactly by the rule of m = 0 (and on curved
-// ones as accurately as m = 0 itself is); only the rational R needs the rule that resolves 1/r
-// near the axis, and it needs no gradients.
+// G is a polynomial of degree 2 order - 1 on straight elements (r times two gradients), which
+// order + 1 points a direction integrate exactly (degree 2n - 2); curved ones get the rule of m = 0
+// (mass-like integrands, two points more where curved). Only the rational R needs the rule that
+// resolves 1/r near the axis, and it needs no gradients.
 void element_gradient(const FunctionSpace& V, std::size_t e, std::vector<ElementPoint>& points,
                       double* Ke) {
     const int nn = V.nodes_per_element();
     std::fill(Ke, Ke + nn * (nn + 1) / 2, 0.0);
-    element_points(V, e, 0, points);
+    const int exact_points = V.order() + 1;
+    points_of_rule(V, e, rule_of(V, e, 0, V.curved(e) ? 0 : exact_points), points,
+                   PointData::gradients);
     for (const auto& ep : points) {
         const double wr = ep.weight * ep.r;
         int k = 0;
