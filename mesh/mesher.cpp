@@ -380,10 +380,12 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
         }
     }
 
-    // Below this many triangles (by the estimate above) CGAL's refinement from the boundary is
-    // fast (2.2 us a triangle at 8e3) and its meshes are those every verification result was
-    // made with: seeding changes the mesh, so only large meshes get it.
-    constexpr double seeded_from_triangles = 20000;
+    // Below this many triangles (by the estimate above) the meshes are CGAL's own refinement from
+    // the boundary: those of the report and of the coarse and medium sweeps of the LWT LO2 table
+    // (every row and its estimates' meshes stay below it), which the verification results were
+    // made with. Above it, seeded: 1.4 us a triangle at 8e3 where CGAL's refinement took 2.2 (its
+    // queue of bad faces holds the whole section), within 1.3 times of the 1e6-triangle cost.
+    constexpr double seeded_from_triangles = 8000;
     using Seeding = MeshOptions::Seeding;
     if (options.seeding == Seeding::always ||
         (options.seeding == Seeding::automatic && triangles >= seeded_from_triangles)) {
