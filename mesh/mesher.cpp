@@ -277,34 +277,79 @@ class ClearanceGrid {
 // the diametral circle of the boundary chords (CGAL would split them).
 constexpr double seed_spacing = 0.68, seed_clearance = 0.6, seed_min_size_ratio = 0.8;
 
+// Around a graded singular point the size falls below the row's, and the rows leave those points
+// to the refinement: on a sphere graded into its contact line, a third of the vertices. Finer
+// levels of rows fill them: level k has rows `seed_level_ratio`^k times the row's size, only
+// inside the graded neighbourhoods (discs of the contacts' reach), and takes the points whose size
+// is in its band [q^k, q^(k-1)) times seed_min_size_ratio times the row's size, so that no point is
+// a candidate on two levels. The refinement joins the levels and fills the innermost disc.
+constexpr double seed_level_ratio = 0.75;
+constexpr int seed_levels = 5;
+
 std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeField& size,
                                    double r_mid) {
     const ClearanceGrid grid(chords);
     const double zlo = grid.lo().z, zhi = grid.hi().z;
+    std::vector<ContactPoint> graded;
+    for (const auto& c : size.contacts())
+        if (c.exponent > 0 && c.reach > 0)
+            graded.push_back(c);
     std::vector<CPoint> seeds;
     std::vector<double> cross;
+    std::vector<std::pair<double, double>> discs, spans;
     const double row_factor = 0.5 * std::sqrt(3.0);
-    bool shifted = false;
-    for (double z = zhi - seed_spacing * row_factor * size(Point{r_mid, zhi}); z > zlo;
-         shifted = !shifted) {
-        const double row_size = size(Point{r_mid, z});
-        const double step = seed_spacing * row_size;
-        // The row's crossings with the boundary (half-open in z, so a station on the row counts
-        // once) bound the intervals inside the section.
-        cross.clear();
-        for (const auto& c : chords)
-            if ((c.a.z > z) != (c.b.z > z))
-                cross.push_back(c.a.r + (z - c.a.z) * (c.b.r - c.a.r) / (c.b.z - c.a.z));
-        std::sort(cross.begin(), cross.end());
-        for (std::size_t k = 0; k + 1 < cross.size(); k += 2)
-            for (double r = cross[k] + (shifted ? 0.5 : 1.0) * step; r < cross[k + 1];) {
-                const Point p{r, z};
-                const double h = size(p);
-                if (h >= seed_min_size_ratio * row_size && !grid.any_within(p, seed_clearance * h))
-                    seeds.emplace_back(r, z);
-                r += seed_spacing * std::max(h, seed_min_size_ratio * row_size);
+    for (int level = 0; level <= (graded.empty() ? 0 : seed_levels); ++level) {
+        const double fine = std::pow(seed_level_ratio, level);
+        const double coarse = level == 0 ? HUGE_VAL : fine / seed_level_ratio;
+        bool shifted = false;
+        for (double z = zhi - seed_spacing * row_factor * fine * size(Point{r_mid, zhi}); z > zlo;
+             shifted = !shifted) {
+            const double row_size = fine * size(Point{r_mid, z});
+            const double step = seed_spacing * row_size;
+            // The row's crossings with the boundary (half-open in z, so a station on the row
+            // counts once) bound the intervals inside the section.
+            cross.clear();
+            for (const auto& c : chords)
+                if ((c.a.z > z) != (c.b.z > z))
+                    cross.push_back(c.a.r + (z - c.a.z) * (c.b.r - c.a.r) / (c.b.z - c.a.z));
+            std::sort(cross.begin(), cross.end());
+            spans.clear();
+            for (std::size_t k = 0; k + 1 < cross.size(); k += 2)
+                spans.emplace_back(cross[k], cross[k + 1]);
+            if (level > 0) { // the row inside the graded discs only, their union merged
+                discs.clear();
+                for (const auto& c : graded)
+                    if (std::abs(z - c.p.z) < c.reach) {
+                        const double w = std::sqrt(c.reach * c.reach - (z - c.p.z) * (z - c.p.z));
+                        discs.emplace_back(c.p.r - w, c.p.r + w);
+                    }
+                std::sort(discs.begin(), discs.end());
+                std::vector<std::pair<double, double>> merged;
+                for (const auto& d : discs)
+                    if (!merged.empty() && d.first <= merged.back().second)
+                        merged.back().second = std::max(merged.back().second, d.second);
+                    else
+                        merged.push_back(d);
+                std::vector<std::pair<double, double>> inside;
+                for (const auto& s : spans)
+                    for (const auto& d : merged)
+                        if (std::max(s.first, d.first) < std::min(s.second, d.second))
+                            inside.emplace_back(std::max(s.first, d.first),
+                                                std::min(s.second, d.second));
+                spans.swap(inside);
             }
-        z -= row_factor * step;
+            const double band_lo = seed_min_size_ratio * row_size,
+                         band_hi = seed_min_size_ratio * (coarse / fine) * row_size;
+            for (const auto& [r0, r1] : spans)
+                for (double r = r0 + (shifted ? 0.5 : 1.0) * step; r < r1;) {
+                    const Point p{r, z};
+                    const double h = size(p);
+                    if (h >= band_lo && h < band_hi && !grid.any_within(p, seed_clearance * h))
+                        seeds.emplace_back(r, z);
+                    r += seed_spacing * std::max(h, band_lo);
+                }
+            z -= row_factor * step;
+        }
     }
     return seeds;
 }

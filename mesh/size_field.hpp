@@ -21,8 +21,8 @@ struct MeshOptions {
     double scale = 1.0;
     /// CGAL's bound on squared sine of the smallest angle (0.125: about 20.7 degrees).
     double shape_bound = 0.125;
-    /// Interior points laid in rows before CGAL's refinement (mesher.cpp): automatic above
-    /// 20,000 triangles, where refining from the boundary alone grows faster than the mesh.
+    /// Interior points laid in rows before CGAL's refinement (mesher.cpp): automatic from
+    /// 8,000 triangles, where refining from the boundary alone grows faster than the mesh.
     enum class Seeding { automatic, never, always } seeding = Seeding::automatic;
 };
 
