@@ -280,7 +280,7 @@ constexpr double seed_spacing = 0.68, seed_clearance = 0.6, seed_min_size_ratio 
 // Around a graded singular point the size falls below the row's, and the rows leave those points
 // to the refinement: on a sphere graded into its contact line, a third of the vertices. Finer
 // levels of rows fill them: level k has rows `seed_level_ratio`^k times the row's size, only
-// inside the graded neighbourhoods (discs of the contacts' reach), and takes the points whose size
+// inside the discs where a contact's grading reaches its band, and takes the points whose size
 // is in its band [q^k, q^(k-1)) times seed_min_size_ratio times the row's size, so that no point is
 // a candidate on two levels. The refinement joins the levels and fills the innermost disc.
 constexpr double seed_level_ratio = 0.75;
@@ -316,13 +316,17 @@ std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeF
             spans.clear();
             for (std::size_t k = 0; k + 1 < cross.size(); k += 2)
                 spans.emplace_back(cross[k], cross[k + 1]);
-            if (level > 0) { // the row inside the graded discs only, their union merged
+            const double band_lo = seed_min_size_ratio * row_size,
+                         band_hi = seed_min_size_ratio * (coarse / fine) * row_size;
+            if (level > 0) { // the row inside the discs where the grading reaches the band only
                 discs.clear();
-                for (const auto& c : graded)
-                    if (std::abs(z - c.p.z) < c.reach) {
-                        const double w = std::sqrt(c.reach * c.reach - (z - c.p.z) * (z - c.p.z));
+                for (const auto& c : graded) {
+                    const double rho = size.graded_radius(c, band_hi);
+                    if (std::abs(z - c.p.z) < rho) {
+                        const double w = std::sqrt(rho * rho - (z - c.p.z) * (z - c.p.z));
                         discs.emplace_back(c.p.r - w, c.p.r + w);
                     }
+                }
                 std::sort(discs.begin(), discs.end());
                 std::vector<std::pair<double, double>> merged;
                 for (const auto& d : discs)
@@ -338,8 +342,6 @@ std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeF
                                                 std::min(s.second, d.second));
                 spans.swap(inside);
             }
-            const double band_lo = seed_min_size_ratio * row_size,
-                         band_hi = seed_min_size_ratio * (coarse / fine) * row_size;
             for (const auto& [r0, r1] : spans)
                 for (double r = r0 + (shifted ? 0.5 : 1.0) * step; r < r1;) {
                     const Point p{r, z};

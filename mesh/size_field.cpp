@@ -151,6 +151,14 @@ double SizeField::graded(double s, const ContactPoint& c, Point p) const {
     return std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
 }
 
+double SizeField::graded_radius(const ContactPoint& c, double size) const {
+    // graded(): m_scale * max(m_min, base (rho / reach)^exponent) < size inverted (the floor
+    // only raises the size); at or beyond the reach the grading gives nothing smaller.
+    if (!(c.exponent > no_grading) || !(size < m_scale * c.base))
+        return c.reach;
+    return c.reach * std::pow(size / (m_scale * c.base), 1.0 / c.exponent);
+}
+
 double SizeField::by_scan(Point p) const {
     double s = smooth_size(p);
     for (const auto& c : m_contacts)

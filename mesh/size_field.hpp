@@ -48,21 +48,24 @@ public:
     double by_scan(Point p) const;
     /// Contact lines and graded wall corners.
     const std::vector<ContactPoint>& contacts() const { return m_contacts; }
+    /// The distance from c within which c's grading makes the size smaller than `size` (m): no
+    /// point farther away owes a size below it to c.
+    double graded_radius(const ContactPoint& c, double size) const;
 
-private:
-  double smooth_size(Point p) const;
-  double graded(double s, const ContactPoint& c, Point p) const;
-  void build_index();
-  double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
-  int m_order;
-  std::vector<ContactPoint> m_contacts;
-  // The graded singular points bucketed on a uniform grid over the box of their neighbourhoods
-  // (each in every cell its neighbourhood's box touches), in compressed rows: a query visits the
-  // few points of its cell, not all of them (a polyline wall makes one per vertex).
-  Point m_grid_lo{}, m_grid_hi{};
-  double m_cell = 1.0;
-  long m_nr = 0, m_nz = 0;
-  std::vector<std::size_t> m_cell_start, m_cell_items;
+  private:
+    double smooth_size(Point p) const;
+    double graded(double s, const ContactPoint& c, Point p) const;
+    void build_index();
+    double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
+    int m_order;
+    std::vector<ContactPoint> m_contacts;
+    // The graded singular points bucketed on a uniform grid over the box of their neighbourhoods
+    // (each in every cell its neighbourhood's box touches), in compressed rows: a query visits the
+    // few points of its cell, not all of them (a polyline wall makes one per vertex).
+    Point m_grid_lo{}, m_grid_hi{};
+    double m_cell = 1.0;
+    long m_nr = 0, m_nz = 0;
+    std::vector<std::size_t> m_cell_start, m_cell_items;
 };
 
 } // namespace slosh::mesh

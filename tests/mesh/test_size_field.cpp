@@ -72,3 +72,35 @@ TEST(SizeField, RightAngledCornersAreNotGraded) {
     for (double z : {0.0, 0.5, 1.0})
         EXPECT_EQ(size({1.0, z}), size.by_scan({1.0, z}));
 }
+
+// graded_radius inverts the grading: just inside it the contact's grading gives a size below the
+// asked one, just outside it no longer does (the seeds' finer levels search only inside).
+TEST(SizeField, GradedRadiusBoundsWhereTheGradingIsBelowASize) {
+    const auto region = clip(slosh::test::sphere_loop(1.0), 0.5);
+    MeshOptions o;
+    o.element_order = 2;
+    o.scale = 0.7; // the radius must see the field's scale too
+    const SizeField size(region, o);
+    constexpr double margin = 1e-6; // relative step across the radius
+    int checked = 0;
+    for (const auto& c : size.contacts()) {
+        if (!(c.exponent > 0.0))
+            continue;
+        // Into the liquid from a contact line on the sphere's wall: down and toward the axis.
+        const Point into{-std::sqrt(0.5), -std::sqrt(0.5)};
+        // Sizes below the grading's start (base, scaled): reached inside the neighbourhood.
+        for (double fraction : {0.3, 0.5, 0.7}) {
+            const double t = fraction * o.scale * c.base;
+            const double rho = size.graded_radius(c, t);
+            ASSERT_GT(rho, 0.0);
+            ASSERT_LT(rho, c.reach);
+            EXPECT_LT(size.by_scan(c.p + (1.0 - margin) * rho * into), t) << fraction;
+            EXPECT_GE(size.by_scan(c.p + (1.0 + margin) * rho * into), t * (1.0 - 1e-12))
+                << fraction;
+            ++checked;
+        }
+        // A size no grading reaches below: the whole neighbourhood.
+        EXPECT_EQ(size.graded_radius(c, 1e3), c.reach);
+    }
+    EXPECT_GT(checked, 0);
+}
