@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 #include "fem/cholmod_quiet.hpp"
 #include "fem/condensed_factor.hpp"
@@ -94,55 +95,73 @@ struct SolveFailed {
     bool out_of_memory;
 };
 
-// x_F = [A^-1 b]_F for a b that vanishes off the free surface F. The Lanczos products need no
-// more, and CHOLMOD's subset solve (cholmod_solve2 with Bset) gives it from the rows of L that F
-// reaches in the elimination tree (the ancestors of F's rows: the only rows the forward solve
-// makes non-zero, and the only ones the back solve of an F row reads), not the whole factor.
+// x_F = [A^-1 b]_F for a b that vanishes off the free surface F, with the simplicial factor
+// A = P^T L L^T P. The forward solve L y = P b makes non-zero only the rows F reaches through the
+// columns of L (each column's rows lie below it: one ascending pass finds them), and the back
+// solve of an F row reads only rows it reaches: both solves run on those columns alone (a quarter
+// of a P5 cylinder's factor, an eighth of a P4 one's at size 0.02), reading CHOLMOD's factor in
+// place, with no allocation. The Lanczos products need no more. (CHOLMOD 3.0's own subset solve,
+// cholmod_solve2 with Bset, is as fast but writes into its pattern workspace before it checks that
+// the workspace was allocated: it crashed when memory ran out, test
+// CholmodMemory.EigenSolverReportsOutOfMemoryAtEveryAllocation.)
 class SurfaceSolve {
   public:
-    SurfaceSolve(const Cholesky& A, const std::vector<int>& surf)
-        : m_L(A.factor()), m_c(&const_cast<Cholesky&>(A).cholmod()), m_surf(surf) {
-        const int n = static_cast<int>(m_L->n), nf = static_cast<int>(surf.size());
-        m_Bset = cholmod_allocate_sparse(n, 1, nf, 1, 1, 0, CHOLMOD_PATTERN, m_c);
-        m_B = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, m_c);
-        if (!m_Bset || !m_B)
-            throw SolveFailed{true};
-        std::vector<int> rows(surf);
-        std::sort(rows.begin(), rows.end());
-        auto* p = static_cast<int*>(m_Bset->p);
-        p[0] = 0;
-        p[1] = nf;
-        std::copy(rows.begin(), rows.end(), static_cast<int*>(m_Bset->i));
+    SurfaceSolve(const Cholesky& A, const std::vector<int>& surf) {
+        const cholmod_factor* L = A.factor();
+        if (L->is_super || !L->is_ll)
+            throw std::logic_error("SurfaceSolve: needs a simplicial LL' factor");
+        const int n = static_cast<int>(L->n);
+        m_p = static_cast<const int*>(L->p);
+        m_i = static_cast<const int*>(L->i);
+        m_x = static_cast<const double*>(L->x);
+        m_nz = static_cast<const int*>(L->nz);
+        const auto* perm = static_cast<const int*>(L->Perm);
+        std::vector<int> position(n);
+        for (int k = 0; k < n; ++k)
+            position[perm ? perm[k] : k] = k;
+        std::vector<char> reached(n, 0);
+        m_surface_position.reserve(surf.size());
+        for (int s : surf) {
+            m_surface_position.push_back(position[s]);
+            reached[position[s]] = 1;
+        }
+        for (int j = 0; j < n; ++j)
+            if (reached[j]) {
+                m_reach.push_back(j);
+                for (int q = m_p[j] + 1; q < m_p[j] + m_nz[j]; ++q)
+                    reached[m_i[q]] = 1;
+            }
+        m_y.assign(n, 0.0);
     }
-    ~SurfaceSolve() {
-        cholmod_free_sparse(&m_Bset, m_c);
-        cholmod_free_sparse(&m_Xset, m_c);
-        cholmod_free_dense(&m_B, m_c);
-        cholmod_free_dense(&m_X, m_c);
-        cholmod_free_dense(&m_Y, m_c);
-        cholmod_free_dense(&m_E, m_c);
-    }
-    SurfaceSolve(const SurfaceSolve&) = delete;
-    SurfaceSolve& operator=(const SurfaceSolve&) = delete;
 
-    // b_F indexed like `surf`; the rows of b off F are never read.
+    // b_F and x_F indexed like `surf`.
     void solve(const Eigen::VectorXd& bf, Eigen::VectorXd& xf) {
-        auto* b = static_cast<double*>(m_B->x);
-        for (std::size_t i = 0; i < m_surf.size(); ++i)
-            b[m_surf[i]] = bf[i];
-        if (!cholmod_solve2(CHOLMOD_A, m_L, m_B, m_Bset, &m_X, &m_Xset, &m_Y, &m_E, m_c))
-            throw SolveFailed{m_c->status == CHOLMOD_OUT_OF_MEMORY};
-        const auto* x = static_cast<const double*>(m_X->x);
-        for (std::size_t i = 0; i < m_surf.size(); ++i)
-            xf[i] = x[m_surf[i]];
+        for (int j : m_reach)
+            m_y[j] = 0.0;
+        for (std::size_t k = 0; k < m_surface_position.size(); ++k)
+            m_y[m_surface_position[k]] = bf[k];
+        for (int j : m_reach) { // L y = P b (the diagonal is each column's first entry)
+            const int q0 = m_p[j], q1 = q0 + m_nz[j];
+            const double yj = m_y[j] /= m_x[q0];
+            for (int q = q0 + 1; q < q1; ++q)
+                m_y[m_i[q]] -= m_x[q] * yj;
+        }
+        for (auto it = m_reach.rbegin(); it != m_reach.rend(); ++it) { // L^T (P x) = y
+            const int j = *it, q0 = m_p[j], q1 = q0 + m_nz[j];
+            double yj = m_y[j];
+            for (int q = q0 + 1; q < q1; ++q)
+                yj -= m_x[q] * m_y[m_i[q]];
+            m_y[j] = yj / m_x[q0];
+        }
+        for (std::size_t k = 0; k < m_surface_position.size(); ++k)
+            xf[k] = m_y[m_surface_position[k]];
     }
 
   private:
-    cholmod_factor* m_L;
-    cholmod_common* m_c;
-    const std::vector<int>& m_surf;
-    cholmod_sparse *m_Bset = nullptr, *m_Xset = nullptr;
-    cholmod_dense *m_B = nullptr, *m_X = nullptr, *m_Y = nullptr, *m_E = nullptr;
+    const int *m_p, *m_i, *m_nz;
+    const double* m_x;
+    std::vector<int> m_surface_position, m_reach; // in the factor's order; m_reach ascending
+    std::vector<double> m_y;
 };
 
 // y = B^T [A^-1]_FF B x on the free-surface unknowns, optionally with the constant projected out.
