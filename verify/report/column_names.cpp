@@ -17,42 +17,40 @@ const char* const unit_suffixes[] = {
     "m",          "ft",        "slug",       "kg",        "hz",           "percent",
     "s"};
 
-// The patterns are compiled on first use (function-local statics): std::regex construction is a
-// good part of a small process's start-up, and most commands never name a column.
-// Frequency factors (lambda = omega / sqrt(a_x / a), NSTS 08209 3.3.1.2), normalised mode
-// shapes, observed orders and counts are dimensionless.
-// A frequency factor's errors, bands, differences and tolerances are dimensionless too.
-const std::regex& dimensionless() {
-    static const std::regex r(
-        "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
-        "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?"
-        "source_line$|^line$|"
-        // Indices and orders (azimuthal m, radial n, mode, layer, element order), counts of
-        // triangles, table rows, beam nodes and elements, the eigen-solution's relative residual,
-        // and energy shares (vehicle modes; a tank's name may lead: "S-IC LOX_slosh_share").
-        "^(m|n|mode|layer|element_order|triangles|residual|nodes|elements|([a-z_]*_)?rows)$|"
-        "^(.*_)?shares?$");
-    return r;
-}
-// Long formats: the unit is in the row ("unit" column): the convergence study, table findings,
-// the propellant matrices (fem, report_method).
-// The propellant matrices of `lagrange` (fem, fem_error, report_method) and the layer
-// coefficients of `layers --families`: the force columns in the row's "unit", the moment columns
-// in its "moment_unit"; a JSON "value" beside its "unit".
-const std::regex& row_unit() {
-    static const std::regex r(
-        "^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
-        "difference|tolerance|fem|fem_error|report_method|value|"
-        "(fem|report)_(cumulative|layer|moment_cumulative)|"
-        // vehicle mode shapes: each entry in its coordinate's unit
-        "shape|mode_[0-9]+)$");
-    return r;
-}
-const std::regex& text() {
-    static const std::regex r(
-        "^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
-        "row_coordinate|family|coordinate|moment_unit|liquid|([a-z_]*_)?pass)$");
-    return r;
+// The patterns are compiled on first use (one function-local static): std::regex construction is
+// a good part of a small process's start-up, and most commands never name a column.
+struct ColumnPatterns {
+    std::regex dimensionless, row_unit, text;
+};
+
+const ColumnPatterns& patterns() {
+    static const ColumnPatterns p{
+        // Frequency factors (lambda = omega / sqrt(a_x / a), NSTS 08209 3.3.1.2), normalised mode
+        // shapes, observed orders and counts are dimensionless.
+        // A frequency factor's errors, bands, differences and tolerances are dimensionless too.
+        std::regex(
+            "^([a-z_]*_)?lambda(_[a-z0-9]+)*$|^psi_m[0-9]+_n[0-9]+$|"
+            "^(observed|theoretical)_order$|^modes_kept$|^unknowns$|^([a-z_]*_)?row$|^([a-z_]*_)?"
+            "source_line$|^line$|"
+            // Indices and orders (azimuthal m, radial n, mode, layer, element order), counts of
+            // triangles, table rows, beam nodes and elements, the eigen-solution's relative
+            // residual, and energy shares (vehicle modes; a tank's name may lead: "S-IC
+            // LOX_slosh_share").
+            "^(m|n|mode|layer|element_order|triangles|residual|nodes|elements|([a-z_]*_)?rows)$|"
+            "^(.*_)?shares?$"),
+        // Long formats: the unit is in the row ("unit" column): the convergence study, table
+        // findings, the propellant matrices (fem, report_method).
+        // The propellant matrices of `lagrange` (fem, fem_error, report_method) and the layer
+        // coefficients of `layers --families`: the force columns in the row's "unit", the moment
+        // columns in its "moment_unit"; a JSON "value" beside its "unit".
+        std::regex("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
+                   "difference|tolerance|fem|fem_error|report_method|value|"
+                   "(fem|report)_(cumulative|layer|moment_cumulative)|"
+                   // vehicle mode shapes: each entry in its coordinate's unit
+                   "shape|mode_[0-9]+)$"),
+        std::regex("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
+                   "row_coordinate|family|coordinate|moment_unit|liquid|([a-z_]*_)?pass)$")};
+    return p;
 }
 
 bool ends_with(const std::string& s, const std::string& t) {
@@ -62,11 +60,11 @@ bool ends_with(const std::string& s, const std::string& t) {
 } // namespace
 
 ColumnUnit column_unit(const std::string& name) {
-    if (std::regex_match(name, text()))
+    if (std::regex_match(name, patterns().text))
         return {ColumnKind::text, ""};
-    if (std::regex_match(name, row_unit()))
+    if (std::regex_match(name, patterns().row_unit))
         return {ColumnKind::row_unit, ""};
-    if (std::regex_match(name, dimensionless()))
+    if (std::regex_match(name, patterns().dimensionless))
         return {ColumnKind::dimensionless, "1"};
     for (const char* u : unit_suffixes)
         if (ends_with(name, std::string("_") + u))
