@@ -1,9 +1,12 @@
 // slosh: finite-element verification of propellant slosh in axisymmetric tanks.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <limits>
@@ -12,6 +15,9 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
 #endif
 
 #include "fem/slosh_problem.hpp"
@@ -402,18 +408,58 @@ int run(int argc, char** argv) {
 // page faults again (a fifth of a small `modes` process was the kernel's). Kept in the heap
 // instead: 0.93-0.97 of the time of `modes` and `report`, for about 14 MiB more at the report's
 // peak (docs/verification.md, 3.9).
+//
+// What page faults were left were still half of a small run's time on this kind of machine (a
+// virtual machine, where a fault costs several microseconds): a P5 cylinder solve of 3,500
+// unknowns touches 10 MiB afresh, 2,560 faults of 4 KiB pages. So the heap grows first by a pad
+// of 1 GiB of address space (an eighth of the address-space limit where there is one), and that
+// region asks the kernel for 2 MiB pages (transparent huge pages, which this kind of machine
+// grants to the regions that ask: its "madvise" mode). Only what the run touches is memory: its
+// peak is within 2 MiB of before. 450-550 faults, the P5 process 0.55-0.6 of its time, a P4
+// problem of 380 MiB 0.75 (docs/verification.md, 3.11). Best effort: without transparent huge
+// pages, or where the heap cannot grow, the heap stays as it was. Not covered: growth beyond the
+// pad (a region not mapped yet cannot be advised), blocks of 32 MiB and more (glibc maps them
+// apart), and the heaps of worker threads (the table sweeps: 0.98 with them covered, not worth
+// reaching into glibc's arenas).
 namespace {
+constexpr std::size_t mib = std::size_t{1} << 20;
+constexpr std::size_t mmap_threshold = 32 * mib; // glibc's largest
+
 void keep_freed_memory() {
 #if defined(__GLIBC__)
-    constexpr int mmap_threshold = 32 << 20, trim_threshold = 64 << 20;
-    mallopt(M_MMAP_THRESHOLD, mmap_threshold);
-    mallopt(M_TRIM_THRESHOLD, trim_threshold);
+    constexpr std::size_t trim_threshold = 2047 * mib; // mallopt's int
+    mallopt(M_MMAP_THRESHOLD, static_cast<int>(mmap_threshold));
+    mallopt(M_TRIM_THRESHOLD, static_cast<int>(trim_threshold));
+#endif
+}
+
+void ask_for_huge_pages() {
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t wanted_pad = 1024 * mib, huge_page = 2 * mib;
+    constexpr std::size_t share_of_limit = 8;
+    std::size_t pad = wanted_pad;
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+        pad = std::min<std::size_t>(pad, limit.rlim_cur / share_of_limit);
+    mallopt(M_TOP_PAD, static_cast<int>(pad));
+    const auto start = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    // A block larger than the young heap's top (and below the mapping threshold) makes the heap
+    // grow by the block and the pad; freed, both stay (below the trim threshold) for the run.
+    // Volatile: a malloc and free of a block nobody reads may be left out by the compiler.
+    void* volatile grow = std::malloc(mmap_threshold / 2);
+    std::free(grow);
+    const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t first = (start + huge_page - 1) / huge_page * huge_page,
+                         last = end / huge_page * huge_page;
+    if (last > first)
+        madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 #endif
 }
 } // namespace
 
 int main(int argc, char** argv) {
     keep_freed_memory();
+    ask_for_huge_pages();
     try {
         slosh::verify::remove_temporaries_on_signals();
         return checked_stdout(run(argc, argv));
