@@ -23,6 +23,46 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 
+# The `slosh` executable links CHOLMOD and what it pulls in (AMD and its kin, LAPACK, BLAS and
+# their Fortran, quad-precision and OpenMP runtimes) from their static archives: loading those
+# eleven shared libraries was about 2 ms of every process, a tenth of a small `modes` run
+# (docs/verification.md, 3.11). Only where every archive is there (Debian's -dev packages and
+# GCC ship them); otherwise, and for the tests, the fuzzers and the Python module, the shared
+# libraries. METIS (no archive in Debian) stays shared.
+option(SLOSH_STATIC_SOLVER "Link the slosh executable's sparse solver statically where possible" ON)
+set(SLOSH_SOLVER_ARCHIVES "")
+if(SLOSH_STATIC_SOLVER)
+  set(archives_found TRUE)
+  foreach(lib cholmod amd camd colamd ccolamd suitesparseconfig lapack blas)
+    find_library(SLOSH_STATIC_${lib} NAMES lib${lib}.a)
+    if(NOT SLOSH_STATIC_${lib})
+      set(archives_found FALSE)
+    endif()
+    list(APPEND SLOSH_SOLVER_ARCHIVES ${SLOSH_STATIC_${lib}})
+  endforeach()
+  find_library(SLOSH_METIS_SHARED NAMES metis libmetis.so.5)
+  foreach(lib gfortran quadmath gomp)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${lib}.a
+                    OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${path}" OR NOT EXISTS "${path}")
+      set(archives_found FALSE)
+    endif()
+    list(APPEND SLOSH_SOLVER_ARCHIVES ${path})
+  endforeach()
+  if(NOT SLOSH_METIS_SHARED)
+    set(archives_found FALSE)
+  endif()
+  if(archives_found)
+    # METIS between CHOLMOD's archives and LAPACK's, in the order each needs the next.
+    list(INSERT SLOSH_SOLVER_ARCHIVES 6 ${SLOSH_METIS_SHARED})
+    list(APPEND SLOSH_SOLVER_ARCHIVES m Threads::Threads)
+    message(STATUS "slosh: the executable links CHOLMOD, LAPACK and BLAS statically")
+  else()
+    set(SLOSH_SOLVER_ARCHIVES "")
+    message(STATUS "slosh: a static archive of CHOLMOD's chain is missing: the executable links the shared libraries")
+  endif()
+endif()
+
 option(SLOSH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SLOSH_SANITIZE)
   # -O1 (after the build type's -O3, so it wins): the instrumented -O3 build of a test file took
@@ -86,7 +126,13 @@ add_library(slosh_fem
   fem/slosh_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
+# A consumer with the property SLOSH_STATIC_SOLVER (the executable) gets the archives.
+if(SLOSH_SOLVER_ARCHIVES)
+  target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:SLOSH_STATIC_SOLVER>>,${SLOSH_SOLVER_ARCHIVES},${CHOLMOD_LIBRARY}>")
+else()
+  target_link_libraries(slosh_fem PUBLIC slosh_mesh Eigen3::Eigen ${CHOLMOD_LIBRARY})
+endif()
 target_compile_options(slosh_fem PRIVATE ${slosh_warnings})
 
 # verify: reference models, case files, the command line.
@@ -165,6 +211,7 @@ set_source_files_properties(verify/cases/data_dir.cpp PROPERTIES
 
 add_executable(slosh verify/commands/main.cpp)
 target_link_libraries(slosh PRIVATE slosh_verify)
+set_target_properties(slosh PROPERTIES SLOSH_STATIC_SOLVER ON)
 target_compile_definitions(slosh PRIVATE SLOSH_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS slosh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
