@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -38,9 +39,13 @@ mesh::Point curve_at_chord_fraction(const mesh::BoundaryEdge& e, double s) {
     return e.curve->point(0.5 * (lo + hi));
 }
 
-// Column j couples to every node of every element that contains j.
+// Column j couples to every node of every element that contains j. Most columns belong to one
+// element (its interior nodes) or two (the nodes inside an edge): their rows are the element's
+// sorted nodes, or the union of two such lists, with no sort of their own (the sorts were a
+// fifth of a small P5 problem's set-up); the vertices' columns gather and sort.
 DofCoupling element_coupling(const std::vector<int>& elements, int nloc, int n) {
     const std::size_t count = elements.size() / static_cast<std::size_t>(nloc);
+    const auto stride = static_cast<std::ptrdiff_t>(nloc);
     std::vector<int> first(static_cast<std::size_t>(n) + 1, 0), of; // dof -> elements (CSR)
     for (int g : elements)
         ++first[g + 1];
@@ -51,19 +56,32 @@ DofCoupling element_coupling(const std::vector<int>& elements, int nloc, int n) 
     for (std::size_t e = 0; e < count; ++e)
         for (int a = 0; a < nloc; ++a)
             of[fill[elements[e * nloc + a]]++] = static_cast<int>(e);
+    std::vector<int> sorted(elements);
+    for (std::size_t e = 0; e < count; ++e)
+        std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(e) * stride,
+                  sorted.begin() + static_cast<std::ptrdiff_t>(e + 1) * stride);
+    auto nodes_of = [&](int e) { return sorted.begin() + static_cast<std::ptrdiff_t>(e) * stride; };
     DofCoupling c;
     c.start.assign(static_cast<std::size_t>(n) + 1, 0);
     c.rows.reserve(elements.size() * static_cast<std::size_t>(nloc) / 2);
     std::vector<int> seen(n, -1);
     for (int j = 0; j < n; ++j) {
-        const std::size_t begin = c.rows.size();
-        for (int k = first[j]; k < first[j + 1]; ++k)
-            for (int a = 0; a < nloc; ++a) {
-                const int i = elements[static_cast<std::size_t>(of[k]) * nloc + a];
-                if (seen[i] != j)
-                    seen[i] = j, c.rows.push_back(i);
-            }
-        std::sort(c.rows.begin() + static_cast<std::ptrdiff_t>(begin), c.rows.end());
+        const int k0 = first[j], k1 = first[j + 1];
+        if (k1 - k0 == 1) {
+            c.rows.insert(c.rows.end(), nodes_of(of[k0]), nodes_of(of[k0]) + stride);
+        } else if (k1 - k0 == 2) {
+            std::set_union(nodes_of(of[k0]), nodes_of(of[k0]) + stride, nodes_of(of[k0 + 1]),
+                           nodes_of(of[k0 + 1]) + stride, std::back_inserter(c.rows));
+        } else {
+            const std::size_t begin = c.rows.size();
+            for (int k = k0; k < k1; ++k)
+                for (int a = 0; a < nloc; ++a) {
+                    const int i = elements[static_cast<std::size_t>(of[k]) * nloc + a];
+                    if (seen[i] != j)
+                        seen[i] = j, c.rows.push_back(i);
+                }
+            std::sort(c.rows.begin() + static_cast<std::ptrdiff_t>(begin), c.rows.end());
+        }
         c.start[j + 1] = static_cast<int>(c.rows.size());
     }
     return c;

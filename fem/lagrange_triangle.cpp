@@ -6,13 +6,15 @@ namespace slosh::fem {
 
 namespace {
 // P_i(l) = prod_{q<i} (p l - q) / (q + 1): one at l = i/p, zero at l = 0, 1/p, ..., (i-1)/p.
-void factor(int p, int i, double l, double& value, double& derivative) {
-    value = 1.0;
-    derivative = 0.0;
-    for (int q = 0; q < i; ++q) {
+// All of P_0..P_p and their derivatives at once: the product after q factors is P_q, so each
+// node's three factors are looked up instead of built again (a sixth of the work at P5).
+void factors(int p, double l, double* value, double* derivative) {
+    value[0] = 1.0;
+    derivative[0] = 0.0;
+    for (int q = 0; q < p; ++q) {
         const double f = (p * l - q) / (q + 1.0), df = p / (q + 1.0);
-        derivative = derivative * f + value * df;
-        value *= f;
+        derivative[q + 1] = derivative[q] * f + value[q] * df;
+        value[q + 1] = value[q] * f;
     }
 }
 } // namespace
@@ -38,12 +40,14 @@ LagrangeTriangle::LagrangeTriangle(int order) : m_p(order) {
 ShapeValues LagrangeTriangle::shape(const std::array<double, 3>& b) const {
     ShapeValues s;
     s.n = size();
+    double value[3][max_order + 1], derivative[3][max_order + 1];
+    for (int k = 0; k < 3; ++k)
+        factors(m_p, b[k], value[k], derivative[k]);
     for (int a = 0; a < s.n; ++a) {
         const auto& id = m_index[a];
-        double v0, d0, v1, d1, v2, d2;
-        factor(m_p, id[0], b[0], v0, d0);
-        factor(m_p, id[1], b[1], v1, d1);
-        factor(m_p, id[2], b[2], v2, d2);
+        const double v0 = value[0][id[0]], d0 = derivative[0][id[0]];
+        const double v1 = value[1][id[1]], d1 = derivative[1][id[1]];
+        const double v2 = value[2][id[2]], d2 = derivative[2][id[2]];
         s.N[a] = v0 * v1 * v2;
         s.dxi[a] = -d0 * v1 * v2 + v0 * d1 * v2;
         s.deta[a] = -d0 * v1 * v2 + v0 * v1 * d2;
