@@ -41,8 +41,8 @@ mesh::Point curve_at_chord_fraction(const mesh::BoundaryEdge& e, double s) {
 
 // Column j couples to every node of every element that contains j. Most columns belong to one
 // element (its interior nodes) or two (the nodes inside an edge): their rows are the element's
-// sorted nodes, or the union of two such lists, with no sort of their own (the sorts were a
-// fifth of a small P5 problem's set-up); the vertices' columns gather and sort.
+// sorted nodes, or the union of two such lists, with no sort of their own (the coupling was
+// 0.44 of a small P5 problem's set-up); the vertices' columns gather and sort.
 DofCoupling element_coupling(const std::vector<int>& elements, int nloc, int n) {
     const std::size_t count = elements.size() / static_cast<std::size_t>(nloc);
     const auto stride = static_cast<std::ptrdiff_t>(nloc);

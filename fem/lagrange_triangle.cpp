@@ -7,7 +7,8 @@ namespace slosh::fem {
 namespace {
 // P_i(l) = prod_{q<i} (p l - q) / (q + 1): one at l = i/p, zero at l = 0, 1/p, ..., (i-1)/p.
 // All of P_0..P_p and their derivatives at once: the product after q factors is P_q, so each
-// node's three factors are looked up instead of built again (a sixth of the work at P5).
+// node's three factors are looked up instead of built again (at P5, three runs of the loop a
+// point instead of 63).
 void factors(int p, double l, double* value, double* derivative) {
     value[0] = 1.0;
     derivative[0] = 0.0;

@@ -12,7 +12,7 @@
 # Each tool gets, for each element order it has (slosh P2..P5, FreeFem P2..P4: Debian's plugins
 # end at Element_P4), the coarsest mesh of a fixed refinement sequence
 # that meets the accuracy; the fastest of those is then timed over several whole-process runs
-# (median wall time, largest peak RSS, by /usr/bin/time), the two tools' runs in turn, and the
+# (median wall time, largest peak RSS, by wait4), the two tools' runs in turn, and the
 # ratio is the median of the pair-by-pair ratios: a machine whose speed drifts (a shared host)
 # moves both runs of a pair alike. FreeFem is tuned fairly: MUMPS
 # (sparsesolver after load "MUMPS_seq"), quadrature order 10, P2..P4 (Element_P3/P4), ARPACK
@@ -28,7 +28,6 @@ build=${2:-build}
 slosh="$build/slosh"
 [ -x "$slosh" ] || { echo "bench-vs-freefem: $slosh not found; build first" >&2; exit 2; }
 command -v python3 >/dev/null || { echo "bench-vs-freefem: needs python3" >&2; exit 2; }
-[ -x /usr/bin/time ] || { echo "bench-vs-freefem: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 
 # FreeFem++ and its plugins (Element_P3/P4, MUMPS) come in two Debian packages.
 ff_plugins=/usr/lib/freefem++
@@ -122,17 +121,20 @@ cylinder_exact = [e * math.tanh(e) for e in e1]  # R = 1 m, h = 1 m: kappa in 1/
 
 def timed(cmd):
     """One whole-process run: (stdout, wall s, peak RSS MiB). The wall time is a monotonic clock
-    read around the run (/usr/bin/time prints it to 10 ms, a fifth of a small slosh run); the peak
-    RSS is /usr/bin/time's."""
-    tf = os.path.join(work, "time.txt")
-    t0 = time.perf_counter()
-    p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", tf] + cmd,
-                       capture_output=True, text=True)
-    wall = time.perf_counter() - t0
+    read around the child's start and its reaping by wait4, whose resource usage gives the peak
+    RSS: no process of the harness's own in between (/usr/bin/time, used before 2026-12-22, added
+    3.5 ms to every run, a sixth of a small slosh run and a hundredth of FreeFem's)."""
+    out_path, err_path = os.path.join(work, "stdout.txt"), os.path.join(work, "stderr.txt")
+    with open(out_path, "w") as out, open(err_path, "w") as err:
+        t0 = time.perf_counter()
+        p = subprocess.Popen(cmd, stdout=out, stderr=err)
+        _, status, usage = os.wait4(p.pid, 0)
+        wall = time.perf_counter() - t0
+    p.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
     if p.returncode != 0:
-        raise RuntimeError(" ".join(cmd) + ": exit " + str(p.returncode) + ": " + p.stderr[-400:])
-    rss = open(tf).read().split()[-1]
-    return p.stdout, wall, float(rss) / 1024.0
+        raise RuntimeError(" ".join(cmd) + ": exit " + str(p.returncode) + ": " +
+                           open(err_path).read()[-400:])
+    return open(out_path).read(), wall, usage.ru_maxrss / 1024.0
 
 def freefem(kind, P, n, modes, geometry="-"):
     out, wall, rss = timed(["FreeFem++", "-nw", "-v", "0", os.path.join(work, f"slosh_{P}.edp"),

@@ -414,13 +414,13 @@ int run(int argc, char** argv) {
 // unknowns touches 10 MiB afresh, 2,560 faults of 4 KiB pages. So the heap grows first by a pad
 // of 1 GiB of address space (an eighth of the address-space limit where there is one), and that
 // region asks the kernel for 2 MiB pages (transparent huge pages, which this kind of machine
-// grants to the regions that ask: its "madvise" mode). Only what the run touches is memory: its
-// peak is within 2 MiB of before. 450-550 faults, the P5 process 0.55-0.6 of its time, a P4
-// problem of 380 MiB 0.75 (docs/verification.md, 3.11). Best effort: without transparent huge
-// pages, or where the heap cannot grow, the heap stays as it was. Not covered: growth beyond the
-// pad (a region not mapped yet cannot be advised), blocks of 32 MiB and more (glibc maps them
-// apart), and the heaps of worker threads (the table sweeps: 0.98 with them covered, not worth
-// reaching into glibc's arenas).
+// grants to the regions that ask: its "madvise" mode). Only what the run touches is memory: peaks
+// within a few MiB of before (the report's 74.8 against 70.7 MiB). 450-550 faults, the P5 process
+// 0.55-0.6 of its time, a P4 problem of 380 MiB 0.75 (docs/verification.md, 3.11). Best effort:
+// without transparent huge pages, or where the heap cannot grow, the heap stays as it was. Not
+// covered: growth beyond the pad (a region not mapped yet cannot be advised), blocks of 32 MiB and
+// more (glibc maps them apart), and the heaps of worker threads (the table sweeps: 0.98 with them
+// covered, not worth reaching into glibc's arenas).
 namespace {
 constexpr std::size_t mib = std::size_t{1} << 20;
 constexpr std::size_t mmap_threshold = 32 * mib; // glibc's largest
