@@ -57,9 +57,15 @@ DofCoupling element_coupling(const std::vector<int>& elements, int nloc, int n) 
         for (int a = 0; a < nloc; ++a)
             of[fill[elements[e * nloc + a]]++] = static_cast<int>(e);
     std::vector<int> sorted(elements);
-    for (std::size_t e = 0; e < count; ++e)
-        std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(e) * stride,
-                  sorted.begin() + static_cast<std::ptrdiff_t>(e + 1) * stride);
+    for (std::size_t e = 0; e < count; ++e) {
+        const auto begin = sorted.begin() + static_cast<std::ptrdiff_t>(e) * stride,
+                   end = begin + stride;
+        std::sort(begin, end);
+        // A repeated node would be a repeated row (a degenerate triangle the mesher never makes).
+        if (const auto twice = std::adjacent_find(begin, end); twice != end)
+            throw std::invalid_argument("element " + std::to_string(e) + " has node " +
+                                        std::to_string(*twice) + " twice");
+    }
     auto nodes_of = [&](int e) { return sorted.begin() + static_cast<std::ptrdiff_t>(e) * stride; };
     DofCoupling c;
     c.start.assign(static_cast<std::size_t>(n) + 1, 0);

@@ -12,9 +12,9 @@
 # Each tool gets, for each element order it has (slosh P2..P5, FreeFem P2..P4: Debian's plugins
 # end at Element_P4), the coarsest mesh of a fixed refinement sequence
 # that meets the accuracy; the fastest of those is then timed over several whole-process runs
-# (median wall time, largest peak RSS, by wait4), the two tools' runs in turn, and the
-# ratio is the median of the pair-by-pair ratios: a machine whose speed drifts (a shared host)
-# moves both runs of a pair alike. FreeFem is tuned fairly: MUMPS
+# (median wall time, by wait4; the peak RSS of one more run, by /usr/bin/time), the two tools'
+# runs in turn, and the ratio is the median of the pair-by-pair ratios: a machine whose speed
+# drifts (a shared host) moves both runs of a pair alike. FreeFem is tuned fairly: MUMPS
 # (sparsesolver after load "MUMPS_seq"), quadrature order 10, P2..P4 (Element_P3/P4), ARPACK
 # shift-invert at the same shift as slosh, a mesh graded toward the free surface.
 #
@@ -28,6 +28,7 @@ build=${2:-build}
 slosh="$build/slosh"
 [ -x "$slosh" ] || { echo "bench-vs-freefem: $slosh not found; build first" >&2; exit 2; }
 command -v python3 >/dev/null || { echo "bench-vs-freefem: needs python3" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "bench-vs-freefem: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 
 # FreeFem++ and its plugins (Element_P3/P4, MUMPS) come in two Debian packages.
 ff_plugins=/usr/lib/freefem++
@@ -107,7 +108,9 @@ EOF
 done
 
 SLOSH="$slosh" WORK="$work" RUNS="$runs" python3 - <<'PYTHON'
-import json, os, statistics, subprocess, sys, datetime, platform, time
+import json, os, pathlib, statistics, subprocess, sys, datetime, platform, time
+if sys.version_info < (3, 9):
+    sys.exit("bench-vs-freefem: needs Python 3.9 or later (os.waitstatus_to_exitcode)")
 
 slosh, work, runs = os.environ["SLOSH"], os.environ["WORK"], int(os.environ["RUNS"])
 ff_max_unknowns = int(os.environ.get("FF_MAX_UNKNOWNS", "700000"))
@@ -119,33 +122,40 @@ e1 = [1.8411837813406593, 5.3314427735250326, 8.5363163663462037, 11.70600490259
 import math
 cylinder_exact = [e * math.tanh(e) for e in e1]  # R = 1 m, h = 1 m: kappa in 1/m
 
-def timed(cmd):
-    """One whole-process run: (stdout, wall s, peak RSS MiB). The wall time is a monotonic clock
-    read around the child's start and its reaping by wait4, whose resource usage gives the peak
-    RSS: no process of the harness's own in between (/usr/bin/time, used before 2026-12-22, added
-    3.5 ms to every run, a sixth of a small slosh run and a hundredth of FreeFem's)."""
+def timed(cmd, for_peak=False):
+    """One whole-process run: (stdout, wall s, peak RSS MiB or None). The wall time is a monotonic
+    clock read around the child's start and its reaping by wait4: no process of the harness's own
+    in between (/usr/bin/time added 3.5 ms to every run, a sixth of a small slosh run and a
+    hundredth of FreeFem's). The peak comes from a run under /usr/bin/time (for_peak): a child
+    the harness starts itself inherits the harness's own high-water mark at exec (13.9 MiB for
+    `slosh --version`, whose peak is 7.9 MiB)."""
     out_path, err_path = os.path.join(work, "stdout.txt"), os.path.join(work, "stderr.txt")
+    peak_path = os.path.join(work, "peak.txt")
+    if for_peak:
+        cmd = ["/usr/bin/time", "-f", "%M", "-o", peak_path] + cmd
     with open(out_path, "w") as out, open(err_path, "w") as err:
         t0 = time.perf_counter()
         p = subprocess.Popen(cmd, stdout=out, stderr=err)
-        _, status, usage = os.wait4(p.pid, 0)
+        _, status, _ = os.wait4(p.pid, 0)
         wall = time.perf_counter() - t0
     p.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
+    read = lambda path: pathlib.Path(path).read_text()
     if p.returncode != 0:
         raise RuntimeError(" ".join(cmd) + ": exit " + str(p.returncode) + ": " +
-                           open(err_path).read()[-400:])
-    return open(out_path).read(), wall, usage.ru_maxrss / 1024.0
+                           read(err_path)[-400:])
+    peak = float(read(peak_path).split()[-1]) / 1024.0 if for_peak else None
+    return read(out_path), wall, peak
 
-def freefem(kind, P, n, modes, geometry="-"):
+def freefem(kind, P, n, modes, geometry="-", for_peak=False):
     out, wall, rss = timed(["FreeFem++", "-nw", "-v", "0", os.path.join(work, f"slosh_{P}.edp"),
-                            kind, str(n), str(modes), geometry])
+                            kind, str(n), str(modes), geometry], for_peak)
     dofs = [int(l.split()[1]) for l in out.splitlines() if l.startswith("unknowns")][0]
     kap = [float(l.split()[1]) for l in out.splitlines() if l.startswith("kappa")]
     return dofs, kap, wall, rss
 
-def slosh_run(args, modes):
+def slosh_run(args, modes, for_peak=False):
     out, wall, rss = timed([slosh, "modes"] + args + ["--orders", "1", "--modes", str(modes),
-                                                    "--format", "json"])
+                                                    "--format", "json"], for_peak)
     f = json.loads(out)["fills"][0]
     return f["unknowns"], [md["kappa_per_m"] for md in f["modes"]], wall, rss
 
@@ -155,15 +165,14 @@ def max_rel(kap, ref):
     return max(abs(k / r - 1.0) for k, r in zip(kap, ref))
 
 def paired_timing(run_a, run_b):
-    """runs of A and B in turn (A B A B ...): the median wall of each, the largest peak RSS of
-    each, and the median of the pair-by-pair ratios B/A (robust to the machine's drift)."""
-    walls_a, walls_b, ratios, rss_a, rss_b = [], [], [], 0.0, 0.0
+    """runs of A and B in turn (A B A B ...): the median wall of each and the median of the
+    pair-by-pair ratios B/A (robust to the machine's drift)."""
+    walls_a, walls_b, ratios = [], [], []
     for _ in range(runs):
-        wa, ra = run_a()[2:]
-        wb, rb = run_b()[2:]
+        wa = run_a()[2]
+        wb = run_b()[2]
         walls_a.append(wa); walls_b.append(wb); ratios.append(wb / max(wa, 1e-3))
-        rss_a, rss_b = max(rss_a, ra), max(rss_b, rb)
-    return (statistics.median(walls_a), rss_a), (statistics.median(walls_b), rss_b), statistics.median(ratios)
+    return statistics.median(walls_a), statistics.median(walls_b), statistics.median(ratios)
 
 def cheapest(candidates, ref, tol, run_of):
     """candidates: per element order, an increasing refinement sequence. The coarsest meeting tol
@@ -186,29 +195,27 @@ def cheapest(candidates, ref, tol, run_of):
     if best is None:
         return None
     P, par, d, _, err = best
-    return P, par, d, err, lambda: run_of(P, par)
+    return P, par, d, err, lambda for_peak=False: run_of(P, par, for_peak)
 
 def row(problem, tol, s, f):
-    """Times the two tools' choices in turn (paired_timing) and prints one line."""
+    """Times the two tools' choices in turn (paired_timing), measures each one's peak in one run
+    more, and prints one line."""
     def timed_alone(x):
-        walls, rss = [], 0.0
-        for _ in range(runs):
-            w, r = x[4]()[2:]
-            walls.append(w); rss = max(rss, r)
-        return statistics.median(walls), rss
+        return statistics.median([x[4]()[2] for _ in range(runs)])
     ratio = None
     if s and f:
-        ts, tf, ratio = paired_timing(s[4], f[4])
+        ws, wf, ratio = paired_timing(s[4], f[4])
     else:
-        ts = timed_alone(s) if s else None
-        tf = timed_alone(f) if f else None
-    def cell(x, t):
+        ws = timed_alone(s) if s else None
+        wf = timed_alone(f) if f else None
+    def cell(x, wall):
         if x is None:
             return "%-34s" % "not reached"
         P, par, d, err = x[:4]
-        return "%s %-7s %8d %8.3f s %7.1f MiB %8.1e" % (P, par, d, t[0], t[1], err)
+        peak = x[4](True)[3]
+        return "%s %-7s %8d %8.3f s %7.1f MiB %8.1e" % (P, par, d, wall, peak, err)
     text = "%6.1f" % ratio if ratio is not None else "     -"
-    print("%-22s %6.0e | %s | %s | %s" % (problem, tol, cell(s, ts), cell(f, tf), text), flush=True)
+    print("%-22s %6.0e | %s | %s | %s" % (problem, tol, cell(s, ws), cell(f, wf), text), flush=True)
 
 orders = ["P2", "P3", "P4"]          # FreeFem's
 slosh_orders = orders + ["P5"]
@@ -217,7 +224,7 @@ ff_n = [4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512]
 
 ff_version = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "freefem++"],
                             capture_output=True, text=True).stdout or "unknown version"
-print("slosh against FreeFem++ (Debian %s), %s, host %s, %d runs each (median wall, largest peak RSS)"
+print("slosh against FreeFem++ (Debian %s), %s, host %s, %d runs each (median wall; peak RSS of one more run)"
       % (ff_version, datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
          platform.node(), runs))
 print("load average at start: %s; cores: %d" % (open("/proc/loadavg").read().split()[0], os.cpu_count()))
@@ -225,10 +232,11 @@ print("%-22s %6s | %-46s | %-46s | %6s" % ("problem", "tol", "slosh: P size[a] u
                                          "FreeFem: P n unknowns wall peak error", "FF/sl"))
 
 def slosh_of(base, modes):
-    return lambda P, size: slosh_run(base + ["--element-order", P[1], "--mesh-size", size], modes)
+    return lambda P, size, for_peak=False: slosh_run(
+        base + ["--element-order", P[1], "--mesh-size", size], modes, for_peak)
 
 def ff_of(kind, modes, geometry="-"):
-    return lambda P, n: freefem(kind, P, n, modes, geometry)
+    return lambda P, n, for_peak=False: freefem(kind, P, n, modes, geometry, for_peak)
 
 problems = os.environ.get("PROBLEMS", "cylinder sphere lwt").split()
 cyl = ["--case", "cases/cylinder-flat.toml", "--fill", "1 m"]

@@ -186,6 +186,19 @@ TEST(AssemblyPaths, PatternAndThreadedAssemblyMatchTheTripletReference) {
     }
 }
 
+// A triangle that repeats a vertex would give its columns a repeated row: refused when the
+// space is built, before any matrix has the pattern.
+TEST(AssemblyPaths, ElementRepeatingANodeIsRefused) {
+    mesh::TriMesh mesh;
+    mesh.vertices = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
+    mesh.triangles = {{0, 1, 2}};
+    for (int p : {1, 2, 3})
+        EXPECT_NO_THROW(FunctionSpace(mesh, p)) << "P" << p;
+    mesh.triangles.push_back({0, 1, 1});
+    for (int p : {1, 2, 3})
+        EXPECT_THROW(FunctionSpace(mesh, p), std::invalid_argument) << "P" << p;
+}
+
 // Several orders in one pass (K_m = G + m^2 R, G and R assembled once for all of them): each
 // matrix bit for bit that order's own assembly, in the caller's positions, on straight and curved
 // elements, with one and two threads.

@@ -412,43 +412,68 @@ int run(int argc, char** argv) {
 // What page faults were left were still half of a small run's time on this kind of machine (a
 // virtual machine, where a fault costs several microseconds): a P5 cylinder solve of 3,500
 // unknowns touches 10 MiB afresh, 2,560 faults of 4 KiB pages. So the heap grows first by a pad
-// of 1 GiB of address space (an eighth of the address-space limit where there is one), and that
-// region asks the kernel for 2 MiB pages (transparent huge pages, which this kind of machine
-// grants to the regions that ask: its "madvise" mode). Only what the run touches is memory: peaks
-// within a few MiB of before (the report's 74.8 against 70.7 MiB). 450-550 faults, the P5 process
-// 0.55-0.6 of its time, a P4 problem of 380 MiB 0.75 (docs/verification.md, 3.11). Best effort:
-// without transparent huge pages, or where the heap cannot grow, the heap stays as it was. Not
-// covered: growth beyond the pad (a region not mapped yet cannot be advised), blocks of 32 MiB and
-// more (glibc maps them apart), and the heaps of worker threads (the table sweeps: 0.98 with them
-// covered, not worth reaching into glibc's arenas).
+// of 1 GiB of address space (an eighth of the address-space or data limit where there is one),
+// and that region asks the kernel for 2 MiB pages (transparent huge pages, which this kind of
+// machine grants to the regions that ask: its "madvise" mode). Only what the run touches is
+// resident (peaks within a few MiB of before: the report's 74.8 against 70.7 MiB), but the pad
+// counts against the kernel's commit charge, so it is left out where the kernel refuses to
+// overcommit (vm.overcommit_memory = 2). 450-550 faults, the P5 process 0.54-0.61 of its time, a
+// P4 problem of 380 MiB 0.76 (docs/verification.md, 3.11). Best effort: without transparent huge
+// pages nothing changes; where the heap cannot grow by the pad, the pad is given up. Not covered:
+// growth beyond the pad (a region not mapped yet cannot be advised), blocks of 32 MiB and more
+// (glibc maps them apart), and the heaps of worker threads (the table sweeps: 0.98 with them
+// covered, not worth reaching into glibc's arenas). The pad stays the heap's growth step: glibc
+// never trims the top below it, so the advised region is kept for the run.
 namespace {
 constexpr std::size_t mib = std::size_t{1} << 20;
-constexpr std::size_t mmap_threshold = 32 * mib; // glibc's largest
+constexpr std::size_t mmap_threshold = 32 * mib; // glibc's largest on 64-bit machines
 
 void keep_freed_memory() {
 #if defined(__GLIBC__)
-    constexpr std::size_t trim_threshold = 2047 * mib; // mallopt's int
+    constexpr std::size_t trim_threshold = 64 * mib;
     mallopt(M_MMAP_THRESHOLD, static_cast<int>(mmap_threshold));
     mallopt(M_TRIM_THRESHOLD, static_cast<int>(trim_threshold));
 #endif
 }
 
+bool kernel_overcommits() {
+    std::FILE* f = std::fopen("/proc/sys/vm/overcommit_memory", "r");
+    if (!f)
+        return true; // not Linux's procfs: nothing known against it
+    constexpr int strict_accounting = 2;
+    int mode = 0;
+    const bool read = std::fscanf(f, "%d", &mode) == 1;
+    std::fclose(f);
+    return !read || mode != strict_accounting;
+}
+
 void ask_for_huge_pages() {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t wanted_pad = 1024 * mib, huge_page = 2 * mib;
-    constexpr std::size_t share_of_limit = 8;
+    constexpr std::size_t wanted_pad = 1024 * mib, share_of_limit = 8;
+    constexpr std::size_t glibc_default_pad = 128 * 1024;
+    // x86-64's transparent huge page; elsewhere only an alignment of the advised range.
+    constexpr std::size_t huge_page = 2 * mib;
+    // Larger than the young heap's top and below the mapping threshold: the heap grows by it and
+    // the pad.
+    constexpr std::size_t probe_block = mmap_threshold / 2;
+    if (!kernel_overcommits())
+        return;
     std::size_t pad = wanted_pad;
-    rlimit limit{};
-    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
-        pad = std::min<std::size_t>(pad, limit.rlim_cur / share_of_limit);
+    for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+        rlimit limit{};
+        if (getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+            pad = std::min<std::size_t>(pad, limit.rlim_cur / share_of_limit);
+    }
     mallopt(M_TOP_PAD, static_cast<int>(pad));
     const auto start = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    // A block larger than the young heap's top (and below the mapping threshold) makes the heap
-    // grow by the block and the pad; freed, both stay (below the trim threshold) for the run.
     // Volatile: a malloc and free of a block nobody reads may be left out by the compiler.
-    void* volatile grow = std::malloc(mmap_threshold / 2);
+    void* volatile grow = std::malloc(probe_block);
     std::free(grow);
     const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    if (end <= start + probe_block) { // refused (glibc mapped the block elsewhere): no pad
+        mallopt(M_TOP_PAD, static_cast<int>(glibc_default_pad));
+        return;
+    }
     const std::uintptr_t first = (start + huge_page - 1) / huge_page * huge_page,
                          last = end / huge_page * huge_page;
     if (last > first)
