@@ -436,6 +436,7 @@ void keep_freed_memory() {
 #endif
 }
 
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
 bool kernel_overcommits() {
     std::FILE* f = std::fopen("/proc/sys/vm/overcommit_memory", "r");
     if (!f)
@@ -446,6 +447,8 @@ bool kernel_overcommits() {
     std::fclose(f);
     return !read || mode != strict_accounting;
 }
+
+#endif
 
 void ask_for_huge_pages() {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
