@@ -111,6 +111,8 @@ add_library(slosh_verify
   verify/cases/input_file.cpp
   verify/cases/toml_file.cpp
   verify/cases/nearest_name.cpp
+  verify/cases/plain_text.cpp
+  verify/output/quoting.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
@@ -194,7 +196,7 @@ endif()
 # libFuzzer targets (clang only): cmake -DSLOSH_FUZZ=ON with CXX=clang++; see scripts/fuzz.sh.
 option(SLOSH_FUZZ "Build the libFuzzer targets" OFF)
 if(SLOSH_FUZZ)
-  foreach(target case_file contour_file table_csv contour_mesh)
+  foreach(target case_file contour_file table_csv contour_mesh shapes_file vehicle_file profile_csv)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE slosh_verify)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

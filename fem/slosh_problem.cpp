@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "fem/condensed_factor.hpp"
@@ -31,8 +32,9 @@ constexpr std::array<double, max_order> resolved_layer_fraction = {0.5, 1.1, 3.0
 int max_resolved_order(const ProblemSettings& s) {
     const int p = std::clamp(s.element_order, 1, max_order);
     const double size = s.mesh.surface_size * s.mesh.scale;
-    return static_cast<int>(
-        std::floor(resolved_layer_fraction[static_cast<std::size_t>(p - 1)] / size));
+    // In double first: a tiny --mesh-size would overflow the int (and the message with it).
+    const double m = std::floor(resolved_layer_fraction[static_cast<std::size_t>(p - 1)] / size);
+    return static_cast<int>(std::min(m, static_cast<double>(std::numeric_limits<int>::max())));
 }
 
 SloshProblem::SloshProblem(mesh::BoundaryLoop tank, double fill_height, ProblemSettings settings)

@@ -11,11 +11,11 @@ for p in clang libclang-rt-14-dev; do
 done
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSLOSH_FUZZ=ON -DSLOSH_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_case_file fuzz_contour_file fuzz_table_csv fuzz_contour_mesh
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_case_file fuzz_contour_file fuzz_table_csv fuzz_contour_mesh fuzz_shapes_file fuzz_vehicle_file fuzz_profile_csv
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
-for t in case_file contour_file table_csv contour_mesh; do
+for t in case_file contour_file table_csv contour_mesh shapes_file vehicle_file profile_csv; do
   corpus="$(mktemp -d)"
   cp fuzz/corpus/$t/* "$corpus"/
   log="build-fuzz/fuzz_$t.log"

@@ -97,9 +97,10 @@ void add_fill_levels(TankCase& c, const toml::node& n, const std::string& path) 
         const auto s = a->get(i)->value<std::string>();
         if (!s)
             throw InputError(where + ": expected a string with a unit, e.g. \"50 %\"");
-        const FillLevel f = parse_fill(*s, where);
+        const std::string given = plain_text(*s, where, "the fill");
+        const FillLevel f = parse_fill(given, where);
         c.fills.push_back(fill_height(c, loop, f, where));
-        c.fill_given.push_back(f.quantity == FillQuantity::height ? "" : *s);
+        c.fill_given.push_back(f.quantity == FillQuantity::height ? "" : given);
     }
 }
 

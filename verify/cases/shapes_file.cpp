@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 
 #include "verify/cases/toml_fields.hpp"
+#include "verify/cases/toml_file.hpp"
 
 namespace slosh::verify {
 
@@ -21,19 +23,28 @@ double length(const toml::table& t, const char* key, const std::string& path,
     return number(*n, at(path, *n) + ": " + what + ": " + key) * u;
 }
 
+// Every key a shapes file may hold (docs/case-format.md, "Shapes files"): a misspelt
+// weight_reference would otherwise be ignored silently.
+const std::vector<std::string> root_keys = {"length_unit", "weight_reference", "shape"};
+
+// A shape's keys by type; empty for an unknown type (refused below with the list of types).
+std::vector<std::string> shape_keys(const std::string& type) {
+    static const std::map<std::string, std::vector<std::string>> keys = {
+        {"translation", {"type", "name"}},
+        {"rotation", {"type", "name", "about"}},
+        {"beam", {"type", "name", "lower", "length"}},
+        {"hermite", {"type", "name", "z1", "z2"}},
+        {"tabulated", {"type", "name", "z", "Y", "dY"}}};
+    const auto it = keys.find(type);
+    return it == keys.end() ? std::vector<std::string>{} : it->second;
+}
+
 } // namespace
 
 ShapeSet load_shapes(const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        const auto& s = e.source();
-        if (s.begin.line == 0)
-            throw InputError(path + ": " + std::string(e.description()));
-        throw InputError(path + ":" + std::to_string(s.begin.line) + ": " +
-                         std::string(e.description()));
-    }
+    // The guards of every input file: a regular file, the size limit, the nesting limit.
+    const toml::table root = parse_toml_file(path);
+    check_keys(root, root_keys, path, "the shapes file");
     ShapeSet set;
     set.path = path;
     set.length_unit_name = text(root, "length_unit", path, "", true);
@@ -61,27 +72,33 @@ ShapeSet load_shapes(const std::string& path) {
             throw InputError(at(path, *list->get(i)) + ": " + what + " must be a table");
         const std::string where = at(path, *t) + ": " + what;
         const std::string type = text(*t, "type", where, "", true);
+        if (const auto keys = shape_keys(type); !keys.empty())
+            check_keys(*t, keys, path, what + " (" + type + ")");
+        // The name's own line in its messages ("file:line: 'name' ...").
+        auto name_of = [&](const char* fallback) { return text(*t, "name", path, fallback); };
         try {
             if (type == "translation") {
-                add(fem::rigid_translation(text(*t, "name", where, "translation")), where);
+                add(fem::rigid_translation(name_of("translation")), where);
             } else if (type == "rotation") {
                 add(fem::rigid_rotation(length(*t, "about", path, what, u),
-                                        text(*t, "name", where, "rotation")),
+                                        name_of("rotation")),
                     where);
             } else if (type == "beam") {
                 const double lower = length(*t, "lower", path, what, u),
                              L = length(*t, "length", path, what, u);
-                const std::string prefix = text(*t, "name", where, "beam");
+                const std::string prefix = name_of("beam");
                 add(fem::beam_end(false, lower, L, prefix + "_u_l"), where);
                 add(fem::beam_end(true, lower, L, prefix + "_u_r"), where);
             } else if (type == "hermite") {
                 const double z1 = length(*t, "z1", path, what, u),
                              z2 = length(*t, "z2", path, what, u);
                 for (auto& s :
-                     fem::hermite_element(z1, z2, text(*t, "name", where, "element") + "_"))
+                     fem::hermite_element(z1, z2, name_of("element") + "_"))
                     add(s, where);
             } else if (type == "tabulated") {
-                const std::string name = text(*t, "name", where, "", true);
+                if (!t->get("name"))
+                    throw InputError(where + ": missing field 'name'");
+                const std::string name = name_of("");
                 const auto z = numbers(*t, "z", path, what, u);
                 const auto Y = numbers(*t, "Y", path, what, 1.0);
                 // Slopes per length unit in the file, per metre inside.

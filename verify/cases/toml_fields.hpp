@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "verify/cases/plain_text.hpp"
 #include "verify/cases/units.hpp"
 
 namespace slosh::verify::toml_fields {
@@ -40,18 +41,20 @@ inline std::vector<double> numbers(const toml::table& t, const char* key, const 
     return v;
 }
 
+/// A string field (or `fallback` when it is absent), one printable line: names reach gnuplot,
+/// CSV, HTML and NASTRAN outputs.
 inline std::string text(const toml::table& t, const char* key, const std::string& path,
                         const std::string& fallback, bool required = false) {
     const toml::node* n = t.get(key);
     if (!n) {
         if (required)
             throw InputError(path + ": missing field '" + std::string(key) + "'");
-        return fallback;
+        return plain_text(fallback, path, "'" + std::string(key) + "'");
     }
     auto s = n->value<std::string>();
     if (!s)
         throw InputError(at(path, *n) + ": '" + key + "' must be a string");
-    return *s;
+    return plain_text(*s, at(path, *n), "'" + std::string(key) + "'");
 }
 
 } // namespace slosh::verify::toml_fields

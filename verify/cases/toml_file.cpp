@@ -24,9 +24,10 @@ void check_key_depth(const std::string& text, const std::string& path) {
     bool run_has_dot = false;
     char prev = '\n';
     auto fail = [&] {
-        throw InputError(
-            path + ":" + std::to_string(line) + ": a key or table header nested deeper than " +
-            std::to_string(max_toml_key_depth) + " levels (a case file needs at most 2)");
+        throw InputError(path + ":" + std::to_string(line) +
+                         ": a key or table header nested deeper than " +
+                         std::to_string(max_toml_key_depth) +
+                         " levels: refused before parsing (no slosh input nests keys that deep)");
     };
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];

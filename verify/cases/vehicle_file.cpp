@@ -96,7 +96,7 @@ std::string string_of(const toml::node& n, const std::string& where) {
     const auto s = n.value<std::string>();
     if (!s)
         throw InputError(where + ": expected a string");
-    return *s;
+    return plain_text(*s, where, "the text");
 }
 
 double quantity_field(const toml::table& t, const char* key, const UnitTable& units,
@@ -319,10 +319,19 @@ VehicleModel load_vehicle(const std::string& path) {
         k.case_path = string_of(c, at(path, c) + ": " + what + ".case");
         const auto resolved =
             (std::filesystem::path(path).parent_path() / k.case_path).lexically_normal();
-        if (!std::filesystem::is_regular_file(resolved))
+        std::error_code ec;
+        const auto st = std::filesystem::status(resolved, ec); // never throws (a link loop)
+        const std::string looked =
+            " (looked for " + resolved.string() + ", relative to the vehicle file)";
+        if (!std::filesystem::exists(st) && ec && ec != std::errc::no_such_file_or_directory)
             throw InputError(at(path, c) + ": " + what + ": case '" + k.case_path +
-                             "' not found (looked for " + resolved.string() +
-                             ", relative to the vehicle file)");
+                             "' cannot be read: " + ec.message() + looked);
+        if (!std::filesystem::exists(st))
+            throw InputError(at(path, c) + ": " + what + ": case '" + k.case_path + "' not found" +
+                             looked);
+        if (!std::filesystem::is_regular_file(st))
+            throw InputError(at(path, c) + ": " + what + ": case '" + k.case_path +
+                             "' is not a regular file (a folder, device or FIFO)" + looked);
         k.tank = load_case(resolved.string());
         k.tank.axial_acceleration = v.axial_acceleration;
         k.name = toml_fields::text(t, "name", path, k.tank.name);

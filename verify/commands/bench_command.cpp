@@ -11,6 +11,7 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/legacy/bessel.hpp"
 #include "verify/report/sweep.hpp"
 
@@ -142,6 +143,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
                     s.eigen.ordering = ordering;
                     s.surface_last_factors = false; // modes only: the ordering asked for
                     s.eigen.factorization = factorization;
+                    check_orders(s.orders, s, "--m"); // an order the mesh resolves
                     fem::Timings best{1e300, 1e300, 1e300, 1e300};
                     double best_total = 1e300, err = 0;
                     std::size_t tris = 0;

@@ -17,6 +17,7 @@
 #include "verify/commands/commands.hpp"
 #include "verify/commands/fill_selection.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/error_estimate.hpp"
 #include "verify/report/json_append.hpp"
@@ -177,6 +178,21 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         for (int j = i; j < nq; ++j)
             entries.push_back(entry("B_g", i, j, true, P.B_g(i, j),
                                     error(P.B_g(i, j), m.P.B_g(i, j), c.P.B_g(i, j)), NAN));
+    // No inf or NaN leaves with exit 0: shapes far beyond the tank's scale (a beam of 1e-300 m,
+    // a rotation about 1e300 m) overflow double precision in the matrices.
+    for (const auto& e : entries)
+        if (!std::isfinite(e.fem) || std::isinf(e.error.error) ||
+            (e.matrix != "B_g" && !std::isfinite(e.report)))
+            throw fem::NumericalError(
+                "lagrange: " + e.matrix + "(" + labels[e.i] + ", " + labels[e.j] +
+                ") is not a finite number: the shapes of " + o.shapes_path +
+                " overflow double precision at this tank's scale (check their lengths and values)");
+    for (const auto& nt : R.named)
+        if (!std::isfinite(nt.value))
+            throw fem::NumericalError("lagrange: the report's " + nt.name +
+                                      " is not finite: the "
+                                      "shapes of " +
+                                      o.shapes_path + " overflow double precision");
 
     slosh::mesh::TextStream t;
     char b[512];
@@ -253,8 +269,8 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         // Entries the report's method does not have are empty fields.
         for (const auto& e : entries) {
             std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(),
-                          labels[e.i].c_str(), labels[e.j].c_str(), e.unit.c_str(), e.fem + 0.0,
-                          e.error.error);
+                          csv_field(labels[e.i]).c_str(), csv_field(labels[e.j]).c_str(),
+                          e.unit.c_str(), e.fem + 0.0, e.error.error);
             t << b;
             if (!std::isnan(e.report)) {
                 std::snprintf(b, sizeof b, "%.12g,%.12g", e.report + 0.0, e.report - e.fem + 0.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <ostream>
@@ -14,10 +15,15 @@
 #include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/flight_profile.hpp"
-#include "verify/report/run_process.hpp"
+#include "verify/report/html_page.hpp"
 #include "verify/report/json_append.hpp"
+#include "verify/report/output_error.hpp"
+#include "verify/report/output_paths.hpp"
+#include "verify/report/run_process.hpp"
+#include "verify/report/temporaries.hpp"
 
 namespace slosh::verify {
 
@@ -60,12 +66,76 @@ std::string num(double v) {
     return b;
 }
 
+// Any printable name: the script quotes it (gnuplot_string), check_outputs refuses control
+// characters.
 void check_plot_name(const std::string& path) {
-    if (path.find_first_of("'\"\n\\") != std::string::npos)
-        throw InputError(
-            "--plot: the file name must not contain quotes, backslashes or line breaks");
     if (std::filesystem::path(path).extension() != ".png")
         throw InputError("--plot: give a .png file name");
+}
+
+// The first line of a plot's data and script: slosh replaces these side files only when they
+// begin with it (check_side_file).
+constexpr const char* plot_marker = "# slosh profile --plot";
+
+struct PlotFiles {
+    std::filesystem::path png, data, script;
+};
+
+PlotFiles plot_files(const std::string& plot) {
+    const std::filesystem::path png(plot);
+    std::filesystem::path stem = png;
+    stem.replace_extension();
+    return {png, stem.string() + ".dat", stem.string() + ".gp"};
+}
+
+// The frequency-time figure: its data and script drawn by gnuplot in a staging folder beside
+// it, then the PNG, data and script added to `files` (a failed drawing leaves nothing).
+void add_plot(OutputFiles& files, const std::string& plot, const std::string& tank_name,
+              const std::vector<std::vector<double>>& rows, int modes) {
+    namespace fs = std::filesystem;
+    const PlotFiles f = plot_files(plot);
+    const std::string data = f.data.filename().string(), script = f.script.filename().string(),
+                      png = f.png.filename().string();
+    slosh::mesh::TextStream d;
+    d << plot_marker << ": time [s], then frequency and error [Hz] per mode\n";
+    for (const auto& row : rows) {
+        d << num(row[0]);
+        for (int n = 0; n < modes; ++n)
+            d << "," << num(row[5 + 2 * n]) << "," << num(row[6 + 2 * n]);
+        d << "\n";
+    }
+    slosh::mesh::TextStream gp;
+    gp << plot_marker << "\nset terminal pngcairo size 960,600 font 'sans,11'\nset output "
+       << gnuplot_string(png) << "\n"
+       << "set datafile separator ','\nset grid\nset key outside right\n"
+       << "set title "
+       << gnuplot_string(tank_name +
+                         ": m = 1 slosh frequencies through the profile (FEM, with error "
+                         "estimates)")
+       << "\nset xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\nplot ";
+    for (int n = 0; n < modes; ++n)
+        gp << (n ? ", " : "") << gnuplot_string(data) << " using 1:" << 2 + 2 * n << ":"
+           << 3 + 2 * n << " with yerrorlines title 'mode " << n + 1 << "'";
+    gp << "\n";
+    const fs::path folder = fs::absolute(f.png).parent_path();
+    TemporaryPath stage(folder / (".tmp.plot." + std::to_string(::getpid())));
+    std::error_code ec;
+    if (!fs::create_directory(stage.path(), ec))
+        throw OutputError("--plot " + plot + ": cannot create a staging folder in " +
+                          folder.string() + " (" + ec.message() + ")");
+    spit(stage.path() / data, d.str());
+    spit(stage.path() / script, gp.str());
+    const ProcessStatus drawn =
+        run_process({"gnuplot", script}, stage.path(), stage.path() / "log");
+    if (!drawn.started)
+        throw OutputError("--plot: gnuplot is not installed (Debian package gnuplot-nox)");
+    const std::string image = slurp(stage.path() / png);
+    if (!drawn.succeeded() || image.empty())
+        throw OutputError("--plot " + plot + ": gnuplot could not draw the figure: " +
+                          first_line_of(slurp(stage.path() / "log")));
+    files.add(f.png.string(), image);
+    files.add(f.data.string(), d.str());
+    files.add(f.script.string(), gp.str());
 }
 
 } // namespace
@@ -81,6 +151,20 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         check_plot_name(o.plot);
     const TankCase tank = load_case(o.case_path);
     const UnitSystem u = unit_system(o.units, tank, "--units");
+    std::vector<NamedPath> inputs = case_inputs(tank);
+    inputs.push_back({"--profile", o.profile});
+    std::vector<NamedPath> outputs = {{"-o", o.output}};
+    if (!o.plot.empty()) {
+        const PlotFiles f = plot_files(o.plot);
+        outputs.push_back({"--plot", o.plot});
+        outputs.push_back({"--plot (its data)", f.data.string()});
+        outputs.push_back({"--plot (its gnuplot script)", f.script.string()});
+        check_outputs(outputs, inputs);
+        check_side_file(outputs[2], plot_marker);
+        check_side_file(outputs[3], plot_marker);
+    } else {
+        check_outputs(outputs, inputs);
+    }
     const std::vector<ProfilePoint> points = read_profile(o.profile);
 
     SweepSettings s;
@@ -94,6 +178,13 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
     s.jobs = 1;
     s.progress = !o.quiet && ::isatty(STDERR_FILENO);
     const ProfileRun run = run_profile(tank, points, s);
+    if (run.solved.empty()) // one line, not a note per time
+        throw InputError(o.profile + ": no time of the profile leaves a free surface (" +
+                         std::to_string(run.skipped.size()) + " times, the first skipped: " +
+                         run.skipped.front().second + ")");
+    for (const auto& [p, why] : run.skipped)
+        std::cerr << "slosh profile: " << o.profile << ":" << p.line << ": time " << num(p.time)
+                  << " s skipped: " << why << "\n";
 
     const DisplayUnit &L = u.length, &V = u.volume, &M = u.mass, &A = u.acceleration;
     std::vector<std::string> names = {
@@ -161,45 +252,16 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         text << j.dump(1) << "\n";
     }
 
-    if (!o.plot.empty()) {
-        if (rows.empty())
-            throw InputError(o.profile +
-                             ": no time of the profile leaves a free surface: nothing to plot");
-        namespace fs = std::filesystem;
-        const fs::path png = fs::absolute(o.plot);
-        const fs::path dir = png.parent_path(), stem = png.stem();
-        const std::string data = stem.string() + ".dat", script = stem.string() + ".gp";
-        slosh::mesh::TextStream d;
-        for (const auto& row : rows) {
-            d << num(row[0]);
-            for (int n = 0; n < o.modes; ++n)
-                d << "," << num(row[5 + 2 * n]) << "," << num(row[6 + 2 * n]);
-            d << "\n";
-        }
-        slosh::mesh::TextStream gp;
-        gp << "set terminal pngcairo size 960,600 font 'sans,11'\nset output '"
-           << png.filename().string() << "'\n"
-           << "set datafile separator ','\nset grid\nset key outside right\n"
-           << "set title '" << tank.name
-           << ": m = 1 slosh frequencies through the profile (FEM, with error estimates)'\n"
-           << "set xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\nplot ";
-        for (int n = 0; n < o.modes; ++n)
-            gp << (n ? ", " : "") << "'" << data << "' using 1:" << 2 + 2 * n << ":" << 3 + 2 * n
-               << " with yerrorlines title 'mode " << n + 1 << "'";
-        gp << "\n";
-        write_file_atomic((dir / data).string(), d.str());
-        write_file_atomic((dir / script).string(), gp.str());
-        const std::string log = (dir / (stem.string() + ".log")).string();
-        fs::remove(log);
-        if (!run_process({"gnuplot", script}, dir, log).succeeded() || !fs::exists(png))
-            throw std::runtime_error("profile: gnuplot failed on " + (dir / script).string() +
-                                     " (see " + log + ")");
-        fs::remove(log);
-    }
-    if (o.output.empty())
+    OutputFiles files; // the plot and -o together, only when every one is ready
+    if (!o.plot.empty())
+        add_plot(files, o.plot, tank.name, rows, o.modes);
+    if (o.output.empty()) {
+        files.commit();
         out << text.str();
-    else
-        write_file_atomic(o.output, text.str());
+    } else {
+        files.add(o.output, text.str());
+        files.commit();
+    }
     return 0;
 }
 

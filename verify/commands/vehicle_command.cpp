@@ -16,6 +16,7 @@
 #include "verify/commands/commands.hpp"
 #include "verify/commands/vehicle_differences.hpp"
 #include "verify/commands/vehicle_model.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/json_append.hpp"
 #include "verify/report/vehicle_report.hpp"
@@ -189,7 +190,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         t << "liquid,mode,frequency_hz,omega_rad_per_s,generalized_mass" << Ms
           << ",structure_share";
         for (const auto& k : tanks)
-            t << "," << k.name << "_slosh_share";
+            t << "," << csv_field(k.name + "_slosh_share");
         t << "\n";
         for (const auto& r : runs)
             for (std::size_t m = 0; m < shown(r); ++m) {
@@ -253,6 +254,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         }
         t << j.dump(2) << "\n";
     }
+    OutputFiles files;
     if (!o.shapes.empty()) {
         // Mode shapes: one row per coordinate and liquid, a column per mode.
         slosh::mesh::TextStream c;
@@ -263,7 +265,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
         for (const auto& r : runs)
             for (std::size_t i = 0; i < r.labels.size(); ++i) {
                 const std::string& u = r.units[i];
-                c << liquid_name(r.kind) << "," << r.labels[i] << ","
+                c << liquid_name(r.kind) << "," << csv_field(r.labels[i]) << ","
                   << (u == "rad" ? std::string("rad") : L.symbol) << ","
                   << (std::isnan(r.coordinate_z[i]) ? ""
                                                     : fixed(L.from_si(r.coordinate_z[i]), "%.10g"));
@@ -275,14 +277,17 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                               : "");
                 c << "\n";
             }
-        write_file_atomic(o.shapes, c.str());
+        files.add(o.shapes, c.str());
     }
+    // The report first (its drawing is what fails most), then the files together: a failure
+    // leaves none of them.
     if (report)
         report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset});
+    if (!o.output.empty())
+        files.add(o.output, t.str());
+    files.commit();
     if (o.output.empty())
         out << t.str();
-    else
-        write_file_atomic(o.output, t.str());
     return 0;
 }
 

@@ -14,6 +14,7 @@
 #include "verify/cases/nearest_name.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/atomic_file.hpp"
 #include "verify/report/flight_profile.hpp"
 #include "verify/report/json_append.hpp"
@@ -44,14 +45,6 @@ std::string fixed(double x, const char* format) {
     char b[64];
     std::snprintf(b, sizeof b, format, x + 0.0);
     return b;
-}
-
-// A gnuplot single-quoted string: a quote is written twice.
-std::string gnuplot_quoted(const std::string& s) {
-    std::string o = "'";
-    for (char c : s)
-        o += c == '\'' ? std::string("''") : std::string(1, c);
-    return o + "'";
 }
 
 // The part holding the largest share of the mode's potential energy: 0 the structure, k + 1
@@ -216,7 +209,7 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
          "of the mode's potential energy (the structure, or a tank's slosh).\n"
       << "set terminal svg size " << chart_width << ","
       << chart_panel_height * std::max<std::size_t>(panels, 1)
-      << " dynamic font 'sans,11'\nset output " << gnuplot_quoted(svg_name) << "\n"
+      << " dynamic font 'sans,11'\nset output " << gnuplot_string(svg_name) << "\n"
       << "set termoption noenhanced\nset key outside right top box\nset grid\n"
       << "set logscale y # the slosh and the bending frequencies lie decades apart\n"
       << "set xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\n";
@@ -249,12 +242,12 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
         for (const auto& f : times)
             if (r < f.runs.size())
                 kind = liquid_name(f.runs[r].kind);
-        s << "set title " << gnuplot_quoted("liquid: " + kind) << "\nplot ";
+        s << "set title " << gnuplot_string("liquid: " + kind) << "\nplot ";
         for (std::size_t i = 0; i < present[r].size(); ++i) {
             const std::size_t o = present[r][i];
             s << (i ? ", " : "") << "$r" << r << "_o" << o << " using 1:2 with points pt "
               << chart_points[o % chart_points.size()] << " ps 0.8 lc rgb '"
-              << chart_colours[o % chart_colours.size()] << "' title " << gnuplot_quoted(owners[o]);
+              << chart_colours[o % chart_colours.size()] << "' title " << gnuplot_string(owners[o]);
         }
         s << "\n";
     }
@@ -271,14 +264,6 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
     const VehicleModel& v = setup.model;
     const UnitSystem& system = setup.system;
     const std::filesystem::path svg = std::filesystem::path(o.chart).replace_extension(".svg");
-    std::vector<NamedPath> inputs = {{"--model", o.model}, {"--profile", o.profile}};
-    for (const auto& k : v.tanks)
-        for (const auto& in : case_inputs(k.tank))
-            inputs.push_back(in);
-    check_outputs({{"-o", o.output},
-                   {"--chart", o.chart},
-                   {"--chart (its SVG)", o.chart.empty() ? "" : svg.string()}},
-                  inputs);
     const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg",
@@ -365,10 +350,10 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
         // JSON list them with the reason, and every format says so on stderr).
         t << "time_s,axial_acceleration" << As;
         for (const auto& k : v.tanks)
-            t << "," << k.name << "_fill_height" << Ls;
+            t << "," << csv_field(k.name + "_fill_height" + Ls);
         t << ",liquid,mode,frequency_hz,structure_share";
         for (const auto& k : v.tanks)
-            t << "," << k.name << "_slosh_share";
+            t << "," << csv_field(k.name + "_slosh_share");
         t << "\n";
         for (const auto& f : times) {
             if (!f.skipped.empty())

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -10,6 +11,7 @@
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
+#include "verify/report/output_paths.hpp"
 
 namespace slosh::verify {
 
@@ -112,6 +114,19 @@ VehicleSetup vehicle_setup(const VehicleOptions& o) {
         throw InputError(std::string("--preset: ") + e.what());
     }
     s.model = load_vehicle(o.model);
+    // Every output against every input (the model, its tanks' case files and tables, the
+    // profile) and against each other, before any work.
+    std::vector<NamedPath> inputs = {{"--model", o.model}, {"--profile", o.profile}};
+    for (const auto& k : s.model.tanks)
+        for (const auto& in : case_inputs(k.tank))
+            inputs.push_back(in);
+    const std::string svg =
+        o.chart.empty() ? "" : std::filesystem::path(o.chart).replace_extension(".svg").string();
+    check_outputs({{"-o", o.output},
+                   {"--shapes", o.shapes},
+                   {"--chart", o.chart},
+                   {"--chart (its SVG)", svg}},
+                  inputs);
     TankCase own; // the vehicle file's length unit picks the default system
     own.length_unit_name = s.model.length_unit_name;
     s.system = unit_system(o.units, own, "--units");

@@ -84,6 +84,10 @@ std::string to_string(EstimateRule rule) {
     return "?";
 }
 
+double relative_round_off_floor() {
+    return floor_ulps * std::numeric_limits<double>::epsilon();
+}
+
 double round_off_floor(double value, double relative_residual) {
     const double rel = std::max(floor_ulps * std::numeric_limits<double>::epsilon(),
                                 residual_factor * relative_residual);

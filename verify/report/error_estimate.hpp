@@ -44,4 +44,8 @@ ErrorEstimate three_mesh_error(double fine, double medium, double coarse, double
 /// residual times a factor when that is larger, relative to |value|.
 double round_off_floor(double value, double relative_residual = 0.0);
 
+/// The smallest relative error any estimate can state (round_off_floor of a solve without
+/// residual): a tolerance below it can never be reached.
+double relative_round_off_floor();
+
 } // namespace slosh::verify

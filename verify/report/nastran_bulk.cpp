@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "verify/output/quoting.hpp"
+
 namespace slosh::verify {
 
 namespace {
@@ -16,6 +18,9 @@ constexpr int small_fields_per_line = 8; // fields 2..9
 constexpr int large_fields_per_line = 4; // half of fields 2..9
 // Comment lines are kept within the 80 columns of a card image.
 constexpr std::size_t comment_width = 78;
+// A coordinate's name in the degree-of-freedom map: the longest that keeps the line within a
+// card image's 80 columns beside the widest degree of freedom ("GRID 9999999 component 5").
+constexpr std::size_t max_label_width = 32;
 // DMIG header: "0" in field 3, form 6 (symmetric), input type 2 (double precision).
 constexpr int symmetric_form = 6;
 constexpr int double_precision = 2;
@@ -74,6 +79,7 @@ std::string comments(const std::vector<std::string>& lines) {
         std::istringstream words(text);
         std::string line, w;
         while (words >> w) {
+            w = nastran_text(w, w.size()); // printable ASCII: a card reader's character set
             // A word wider than a line (a long path) is split: a card image has 80 columns.
             while (w.size() > comment_width) {
                 if (!line.empty())
@@ -167,8 +173,9 @@ std::string nastran_matrices(const NastranMatrices& m, const NastranIds& ids) {
     std::string map;
     for (int i = 0; i < n; ++i) {
         char b[160];
-        std::snprintf(b, sizeof b, "$ coordinate %2d %-16s %-4s %s\n", i + 1, m.labels[i].c_str(),
-                      m.units[i].c_str(), dof_text(m.dofs[i]).c_str());
+        std::snprintf(b, sizeof b, "$ coordinate %2d %-16s %-4s %s\n", i + 1,
+                      nastran_text(m.labels[i], max_label_width).c_str(), m.units[i].c_str(),
+                      dof_text(m.dofs[i]).c_str());
         map += b;
     }
     std::string out = comments(head) + map +

@@ -1,7 +1,9 @@
 #include "verify/report/output_paths.hpp"
 
 #include <filesystem>
+#include <fstream>
 
+#include "verify/cases/plain_text.hpp"
 #include "verify/report/output_error.hpp"
 
 namespace slosh::verify {
@@ -34,6 +36,11 @@ void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<Name
         const auto& out = outputs[k];
         if (out.path.empty())
             continue;
+        // A file name is written into gnuplot scripts and messages: one printable line.
+        if (find_control_character(out.path) != std::string::npos)
+            throw OutputError(out.option +
+                              ": the file name holds a control character (a line break, a tab or "
+                              "another): give a name of printable characters");
         for (const auto& in : inputs)
             if (!in.path.empty() && same_file(out.path, in.path))
                 throw OutputError(
@@ -49,6 +56,18 @@ void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<Name
             throw OutputError(out.option + " " + out.path + ": folder " + folder.string() +
                               " does not exist");
     }
+}
+
+void check_side_file(const NamedPath& side, const std::string& marker) {
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(side.path, ec)))
+        return;
+    std::ifstream in(side.path, std::ios::binary);
+    std::string line;
+    if (!fs::is_regular_file(fs::status(side.path, ec)) || !std::getline(in, line) ||
+        line.compare(0, marker.size(), marker) != 0)
+        throw OutputError(side.option + " " + side.path +
+                          ": exists and was not written by slosh: move it, or choose another name");
 }
 
 std::vector<NamedPath> case_inputs(const TankCase& tank) {

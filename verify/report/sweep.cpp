@@ -173,6 +173,15 @@ void request_tolerance(SweepSettings& s, double relative, int element_order) {
     constexpr double loosest = 1e-2;
     if (!(relative > 0.0) || !(relative <= loosest))
         throw InputError("--tol must be in (0, 0.01] (relative)");
+    // Refused before any work: the refinement would run to the cost limit for nothing.
+    if (relative < relative_round_off_floor()) {
+        char b[160];
+        std::snprintf(b, sizeof b,
+                      "--tol %.3g is below the round-off floor %.2g of every error estimate: no "
+                      "mesh reaches it (give at least %.2g)",
+                      relative, relative_round_off_floor(), relative_round_off_floor());
+        throw InputError(b);
+    }
     s.tolerance = relative;
     s.problem.element_order = element_order != 0 ? element_order : tolerance_element_order;
     s.problem.mesh.element_order = s.problem.element_order;

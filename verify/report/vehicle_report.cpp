@@ -1,4 +1,5 @@
 #include "verify/report/vehicle_report.hpp"
+#include "verify/output/quoting.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,14 +48,6 @@ constexpr std::size_t colour_count = std::size(tank_colours);
 
 std::string num(double v, int digits) {
     return short_number(v + 0.0, digits);
-}
-
-// A gnuplot single-quoted string (a quote inside is doubled).
-std::string quoted(const std::string& s) {
-    std::string o = "'";
-    for (char c : s)
-        o += c == '\'' ? std::string("''") : std::string(1, c);
-    return o + "'";
 }
 
 // What a representation is, in words (a representation without words here is named only).
@@ -111,15 +104,15 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
          "top box\nset grid\nset xzeroaxis\n";
     // Lines joined by gnuplot's "\n" (a double-quoted string) between the single-quoted texts.
     g << "set title "
-      << quoted("mode " + std::to_string(mode + 1) + ", " + liquid_name(run.kind) +
-                " liquid: " + num(m.frequency, table_digits) + " Hz, generalized mass " +
-                num(M.from_si(m.generalized_mass), 6) + " " + M.symbol);
+      << gnuplot_string("mode " + std::to_string(mode + 1) + ", " + liquid_name(run.kind) +
+                        " liquid: " + num(m.frequency, table_digits) + " Hz, generalized mass " +
+                        num(M.from_si(m.generalized_mass), 6) + " " + M.symbol);
     for (const auto& line : shares_lines(d, run, m))
-        g << " . \"\\n\" . " << quoted(line);
+        g << " . \"\\n\" . " << gnuplot_string(line);
     g << " font ',10'\n";
-    g << "set xlabel " << quoted("z [" + L.symbol + "]") << "\nset ylabel "
-      << quoted("beam deflection w [" + L.symbol + "]") << "\nset yrange [" << -axis_headroom << ":"
-      << axis_headroom << "]\n";
+    g << "set xlabel " << gnuplot_string("z [" + L.symbol + "]") << "\nset ylabel "
+      << gnuplot_string("beam deflection w [" + L.symbol + "]") << "\nset yrange ["
+      << -axis_headroom << ":" << axis_headroom << "]\n";
     // Tank spans: shaded from the liquid's lowest point to its free surface.
     for (std::size_t k = 0; k < d.tanks.size(); ++k) {
         const TankSolution& t = d.tanks[k];
@@ -128,7 +121,7 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
         g << "set object " << k + 1 << " rect from " << num(z0, data_digits) << ",graph 0 to "
           << num(z1, data_digits) << ",graph 1 behind fc rgb '" << span_colours[k % colour_count]
           << "' fs solid 1.0 noborder\n";
-        g << "set label " << k + 1 << " " << quoted(t.name) << " at "
+        g << "set label " << k + 1 << " " << gnuplot_string(t.name) << " at "
           << num(0.5 * (z0 + z1), data_digits) << ",graph 0.97 rotate by 90 right font ',8'\n";
     }
     // The deflection along each beam (a blank line between beams: a spring joint is a jump).
@@ -185,10 +178,10 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
         blocks[a.tank] += num(a.z, data_digits) + "," + num(a.value, data_digits) + "," +
                           (std::abs(a.value) >= named_bar * largest ? a.coordinate : "") + "\n";
     std::string plot = "plot $w using 1:2 with lines lw 2 lc rgb '#1f4e79' title " +
-                       quoted("beam deflection w [" + L.symbol + "]");
+                       gnuplot_string("beam deflection w [" + L.symbol + "]");
     if (largest > 0) {
         g << "set ytics nomirror\nset y2tics\nset y2label "
-          << quoted("slosh amplitude (xi_n or x_n) [" + L.symbol + "]") << "\nset y2range ["
+          << gnuplot_string("slosh amplitude (xi_n or x_n) [" + L.symbol + "]") << "\nset y2range ["
           << num(-axis_headroom * largest, 6) << ":" << num(axis_headroom * largest, 6) << "]\n";
         for (std::size_t k = 0; k < blocks.size(); ++k) {
             if (blocks[k].empty())
@@ -197,7 +190,8 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
             g << block << " << EOD\n" << blocks[k] << "EOD\n";
             plot += ", \\\n  " + block + " using 1:2 axes x1y2 with impulses lw 3 lc rgb '" +
                     tank_colours[k % colour_count] + "' title " +
-                    quoted(d.tanks[k].name + " slosh [" + L.symbol + "]") + ", \\\n  " + block +
+                    gnuplot_string(d.tanks[k].name + " slosh [" + L.symbol + "]") + ", \\\n  " +
+                    block +
                     " using 1:2:3 axes x1y2 with labels left offset 0.5,0 font ',8' notitle";
         }
     }

@@ -1,6 +1,7 @@
 #include "verify/tables/csv_table.hpp"
 
 #include "verify/cases/input_file.hpp"
+#include "verify/cases/plain_text.hpp"
 #include "verify/cases/units.hpp"
 
 namespace slosh::verify {
@@ -42,6 +43,11 @@ CsvTable read_csv(const std::string& path) {
     auto end_record = [&] {
         record.push_back(field);
         field.clear();
+        // A cell is one printable line: a NUL would cut a message, a line break a record of a
+        // CSV written back.
+        for (std::size_t k = 0; k < record.size(); ++k)
+            plain_text(record[k], path + ":" + std::to_string(record_line),
+                       "field " + std::to_string(k + 1));
         if (t.header.empty()) {
             t.header = record;
         } else {

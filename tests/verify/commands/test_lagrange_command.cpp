@@ -94,7 +94,7 @@ TEST(LagrangeCommand, BadShapesFailInOneLineAndWriteNothing) {
         {short_table.path, "do not span the liquid"},
         {no_unit.path, "missing field 'length_unit'"},
         {twice.path, "used twice"},
-        {"/nonexistent/shapes.toml", "could not be opened"}};
+        {"/nonexistent/shapes.toml", "cannot open file (no such file)"}};
     for (const auto& [path, message] : cases) {
         const auto r =
             run_slosh("lagrange " + cylinder + " --shapes " + path + " --format csv -o " + out);

@@ -2,6 +2,8 @@
 // tables/), so the guide cannot rot.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -40,7 +42,11 @@ TEST(UserGuide, EveryCommandRuns) {
         const std::string cmd = "cd " + dir.string() + " && " + SLOSH_BINARY + c + " > out.txt 2> err.txt";
         const int status = std::system(cmd.c_str());
         EXPECT_EQ(status, 0) << "slosh" << c << ": " << slosh::test::slurp((dir / "err.txt").string());
-        EXPECT_TRUE(slosh::test::slurp((dir / "err.txt").string()).empty()) << "slosh" << c;
+        // Nothing on stderr but the times a flight profile skips (profile and vehicle name
+        // each on a line of its own: "... time 500 s skipped: tank empty").
+        std::istringstream err(slosh::test::slurp((dir / "err.txt").string()));
+        for (std::string line; std::getline(err, line);)
+            EXPECT_NE(line.find(" s skipped: "), std::string::npos) << "slosh" << c << ": " << line;
     }
     // The files the guide's commands write.
     for (const char* f : {"modes.json", "modes.vtu", "mesh.msh", "lwt-lo2-sweep.csv", "findings.csv", "sphere-modes.vtu",

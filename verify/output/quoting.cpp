@@ -1,0 +1,84 @@
+#include "verify/output/quoting.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace slosh::verify {
+
+namespace {
+
+constexpr unsigned char first_printable = 0x20, delete_character = 0x7f;
+
+} // namespace
+
+std::string gnuplot_string(std::string_view s) {
+    if (find_control_character(s) != std::string_view::npos)
+        throw std::invalid_argument("a control character in a text for a gnuplot script");
+    std::string o = "'";
+    for (char c : s)
+        o += c == '\'' ? std::string("''") : std::string(1, c);
+    return o + "'";
+}
+
+std::string csv_field(std::string_view s) {
+    if (s.find_first_of(",\"\r\n") == std::string_view::npos)
+        return std::string(s);
+    std::string o = "\"";
+    for (char c : s)
+        o += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return o + "\"";
+}
+
+std::string html_text(std::string_view s) {
+    std::string o;
+    for (char c : s)
+        switch (c) {
+        case '&':
+            o += "&amp;";
+            break;
+        case '<':
+            o += "&lt;";
+            break;
+        case '>':
+            o += "&gt;";
+            break;
+        case '"':
+            o += "&quot;";
+            break;
+        case '\'':
+            o += "&#39;";
+            break;
+        default:
+            o += c;
+        }
+    return o;
+}
+
+std::string nastran_text(std::string_view s, std::size_t width) {
+    std::string o;
+    for (char c : s.substr(0, width)) {
+        const auto u = static_cast<unsigned char>(c);
+        o += u >= first_printable && u < delete_character ? c : '?';
+    }
+    return o;
+}
+
+std::string toml_string(std::string_view s) {
+    std::string o = "\"";
+    for (char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            o += '\\';
+            o += c;
+        } else if (u < first_printable || u == delete_character) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\u%04X", u);
+            o += b;
+        } else {
+            o += c;
+        }
+    }
+    return o + "\"";
+}
+
+} // namespace slosh::verify
