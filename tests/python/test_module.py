@@ -10,6 +10,7 @@ import math
 import os
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -150,6 +151,51 @@ def test_write_report(tmp_path):
     assert "report.html" in message
     assert (out / "report.html").stat().st_size > 0
     assert (out / "report.md").is_file()
+
+
+def run_fresh(script, args, timeout):
+    """Runs `script` in a new interpreter (neither slosh nor numpy imported yet) with `args` as
+    sys.argv[1:]; a hang fails the test after `timeout` seconds instead of stalling the suite."""
+    try:
+        return subprocess.run([sys.executable, "-c", script, *args], capture_output=True,
+                              text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"no answer within {timeout} s from: {script}")
+
+
+WRITE_REPORT = """
+import sys, slosh
+try:
+    slosh.write_report(sys.argv[1], sys.argv[2], preset="coarse", modes=1, jobs=1,
+                       force=sys.argv[3] == "force")
+except slosh.OutputError as e:
+    print("OutputError:", e)
+"""
+
+
+def test_write_report_never_writes_through_a_link_nor_trusts_a_marker_naming_outside(tmp_path):
+    """The hostile-inputs probes: D/data -> ../outside with force used to write the report into
+    outside/; a marker naming an absolute path used to loop forever."""
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    theirs = outside / "sweep.csv"
+    theirs.write_text("the user's sweep\n")
+    linked = tmp_path / "linked"
+    linked.mkdir()
+    (linked / "data").symlink_to("../outside", target_is_directory=True)
+    marked = tmp_path / "marked"
+    marked.mkdir()
+    (marked / ".slosh-report").write_text(f"slosh report\n{theirs}\n")
+    for folder, force, refusal in ((linked, "force", "data is a symbolic link to ../outside"),
+                                   (linked, "", "data is a symbolic link"),
+                                   (marked, "", "holds files slosh did not write")):
+        run = run_fresh(WRITE_REPORT, [CYLINDER, str(folder), force], timeout=120)
+        assert run.returncode == 0, run.stderr
+        assert refusal in run.stdout, (folder, force, run.stdout)
+    assert [p.name for p in outside.iterdir()] == ["sweep.csv"]
+    assert theirs.read_text() == "the user's sweep\n"
+    assert sorted(p.name for p in linked.iterdir()) == ["data"]
+    assert sorted(p.name for p in marked.iterdir()) == [".slosh-report"]
 
 
 def python_blocks(markdown):

@@ -37,14 +37,31 @@ std::vector<std::string> files_under(const fs::path& root) {
     return out;
 }
 
+/// Whether a marker line names a file inside the folder as commit() writes them: relative, with
+/// no "." or ".." step. A marker is a file anyone can edit; "/x" or "../x" naming the user's files
+/// must not make them the report's (and "/x" never reaches an empty parent_path()).
+bool names_inside(const std::string& line) {
+    const fs::path p(line);
+    if (line.empty() || p.has_root_path())
+        return false;
+    for (const auto& step : p)
+        if (step.empty() || step == "." || step == "..")
+            return false;
+    return true;
+}
+
 /// Entries of `dir` a previous report did not write (per its marker); every entry when there
-/// is no marker.
+/// is no marker, or it lists a name outside the folder. A symbolic link is never the report's.
 std::vector<std::string> foreign_entries(const fs::path& dir) {
     std::set<std::string> listed{report_marker};
     std::ifstream marker(dir / report_marker);
     std::string line;
-    const bool own = marker && std::getline(marker, line) && line == marker_title;
+    bool own = marker && std::getline(marker, line) && line == marker_title;
     while (own && std::getline(marker, line)) {
+        if (!names_inside(line)) {
+            own = false;
+            break;
+        }
         listed.insert(line);
         for (fs::path p = fs::path(line).parent_path(); !p.empty(); p = p.parent_path())
             listed.insert(p.generic_string());
@@ -56,12 +73,29 @@ std::vector<std::string> foreign_entries(const fs::path& dir) {
     } else {
         for (const auto& e : fs::recursive_directory_iterator(dir)) {
             const std::string rel = relative_name(e.path(), dir);
-            if (!listed.count(rel))
+            if (!listed.count(rel) || e.is_symlink())
                 foreign.push_back(rel);
         }
     }
     std::sort(foreign.begin(), foreign.end());
     return foreign;
+}
+
+/// Whether `p` is a symbolic link a file could be written through: to a folder, or to nothing yet.
+bool folder_link(const fs::path& p) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec)))
+        return false;
+    const fs::file_status target = fs::status(p, ec);
+    return !fs::exists(target) || fs::is_directory(target);
+}
+
+std::string link_refusal(const std::string& shown, const fs::path& folder,
+                         const std::string& name) {
+    std::error_code ec;
+    const fs::path to = fs::read_symlink(folder / name, ec);
+    return shown + ": " + name + " is a symbolic link" + (ec ? "" : " to " + to.string()) +
+           "; a report is never written through a link: remove it or choose another folder";
 }
 
 bool contains(const fs::path& folder, const fs::path& p) {
@@ -86,11 +120,10 @@ std::unique_ptr<TemporaryPath> new_stage(const fs::path& parent, const std::stri
         if (fs::create_directory(p, ec))
             return std::make_unique<TemporaryPath>(p);
         if (ec)
-            throw OutputError(shown + ": cannot create a folder in " + parent.string() +
-                              " (" + ec.message() + ")");
+            throw OutputError(shown + ": cannot create a folder in " + parent.string() + " (" +
+                              ec.message() + ")");
     }
-    throw OutputError(shown + ": cannot find an unused temporary name in " +
-                      parent.string());
+    throw OutputError(shown + ": cannot find an unused temporary name in " + parent.string());
 }
 
 } // namespace
@@ -113,9 +146,14 @@ ReportFolder::ReportFolder(const std::string& dir, bool force, const std::string
         throw OutputError(m_shown + ": is a symbolic link to nothing");
     const fs::file_status st = fs::status(p, ec);
     if (fs::exists(st) && !fs::is_directory(st))
-        throw OutputError(m_shown +
-                          ": exists and is not a folder; give a folder for the report");
+        throw OutputError(m_shown + ": exists and is not a folder; give a folder for the report");
     if (fs::is_directory(st)) {
+        // The report's subfolders (data/, figures/) are top-level entries: a link there would
+        // send its files out of the folder. Deeper links are refused by merge(), before it moves
+        // anything.
+        for (const auto& e : fs::directory_iterator(p))
+            if (folder_link(e.path()))
+                throw OutputError(link_refusal(m_shown, p, relative_name(e.path(), p)));
         const auto foreign = foreign_entries(p);
         if (!foreign.empty() && !force) {
             std::string list;
@@ -179,8 +217,7 @@ void ReportFolder::commit() {
         std::error_code back;
         if (!fs::exists(m_target))
             fs::rename(old, m_target, back);
-        throw OutputError(m_shown + ": cannot replace the previous report (" +
-                          ec.message() + ")");
+        throw OutputError(m_shown + ": cannot replace the previous report (" + ec.message() + ")");
     }
     m_stage->release();
 }
@@ -191,10 +228,14 @@ void ReportFolder::merge() {
     for (const auto& f : files) {
         std::error_code ec;
         const fs::path to = m_target / f;
-        for (fs::path d = fs::path(f).parent_path(); !d.empty(); d = d.parent_path())
-            if (fs::exists(m_target / d, ec) && !fs::is_directory(m_target / d, ec))
+        for (fs::path d = fs::path(f).parent_path(); !d.empty(); d = d.parent_path()) {
+            const fs::file_status s = fs::symlink_status(m_target / d, ec);
+            if (fs::is_symlink(s))
+                throw OutputError(link_refusal(m_shown, m_target, d.generic_string()));
+            if (fs::exists(s) && !fs::is_directory(s))
                 throw OutputError(m_shown + ": " + d.generic_string() +
                                   " exists there and is not a folder");
+        }
         if (fs::is_directory(fs::symlink_status(to, ec)))
             throw OutputError(m_shown + ": " + f + " exists there and is a folder");
     }
@@ -203,8 +244,8 @@ void ReportFolder::merge() {
         fs::create_directories((m_target / f).parent_path(), ec);
         fs::rename(stage() / f, m_target / f, ec);
         if (ec)
-            throw OutputError(m_shown + ": cannot move " + f + " into place (" +
-                              ec.message() + ")");
+            throw OutputError(m_shown + ": cannot move " + f + " into place (" + ec.message() +
+                              ")");
     }
     m_stage.reset();
 }

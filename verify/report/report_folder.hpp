@@ -2,7 +2,9 @@
 // The folder a report goes to. slosh never deletes what it did not write: it fills a new or
 // empty folder, replaces a folder only when it holds nothing but a previous slosh report (its
 // marker file lists every file of it), and with --force writes the report's files into any
-// other folder, touching nothing else there.
+// other folder, touching nothing else there. It never writes through a symbolic link: a folder
+// holding a link to a folder is refused (the link could lead out of it), and a marker naming
+// anything outside the folder (an absolute path, "..") makes the folder not a slosh report.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,8 +19,9 @@ inline constexpr const char* report_marker = ".slosh-report";
 class ReportFolder {
   public:
     /// Decides, before any work, how the report will reach `dir`; throws OutputError when `dir` is
-    /// not a folder, or (without `force`) a non-empty folder that is not a previous slosh report;
-    /// messages name the folder after the `option` that gave it.
+    /// not a folder, holds a symbolic link to a folder (or to nothing), or (without `force`) is a
+    /// non-empty folder that is not a previous slosh report; messages name the folder after the
+    /// `option` that gave it.
     ReportFolder(const std::string& dir, bool force, const std::string& option = "-o");
 
     /// An empty staging folder for the report (removed on failure and on signals).

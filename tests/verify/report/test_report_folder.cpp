@@ -100,3 +100,61 @@ TEST(ReportFolder, AbandonedStageLeavesNothing) {
     } // a failure before commit
     EXPECT_EQ(dir.listing(), "");
 }
+
+// The report's subfolders are top-level entries: a link there is refused before any work, with
+// or without --force. A link deeper down, on the way to a file the report writes, is refused by
+// commit() before it moves anything.
+TEST(ReportFolder, NeverWritesThroughALink) {
+    const ScratchDir dir("report_folder");
+    const fs::path outside = dir.path / "outside", mine = dir.path / "mine";
+    fs::create_directories(outside);
+    fs::create_directories(mine / "data");
+    const Sentinel theirs(outside / "sweep.csv", "theirs\n");
+    fs::create_directory_symlink("../outside", mine / "figures");
+    for (const bool force : {false, true}) {
+        const std::string msg = refusal(mine.string(), force);
+        EXPECT_NE(msg.find("figures is a symbolic link to ../outside"), std::string::npos) << msg;
+    }
+    fs::remove(mine / "figures");
+    fs::create_symlink("../nowhere", mine / "figures"); // a link to nothing could become one
+    EXPECT_NE(refusal(mine.string(), true).find("figures is a symbolic link"), std::string::npos);
+    fs::remove(mine / "figures");
+    fs::create_directory_symlink("../../outside", mine / "data" / "deep");
+    {
+        ReportFolder f(mine.string(), true);
+        fs::create_directories(f.stage() / "data" / "deep");
+        std::ofstream(f.stage() / "report.html") << "page";
+        std::ofstream(f.stage() / "data" / "deep" / "sweep.csv") << "written through";
+        try {
+            f.commit();
+            ADD_FAILURE() << "commit wrote through data/deep";
+        } catch (const OutputError& e) {
+            EXPECT_NE(std::string(e.what()).find("data/deep is a symbolic link"), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_TRUE(theirs.unchanged());
+    EXPECT_FALSE(fs::exists(mine / "report.html")); // nothing moved
+    EXPECT_EQ(dir.listing(), "mine\noutside\n");
+    // A link to a file is no way out: the report's file replaces the link itself.
+    fs::remove(mine / "data" / "deep");
+    fs::create_symlink("../outside/sweep.csv", mine / "data" / "sweep.csv");
+    write_report(mine.string(), "forced", true);
+    EXPECT_FALSE(fs::is_symlink(mine / "data" / "sweep.csv"));
+    EXPECT_TRUE(theirs.unchanged());
+}
+
+// A marker line naming something outside the folder makes it not a slosh report; an absolute
+// one used to loop forever in the parent_path() walk (tests/verify/commands/
+// test_hostile_report_folders.cpp runs that probe under a timeout).
+TEST(ReportFolder, AMarkerNamingOutsideIsNotTrusted) {
+    const ScratchDir dir("report_folder");
+    const std::string r = (dir.path / "r").string();
+    write_report(r, "first");
+    for (const std::string entry : {"../outside.csv", "data/../../x", "./report.html", ""}) {
+        std::ofstream(fs::path(r) / slosh::verify::report_marker, std::ios::app) << entry << "\n";
+        EXPECT_NE(refusal(r).find("holds files slosh did not write"), std::string::npos) << entry;
+        write_report(r, "again", true); // its own marker again
+        EXPECT_EQ(refusal(r), "") << entry;
+    }
+}
