@@ -275,6 +275,14 @@ std::string write_report(const std::string& case_path, const std::string& output
 } // namespace
 
 PYBIND11_MODULE(slosh, m) {
+    // pybind11 looks the NumPy C API up (importing numpy) in a function-local static on the
+    // first array made. Made here, while the import of slosh runs, it is set before any thread
+    // can call in; else two threads' first calls deadlock: one inside the static's initialiser,
+    // importing numpy, which hands the GIL over, the other taking the GIL and then waiting for
+    // the static to be set.
+    to_array(std::vector<double>{});
+    to_array(std::vector<int>{});
+
     m.doc() = "slosh: propellant slosh in axisymmetric tanks (FEM modes, mechanical analog, "
               "sweeps, reports). Keys carry their unit: frequency_hz, slosh_mass_kg, ...";
 

@@ -198,6 +198,36 @@ def test_write_report_never_writes_through_a_link_nor_trusts_a_marker_naming_out
     assert sorted(p.name for p in marked.iterdir()) == [".slosh-report"]
 
 
+FIRST_CALLS_AT_ONCE = """
+import sys, threading
+import slosh
+case = slosh.load_case(sys.argv[1])
+start = threading.Barrier(2)
+found = []
+def first_call():
+    start.wait()
+    found.append(slosh.modes(case, fills=["1 m"], modes=1, preset="coarse")["fills"][0])
+threads = [threading.Thread(target=first_call) for _ in range(2)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+print(len(found), found[0]["modes"]["kappa_per_m"][0] == found[1]["modes"]["kappa_per_m"][0])
+"""
+# Fresh interpreters tried: the deadlock needs the second thread to come back from its solve while
+# the first is still importing numpy, which not every try gives.
+FIRST_CALL_TRIES = 5
+
+
+def test_two_threads_first_modes_calls_at_once_both_finish():
+    """Two threads' first slosh.modes() used to deadlock: one holding the GIL, waiting for the
+    function-local static (pybind11's NumPy API) the other was initialising by importing numpy."""
+    for _ in range(FIRST_CALL_TRIES):
+        run = run_fresh(FIRST_CALLS_AT_ONCE, [CYLINDER], timeout=120)
+        assert run.returncode == 0, run.stderr
+        assert run.stdout.split() == ["2", "True"]
+
+
 def python_blocks(markdown):
     return re.findall(r"```python\n(.*?)```", markdown, flags=re.S)
 
