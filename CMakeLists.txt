@@ -84,6 +84,7 @@ add_library(slosh_fem
   fem/deflection_shape.cpp
   fem/propellant_matrices.cpp
   fem/beam.cpp
+  fem/deformation_basis.cpp
   fem/coupled_vehicle.cpp
   fem/damping.cpp
   fem/slosh_problem.cpp

@@ -187,18 +187,23 @@ Eigen::MatrixXd BeamStructure::rigid_modes(double z_ref) const {
     return R;
 }
 
+double check_rigid_modes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& rigid) {
+    const double scale = K.norm() * rigid.norm();
+    const double residual = scale > 0 ? (K * rigid).norm() / scale : 0;
+    if (!(residual <= rigid_tolerance))
+        throw std::runtime_error("coupled modes: the rigid-body motions are not free (|K R| / "
+                                 "(|K| |R|) = " +
+                                 std::to_string(residual) + ")");
+    return residual;
+}
+
 ElasticModes elastic_modes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
                            const Eigen::MatrixXd& rigid) {
     const Eigen::Index n = M.rows();
     if (M.cols() != n || K.rows() != n || K.cols() != n || rigid.rows() != n || rigid.cols() >= n)
         throw std::invalid_argument("elastic_modes: matrix sizes do not match");
     ElasticModes out;
-    const double scale = K.norm() * rigid.norm();
-    out.rigid_residual = scale > 0 ? (K * rigid).norm() / scale : 0;
-    if (!(out.rigid_residual <= rigid_tolerance))
-        throw std::runtime_error("coupled modes: the rigid-body motions are not free (|K R| / "
-                                 "(|K| |R|) = " +
-                                 std::to_string(out.rigid_residual) + ")");
+    out.rigid_residual = check_rigid_modes(K, rigid);
     // Q: an orthonormal basis of the vectors M-orthogonal to the rigid motions, the last n - r
     // columns of the full QR factor of M R.
     const Eigen::Index r = rigid.cols();

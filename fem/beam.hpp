@@ -61,6 +61,11 @@ class BeamStructure {
         double mass_per_length, bending_stiffness, rotary_inertia_per_length, shear_stiffness;
     };
     const std::vector<Element>& elements() const { return m_elements; }
+    struct Spring {
+        int a, b;
+        double translational, rotational;
+    };
+    const std::vector<Spring>& springs() const { return m_springs; }
 
     /// The assembled matrices (dof_count square).
     Eigen::MatrixXd mass() const;
@@ -73,10 +78,6 @@ class BeamStructure {
     struct Lumped {
         int node;
         double mass, inertia;
-    };
-    struct Spring {
-        int a, b;
-        double translational, rotational;
     };
     void check_node(int node, const char* what) const;
     std::vector<double> m_z;
@@ -95,6 +96,14 @@ struct ElasticModes {
     double rigid_residual = 0; // |K rigid| / (|K| |rigid|), Frobenius norms
 };
 
+/// |K rigid| / (|K| |rigid|) (Frobenius norms); throws std::runtime_error when it is above the
+/// round-off of assembly (a wrong rigid motion, or a spring between nodes at different heights).
+double check_rigid_modes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& rigid);
+
+/// A general-purpose solver for any (M, K, rigid); its accuracy is limited by K's conditioning
+/// (the lowest omega^2 of a finely divided beam to about machine epsilon times the element count
+/// to the fourth power): CoupledVehicle::modes solves in deformation coordinates instead
+/// (fem/deformation_basis.hpp).
 /// Throws std::runtime_error when `rigid` is not in the null space of K (relative residual above
 /// rigid_tolerance) or when the complement still holds a zero or negative frequency (a mechanism:
 /// an unconnected part or a missing spring) or when the dense solver fails.

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "fem/deformation_basis.hpp"
 
 namespace slosh::fem {
 
@@ -15,6 +18,14 @@ constexpr double on_element_tolerance = 1e-9;
 // Below this fraction of the shape's largest coordinate the beam does not move in a mode, and
 // the scaling falls back to the largest coordinate.
 constexpr double still_beam_fraction = 1e-12;
+// The dense solve's eigenvalues nu = 1/omega^2 carry an error of a few machine epsilons times the
+// largest (the lowest mode's): mode k has omega^2 to about eps omega_k^2 / omega_1^2 relative.
+// Below this fraction of the largest (8 epsilon) an eigenvalue has no significant digit and may
+// be negative: such a mode (omega^2 above about 6e14 omega_1^2, among the highest element
+// frequencies of a finely divided beam) is not returned.
+constexpr double resolved_fraction = 8 * std::numeric_limits<double>::epsilon();
+const char* const mechanism = "coupled modes: a zero-frequency motion besides the two rigid-body "
+                              "modes (an unconnected part or a missing spring)";
 
 struct Local {
     double z1, z2;
@@ -240,11 +251,80 @@ Eigen::MatrixXd CoupledVehicle::rigid_modes(double z_ref) const {
 }
 
 std::vector<CoupledMode> CoupledVehicle::modes(double z_ref, int count) const {
-    const ElasticModes e = elastic_modes(m_M, m_K, rigid_modes(z_ref));
-    const int n = static_cast<int>(e.omega2.size());
-    const int kept = count > 0 ? std::min(count, n) : n;
+    const Eigen::MatrixXd R = rigid_modes(z_ref);
+    check_rigid_modes(m_K, R);
+    if (Eigen::LLT<Eigen::MatrixXd>(m_M).info() != Eigen::Success)
+        throw std::runtime_error("coupled modes: a coordinate without mass (the mass matrix is "
+                                 "not positive definite)");
+    // x = R a + T y: the structure's coordinates from its deformations (DeformationBasis: S),
+    // the slosh coordinates as they are (their rigid-body part, the analog's following, is in R).
+    const DeformationBasis basis(m_structure);
+    const int ns = basis.dof_count(), nd = basis.size(), ne = size() - ns, ny = nd + ne;
+    auto reduce = [&](const Eigen::MatrixXd& X) { // T^T X
+        Eigen::MatrixXd Y(ny, X.cols());
+        Y.topRows(nd) = basis.reduce(X.topRows(ns));
+        Y.bottomRows(ne) = X.bottomRows(ne);
+        return Y;
+    };
+    auto expand = [&](const Eigen::MatrixXd& Y) { // T Y
+        Eigen::MatrixXd X(size(), Y.cols());
+        X.topRows(ns) = basis.expand(Y.topRows(nd));
+        X.bottomRows(ne) = Y.bottomRows(ne);
+        return X;
+    };
+    auto project = [&](const Eigen::MatrixXd& A) -> Eigen::MatrixXd { // T^T A T, A symmetric
+        const Eigen::MatrixXd P = reduce(reduce(A).transpose());
+        return 0.5 * (P + P.transpose());
+    };
+    // The rigid motions leave the equations exactly (K R = 0 by construction in y): from the
+    // first block row of omega^2 M (R a + T y) = K T y premultiplied by R^T, a = -M_aa^-1 M_ay y,
+    // and the elastic problem is K_y y = omega^2 M_c y with M_c the Schur complement.
+    const Eigen::MatrixXd W = reduce(m_M); // T^T M
+    const Eigen::MatrixXd MyR = W * R;     // T^T M R
+    const Eigen::Matrix2d Maa = R.transpose() * m_M * R;
+    const Eigen::LDLT<Eigen::Matrix2d> rigid_mass(Maa);
+    Eigen::MatrixXd Mc = reduce(W.transpose()) - MyR * rigid_mass.solve(MyR.transpose());
+    Mc = 0.5 * (Mc + Mc.transpose()).eval();
+    // The liquid's stiffness (slosh springs) is small and has no such cancellation: projected
+    // as it is, summed over the tanks (never as K minus the structure's, which would leave the
+    // structure's round-off).
+    const Eigen::MatrixXd Ks = basis.stiffness();
+    Eigen::MatrixXd Kl = Eigen::MatrixXd::Zero(size(), size());
+    for (const auto& K : m_K_tank)
+        Kl += K;
+    Eigen::MatrixXd Ky = project(Kl);
+    Kl.resize(0, 0);
+    Ky.topLeftCorner(nd, nd) += Ks;
+    // K_y is formed from the element data and well conditioned (its spread is that of EI/L over
+    // the elements and of the slosh stiffnesses, not the element count to the fourth power), so
+    // C = L^-1 M_c L^-T, eigenvalues nu = 1 / omega^2, has the lowest modes as its largest
+    // eigenvalues, resolved to the dense solver's round-off relative to the largest.
+    const Eigen::LLT<Eigen::MatrixXd> chol(Ky);
+    if (chol.info() != Eigen::Success)
+        throw std::runtime_error(mechanism);
+    Eigen::MatrixXd C = chol.matrixL().solve(Mc);
+    C = chol.matrixL().solve(C.transpose()).eval();
+    C = 0.5 * (C + C.transpose()).eval();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(C);
+    if (es.info() != Eigen::Success)
+        throw std::runtime_error("coupled modes: the dense eigensolver failed");
+    const Eigen::VectorXd& nu = es.eigenvalues(); // ascending: the highest frequency first
+    const double nu_max = nu(ny - 1);
+    if (!(nu_max > 0))
+        throw std::runtime_error("coupled modes: a coordinate without mass");
+    // nu_k carries an error of a few epsilon times nu_max: a mode whose nu is below
+    // resolved_fraction nu_max has a frequency without significant digits (far above the beam's
+    // elements' own frequencies) and is not returned.
+    int resolved = 0;
+    while (resolved < ny && nu(ny - 1 - resolved) > resolved_fraction * nu_max)
+        ++resolved;
+    const int kept = count > 0 ? std::min(count, resolved) : resolved;
+    Eigen::MatrixXd Y(ny, kept);
+    for (int k = 0; k < kept; ++k)
+        Y.col(k) = es.eigenvectors().col(ny - 1 - k);
+    Y = chol.matrixU().solve(Y).eval();
+    Eigen::MatrixXd X = expand(Y) - R * rigid_mass.solve(MyR.transpose() * Y);
     // Scale each shape: the largest beam deflection is +1 m (the sign fixed for determinism).
-    Eigen::MatrixXd X = e.shapes.leftCols(kept);
     for (int k = 0; k < kept; ++k) {
         auto x = X.col(k);
         int at = -1;
@@ -256,22 +336,26 @@ std::vector<CoupledMode> CoupledVehicle::modes(double z_ref, int count) const {
         }
         if (!(largest > still_beam_fraction * x.cwiseAbs().maxCoeff()))
             x.cwiseAbs().maxCoeff(&at);
-        x /= x(at);
+        const double scale = 1 / x(at);
+        x *= scale;
+        Y.col(k) *= scale;
     }
-    // Energies x^T A x of every mode at once: one matrix product per part (a product per mode
-    // and part was most of a 200-element vehicle's time).
-    auto energies = [&X](const Eigen::MatrixXd& A) -> Eigen::RowVectorXd {
-        return X.cwiseProduct(A * X).colwise().sum();
+    // Energies of every mode at once: one matrix product per part. The structure's in y (formed
+    // without cancellation, so it is never negative), each tank's in x, and their sum the total.
+    auto energies = [](const Eigen::MatrixXd& Z, const Eigen::MatrixXd& A) -> Eigen::RowVectorXd {
+        return Z.cwiseProduct(A * Z).colwise().sum();
     };
-    const Eigen::RowVectorXd mass = energies(m_M), energy = energies(m_K),
-                             structure = energies(m_K_structure);
+    const Eigen::RowVectorXd mass = energies(X, m_M), structure = energies(Y.topRows(nd), Ks);
+    Eigen::RowVectorXd energy = structure;
     std::vector<Eigen::RowVectorXd> tank;
-    for (const auto& K : m_K_tank)
-        tank.push_back(energies(K));
+    for (const auto& K : m_K_tank) {
+        tank.push_back(energies(X, K));
+        energy += tank.back();
+    }
     std::vector<CoupledMode> out;
     for (int k = 0; k < kept; ++k) {
         CoupledMode m;
-        m.omega2 = e.omega2(k);
+        m.omega2 = 1 / nu(ny - 1 - k);
         m.frequency = std::sqrt(m.omega2) / (2 * std::numbers::pi);
         m.shape = X.col(k);
         m.generalized_mass = mass(k);

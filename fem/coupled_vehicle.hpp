@@ -90,8 +90,14 @@ class CoupledVehicle {
     /// moves with the beam at z_n).
     Eigen::MatrixXd rigid_modes(double z_ref) const;
 
-    /// The elastic modes (rigid-body modes projected out), `count` lowest (all when 0), energy
-    /// shares and generalized masses. Throws std::runtime_error as elastic_modes does.
+    /// The elastic modes, `count` lowest (all resolved ones when 0), energy shares and
+    /// generalized masses. Solved in the structure's deformation coordinates
+    /// (fem/deformation_basis.hpp), where the rigid-body motions leave exactly and the stiffness
+    /// keeps its accuracy at any element count; modes whose frequency the dense solve cannot
+    /// resolve (eigenvalue 1/omega^2 within a few round-offs of zero: omega^2 above about 6e14
+    /// times the lowest) are not returned. Throws
+    /// std::runtime_error on a wrong rigid motion (check_rigid_modes), an unconnected part or a
+    /// zero stiffness (a zero-frequency motion) and a coordinate without mass.
     std::vector<CoupledMode> modes(double z_ref, int count = 0) const;
 
   private:

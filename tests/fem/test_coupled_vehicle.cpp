@@ -8,10 +8,10 @@
 #include <limits>
 #include <numbers>
 
-#include "fem_support.hpp"
 #include "fem/coupled_vehicle.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
+#include "fem_support.hpp"
 
 using namespace slosh;
 
@@ -324,8 +324,9 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
 // mechanism check (1e-13, which refused the 200-element benchmark vehicle). The modes are found
 // and equal those of 25 elements (whose own discretization error, against 12 elements, is 5e-9)
 // within the dense solver's round-off bound eps omega_max^2 / omega^2 (Weyl's bound for a
-// backward-stable solution, 3e-2 and 7e-3 here; measured 1e-5 and 9e-7: the fine beam's lowest
-// modes do lose digits, growing with the element count).
+// backward-stable solution of the assembled K and M, 3e-2 and 7e-3 here; the former solver of
+// K and M measured 1e-5 and 9e-7; the deformation coordinates 8e-11 and 1.2e-10, the 25-element
+// discretisation error).
 TEST(CoupledVehicle, LowSloshOnAFineStiffBeamIsNotAMechanism) {
     auto all_modes = [](int elements) {
         fem::CoupledVehicle v(beam(elements, 100.0, 1e9));
@@ -406,4 +407,28 @@ TEST(CoupledVehicle, InEitherFrameTheProgramsAnalogMeetsTheFemWithinItsTruncatio
     const double exponent = test::fitted_rate(missing_fraction, first_difference);
     std::printf("first mode: difference ~ (missing fraction)^%.3f\n", exponent);
     EXPECT_GT(exponent, 1.0);
+}
+
+// Refinement does not cost accuracy (issue: the review's 1e-4 at 400 elements, a false
+// mechanism at 700, 8 % at 2 x 1000): one beam (10 m, a vehicle's mass and bending stiffness)
+// with one tank's analog, its first mode (slosh, the beam barely bending, so the beam's own
+// discretisation error on it is far below 1e-8 from 50 elements on) the same to 1e-8 relative
+// from 50 to 1000 elements, its structure share never negative. The assembled stiffness in nodal
+// coordinates loses that accuracy as machine epsilon times the element count to the fourth power.
+TEST(CoupledVehicle, FirstModeOfAFinelyDividedBeamIsConstantUnderRefinement) {
+    constexpr double length = 10.0, mu = 3000.0, EI = 1.6e11, offset = 3.0;
+    constexpr double constant = 1e-8; // the acceptance tolerance of the issue
+    double first = 0;
+    for (int elements : {50, 200, 400, 700, 1000}) {
+        fem::CoupledVehicle v(test::uniform_beam(elements, length, mu, EI));
+        v.attach_analog(v.add_tank("tank"), 0, offset, synthetic_analog());
+        const auto m = v.modes(0.0, 2);
+        ASSERT_EQ(m.size(), 2u);
+        if (elements == 50)
+            first = m[0].omega2;
+        EXPECT_LT(relative(m[0].omega2, first), constant) << elements << " elements";
+        EXPECT_GE(m[0].structure_share, 0.0) << elements << " elements";
+        std::printf("%4d elements: omega^2 %.15g (rad/s)^2, structure share %.3g\n", elements,
+                    m[0].omega2, m[0].structure_share);
+    }
 }

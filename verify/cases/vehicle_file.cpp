@@ -48,6 +48,48 @@ const std::vector<std::string> tank_keys = {"name", "case", "beam", "z", "fill",
 
 // Most slosh modes a tank may keep (each one a coordinate of the coupled system).
 constexpr int max_tank_modes = 20;
+// Most unknowns of the coupled vehicle (2 per beam node plus the slosh modes): its modes are a
+// dense eigen-solution, memory growing as the square of the unknowns (about a dozen matrices of
+// their size) and time as the cube. At this size one vehicle takes about 40 s and 1 GB
+// (one beam, one tank) (docs/user-guide.md, "slosh vehicle").
+constexpr long max_vehicle_unknowns = 3000;
+
+// Refuses a vehicle whose coupled system would exceed max_vehicle_unknowns, before any tank is
+// solved, naming the beam whose `elements` contribute most.
+void check_vehicle_size(const VehicleModel& v) {
+    long nodes = 0, largest = -1;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < v.beams.size(); ++i) {
+        const auto& b = v.beams[i];
+        const long n = static_cast<long>(b.z.size() - 1) * b.elements_per_interval + 1;
+        nodes += n;
+        if (n > largest)
+            largest = n, at = i;
+    }
+    nodes += static_cast<long>(v.masses.size()); // each may add a node
+    for (const auto& j : v.joints)
+        nodes -= j.rigid ? 1 : 0; // a rigid joint shares a node
+    long unknowns = 2 * nodes;
+    for (const auto& t : v.tanks)
+        unknowns += t.modes;
+    if (unknowns <= max_vehicle_unknowns)
+        return;
+    const std::string size = ": the vehicle would have " + std::to_string(unknowns) +
+                             " unknowns (2 per beam node: stations x elements, plus one node per "
+                             "mass; plus the tanks' slosh modes), above the " +
+                             std::to_string(max_vehicle_unknowns) + " of its dense solve; ";
+    if (static_cast<long>(v.masses.size()) > largest)
+        throw InputError(v.path + ":" + std::to_string(v.masses.front().line) + ": mass" + size +
+                         std::to_string(v.masses.size()) +
+                         " lumped masses (a node each): merge them or give them as the beams' "
+                         "mass_per_length");
+    const auto& b = v.beams[at];
+    throw InputError(v.path + ":" + std::to_string(b.line) + ": beam '" + b.name + "'.elements" +
+                     size + "this beam has " + std::to_string(largest) + " nodes (" +
+                     std::to_string(b.elements_per_interval) + " elements in each of " +
+                     std::to_string(b.z.size() - 1) +
+                     " station intervals): lower its elements or stations");
+}
 
 int line_of(const toml::node& n) {
     return static_cast<int>(n.source().begin.line);
@@ -363,6 +405,7 @@ VehicleModel load_vehicle(const std::string& path) {
     v.reference_z = lowest;
     if (const toml::node* n = root.get("reference_z"))
         v.reference_z = toml_fields::number(*n, at(path, *n) + ": reference_z") * v.length_unit;
+    check_vehicle_size(v);
     return v;
 }
 

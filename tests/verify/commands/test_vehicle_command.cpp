@@ -95,9 +95,9 @@ TEST(VehicleCommand, TableShowsUnitsAndTheDifferences) {
     const auto r = run_slosh(
         "vehicle --model cases/vehicles/example.toml --liquid all --modes 4 --preset coarse");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* s : {"frequency [Hz]", "generalized mass [kg]", "differences from fem",
-                          "liquid: lagrangian", "liquid: analog", "liquid: frozen",
-                          "Acceleration frame: vehicle", "Why they differ"})
+    for (const char* s :
+         {"frequency [Hz]", "generalized mass [kg]", "differences from fem", "liquid: lagrangian",
+          "liquid: analog", "liquid: frozen", "Acceleration frame: vehicle", "Why they differ"})
         EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
@@ -127,6 +127,29 @@ TEST(VehicleCommand, VehicleFilesAreReadStrictly) {
                    {"unknown shear_stiffness unit 'N/m'"});
 }
 
+// The coupled system is solved densely: a vehicle above the size limit (3000 unknowns, 2 per
+// beam node plus the slosh modes) is refused from the file alone, before any tank is solved,
+// naming what makes it large: a beam's elements (2 x 1000 elements, 4005 unknowns) or the masses
+// (a node each).
+TEST(VehicleCommand, AVehicleAboveTheDenseSizeLimitIsRefusedBeforeAnyWork) {
+    std::string two_intervals = vehicle("elements = 1000\n");
+    two_intervals.replace(two_intervals.find("z = [0.0, 10.0]"), 15, "z = [0.0, 5.0, 10.0]");
+    for (const char* field : {"mass_per_length = { unit = \"kg/m\", values = [100, 100] }",
+                              "bending_stiffness = { unit = \"N m^2\", values = [1e7, 1e7] }"}) {
+        std::string f = field;
+        const auto at = two_intervals.find(f);
+        f.replace(f.find(']'), 1, ", 100]");
+        two_intervals.replace(at, std::string(field).size(), f);
+    }
+    expect_refused(two_intervals,
+                   {":4:", "beam 'core'.elements", "4005 unknowns", "above the 3000"});
+    std::string masses = vehicle("");
+    for (int i = 0; i < 1600; ++i)
+        masses +=
+            "[[mass]]\nbeam = \"core\"\nz = " + std::to_string(i * 0.005) + "\nmass = \"1 kg\"\n";
+    expect_refused(masses, {": mass:", "1600 lumped masses", "above the 3000"});
+}
+
 // A beam with shear stiffness kGA gets shear-deformable elements: the same vehicle's bending
 // frequency drops (shear adds flexibility), and without the field the output is unchanged by
 // the code path (the Euler-Bernoulli elements, bit-identical: BeamStructure tests).
@@ -154,7 +177,8 @@ TEST(VehicleCommand, ShearStiffnessLowersTheBendingFrequency) {
 }
 
 TEST(VehicleCommand, BadOptionsAreInputErrors) {
-    for (const char* bad : {"--liquid solid", "--frame sideways", "--frame space --liquid lagrangian"}) {
+    for (const char* bad :
+         {"--liquid solid", "--frame sideways", "--frame space --liquid lagrangian"}) {
         const auto r = run_slosh(std::string("vehicle --model cases/vehicles/example.toml ") + bad);
         EXPECT_EQ(r.status, 2) << bad;
         EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -167,9 +191,9 @@ TEST(VehicleCommand, BadOptionsAreInputErrors) {
 // out of --liquid all, and the output says so.
 TEST(VehicleCommand, TheAccelerationFrameChangesTheSloshingLiquidsOnly) {
     auto csv = [](const std::string& frame) {
-        const auto r = run_slosh("vehicle --model " + test_vehicle_path() +
-                                 " --liquid all --modes 4 --preset coarse --format csv --frame " +
-                                 frame);
+        const auto r =
+            run_slosh("vehicle --model " + test_vehicle_path() +
+                      " --liquid all --modes 4 --preset coarse --format csv --frame " + frame);
         EXPECT_EQ(r.status, 0) << r.err;
         std::map<std::string, std::vector<double>> hz;
         std::stringstream s(r.out);
