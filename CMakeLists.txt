@@ -124,42 +124,44 @@ add_library(slosh_verify
   verify/tables/table_check.cpp
   verify/tables/damping_table_check.cpp
   verify/commands/check_table_command.cpp
-  verify/report/sweep.cpp
-  verify/report/mode_damping.cpp
-  verify/report/error_estimate.cpp
+  verify/analysis/sweep.cpp
+  verify/analysis/mode_damping.cpp
+  verify/analysis/error_estimate.cpp
   verify/report/damping_section.cpp
   verify/commands/sweep_command.cpp
-  verify/commands/fill_selection.cpp
+  verify/analysis/fill_selection.cpp
   verify/commands/order_check.cpp
   verify/commands/compare_command.cpp
-  verify/report/comparison.cpp
-  verify/report/tank_regions.cpp
-  verify/report/column_names.cpp
-  verify/report/row_assessment.cpp
+  verify/analysis/comparison.cpp
+  verify/analysis/tank_regions.cpp
+  verify/tables/column_names.cpp
+  verify/analysis/row_assessment.cpp
   verify/commands/layers_command.cpp
   verify/commands/lagrange_command.cpp
-  verify/commands/vehicle_model.cpp
+  verify/vehicle/vehicle_model.cpp
   verify/commands/vehicle_command.cpp
-  verify/commands/vehicle_flight.cpp
+  verify/vehicle/vehicle_flight.cpp
+  verify/commands/vehicle_setup.cpp
+  verify/commands/vehicle_flight_command.cpp
   verify/report/report.cpp
   verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp
-  verify/commands/mode_fields.cpp
-  verify/report/flight_profile.cpp
+  verify/analysis/mode_fields.cpp
+  verify/analysis/flight_profile.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
   verify/cases/vehicle_file.cpp
   verify/cases/shapes_file.cpp
-  verify/report/atomic_file.cpp
+  verify/output/atomic_file.cpp
   verify/report/nastran_bulk.cpp
-  verify/report/temporaries.cpp
-  verify/report/run_process.cpp
-  verify/report/output_paths.cpp
-  verify/report/report_folder.cpp
+  verify/output/temporaries.cpp
+  verify/output/run_process.cpp
+  verify/output/output_paths.cpp
+  verify/output/report_folder.cpp
   verify/report/html_page.cpp
   verify/report/vehicle_report.cpp
-  verify/commands/vehicle_differences.cpp
+  verify/vehicle/vehicle_differences.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)
 target_include_directories(slosh_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

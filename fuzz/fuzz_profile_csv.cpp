@@ -1,6 +1,6 @@
 // Flight profiles (CSV) of slosh profile: strict CSV, the columns, units and times.
 #include "fuzz_support.hpp"
-#include "verify/report/flight_profile.hpp"
+#include "verify/analysis/flight_profile.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string path = slosh::fuzz::scratch(data, size, ".csv");

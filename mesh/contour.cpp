@@ -12,12 +12,8 @@ namespace {
 // -this is negative (roundoff in user data such as 1e-15 is accepted).
 constexpr double relative_geometry_tolerance = 1e-9;
 
-// Accepted tank sizes and coordinates, in metres. Meshing works in absolute coordinates: CGAL's
-// exact predicates overflow (SIGFPE) for coordinates near 1e140 and its refinement never ends for
-// tanks of 1e154 m or 1e-150 m, so the range is bounded far inside what double precision holds,
-// and wide enough for any propellant tank (a millimetre model to a kilometre).
+// Accepted tank sizes, in metres (max_coordinate: contour.hpp).
 constexpr double min_tank_size = 1e-6;
-constexpr double max_coordinate = 1e6;
 
 std::string fmt_point(Point p) {
     slosh::mesh::TextStream os;

@@ -10,6 +10,13 @@
 
 namespace slosh::mesh {
 
+/// Accepted coordinates, in metres: every point of a tank (and every height that refers to one)
+/// lies within this distance of the origin. Meshing works in absolute coordinates: CGAL's exact
+/// predicates overflow (SIGFPE) for coordinates near 1e140 and its refinement never ends for
+/// tanks of 1e154 m or 1e-150 m, so the range is bounded far inside what double precision holds,
+/// and wide enough for any propellant tank (a millimetre model to a kilometre).
+inline constexpr double max_coordinate = 1e6;
+
 /// Invalid geometry; the message names the segment and the problem.
 class ContourError : public std::runtime_error {
 public:

@@ -1,7 +1,7 @@
 // The slosh Python module: the same library as the command line (cases, modes at fills, the
 // mechanical analog, sweeps, reports), with results as dicts of NumPy arrays whose keys carry
 // their unit as the CLI's CSV/JSON columns do (frequency_hz, slosh_mass_kg, kappa_per_m; a key
-// without a unit suffix is dimensionless or a count, verify/report/column_names.hpp).
+// without a unit suffix is dimensionless or a count, verify/tables/column_names.hpp).
 // docs/python.md shows it in use.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -24,10 +24,10 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/commands/fill_selection.hpp"
+#include "verify/analysis/fill_selection.hpp"
 #include "verify/commands/order_check.hpp"
-#include "verify/report/output_error.hpp"
-#include "verify/report/sweep.hpp"
+#include "verify/output/output_error.hpp"
+#include "verify/analysis/sweep.hpp"
 
 namespace py = pybind11;
 using namespace slosh;

@@ -20,7 +20,8 @@ double length(const toml::table& t, const char* key, const std::string& path,
     const toml::node* n = t.get(key);
     if (!n)
         throw InputError(at(path, t) + ": " + what + ": missing field '" + key + "'");
-    return number(*n, at(path, *n) + ": " + what + ": " + key) * u;
+    const std::string where = at(path, *n) + ": " + what + ": " + key;
+    return coordinate_in_range(number(*n, where) * u, where);
 }
 
 // Every key a shapes file may hold (docs/case-format.md, "Shapes files"): a misspelt

@@ -3,7 +3,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
+
+#include "mesh/contour.hpp"
 
 namespace slosh::verify {
 
@@ -130,6 +133,17 @@ double volume_unit(const std::string& unit, const std::string& field) {
 
 double mass_unit(const std::string& unit, const std::string& field) {
     return lookup(mass_units(), unit, "mass", field);
+}
+
+double coordinate_in_range(double metres, const std::string& field) {
+    if (std::abs(metres) <= mesh::max_coordinate)
+        return metres;
+    char b[160];
+    std::snprintf(b, sizeof b,
+                  ": %.6g m is outside the accepted range: every height must lie within %g m of "
+                  "the origin",
+                  metres, mesh::max_coordinate);
+    throw InputError(field + b);
 }
 
 double parse_length(const std::string& text, const std::string& field) {

@@ -17,6 +17,10 @@ double length_unit(const std::string& unit, const std::string& field);
 /// Parses "<number> <unit>" (space optional). `field` names the input in error messages.
 double parse_length(const std::string& text, const std::string& field);
 double parse_acceleration(const std::string& text, const std::string& field); // m/s^2
+/// `metres` when it lies within mesh::max_coordinate of the origin, as every tank coordinate
+/// does; throws InputError naming `field` otherwise (a height of 1e300 m overflows what is
+/// computed from it).
+double coordinate_in_range(double metres, const std::string& field);
 /// Cubic metres per unit of volume ("m^3", "ft^3", "in^3", "l").
 double volume_unit(const std::string& unit, const std::string& field);
 double parse_density(const std::string& text, const std::string& field);      // kg/m^3

@@ -404,7 +404,9 @@ VehicleModel load_vehicle(const std::string& path) {
         lowest = std::min(lowest, b.z.front());
     v.reference_z = lowest;
     if (const toml::node* n = root.get("reference_z"))
-        v.reference_z = toml_fields::number(*n, at(path, *n) + ": reference_z") * v.length_unit;
+        v.reference_z = coordinate_in_range(
+            toml_fields::number(*n, at(path, *n) + ": reference_z") * v.length_unit,
+            at(path, *n) + ": reference_z");
     check_vehicle_size(v);
     return v;
 }

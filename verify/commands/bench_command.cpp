@@ -7,13 +7,13 @@
 #include <ostream>
 
 #include "fem/slosh_problem.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/order_check.hpp"
 #include "verify/legacy/bessel.hpp"
-#include "verify/report/sweep.hpp"
 
 #include <chrono>
 #include <thread>

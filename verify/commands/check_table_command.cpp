@@ -9,11 +9,11 @@
 #include "mesh/text_stream.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/output_paths.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/output_paths.hpp"
 #include "verify/tables/damping_table_check.hpp"
 #include "verify/tables/table_check.hpp"
-#include "verify/report/json_append.hpp"
 
 namespace slosh::verify {
 

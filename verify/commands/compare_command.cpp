@@ -14,16 +14,16 @@
 #include <unistd.h>
 
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/comparison.hpp"
+#include "verify/analysis/fill_selection.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/cases/unit_system.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/output_paths.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/report/comparison.hpp"
-#include "verify/tables/csv_table.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
-#include "verify/commands/fill_selection.hpp"
-#include "verify/report/sweep.hpp"
-#include "verify/report/json_append.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/output_paths.hpp"
+#include "verify/tables/csv_table.hpp"
 
 namespace slosh::verify {
 

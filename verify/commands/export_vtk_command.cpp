@@ -4,14 +4,14 @@
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/revolve.hpp"
+#include "verify/analysis/fill_selection.hpp"
+#include "verify/analysis/mode_fields.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/commands/fill_selection.hpp"
-#include "verify/commands/mode_fields.hpp"
 #include "verify/commands/order_check.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/output_paths.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/output_paths.hpp"
 
 namespace slosh::verify {
 

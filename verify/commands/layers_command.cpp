@@ -12,14 +12,14 @@
 #include "fem/quadrature.hpp"
 #include "fem/slosh_problem.hpp"
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/fill_selection.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/commands/fill_selection.hpp"
 #include "verify/legacy/bessel_series.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/output_paths.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/output_paths.hpp"
 
 namespace slosh::verify {
 
@@ -64,7 +64,8 @@ double section_radius(const fem::FunctionSpace& V, double z) {
 std::string families(const LayersOptions& o, const TankCase& tank, fem::SloshProblem& p, double h,
                      const std::vector<double>& tops, const UnitSystem& system) {
     const double a = p.region().surface_radius(), zg = p.region_integrals().centroid_z;
-    const double z_ref = o.about.empty() ? zg : parse_length(o.about, "--about");
+    const double z_ref =
+        o.about.empty() ? zg : coordinate_in_range(parse_length(o.about, "--about"), "--about");
     const std::vector<fem::DeflectionShape> shapes{fem::rigid_translation("lateral"),
                                                    fem::rigid_rotation(z_ref, "angular")};
     std::vector<double> kappa;

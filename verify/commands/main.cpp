@@ -23,12 +23,12 @@
 #include "fem/slosh_problem.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/exit_codes.hpp"
-#include "verify/report/output_error.hpp"
-#include "verify/report/sweep.hpp"
-#include "verify/report/temporaries.hpp"
+#include "verify/output/output_error.hpp"
+#include "verify/output/temporaries.hpp"
 
 namespace {
 

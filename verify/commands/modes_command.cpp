@@ -10,16 +10,16 @@
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/fill_selection.hpp"
+#include "verify/analysis/mode_damping.hpp"
+#include "verify/analysis/mode_fields.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/commands/fill_selection.hpp"
-#include "verify/commands/mode_fields.hpp"
 #include "verify/commands/order_check.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/json_append.hpp"
-#include "verify/report/mode_damping.hpp"
-#include "verify/report/output_paths.hpp"
-#include "verify/report/sweep.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/output_paths.hpp"
 
 namespace slosh::verify {
 
@@ -133,7 +133,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const DisplayUnit& Lj = system.length;
 
     // Objects made whole before they are filled, arrays by json_append
-    // (verify/report/json_append.hpp: a null value turned into a container crashes under an
+    // (verify/output/json_append.hpp: a null value turned into a container crashes under an
     // allocation failure; tests/alloc).
     nlohmann::ordered_json json = nlohmann::ordered_json::object();
     json["case"] = tank.name;

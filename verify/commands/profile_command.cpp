@@ -13,17 +13,17 @@
 #include <sstream>
 
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/flight_profile.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/output_error.hpp"
+#include "verify/output/output_paths.hpp"
 #include "verify/output/quoting.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/flight_profile.hpp"
+#include "verify/output/run_process.hpp"
+#include "verify/output/temporaries.hpp"
 #include "verify/report/html_page.hpp"
-#include "verify/report/json_append.hpp"
-#include "verify/report/output_error.hpp"
-#include "verify/report/output_paths.hpp"
-#include "verify/report/run_process.hpp"
-#include "verify/report/temporaries.hpp"
 
 namespace slosh::verify {
 

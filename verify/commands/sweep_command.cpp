@@ -11,18 +11,17 @@
 #include <sstream>
 #include <thread>
 
-#include "mesh/text_stream.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/text_stream.hpp"
+#include "verify/analysis/fill_selection.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/cases/unit_system.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/output_paths.hpp"
-#include "verify/report/column_names.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/order_check.hpp"
-#include "verify/commands/fill_selection.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/sweep.hpp"
-#include "verify/report/json_append.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/output_paths.hpp"
+#include "verify/tables/column_names.hpp"
 
 namespace slosh::verify {
 

@@ -14,22 +14,18 @@
 #include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
-#include "verify/commands/vehicle_differences.hpp"
-#include "verify/commands/vehicle_model.hpp"
+#include "verify/commands/vehicle_setup.hpp"
+#include "verify/output/atomic_file.hpp"
+#include "verify/output/json_append.hpp"
+#include "verify/output/number_text.hpp"
 #include "verify/output/quoting.hpp"
-#include "verify/report/atomic_file.hpp"
-#include "verify/report/json_append.hpp"
 #include "verify/report/vehicle_report.hpp"
+#include "verify/vehicle/vehicle_differences.hpp"
+#include "verify/vehicle/vehicle_model.hpp"
 
 namespace slosh::verify {
 
 namespace {
-
-std::string fixed(double x, const char* format) {
-    char b[64];
-    std::snprintf(b, sizeof b, format, x + 0.0);
-    return b;
-}
 
 // Every representation against the first solved (fem when it is there), as
 // representation_differences matches them: a row per mode of the longest comparison.
@@ -90,7 +86,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     if (o.model.empty())
         throw InputError("vehicle: --model FILE is required");
     if (!o.profile.empty())
-        return run_vehicle_flight(o, out); // verify/commands/vehicle_flight.cpp
+        return run_vehicle_flight(o, out); // verify/commands/vehicle_flight_command.cpp
     if (!o.chart.empty())
         throw InputError("vehicle: --chart needs --profile (the chart is of a flight)");
     const VehicleSetup setup = vehicle_setup(o);

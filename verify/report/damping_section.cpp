@@ -7,8 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "verify/analysis/mode_damping.hpp"
 #include "verify/cases/unit_system.hpp"
-#include "verify/report/mode_damping.hpp"
 #include "verify/tables/damping_table_check.hpp"
 
 namespace slosh::verify {

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "fem/parallel.hpp"
-#include "verify/report/output_error.hpp"
-#include "verify/report/run_process.hpp"
+#include "verify/output/output_error.hpp"
+#include "verify/output/run_process.hpp"
 
 namespace slosh::verify {
 

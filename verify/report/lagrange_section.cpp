@@ -10,7 +10,7 @@
 #include "fem/propellant_matrices.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
-#include "verify/report/column_names.hpp"
+#include "verify/tables/column_names.hpp"
 
 namespace slosh::verify {
 

@@ -10,10 +10,10 @@
 
 #include "fem/coupled_vehicle.hpp"
 #include "mesh/text_stream.hpp"
-#include "verify/commands/vehicle_differences.hpp"
-#include "verify/report/comparison.hpp"
+#include "verify/analysis/comparison.hpp"
+#include "verify/output/run_process.hpp"
 #include "verify/report/html_page.hpp"
-#include "verify/report/run_process.hpp"
+#include "verify/vehicle/vehicle_differences.hpp"
 
 namespace slosh::verify {
 

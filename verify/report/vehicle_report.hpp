@@ -10,8 +10,8 @@
 #include "fem/beam.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/vehicle_file.hpp"
-#include "verify/commands/vehicle_model.hpp"
-#include "verify/report/report_folder.hpp"
+#include "verify/output/report_folder.hpp"
+#include "verify/vehicle/vehicle_model.hpp"
 
 namespace slosh::verify {
 

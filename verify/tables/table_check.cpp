@@ -13,7 +13,7 @@
 #include "verify/cases/toml_file.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
-#include "verify/report/column_names.hpp"
+#include "verify/tables/column_names.hpp"
 #include "verify/tables/table_contour.hpp"
 
 namespace slosh::verify {

@@ -7,7 +7,7 @@
 #include "../cli_support.hpp"
 #include "../report/report_support.hpp"
 #include "verify/commands/exit_codes.hpp"
-#include "verify/report/report_folder.hpp"
+#include "verify/output/report_folder.hpp"
 
 namespace fs = std::filesystem;
 namespace code = slosh::verify::exit_code;

@@ -124,8 +124,22 @@ TEST(HostileRoundThree, LineBreakInAnOutputFileNameIsRefusedBeforeWork) {
           "profile --case " + cylinder + " --profile p.csv -o " + chart,
           "modes --case " + cylinder + " --fill '1 m' -o " + chart,
           "lagrange --case " + cylinder + " --fill '1 m' --shapes " + source +
-              "/cases/shapes/rigid-body.toml --nastran " + chart}) {
-        const auto p = run_slosh_in(dir.str(), args + " --preset coarse");
+              "/cases/shapes/rigid-body.toml --nastran " + chart,
+          "lagrange --case " + cylinder + " --fill '1 m' --shapes " + source +
+              "/cases/shapes/rigid-body.toml --nastran-analog " + chart,
+          "lagrange --case " + cylinder + " --fill '1 m' --shapes " + source +
+              "/cases/shapes/rigid-body.toml -o " + chart,
+          "modes --case " + cylinder + " --fill '1 m' --vtu " + chart,
+          "modes --case " + cylinder + " --fill '1 m' --msh " + chart,
+          "sweep --case " + cylinder + " --fills '1 m' -o " + chart,
+          "compare --case " + cylinder + " --fills '1 m' -o " + chart,
+          "layers --case " + cylinder + " --fill '1 m' -o " + chart,
+          "export-vtk --case " + cylinder + " --fill '1 m' -o " + chart,
+          "check-table --table " + source + "/tables/lwt-lo2-slosh.csv -o " + chart,
+          "report --case " + cylinder + " -o " + chart, "vehicle --model v.toml --shapes " + chart,
+          "vehicle --model v.toml --report " + chart}) {
+        const bool has_preset = args.rfind("check-table", 0) != 0;
+        const auto p = run_slosh_in(dir.str(), args + (has_preset ? " --preset coarse" : ""));
         expect_failure(p, code::output, "control character", args);
     }
     EXPECT_FALSE(fs::exists(dir.path / "PWNED"));

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "verify/report/column_names.hpp"
+#include "verify/tables/column_names.hpp"
 
 namespace slosh::test::units {
 

@@ -10,9 +10,9 @@
 #include "../cli_support.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/analysis/sweep.hpp"
 #include "verify/legacy/bessel.hpp"
 #include "verify/legacy/bessel_series.hpp"
-#include "verify/report/sweep.hpp"
 
 using namespace slosh;
 

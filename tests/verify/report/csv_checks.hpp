@@ -1,13 +1,13 @@
 #pragma once
 // Strict reading of a CSV the tool wrote: RFC 4180 rows of equal length (verify::read_csv),
-// every column name declared (verify/report/column_names.hpp), every numeric field a finite
+// every column name declared (verify/tables/column_names.hpp), every numeric field a finite
 // number or empty.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "verify/report/column_names.hpp"
+#include "verify/tables/column_names.hpp"
 #include "verify/tables/csv_table.hpp"
 
 namespace slosh::test {
