@@ -1,7 +1,9 @@
 // Meshing cost per triangle from 1e4 to 1e6 triangles (issue 17: flat within 1.5 times), on the
 // flat cylinder under a uniform size and on a sphere filled above its centre, whose contact line is
 // graded (size queries then visit the graded neighbourhood as well as the smooth field). Google
-// Benchmark's own harness; `ns/triangle` is the figure to compare across sizes.
+// Benchmark's own harness; `ns/triangle` is the figure to compare across sizes. The zigzag wall
+// of 2e4 to 8e4 points (every vertex a graded corner, the hostile contour file's case) gives the
+// time in contour points: `ms` per run is the figure there.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -104,8 +106,39 @@ void polyline_sphere(benchmark::State& state) {
     run(state, region, o);
 }
 
+// A cylinder of radius 1 m and height 2 m whose wall zigzags through `points` vertices (r
+// alternating 1 and 1 + dz/2, dz = 2 m / points: interior angles of 127 and 233 degrees, all graded
+// for P3, `slosh modes`' order), filled to 1.5 m with the default field: the contour a plain
+// contour file of that many lines makes. The mesh grows with the points (the size at the wall
+// follows the corners' spacing).
+void zigzag_wall(benchmark::State& state) {
+    const long points = state.range(0);
+    constexpr double height = 2.0, fill = 1.5, amplitude = 0.5; // amplitude in units of dz
+    const double dz = height / static_cast<double>(points);
+    Contour c;
+    Point prev{0, 0};
+    auto to = [&](Point p) {
+        c.add(std::make_shared<LineSegment>(prev, p));
+        prev = p;
+    };
+    to({1, 0});
+    for (long k = 1; k <= points; ++k)
+        to({1.0 + (k % 2 == 1 ? amplitude * dz : 0.0), static_cast<double>(k) * dz});
+    to({0, height});
+    const LiquidRegion region = clip(c.close(), fill);
+    MeshOptions o;
+    o.element_order = 3;
+    run(state, region, o);
+}
+
 } // namespace
 
+BENCHMARK(zigzag_wall)
+    ->Arg(20000)
+    ->Arg(40000)
+    ->Arg(80000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(uniform_cylinder)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(graded_sphere)->Arg(10000)->Arg(100000)->Arg(400000)->Unit(benchmark::kMillisecond);
 BENCHMARK(polyline_sphere)->Arg(10000)->Arg(100000)->Arg(300000)->Unit(benchmark::kMillisecond);

@@ -1,13 +1,14 @@
 #include "mesh/size_field.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace slosh::mesh {
 
 namespace {
-constexpr double far_depth = 3.0;    // in free-surface radii
-constexpr double far_growth = 1.5;   // below 1.84 (see SizeField::operator())
+constexpr double far_depth = 3.0;  // in free-surface radii
+constexpr double far_growth = 1.5; // below 1.84 (see SizeField::operator())
 constexpr double max_exponent = 30.0;
 // The grading's mu is this fraction of the smallest that keeps the rate: Babuska, Kellogg and
 // Pitkaranta's size ~ rho^(1 - mu) needs mu < (pi/alpha)/p strictly (mu equal to it loses a
@@ -34,9 +35,11 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     double zmin = g.fill_height;
     for (const auto& loop : g.loops)
         for (const auto& piece : loop)
-            for (int k = 0; k <= 16; ++k) zmin = std::min(zmin, piece.curve->point(k / 16.0).z);
+            for (int k = 0; k <= 16; ++k)
+                zmin = std::min(zmin, piece.curve->point(k / 16.0).z);
     for (auto [r0, r1] : g.free_surface)
-        if (r0 > 0.0) m_surface = std::min(m_surface, (r1 - r0) / across_annulus);
+        if (r0 > 0.0)
+            m_surface = std::min(m_surface, (r1 - r0) / across_annulus);
     m_surface = std::min(m_surface, (g.fill_height - zmin) / across_depth);
     m_global = std::max(m_global, m_surface);
     m_grading = o.grading;
@@ -73,65 +76,17 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
             constexpr double integer_exponent = 1e-6;
             // A corner smooth enough for the order (lambda >= p) needs no grading.
             const double ratio = lambda / std::max(1, o.element_order);
-            const double mu = std::abs(lambda - std::round(lambda)) < integer_exponent || ratio >= 1.0
-                                  ? 1.0
-                                  : grading_margin * ratio;
-            m_contacts.push_back({p, alpha, 1.0 - mu, 0.0, contact ? a : corner_reach * a, contact});
+            const double mu =
+                std::abs(lambda - std::round(lambda)) < integer_exponent || ratio >= 1.0
+                    ? 1.0
+                    : grading_margin * ratio;
+            m_contacts.push_back(
+                {p, alpha, 1.0 - mu, 0.0, contact ? a : corner_reach * a, contact});
         }
     }
     for (auto& c : m_contacts)
         c.base = smooth_size(c.p);
     build_index();
-}
-
-void SizeField::build_index() {
-    std::vector<std::size_t> graded_points;
-    for (std::size_t i = 0; i < m_contacts.size(); ++i)
-        if (m_contacts[i].exponent > no_grading) graded_points.push_back(i);
-    if (graded_points.empty()) return; // m_nr = 0: no query looks further than the smooth field
-    m_grid_lo = {1e300, 1e300};
-    m_grid_hi = {-1e300, -1e300};
-    double smallest_reach = 1e300;
-    for (std::size_t i : graded_points) {
-        const auto& c = m_contacts[i];
-        m_grid_lo = {std::min(m_grid_lo.r, c.p.r - c.reach), std::min(m_grid_lo.z, c.p.z - c.reach)};
-        m_grid_hi = {std::max(m_grid_hi.r, c.p.r + c.reach), std::max(m_grid_hi.z, c.p.z + c.reach)};
-        smallest_reach = std::min(smallest_reach, c.reach);
-    }
-    // Cells of the smallest reach keep a corner's candidates to its neighbours; the cap on cells
-    // a side bounds the grid of a tall section with a small surface radius.
-    constexpr double cells_side_cap = 512.0;
-    m_cell = std::max(smallest_reach, std::max(m_grid_hi.r - m_grid_lo.r, m_grid_hi.z - m_grid_lo.z) /
-                                          cells_side_cap);
-    m_nr = static_cast<long>(std::floor((m_grid_hi.r - m_grid_lo.r) / m_cell)) + 1;
-    m_nz = static_cast<long>(std::floor((m_grid_hi.z - m_grid_lo.z) / m_cell)) + 1;
-    auto cell_of = [&](double x, double lo, long n) {
-        return std::clamp(static_cast<long>(std::floor((x - lo) / m_cell)), 0L, n - 1);
-    };
-    // Two passes: count, then fill the compressed rows.
-    std::vector<std::size_t> count(static_cast<std::size_t>(m_nr * m_nz) + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t i : graded_points) {
-            const auto& c = m_contacts[i];
-            const long r0 = cell_of(c.p.r - c.reach, m_grid_lo.r, m_nr),
-                       r1 = cell_of(c.p.r + c.reach, m_grid_lo.r, m_nr);
-            const long z0 = cell_of(c.p.z - c.reach, m_grid_lo.z, m_nz),
-                       z1 = cell_of(c.p.z + c.reach, m_grid_lo.z, m_nz);
-            for (long r = r0; r <= r1; ++r)
-                for (long z = z0; z <= z1; ++z) {
-                    const auto k = static_cast<std::size_t>(r * m_nz + z);
-                    if (pass == 0)
-                        ++count[k + 1];
-                    else
-                        m_cell_items[count[k]++] = i;
-                }
-        }
-        if (pass == 0) {
-            for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-            m_cell_start = count;
-            m_cell_items.resize(count.back());
-        }
-    }
 }
 
 double SizeField::smooth_size(Point p) const {
@@ -147,7 +102,8 @@ double SizeField::smooth_size(Point p) const {
 // Each singular point grades the size from the smooth field's value there, within `reach`.
 double SizeField::graded(double s, const ContactPoint& c, Point p) const {
     const double rho = distance(p, c.p);
-    if (rho >= c.reach) return s;
+    if (rho >= c.reach)
+        return s;
     return std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
 }
 
@@ -162,21 +118,109 @@ double SizeField::graded_radius(const ContactPoint& c, double size) const {
 double SizeField::by_scan(Point p) const {
     double s = smooth_size(p);
     for (const auto& c : m_contacts)
-        if (c.exponent > no_grading) s = graded(s, c, p);
+        if (c.exponent > no_grading)
+            s = graded(s, c, p);
     return m_scale * s;
+}
+
+namespace {
+// Points in a leaf of the tree: few enough that a visited leaf costs little, enough that the
+// tree's nodes stay a small fraction of the points.
+constexpr std::size_t leaf_points = 8;
+// A node's lower bound is compared with this relative margin: hypot and pow are rounded, and a
+// bound a rounding above a member's value must not skip it (the result would then differ from
+// the scan's).
+constexpr double bound_slack = 1e-9;
+} // namespace
+
+std::uint32_t SizeField::build_node(std::size_t begin, std::size_t end) {
+    Node n;
+    n.begin = static_cast<std::uint32_t>(begin);
+    n.end = static_cast<std::uint32_t>(end);
+    n.lo = {HUGE_VAL, HUGE_VAL};
+    n.hi = {-HUGE_VAL, -HUGE_VAL};
+    for (std::size_t k = begin; k < end; ++k) {
+        const auto& c = m_graded[k];
+        n.lo = {std::min(n.lo.r, c.p.r), std::min(n.lo.z, c.p.z)};
+        n.hi = {std::max(n.hi.r, c.p.r), std::max(n.hi.z, c.p.z)};
+        n.base_min = std::min(n.base_min, c.base);
+        n.reach_max = std::max(n.reach_max, c.reach);
+        n.exponent_max = std::max(n.exponent_max, c.exponent);
+    }
+    const auto at = static_cast<std::uint32_t>(m_nodes.size());
+    m_nodes.push_back(n);
+    if (end - begin <= leaf_points)
+        return at;
+    // Split at the median of the wider side: a balanced tree, whose depth bounds the query's stack.
+    const bool by_r = n.hi.r - n.lo.r >= n.hi.z - n.lo.z;
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(m_graded.begin() + static_cast<std::ptrdiff_t>(begin),
+                     m_graded.begin() + static_cast<std::ptrdiff_t>(mid),
+                     m_graded.begin() + static_cast<std::ptrdiff_t>(end),
+                     [by_r](const ContactPoint& a, const ContactPoint& b) {
+                         return by_r ? a.p.r < b.p.r : a.p.z < b.p.z;
+                     });
+    const std::uint32_t left = build_node(begin, mid);
+    const std::uint32_t right = build_node(mid, end);
+    m_nodes[at].left = left;
+    m_nodes[at].right = right;
+    return at;
+}
+
+void SizeField::build_index() {
+    for (const auto& c : m_contacts)
+        if (c.exponent > no_grading)
+            m_graded.push_back(c);
+    if (m_graded.empty())
+        return; // no node: no query looks further than the smooth field
+    m_nodes.reserve(2 * (m_graded.size() / leaf_points + 1));
+    build_node(0, m_graded.size());
+}
+
+// No member of n gives p a size below this: each is at least the node's distance from p, its
+// reach at most the node's largest, its exponent at most the largest (rho/reach below 1 raised
+// to a larger power is smaller) and its base at least the smallest. Beyond the largest reach no
+// member grades p at all.
+double SizeField::lower_bound(const Node& n, Point p) const {
+    const double dr = std::max({n.lo.r - p.r, 0.0, p.r - n.hi.r});
+    const double dz = std::max({n.lo.z - p.z, 0.0, p.z - n.hi.z});
+    const double d = std::hypot(dr, dz) * (1.0 - bound_slack);
+    if (d >= n.reach_max)
+        return HUGE_VAL;
+    return (1.0 - bound_slack) *
+           std::max(m_min, n.base_min * std::pow(d / n.reach_max, n.exponent_max));
 }
 
 double SizeField::operator()(Point p) const {
     double s = smooth_size(p);
-    // Outside the box of the graded neighbourhoods no singular point reaches; inside, the
-    // point's cell lists every one whose neighbourhood could.
-    if (m_nr > 0 && p.r >= m_grid_lo.r && p.r <= m_grid_hi.r && p.z >= m_grid_lo.z &&
-        p.z <= m_grid_hi.z) {
-        const long r = std::min(static_cast<long>(std::floor((p.r - m_grid_lo.r) / m_cell)), m_nr - 1);
-        const long z = std::min(static_cast<long>(std::floor((p.z - m_grid_lo.z) / m_cell)), m_nz - 1);
-        const auto k = static_cast<std::size_t>(r * m_nz + z);
-        for (std::size_t j = m_cell_start[k]; j < m_cell_start[k + 1]; ++j)
-            s = graded(s, m_contacts[m_cell_items[j]], p);
+    if (m_nodes.empty())
+        return m_scale * s;
+    // Depth-first, the child of the smaller bound first: the size found there is near the final
+    // one and prunes its sibling, which waits on the stack with its bound (s may have fallen
+    // below it meanwhile). Ordering by distance instead left most of a zigzag's nodes unpruned:
+    // the corners that decide a size are not the nearest (the smooth field grows with depth).
+    struct Pending {
+        std::uint32_t node;
+        double bound;
+    };
+    std::array<Pending, max_depth> stack;
+    std::size_t top = 0;
+    stack[top++] = {0, lower_bound(m_nodes[0], p)};
+    while (top > 0) {
+        const Pending next = stack[--top];
+        if (!(next.bound < s))
+            continue;
+        const Node& n = m_nodes[next.node];
+        if (n.left == 0) {
+            for (std::uint32_t k = n.begin; k < n.end; ++k)
+                s = graded(s, m_graded[k], p);
+            continue;
+        }
+        const Pending a{n.left, lower_bound(m_nodes[n.left], p)};
+        const Pending b{n.right, lower_bound(m_nodes[n.right], p)};
+        const bool a_first = a.bound <= b.bound;
+        stack[top++] = a_first ? b : a;
+        stack[top++] = a_first ? a : b;
     }
     return m_scale * s;
 }

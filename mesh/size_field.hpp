@@ -1,6 +1,9 @@
 #pragma once
 // Target element size over the liquid section: a global size, refinement toward the free surface
 // with linear growth into the depth, and power-law grading into each contact line.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "mesh/liquid_region.hpp"
@@ -39,7 +42,7 @@ struct ContactPoint {
 };
 
 class SizeField {
-public:
+  public:
     SizeField(const LiquidRegion& g, const MeshOptions& o);
     double operator()(Point p) const;
     /// The same size by a scan of every singular point: the reference the indexed query is
@@ -53,19 +56,32 @@ public:
     double graded_radius(const ContactPoint& c, double size) const;
 
   private:
+    // A node of the k-d tree over the graded singular points: the box of its points and the
+    // extremes of their gradings, which bound from below the size any of them gives a query.
+    struct Node {
+        Point lo{}, hi{};
+        double base_min = HUGE_VAL, reach_max = 0.0, exponent_max = 0.0;
+        std::uint32_t begin = 0, end = 0;  // its points: m_graded[begin, end)
+        std::uint32_t left = 0, right = 0; // children (0: a leaf; the root is node 0)
+    };
+    // Median splits of at most 2^32 points are at most 32 deep: a query's stack of pending nodes
+    // (one sibling a level, plus the node popped) holds fewer than this.
+    static constexpr std::size_t max_depth = 64;
+
     double smooth_size(Point p) const;
     double graded(double s, const ContactPoint& c, Point p) const;
     void build_index();
+    std::uint32_t build_node(std::size_t begin, std::size_t end);
+    double lower_bound(const Node& n, Point p) const;
     double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
     int m_order;
     std::vector<ContactPoint> m_contacts;
-    // The graded singular points bucketed on a uniform grid over the box of their neighbourhoods
-    // (each in every cell its neighbourhood's box touches), in compressed rows: a query visits the
-    // few points of its cell, not all of them (a polyline wall makes one per vertex).
-    Point m_grid_lo{}, m_grid_hi{};
-    double m_cell = 1.0;
-    long m_nr = 0, m_nz = 0;
-    std::vector<std::size_t> m_cell_start, m_cell_items;
+    // The graded singular points in a k-d tree (median splits, small leaves): a query descends
+    // nearest first and skips every node whose bound cannot lower the size found so far, so it
+    // visits the few points that decide its size, not every point whose neighbourhood reaches it
+    // (a zigzag wall of 8e4 vertices puts thousands of corners within reach of each query).
+    std::vector<ContactPoint> m_graded; // in the tree's order
+    std::vector<Node> m_nodes;
 };
 
 } // namespace slosh::mesh

@@ -63,6 +63,47 @@ TEST(SizeField, IndexedQueryEqualsTheScanOfEverySingularPoint) {
     }
 }
 
+// A random zigzag wall (every vertex a corner of random angle, re-entrant or not, graded for P3)
+// and a scaled field: the tree's pruning bound mixes exponents, bases and reaches, and a bound a
+// rounding too high would skip the corner that decides the size. Queries crowd the wall, where
+// thousands of corners are within reach and the nearest is not always the one that decides.
+TEST(SizeField, TreeQueryEqualsTheScanOnARandomZigzagWall) {
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    constexpr int points = 3000;
+    constexpr double height = 2.0, dz = height / points;
+    Contour c;
+    Point prev{0, 0};
+    auto to = [&](Point p) {
+        c.add(std::make_shared<LineSegment>(prev, p));
+        prev = p;
+    };
+    to({1, 0});
+    for (int k = 1; k <= points; ++k)
+        to({1.0 + 2.0 * dz * unit(rng), k * dz});
+    to({0, height});
+    const auto region = clip(c.close(), 1.5);
+    MeshOptions o;
+    o.element_order = 3;
+    o.scale = 0.8;
+    const SizeField size(region, o);
+    int graded = 0;
+    for (const auto& corner : size.contacts())
+        graded += corner.exponent > 0.0;
+    ASSERT_GT(graded, points / 2);
+    std::uniform_real_distribution<double> z(-0.05, 1.55);
+    std::exponential_distribution<double> from_wall(100.0); // mean 1 cm inside the wall
+    int below_smooth = 0;
+    constexpr int queries = 20000;
+    for (int k = 0; k < queries; ++k) {
+        const Point p{1.0 - from_wall(rng) + 0.01 * unit(rng), z(rng)};
+        const double s = size(p);
+        ASSERT_EQ(s, size.by_scan(p)) << p.r << " " << p.z;
+        below_smooth += s < size({0.0, p.z}); // graded here, not the smooth field alone
+    }
+    EXPECT_GT(below_smooth, queries / 2);
+}
+
 // Without graded points (a cylinder's right-angled corners) the query is the smooth field.
 TEST(SizeField, RightAngledCornersAreNotGraded) {
     const auto region = clip(slosh::test::cylinder_loop(1.0, 3.0), 1.0);
