@@ -11,8 +11,7 @@
 namespace slosh::verify {
 
 namespace {
-constexpr double inch = 0.0254, foot = 0.3048, pound = 0.45359237;
-constexpr double slug = pound * standard_gravity / foot; // lbf s^2 / ft
+constexpr double slug = pound_kg * standard_gravity / foot_m; // lbf s^2/ft; see slug_kg
 
 constexpr const char* blanks = " \t";
 
@@ -72,19 +71,19 @@ std::string names(const std::map<std::string, double>& table) {
 
 const std::map<std::string, double>& length_units() {
     static const std::map<std::string, double> t = {
-        {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", inch}, {"ft", foot}};
+        {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", inch_m}, {"ft", foot_m}};
     return t;
 }
 
 const std::map<std::string, double>& volume_units() {
     static const std::map<std::string, double> t = {
-        {"m^3", 1.0}, {"ft^3", foot * foot * foot}, {"in^3", inch * inch * inch}, {"l", 0.001}};
+        {"m^3", 1.0}, {"ft^3", cubic_foot_m3}, {"in^3", inch_m * inch_m * inch_m}, {"l", 0.001}};
     return t;
 }
 
 const std::map<std::string, double>& mass_units() {
     static const std::map<std::string, double> t = {
-        {"kg", 1.0}, {"lb", pound}, {"lbm", pound}, {"slug", slug}};
+        {"kg", 1.0}, {"lb", pound_kg}, {"lbm", pound_kg}, {"slug", slug}};
     return t;
 }
 } // namespace
@@ -153,7 +152,7 @@ double parse_length(const std::string& text, const std::string& field) {
 
 double parse_acceleration(const std::string& text, const std::string& field) {
     static const std::map<std::string, double> t = {
-        {"m/s^2", 1.0}, {"ft/s^2", foot}, {"g0", standard_gravity}, {"g", standard_gravity}};
+        {"m/s^2", 1.0}, {"ft/s^2", foot_m}, {"g0", standard_gravity}, {"g", standard_gravity}};
     const auto [v, u] = split(text, field);
     const double a = v * lookup(t, u, "acceleration", field);
     if (!(a > 0.0)) throw InputError(field + ": axial acceleration must be positive");
@@ -162,8 +161,8 @@ double parse_acceleration(const std::string& text, const std::string& field) {
 
 double parse_density(const std::string& text, const std::string& field) {
     static const std::map<std::string, double> t = {{"kg/m^3", 1.0},
-                                                    {"lb/ft^3", pound / (foot * foot * foot)},
-                                                    {"slug/ft^3", slug / (foot * foot * foot)}};
+                                                    {"lb/ft^3", pound_kg / cubic_foot_m3},
+                                                    {"slug/ft^3", slug / cubic_foot_m3}};
     const auto [v, u] = split(text, field);
     const double rho = v * lookup(t, u, "density", field);
     if (!(rho > 0.0)) throw InputError(field + ": density must be positive");
@@ -200,7 +199,7 @@ FillLevel parse_fill(const std::string& text, const std::string& field) {
 
 double parse_kinematic_viscosity(const std::string& text, const std::string& field) {
     static const std::map<std::string, double> t = {
-        {"m^2/s", 1.0}, {"mm^2/s", 1e-6}, {"cSt", 1e-6}, {"ft^2/s", foot * foot}};
+        {"m^2/s", 1.0}, {"mm^2/s", 1e-6}, {"cSt", 1e-6}, {"ft^2/s", foot_m * foot_m}};
     const auto [v, u] = split(text, field);
     const double nu = v * lookup(t, u, "kinematic viscosity", field);
     if (!(nu > 0.0))

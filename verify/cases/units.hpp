@@ -58,4 +58,12 @@ std::string describe(NumberStatus s);
 
 inline constexpr double standard_gravity = 9.80665; // m/s^2, = 32.174 ft/s^2 (NSTS 08209 g0)
 
+/// The international inch, foot and pound (exact by definition) and the cubic foot, in SI.
+inline constexpr double inch_m = 0.0254, foot_m = 0.3048, pound_kg = 0.45359237;
+inline constexpr double cubic_foot_m3 = foot_m * foot_m * foot_m;
+/// The slug (lbf s^2/ft) in kilograms, correctly rounded. pound_kg * standard_gravity / foot_m
+/// in doubles, the value the unit tables read ("slug" on input), is one unit in the last place
+/// lower; the outputs written with this one keep it.
+inline constexpr double slug_kg = 14.593902937206364;
+
 } // namespace slosh::verify

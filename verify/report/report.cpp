@@ -36,6 +36,8 @@
 #include "verify/output/output_error.hpp"
 #include "verify/output/report_folder.hpp"
 #include "verify/output/run_process.hpp"
+#include "verify/cases/units.hpp"
+#include "verify/tables/column_names.hpp"
 #include "verify/report/damping_section.hpp"
 #include "verify/report/html_page.hpp"
 #include "verify/report/lagrange_section.hpp"
@@ -54,15 +56,10 @@ struct Units {
     std::string l, m, v, i;
 };
 
-// The inch, the slug and the cubic foot in SI (exact: international inch and foot; slug =
-// lbf s^2/ft).
-constexpr double inch_m = 0.0254, slug_kg = 14.593902937206364,
-                 cubic_foot_m3 = 0.3048 * 0.3048 * 0.3048;
-
 Units units_of(const TankCase& t) {
-    constexpr double in = inch_m, ft = 0.3048, slug = slug_kg;
     if (us_output(t))
-        return {true, in, slug, ft * ft * ft, slug * ft * ft, "in", "slug", "ft^3", "slug ft^2"};
+        return {true, inch_m, slug_kg, cubic_foot_m3, slug_kg * foot_m * foot_m,
+                "in", "slug", "ft^3",  "slug ft^2"};
     return {false, 1, 1, 1, 1, "m", "kg", "m^3", "kg m^2"};
 }
 
@@ -807,8 +804,8 @@ class Report {
         std::sort(pick.begin(), pick.end());
         pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
         const Tolerances tol;
-        const double dr = tol.radius * 0.0254,
-                     dh = tol.height * 0.0254; // the tolerances are in inches
+        const double dr = tol.radius * inch_m,
+                     dh = tol.height * inch_m; // the tolerances are in inches
         auto wall_with = [&](mesh::CurvePtr c) {
             mesh::Contour k;
             k.add(std::move(c));
@@ -1006,8 +1003,8 @@ class Report {
         s << ".</p>\n<p><b>Where the tank differs</b> (marked V in section 5): "
           << volume_finding(vol) << "</p>\n";
         s << "<ul>\n";
-        const double g0 =
-            m_u.imperial ? 32.174 : 9.80665; // standard gravity in ft/s^2 (NSTS 08209) or m/s^2
+        // Standard gravity in ft/s^2 as NSTS 08209 rounds it, or in m/s^2.
+        const double g0 = m_u.imperial ? 32.174 : standard_gravity;
         const std::string force = m_u.imperial ? "lbf" : "N",
                           moment = m_u.imperial ? "lbf in" : "N m";
         // Moments with the report's length unit: slug in (lbf in per g) or kg m (N m per g).
@@ -1128,14 +1125,12 @@ class Report {
     }
 
     std::string acceleration_text() const {
-        constexpr double g0 = 9.80665, ft = 0.3048; // standard gravity (m/s^2), m per ft
-        return m_u.imperial ? g(m_tank.axial_acceleration / ft, 6) + " ft/s^2 (" +
-                                  g(m_tank.axial_acceleration / g0, 4) + " g0)"
+        return m_u.imperial ? g(m_tank.axial_acceleration / foot_m, 6) + " ft/s^2 (" +
+                                  g(m_tank.axial_acceleration / standard_gravity, 4) + " g0)"
                             : g(m_tank.axial_acceleration) + " m/s^2";
     }
     std::string density_text() const {
-        constexpr double lb_per_ft3 = 16.018463373960138; // kg/m^3
-        return m_u.imperial ? g(m_tank.density / lb_per_ft3, 6) + " lb/ft^3"
+        return m_u.imperial ? g(m_tank.density / (pound_kg / cubic_foot_m3), 6) + " lb/ft^3"
                             : g(m_tank.density) + " kg/m^3";
     }
     // The volume finding: where the table's liquid and the meshed liquid differ, by how much, and
