@@ -144,6 +144,16 @@ add_library(slosh_verify
   verify/commands/vehicle_setup.cpp
   verify/commands/vehicle_flight_command.cpp
   verify/report/report.cpp
+  verify/report/report_verdict.cpp
+  verify/report/report_inputs.cpp
+  verify/report/report_mode_shapes.cpp
+  verify/report/report_sweeps.cpp
+  verify/report/report_geometry_band.cpp
+  verify/report/report_rows.cpp
+  verify/report/report_higher_modes.cpp
+  verify/report/report_convergence.cpp
+  verify/report/report_validation.cpp
+  verify/report/report_figures.cpp
   verify/report/lagrange_section.cpp
   verify/commands/report_command.cpp
   verify/commands/export_vtk_command.cpp

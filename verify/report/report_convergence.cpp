@@ -1,0 +1,160 @@
+// Section 7 of the report: at one fill per region of the tank, the preset on three meshes each 1.5
+// times finer, the observed order of convergence beside the theory.
+#include "verify/report/report_document.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "fem/slosh_problem.hpp"
+#include "verify/analysis/error_estimate.hpp"
+#include "verify/report/html_page.hpp"
+
+namespace slosh::verify::report_sections {
+
+// A sentence on the observed orders of a study fill against the theory.
+std::string Report::order_sentence(const ConvFill& cf) const {
+    // Non-nested meshes scatter observed orders: within a quarter of the theory counts as
+    // the theory (the band of the three-mesh rule, docs/theory.md).
+    constexpr double band = 0.25;
+    std::string below, noisy;
+    for (const auto& c : cf.conv) {
+        if (!std::isfinite(c.order))
+            noisy += (noisy.empty() ? "" : ", ") + c.name;
+        else if (c.order < (1 - band) * cf.theory)
+            below += (below.empty() ? "" : ", ") + c.name;
+    }
+    std::string s;
+    if (below.empty() && noisy.empty())
+        s = "Every observed order is at or above the theory (within 25 %).";
+    if (!below.empty())
+        s += "Below the theory: " + below +
+             ". The three meshes are made anew, not nested, so observed orders scatter" +
+             std::string(m_tank.table_walls.empty()
+                             ? ""
+                             : "; the theory is already the tabulated wall's (once differentiable "
+                               "at its rows: at most order 4)") +
+             "; the error bars do not assume the rate.";
+    if (!noisy.empty())
+        s += std::string(s.empty() ? "" : " ") +
+             "No order (differences of changing sign or at round-off): " + noisy + ".";
+    return s;
+}
+
+// The fills of the convergence study: one per region of the contour the table covers (the
+// middle fill of each of bottom dome, barrel and top), where the rates may differ.
+std::vector<double> Report::convergence_fills() const {
+    std::map<int, std::vector<double>> by_region;
+    for (double h : m_fills) {
+        const TankRegion r = m_regions->at(h);
+        const int key = r == TankRegion::aft_dome ? 0 : r == TankRegion::barrel ? 1 : 2;
+        by_region[key].push_back(h);
+    }
+    std::vector<double> out;
+    for (const auto& [key, fills] : by_region)
+        out.push_back(fills[fills.size() / 2]);
+    return out;
+}
+
+// Three meshes at each study fill: the observed order in h of each quantity beside the
+// theory (2p, docs/theory.md "Error estimates") and the Richardson error of the finest.
+void Report::convergence() {
+    const char* names[] = {"lambda_1", "slosh_mass_1", "slosh_xcg_1",
+                           "lambda_5", "fixed_mass",   "fixed_inertia"};
+    const char* units[] = {"-", "mass", "length", "-", "mass", "inertia"};
+    slosh::mesh::TextStream c;
+    c << "fill_height_" << m_u.l
+      << ",region,quantity,unit,coarse,medium,fine,observed_order,"
+         "theoretical_order,richardson_error_of_fine\n";
+    for (double h : convergence_fills()) {
+        ConvFill cf;
+        cf.fill = h;
+        cf.region = region_name(m_regions->at(h));
+        auto s = fem::preset(m_o.preset);
+        // 2p for smooth walls and graded corners; a tabulated wall is C1 at its rows, where
+        // the curvature jump leaves a term rho^2 log rho (H^(3-eps)): 4 at most, whatever p
+        // (docs/theory.md "Mesh").
+        constexpr double table_wall_rate = 4.0;
+        cf.theory = 2.0 * s.element_order;
+        if (!m_tank.table_walls.empty())
+            cf.theory = std::min(cf.theory, table_wall_rate);
+        for (double scale : {1.0, 1 / 1.5, 1 / 2.25}) {
+            s.orders = {1};
+            s.modes = m_o.modes;
+            s.mesh.scale = scale;
+            fem::SloshProblem p(m_loop, h, s);
+            p.setup();
+            p.solve();
+            const auto a = p.analog(m_tank.density, m_tank.axial_acceleration);
+            const double rad = p.region().surface_radius();
+            cf.levels.push_back({scale,
+                                 p.space().size(),
+                                 {std::sqrt(a.modes.front().kappa * rad), a.modes[0].mass / m_u.M,
+                                  a.modes[0].depth / m_u.L, std::sqrt(a.modes.back().kappa * rad),
+                                  a.fixed_mass / m_u.M, a.fixed_inertia / m_u.I}});
+        }
+        for (std::size_t i = 0; i < 6; ++i) {
+            const double q1 = cf.levels[0].q[i], q2 = cf.levels[1].q[i], q3 = cf.levels[2].q[i];
+            const auto e = three_mesh_error(q3, q2, q1, 1.5, cf.theory, round_off_floor(q3));
+            const std::string unit = std::string(units[i]) == "mass"      ? m_u.m
+                                     : std::string(units[i]) == "length"  ? m_u.l
+                                     : std::string(units[i]) == "inertia" ? m_u.i
+                                                                          : "-";
+            c << g(h / m_u.L, 10) << "," << cf.region << "," << names[i] << "," << unit << ","
+              << g(q1, 12) << "," << g(q2, 12) << "," << g(q3, 12) << ","
+              << (std::isfinite(e.observed_order) ? g(e.observed_order, 3) : std::string()) << ","
+              << g(cf.theory, 2) << "," << g(e.error, 3) << "\n";
+            cf.conv.push_back({names[i], unit, q1, q2, q3, e.observed_order, e.error});
+        }
+        m_conv_fills.push_back(std::move(cf));
+    }
+    spit(m_stage / "data" / "convergence.csv", c.str());
+}
+
+void Report::write_convergence(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
+    const std::string L = m_u.l;
+    h << "<h2>7. Convergence study</h2>\n<p>The error bars of this report come from elements "
+         "of order p - 1, p and p + 1 "
+         "on each fill's mesh (docs/theory.md, \"Error estimates\"). Independently of them, at "
+         "one fill of each region "
+         "of the tank the preset is solved on three meshes, each 1.5 times finer in every "
+         "size, to show the observed "
+         "order of convergence in the mesh size beside the theory (2p for eigenvalues and the "
+         "analog's values on a mesh "
+         "graded into the corners; at most order 4 on a tabulated wall, which is only once "
+         "differentiable at its rows).</p>\n";
+    md << "## 7. Convergence study\n\nError bars: elements of order p - 1, p, p + 1 on each "
+          "fill's mesh. Below: three "
+          "meshes each 1.5 times finer at one fill per region, observed order in the mesh size "
+          "beside the theory (2p; at "
+          "most order 4 on a tabulated wall).\n\n";
+    for (const auto& cf : m_conv_fills) {
+        h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>"
+          << cf.levels[0].unknowns << ", " << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns
+          << " unknowns; theoretical order " << g(cf.theory, 2) << ". "
+          << escape(order_sentence(cf)) << "</p>\n"
+          << "<table><tr><th>quantity</th><th>unit</th><th>coarse</th><th>medium</th><th>fine</"
+             "th><th>observed order</th><th>"
+             "theory</th><th>error of fine</th></tr>\n";
+        md << "### h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")\n\n"
+           << cf.levels[0].unknowns << ", " << cf.levels[1].unknowns << ", "
+           << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2) << ". "
+           << order_sentence(cf)
+           << "\n\n| quantity | unit | coarse | medium | fine | observed order | theory | "
+           << "error of fine |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        for (const auto& c : cf.conv) {
+            h << "<tr><td>" << c.name << "</td><td>" << escape(c.unit) << "</td><td>" << g(c.q1, 10)
+              << "</td><td>" << g(c.q2, 10) << "</td><td>" << g(c.q3, 10) << "</td><td>"
+              << g(c.order, 3) << "</td><td>" << g(cf.theory, 2) << "</td><td>" << g(c.error, 2)
+              << "</td></tr>\n";
+            md << "| " << c.name << " | " << c.unit << " | " << g(c.q1, 10) << " | " << g(c.q2, 10)
+               << " | " << g(c.q3, 10) << " | " << g(c.order, 3) << " | " << g(cf.theory, 2)
+               << " | " << g(c.error, 2) << " |\n";
+        }
+        h << "</table>\n";
+        md << "\n";
+    }
+}
+
+} // namespace slosh::verify::report_sections

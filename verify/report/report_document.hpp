@@ -1,0 +1,204 @@
+#pragma once
+// The verification report as one document that its sections fill in: what the sections read
+// (options, case, units, sweep results, study results, figures) and which file writes each part.
+// report.cpp builds the sections in order and writes the documents; each report_*.cpp is one
+// section's computation, data files, figures and text. Internal to `slosh report`
+// (verify/report/report.hpp is its interface).
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <future>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "mesh/contour.hpp"
+#include "mesh/text_stream.hpp"
+#include "verify/cases/tank_case.hpp"
+#include "verify/analysis/comparison.hpp"
+#include "verify/report/damping_section.hpp"
+#include "verify/report/lagrange_section.hpp"
+#include "verify/report/report.hpp"
+#include "verify/analysis/row_assessment.hpp"
+#include "verify/analysis/sweep.hpp"
+#include "verify/analysis/tank_regions.hpp"
+#include "verify/tables/table_check.hpp"
+
+namespace slosh::verify::report_sections {
+
+namespace fs = std::filesystem;
+
+// The report's units: SI, or US customary as the NSTS 08209 tables print them. The factors are
+// one report unit in SI.
+struct Units {
+    bool imperial;
+    double L, M, V, I;
+    std::string l, m, v, i;
+};
+
+// Every number in the report's text and data is printed through this.
+inline std::string g(double v, int digits = 6) {
+    return short_number(v, digits);
+}
+
+// One figure: a gnuplot script writing figures/<name>.png from data/ files.
+struct Figure {
+    std::string name, caption, script;
+};
+
+// The convergence study at one fill: three meshes, six quantities.
+struct Conv {
+    std::string name, unit;
+    double q1, q2, q3, order, error;
+};
+struct Level {
+    double scale;
+    int unknowns;
+    std::vector<double> q;
+};
+struct ConvFill {
+    double fill = 0, theory = 0;
+    std::string region;
+    std::vector<Level> levels;
+    std::vector<Conv> conv;
+};
+
+// A column of the table under review, in report units.
+struct TableColumnSpec {
+    std::string key, label,
+        unit;                // key: column stem in data/table_rows.csv; unit "" = dimensionless
+    double scale, tolerance; // report unit in SI; the table's tolerance in report units
+    std::function<double(const ComparisonRow&)> table, fem, error;
+};
+
+// The geometry band at one fill: how far the table's thinning tolerances and the wall
+// interpolation move the FEM values.
+struct BandRow {
+    std::size_t row;                      // index into the comparison rows
+    Triple radius, height, interpolation; // largest |change| of each quantity, SI
+    Triple total() const {
+        return {radius.lambda + height.lambda + interpolation.lambda,
+                radius.mass + height.mass + interpolation.mass,
+                radius.xcg + height.xcg + interpolation.xcg};
+    }
+};
+
+class Report {
+  public:
+    explicit Report(const ReportOptions& o) : m_o(o) {}
+
+    void build();
+
+  private:
+    // ---- report.cpp: the order of the stages and of the documents' sections ----
+    template <class F> void stage(const char* name, F&& run);
+    void start_sections();
+    void plots();
+    void write_documents();
+
+    // ---- report_figures.cpp: gnuplot scripts, their drawing, and the columns they plot ----
+    void plot(const std::string& name, const std::string& caption, const std::string& body);
+    void draw_figures();
+    void figure(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md,
+                const std::string& name) const;
+    std::string fill_axis() const;
+    static std::string six_styles();
+    std::string comparison_ref(const std::string& name) const;
+    std::string header_of(const std::string& file) const;
+    std::string csv_ref(const std::string& file, const std::string& name) const;
+    std::string row_ref(const std::string& name) const;
+    std::string band_ref(const std::string& name) const;
+
+    // ---- report_inputs.cpp: section 2, the case and the settings ----
+    std::string table_path() const;
+    std::string tolerance_statement() const;
+    std::string acceleration_text() const;
+    std::string density_text() const;
+    void write_inputs(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_mode_shapes.cpp: section 3, mesh and mode shapes at the middle fill ----
+    void modes_and_mesh();
+    void plot_mode_figures();
+    void write_mesh_and_modes(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_sweeps.cpp: section 4, the fill sweep against the legacy methods ----
+    void sweep();
+    void plot_sweep_figures();
+    void write_sweeps(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_geometry_band.cpp: section 4, the uncertainty of the geometry ----
+    void geometry_band();
+    void band_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_rows.cpp: section 5, every compared fill against the table's tolerances ----
+    double mass_tolerance() const;
+    double xcg_tolerance() const;
+    std::vector<TableColumnSpec> table_columns() const;
+    static bool passes(const TableColumnSpec& c, const ComparisonRow& r);
+    bool has_table_values() const;
+    std::string flag_text(std::size_t k) const;
+    void write_row_data();
+    void row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_higher_modes.cpp: section 6, higher modes and the full analog ----
+    std::string mass_tag() const;
+    std::string inertia_tag() const;
+    std::vector<std::string> sweep_header() const;
+    std::string column_ref(const std::string& name) const;
+    std::string higher_mode_plots(const std::string& sw) const;
+    void plot_higher_mode_figures();
+    void write_higher_modes(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_convergence.cpp: section 7, the convergence study ----
+    std::string order_sentence(const ConvFill& cf) const;
+    std::vector<double> convergence_fills() const;
+    void convergence();
+    void write_convergence(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_validation.cpp: section 8, the table's own consistency ----
+    bool check();
+    void write_table_validation(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_verdict.cpp: section 1, the verdict, and the assumptions ----
+    std::string ranges_with_regions(const std::function<bool(std::size_t)>& keep) const;
+    std::string verdict() const;
+    double max_relative_error() const;
+    std::string volume_finding(const std::string& where) const;
+    std::string conclusions() const;
+    std::string assumptions() const;
+    void write_verdict(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+    void write_assumptions(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    ReportOptions m_o;
+    TankCase m_tank;
+    mesh::BoundaryLoop m_loop;
+    Units m_u{};
+    fs::path m_stage;
+    std::vector<double> m_fills;
+    SweepSettings m_settings;
+    std::vector<FillResult> m_results;
+    std::vector<ComparisonRow> m_rows;
+    double m_rep = 0;
+    std::size_t m_rep_triangles = 0;
+    int m_rep_unknowns = 0;
+    std::vector<ConvFill> m_conv_fills;
+    std::vector<std::tuple<int, int, double>> m_mode_list;
+    TableCheck m_findings;
+    bool m_check_done = false;
+    std::vector<Figure> m_figures;
+    std::vector<ComparisonColumn> m_columns;
+    std::unique_ptr<TankRegions> m_regions;
+    std::vector<RowAssessment> m_assess;
+    Tolerances m_tol;
+    std::vector<BandRow> m_band;
+    std::string m_band_note;
+    std::array<double, 4> m_potential_box{}; // r0, r1, z0, z1 of the potential map, report units
+    // Last: destroyed first, so a report that fails while they run waits for them (their
+    // destructors) before the members they read are gone.
+    std::future<ReportSection> m_damping;
+    std::future<LagrangeSection> m_lagrange;
+};
+
+} // namespace slosh::verify::report_sections

@@ -1,0 +1,95 @@
+// Section 2 of the report, its inputs: the case as given, the published table and its
+// provenance, the software, the discretisation and accuracy the sweep ran with.
+#include "verify/report/report_document.hpp"
+
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "fem/version.hpp"
+#include "mesh/version.hpp"
+#include "verify/cases/units.hpp"
+#include "verify/report/html_page.hpp"
+
+namespace slosh::verify::report_sections {
+
+namespace {
+
+// The report cites documents by title and section: a file outside the repository that a case or
+// a table's provenance names (the reference texts the tables were transcribed from) is replaced
+// by a note, so that the report never points where a reader cannot follow.
+std::string inside_repository(const std::string& text) {
+    static const std::regex outside("(\\.\\./)*shared/[A-Za-z0-9_./-]+");
+    return std::regex_replace(text, outside, "[reference text outside the repository]");
+}
+
+} // namespace
+
+std::string Report::table_path() const {
+    return (fs::path(m_tank.path).parent_path() / m_tank.table).lexically_normal().string();
+}
+
+// The accuracy the sweep ran with, and how its error estimates were made.
+std::string Report::tolerance_statement() const {
+    const int p = m_settings.problem.element_order;
+    std::string t = "error estimates from elements of order " + std::to_string(p - 1) + ", " +
+                    std::to_string(p) + " and " + std::to_string(p + 1) +
+                    " on each fill's mesh, the order-" + std::to_string(p) +
+                    " values reported (observed contraction, docs/theory.md \"Error estimates\")";
+    if (m_settings.tolerance > 0) {
+        int short_fills = 0;
+        for (const auto& r : m_results)
+            short_fills += !r.short_of.empty();
+        t += "; tolerance " + g(m_settings.tolerance) +
+             " relative requested on every lambda and the first slosh "
+             "mass and depth, reached at " +
+             std::to_string(m_results.size() - short_fills) + " of " +
+             std::to_string(m_results.size()) + " fills";
+    } else {
+        t += "; no tolerance requested (preset " + m_o.preset + " as it is)";
+    }
+    return t;
+}
+
+std::string Report::acceleration_text() const {
+    return m_u.imperial ? g(m_tank.axial_acceleration / foot_m, 6) + " ft/s^2 (" +
+                              g(m_tank.axial_acceleration / standard_gravity, 4) + " g0)"
+                        : g(m_tank.axial_acceleration) + " m/s^2";
+}
+
+std::string Report::density_text() const {
+    return m_u.imperial ? g(m_tank.density / (pound_kg / cubic_foot_m3), 6) + " lb/ft^3"
+                        : g(m_tank.density) + " kg/m^3";
+}
+
+// Section 2: the case file as given, the published table's provenance, the software and the
+// settings, and the tank's contour.
+void Report::write_inputs(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
+    h << "<h2>2. Inputs</h2>\n<p>Case file <code>" << escape(m_tank.path) << "</code>; liquid "
+      << escape(m_tank.liquid) << ", density " << density_text() << "; axial acceleration "
+      << acceleration_text() << ".</p>\n<pre>" << escape(inside_repository(slurp(m_tank.path)))
+      << "</pre>\n";
+    if (!m_tank.table.empty()) {
+        const fs::path meta = fs::path(table_path()).replace_extension(".meta.toml");
+        h << "<p>Published table <code>" << escape(table_path())
+          << "</code>, provenance:</p>\n<pre>" << escape(inside_repository(slurp(meta)))
+          << "</pre>\n";
+        md << "Published table `" << table_path() << "`:\n\n```\n"
+           << inside_repository(slurp(meta)) << "```\n\n";
+    }
+    h << "<p>Software: " << escape(mesh::cgal_version() + ", " + fem::library_versions())
+      << ".</p>\n";
+    h << "<p>Settings: preset " << m_o.preset << " (Lagrange P" << m_settings.problem.element_order
+      << ", free-surface element size " << g(m_settings.problem.mesh.surface_size)
+      << " times the surface radius a, global " << g(m_settings.problem.mesh.global_size)
+      << " times a), orders m = 0, 1, 2, " << m_o.modes << " modes each; " << tolerance_statement()
+      << "; " << m_fills.size() << " fills.</p>\n";
+    md << "## 2. Inputs\n\nCase `" << m_tank.path << "`, density " << density_text()
+       << ", axial acceleration " << acceleration_text() << ". Software: " << mesh::cgal_version()
+       << ", " << fem::library_versions() << ". Preset " << m_o.preset << ", P"
+       << m_settings.problem.element_order << ", " << tolerance_statement() << ", "
+       << m_fills.size() << " fills.\n\n";
+    figure(h, md, "contour");
+}
+
+} // namespace slosh::verify::report_sections

@@ -1,0 +1,181 @@
+// Section 5 of the report: every compared fill against the table's own tolerances, in the
+// documents and in data/table_rows.csv.
+#include "verify/report/report_document.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "verify/cases/units.hpp"
+#include "verify/tables/column_names.hpp"
+#include "verify/report/html_page.hpp"
+
+namespace slosh::verify::report_sections {
+
+// The table's tolerances (NSTS 08209 3.3.1.2: slug and in) in report units.
+double Report::mass_tolerance() const {
+    return m_tol.slosh_mass * slug_kg / m_u.M;
+}
+
+double Report::xcg_tolerance() const {
+    return m_tol.xcg * inch_m / m_u.L;
+}
+
+std::vector<TableColumnSpec> Report::table_columns() const {
+    const double L = m_u.L, M = m_u.M;
+    return {{"lambda_fcs", "FCS lambda", "", 1.0, m_tol.lambda,
+             [](const ComparisonRow& r) { return r.table.lambda; },
+             [](const ComparisonRow& r) { return r.fem.lambda; },
+             [](const ComparisonRow& r) { return r.fem_error.lambda; }},
+            {"lambda_gnc", "GN&C lambda", "", 1.0, m_tol.lambda,
+             [](const ComparisonRow& r) { return r.table_gnc; },
+             [](const ComparisonRow& r) { return r.fem.lambda; },
+             [](const ComparisonRow& r) { return r.fem_error.lambda; }},
+            {"slosh_mass", "slosh mass", m_u.m, M, mass_tolerance(),
+             [](const ComparisonRow& r) { return r.table.mass; },
+             [](const ComparisonRow& r) { return r.fem.mass; },
+             [](const ComparisonRow& r) { return r.fem_error.mass; }},
+            {"slosh_xcg_from_surface", "slosh XCG (depth below the surface)", m_u.l, L,
+             xcg_tolerance(), [](const ComparisonRow& r) { return r.table.xcg; },
+             [](const ComparisonRow& r) { return r.fem.xcg; },
+             [](const ComparisonRow& r) { return r.fem_error.xcg; }}};
+}
+
+// Within the table's tolerance: |table - FEM| <= tolerance + the FEM's discretisation error.
+bool Report::passes(const TableColumnSpec& c, const ComparisonRow& r) {
+    return std::abs(c.table(r) - c.fem(r)) / c.scale <= c.tolerance + c.error(r) / c.scale;
+}
+
+bool Report::has_table_values() const {
+    return std::any_of(m_rows.begin(), m_rows.end(),
+                       [](const ComparisonRow& r) { return std::isfinite(r.table.lambda); });
+}
+
+std::string Report::flag_text(std::size_t k) const {
+    std::string f;
+    if (m_assess[k].volume_differs)
+        f = "volume";
+    if (!m_assess[k].geometry_artefact.empty())
+        f += std::string(f.empty() ? "" : "+") + "geometry";
+    return f;
+}
+
+void Report::write_row_data() {
+    const std::string L = m_u.l, V = m_u.imperial ? "ft3" : "m3";
+    const double Vs = m_u.V;
+    std::vector<std::string> names = {"table_row",
+                                      "table_source_line",
+                                      "surface_height_" + L,
+                                      "region",
+                                      "flag",
+                                      "table_fluid_volume_" + V,
+                                      "fluid_volume_" + V,
+                                      "fluid_volume_diff_" + V,
+                                      "table_fluid_volume_tolerance_" + V};
+    const auto cols = table_columns();
+    for (const auto& c : cols) {
+        const std::string u =
+            c.unit.empty() ? "" : "_" + (c.unit == "slug ft^2" ? std::string("slug_ft2") : c.unit);
+        const std::string fem = c.key.starts_with("lambda") ? "lambda" : c.key;
+        for (const std::string& n :
+             {"table_" + c.key + u, "fem_" + fem + u, "fem_" + fem + "_error" + u,
+              c.key + "_diff" + u, c.key + "_diff_percent", c.key + "_tolerance" + u,
+              c.key + "_pass"})
+            names.push_back(n);
+    }
+    slosh::mesh::TextStream o;
+    o << csv_header(names);
+    auto num = [](double v) { return std::isfinite(v) ? g(v, 10) : std::string(); };
+    for (std::size_t k = 0; k < m_rows.size(); ++k) {
+        const auto& r = m_rows[k];
+        o << (r.table_row.row ? std::to_string(r.table_row.row) : "") << ","
+          << (r.table_row.source_line ? std::to_string(r.table_row.source_line) : "") << ","
+          << num(r.h / m_u.L) << "," << region_name(m_assess[k].region) << "," << flag_text(k)
+          << "," << num(r.table_row.volume / Vs) << "," << num(r.volume / Vs) << ","
+          << num((r.table_row.volume - r.volume) / Vs) << ","
+          << num(r.table_row.volume_tolerance / Vs);
+        for (const auto& c : cols) {
+            const double t = c.table(r), f = c.fem(r);
+            o << "," << num(t / c.scale) << "," << num(f / c.scale) << ","
+              << num(c.error(r) / c.scale) << "," << num((t - f) / c.scale) << ","
+              << num(percent(t, f)) << "," << num(std::isfinite(t) ? c.tolerance : NAN) << ","
+              << (std::isfinite(t) ? (passes(c, r) ? "pass" : "fail") : "");
+        }
+        o << "\n";
+    }
+    spit(m_stage / "data" / "table_rows.csv", o.str());
+}
+
+void Report::row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
+    const std::string L = m_u.l, V = m_u.v;
+    const auto cols = table_columns();
+    h << "<h2>5. Values at every fill</h2>\n<p>One row per fill: the table's row number and "
+         "the line of the source text it "
+         "was transcribed from; liquid volume of the table and of the meshed contour (flag "
+         "<b>V</b>: they differ by more than "
+         "the table's tolerances allow, the radius tolerance times the integral of 2 pi r dz "
+         "plus the height tolerance times pi r^2); for each table column "
+         "its value, the FEM value with its discretisation error, the signed difference table "
+         "- FEM, and <b>pass</b> where that "
+         "is within the table's tolerance plus the FEM error. Flag <b>G</b>: geometry artefact "
+         "(the verdict gives the cause). "
+         "Every value is also in <code>data/table_rows.csv</code>.</p>\n<div "
+         "style='overflow-x:auto'><table id='fills'>\n"
+         "<tr><th>row</th><th>source line</th><th>h ["
+      << L << "]</th><th>region</th><th>flag</th><th>V table [" << V << "]</th><th>V FEM [" << V
+      << "]</th><th>V diff [%]</th>";
+    md << "## 5. Values at every fill\n\n| row | source line | h [" << L
+       << "] | region | flag | V table [" << V << "] | V FEM [" << V << "] | V diff [%] |";
+    int ncol = 8;
+    for (const auto& c : cols) {
+        // Every column names its unit ([-]: lambda); the pass column its tolerance.
+        const std::string u = " [" + (c.unit.empty() ? std::string("-") : c.unit) + "]";
+        const std::string tol =
+            c.unit.empty() ? "lambda " + g(c.tolerance) : g(c.tolerance) + " " + c.unit;
+        h << "<th>table " << escape(c.label) << u << "</th><th>FEM" << u
+          << " +/- error</th><th>diff" << u << " (%)</th><th>pass (tol. " << escape(tol)
+          << ")</th>";
+        md << " table " << c.label << u << " | FEM" << u << " | +/-" << u << " | diff" << u
+           << " (%) | pass (tol. " << tol << ") |";
+        ncol += 5;
+    }
+    h << "</tr>\n";
+    md << "\n|";
+    for (int k = 0; k < ncol; ++k)
+        md << " --- |";
+    md << "\n";
+    for (std::size_t k = 0; k < m_rows.size(); ++k) {
+        const auto& r = m_rows[k];
+        const auto& a = m_assess[k];
+        const std::string flag =
+            std::string(a.volume_differs ? "V" : "") + (a.geometry_artefact.empty() ? "" : "G");
+        const std::string row = r.table_row.row ? std::to_string(r.table_row.row) : "";
+        const std::string line =
+            r.table_row.source_line ? std::to_string(r.table_row.source_line) : "";
+        const double dv = percent(r.table_row.volume, r.volume);
+        h << "<tr><td>" << row << "</td><td>" << line << "</td><td>" << g(r.h / m_u.L)
+          << "</td><td>" << region_name(a.region) << "</td><td>" << flag << "</td><td>"
+          << g(r.table_row.volume / m_u.V, 7) << "</td><td>" << g(r.volume / m_u.V, 7)
+          << "</td><td>" << g(dv, 3) << "</td>";
+        md << "| " << row << " | " << line << " | " << g(r.h / m_u.L) << " | "
+           << region_name(a.region) << " | " << flag << " | " << g(r.table_row.volume / m_u.V, 7)
+           << " | " << g(r.volume / m_u.V, 7) << " | " << g(dv, 3) << " |";
+        for (const auto& c : cols) {
+            const double t = c.table(r), f = c.fem(r);
+            const bool has = std::isfinite(t);
+            const std::string pass = has ? (passes(c, r) ? "pass" : "fail") : "";
+            h << "<td>" << g(t / c.scale, 6) << "</td><td>" << g(f / c.scale, 8) << " &plusmn; "
+              << g(c.error(r) / c.scale, 2) << "</td><td>" << g((t - f) / c.scale, 4) << " ("
+              << g(percent(t, f), 3) << ")</td><td>" << pass << "</td>";
+            md << " " << g(t / c.scale, 6) << " | " << g(f / c.scale, 8) << " | "
+               << g(c.error(r) / c.scale, 2) << " | " << g((t - f) / c.scale, 4) << " ("
+               << g(percent(t, f), 3) << ") | " << pass << " |";
+        }
+        h << "</tr>\n";
+        md << "\n";
+    }
+    h << "</table></div>\n";
+    md << "\n";
+}
+
+} // namespace slosh::verify::report_sections
