@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -89,12 +90,23 @@ LiquidRegion clip(const BoundaryLoop& loop, double h) {
     if (!std::isfinite(h))
         throw ContourError("fill height is not a finite number");
     const double tol = 1e-9 * loop.length_scale;
+    // A height within the tolerance of an end but not on it is refused as that end: its digits
+    // in full beside the tolerance, so that "3.9999999999 m" does not read as "4 m" only.
+    auto beside = [tol](double given, double end) -> std::string {
+        if (given == end || std::abs(given - end) >= tol)
+            return "";
+        slosh::mesh::TextStream os;
+        os.precision(std::numeric_limits<double>::max_digits10);
+        os << " (the fill " << given << " m lies within the geometric tolerance " << tol
+           << " m of it)";
+        return os.str();
+    };
     if (h <= loop.z_min + tol)
-        throw ContourError("fill height " + num(h) +
-                           " is at or below the tank bottom z=" + num(loop.z_min));
+        throw ContourError("fill height " + num(h) + " is at or below the tank bottom z=" +
+                           num(loop.z_min) + beside(h, loop.z_min));
     if (h >= loop.z_max - tol)
-        throw ContourError("fill height " + num(h) +
-                           " is at or above the tank top z=" + num(loop.z_max));
+        throw ContourError("fill height " + num(h) + " is at or above the tank top z=" +
+                           num(loop.z_max) + beside(h, loop.z_max));
 
     // Split every curve at its level crossings; classify each part by its midpoint.
     struct Part {

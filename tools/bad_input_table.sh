@@ -78,6 +78,7 @@ cases=(
   "50,000-level dotted table header|modes --case $tmp/deep.toml --fill '1 m'"
   "self-crossing contour of 100,000 points|modes --contour $tmp/long-crossing.txt --fill '0.5 m'"
   "fill 1e-6 m above a flat bottom|modes --case cases/cylinder-flat.toml --fill '1e-6 m'"
+  "fill within the tolerance of the tank top|modes --case cases/cylinder-flat.toml --fill '3.9999999999 m'"
   "contour from a device|modes --contour /dev/zero --fill '1 m'"
   "directory as a table|check-table --table tables"
   "misspelt case key|modes --case $tmp/misspelt.toml --fill '1 m'"

@@ -2,7 +2,7 @@
 # Checks that a restructuring changed no output byte: builds the revision BASE (default HEAD) in
 # a temporary worktree, runs the same commands with its slosh and with ./build/slosh, and
 # compares every output file (the report's generation date aside).
-# Usage: tools/byte_identical.sh [BASE]   (run after scripts/build.sh)
+# Usage: tools/byte_identical.sh [BASE]   (after scripts/build.sh; SLOSH_NEW=binary to compare another)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 base="${1:-HEAD}"
@@ -37,7 +37,7 @@ for side in base new; do
 done
 for c in "${commands[@]}"; do
   for side in base new; do
-    bin="$top/build/slosh"
+    bin="${SLOSH_NEW:-$top/build/slosh}"
     [ "$side" = base ] && bin="$work/src/build/slosh"
     out="$work/$side" eval "\"$bin\" $c" >/dev/null 2>"$work/$side.err" || {
       echo "byte_identical: $side failed: slosh $c: $(head -n1 "$work/$side.err")"; status=1; }

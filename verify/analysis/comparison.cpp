@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "verify/cases/units.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
 #include "verify/tables/column_names.hpp"
 #include "verify/tables/csv_table.hpp"
@@ -16,8 +17,10 @@ namespace slosh::verify {
 
 namespace {
 
-constexpr double in = 0.0254, ft3 = 0.028316846592, slug = 14.593902937206364,
-                 lb_per_ft3 = 16.018463373960138;
+// The cubic foot here is the correctly rounded 0.028316846592 m^3, one unit in the last place
+// from cubic_foot_m3 (foot_m cubed in doubles); the comparison's outputs keep it.
+constexpr double in = inch_m, ft3 = 0.028316846592, slug = slug_kg,
+                 lb_per_ft3 = pound_kg / cubic_foot_m3;
 
 // The published table, interpolated linearly in surface height over its readable rows.
 class PublishedTable {

@@ -5,8 +5,8 @@
 namespace slosh::verify {
 
 namespace {
-// Exact definitions: international inch, foot and pound; pound-force = pound x standard gravity.
-constexpr double inch = 0.0254, foot = 0.3048, pound = 0.45359237;
+// The units module's exact definitions; pound-force = pound x standard gravity.
+constexpr double inch = inch_m, foot = foot_m, pound = pound_kg;
 constexpr double pound_force = pound * standard_gravity;
 constexpr double slug = pound_force / foot; // lbf s^2 / ft
 } // namespace

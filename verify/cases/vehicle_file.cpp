@@ -17,8 +17,9 @@ namespace {
 
 using toml_fields::at;
 
-// Exact conversion factors (international yard and pound, 1959; standard gravity for lbf).
-constexpr double inch = 0.0254, foot = 0.3048, pound = 0.45359237;
+// The units module's exact factors (international yard and pound, 1959; standard gravity for
+// lbf).
+constexpr double inch = inch_m, foot = foot_m, pound = pound_kg;
 constexpr double pound_force = pound * standard_gravity;
 constexpr double slug = pound_force / foot;
 

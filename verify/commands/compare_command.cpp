@@ -18,6 +18,7 @@
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/sweep.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/legacy/equivalent_cylinder.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -28,7 +29,7 @@
 namespace slosh::verify {
 
 namespace {
-constexpr double in = 0.0254, slug = 14.593902937206364;
+constexpr double in = inch_m, slug = slug_kg;
 } // namespace
 
 int run_compare(const CompareOptions& o, std::ostream& out) {

@@ -17,6 +17,7 @@
 #include "verify/cases/shapes_file.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -315,7 +316,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         // The analog with the sweep's column names (slug ft^2 and lbf/ft as NSTS 08209 prints
         // them in US units).
         const fem::MechanicalAnalog& an = f.analog;
-        constexpr double foot = 0.3048;
+        constexpr double foot = foot_m;
         j["analog"] = {{"fixed_mass" + Ms, Mu.from_si(an.fixed_mass)},
                        {"fixed_height" + Ls, L.from_si(an.fixed_height)},
                        {us ? "fixed_inertia_slug_ft2" : "fixed_inertia_kg_m2",

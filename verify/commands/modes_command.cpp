@@ -15,6 +15,7 @@
 #include "verify/analysis/mode_fields.hpp"
 #include "verify/analysis/sweep.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/order_check.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -127,7 +128,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     const std::string Ls = us ? "_in" : "_m", Vs = us ? "_ft3" : "_m3", Ms = us ? "_slug" : "_kg",
                       As = us ? "_ft_per_s2" : "_m_per_s2", perL = us ? "_per_in" : "_per_m";
     // Kinematic viscosity: length^2 per second, in m^2/s or ft^2/s (ft as NSTS 08209's ft^3).
-    constexpr double foot = 0.3048;
+    constexpr double foot = foot_m;
     const DisplayUnit nu_unit = us ? DisplayUnit{"ft^2/s", foot * foot} : DisplayUnit{"m^2/s", 1.0};
     const std::string nus = us ? "_ft2_per_s" : "_m2_per_s";
     const DisplayUnit& Lj = system.length;

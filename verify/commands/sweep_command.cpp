@@ -16,6 +16,7 @@
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/sweep.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/order_check.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -35,9 +36,9 @@ struct Units {
 // The output unit system (--units; default imperial for cases in inches or feet, the NSTS 08209
 // columns, SI otherwise).
 Units units_for(const TankCase& c) {
-    constexpr double in = 0.0254, ft = 0.3048, slug = 14.593902937206364;
+    constexpr double in = inch_m, ft = foot_m, slug = slug_kg;
     if (us_output(c))
-        return {"in", "ft3", "slug", "slug_ft2", in, ft * ft * ft, slug, slug * ft * ft};
+        return {"in", "ft3", "slug", "slug_ft2", in, cubic_foot_m3, slug, slug * ft * ft};
     return {"m", "m3", "kg", "kg_m2", 1, 1, 1, 1};
 }
 
@@ -64,7 +65,10 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s, const st
     c.push_back({"liquid_mass_" + u.mass, [M](const FillResult& r) { return r.liquid_mass / M; }});
     c.push_back({"frequency_1_hz", [](const FillResult& r) { return r.analog.modes.at(0).omega / (2 * M_PI); }});
     c.push_back({"spring_1_" + std::string(u.mass == "slug" ? "lbf_per_ft" : "n_per_m"),
-                 [u](const FillResult& r) { return r.analog.modes.at(0).spring / (u.mass == "slug" ? 4.4482216152605 / 0.3048 : 1.0); }});
+                 [u](const FillResult& r) {
+                     return r.analog.modes.at(0).spring /
+                            (u.mass == "slug" ? pound_kg * standard_gravity / foot_m : 1.0);
+                 }});
     c.push_back({"pendulum_length_1_" + u.length, [=](const FillResult& r) { return mode1(r, 0).pendulum_length / L; }});
     c.push_back({"hinge_below_surface_1_" + u.length, [=](const FillResult& r) { return mode1(r, 0).hinge_depth / L; }});
     for (int n = 2; n <= s.problem.modes; ++n) {

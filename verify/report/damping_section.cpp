@@ -9,13 +9,14 @@
 
 #include "verify/analysis/mode_damping.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/tables/damping_table_check.hpp"
 
 namespace slosh::verify {
 
 namespace {
 
-constexpr double inch = 0.0254, percent = 100.0;
+constexpr double inch = inch_m, percent = 100.0;
 // Miles's relation as quoted (NASA SP-106, chapter 4; issue 16): delta = 2.83 exp(-4.6 d/R)
 // alpha^(3/2), the same constants as verify::miles_ring_baffle_decrement.
 constexpr double miles_coefficient = 2.83, miles_decay = 4.6;

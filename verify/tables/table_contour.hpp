@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mesh/curve.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/tables/csv_table.hpp"
 
 namespace slosh::verify {
@@ -30,7 +31,7 @@ struct TableContour {
 
 struct TableColumns {
     std::string z = "surface_height_in", r = "surface_radius_in", volume = "fluid_volume_ft3";
-    double length_unit = 0.0254;            // metres per table length unit
+    double length_unit = inch_m;            // metres per table length unit
     double volume_unit = 0.028316846592;    // m^3 per table volume unit (ft^3)
     std::string volume_unit_name = "ft^3";  // its name, printed beside table volumes
     /// Reviewed corrections to apply (tables/corrections.csv), or empty.
@@ -41,7 +42,7 @@ struct TableColumns {
 /// from the extrapolations of the two rows on either side, by more than this is a jump (m).
 /// 3 in is 15 times the tables' radius tolerance of 0.2 in (NSTS 08209 3.3.1.2); the largest
 /// genuine second difference in the External Tank tables is 1.5 in (aft dome, 1 in spacing).
-inline constexpr double radius_jump_tolerance = 3 * 0.0254;
+inline constexpr double radius_jump_tolerance = 3 * inch_m;
 
 /// Volume consistency: an increment is reported when it differs from int pi r^2 dz by more than
 /// this fraction of the increment and by more than 1 ft^3 (the rows were thinned so that linear
