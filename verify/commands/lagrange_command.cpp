@@ -30,7 +30,11 @@ namespace slosh::verify {
 
 namespace {
 
-constexpr int max_ritz_modes = 10;
+// The report's ten-function basis (five odd powers, five Bessel functions) resolves five slosh
+// modes: its sixth eigenvalue and above are combinations that nearly vanish on the free surface,
+// kappa 60 to 1e13 1/m against the FEM's 18 to 35 1/m on cylinder-flat and the sphere (a
+// BesselSeries test holds it). Listing them as slosh coordinates would compare noise.
+constexpr int max_ritz_modes = BesselSeriesOptions{}.deep;
 
 struct Solved {
     fem::PropellantMatrices P;
@@ -93,7 +97,9 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         throw InputError(
             "lagrange: --case FILE, --fill \"<value> <unit>\" and --shapes FILE are required");
     if (o.modes < 1 || o.modes > max_ritz_modes)
-        throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
+        throw InputError("--modes must be 1.." + std::to_string(max_ritz_modes) +
+                         " (the report's ten-function Ritz basis resolves " +
+                         std::to_string(max_ritz_modes) + " slosh modes)");
     if (o.format != "table" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be table, csv or json");
     const TankCase tank = load_case(o.case_path);

@@ -245,7 +245,7 @@ int run(int argc, char** argv) {
     lagrange->add_option("--case", lgo.case_path, "tank case file")->required();
     lagrange->add_option("--fill", lgo.fill, "fill height with unit")->required();
     lagrange->add_option("--shapes", lgo.shapes_path, "deflection shapes file (TOML)")->required();
-    lagrange->add_option("--modes", lgo.modes, "slosh coordinates (1..10)");
+    lagrange->add_option("--modes", lgo.modes, "slosh coordinates (1..5)");
     lagrange->add_option("--preset", lgo.preset, "coarse, medium, fine")->check(known_preset);
     lagrange->add_option("--format", lgo.format, "table, csv or json");
     lagrange->add_option("-o,--output", lgo.output, "output file");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -286,5 +287,36 @@ TEST(LagrangeCommand, ErrorEstimatesBoundTheClosedFormPitchInertia) {
             if (e["row"] == "y" && e["column"] == "y")
                 EXPECT_EQ(e["fem_error_rule"], "round-off") << preset;
         }
+    }
+}
+
+// The range of --modes that docs/user-guide.md states for slosh lagrange is the range it
+// accepts: both ends run on cylinder-flat at 1 m, one beyond each fails in one line (exit 2).
+TEST(LagrangeCommand, ModesRangeIsTheDocumentedOne) {
+    std::ifstream in(std::string(SLOSH_SOURCE_DIR) + "/docs/user-guide.md");
+    const std::string guide((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto section = guide.find("## slosh lagrange");
+    ASSERT_NE(section, std::string::npos);
+    const std::string text = guide.substr(section, guide.find("\n## ", section + 1) - section);
+    std::smatch range;
+    ASSERT_TRUE(std::regex_search(text, range, std::regex(R"(`--modes N` \((\d+)\.\.(\d+))")))
+        << "the lagrange section states no --modes range";
+    const int low = std::stoi(range[1]), high = std::stoi(range[2]);
+    const std::string base = "lagrange --case cases/cylinder-flat.toml --fill \"1 m\" --preset "
+                             "coarse --shapes cases/shapes/rigid-body.toml --format csv --modes ";
+    for (int n : {low, high}) {
+        const auto r = run_slosh(base + std::to_string(n));
+        EXPECT_EQ(r.status, 0) << n << ": " << r.err;
+        // every slosh coordinate's diagonal mass entry is there: A(xi_n, xi_n)
+        EXPECT_NE(r.out.find("xi_" + std::to_string(n)), std::string::npos) << n;
+    }
+    for (int n : {low - 1, high + 1}) {
+        const auto r = run_slosh(base + std::to_string(n));
+        EXPECT_EQ(r.status, 2) << n;
+        EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
+        EXPECT_NE(
+            r.err.find("--modes must be " + std::to_string(low) + ".." + std::to_string(high)),
+            std::string::npos)
+            << r.err;
     }
 }

@@ -150,3 +150,33 @@ TEST(BesselSeries, FastBesselPathMatchesTheStraightforwardQuotient) {
         EXPECT_NEAR(mode.kappa / (k / sm), 1.0, 1e-12);
     }
 }
+
+// The ten-function basis resolves five slosh modes: the sixth Ritz eigenvalue and above nearly
+// vanish on the free surface (kappa far above the FEM's sixth), and round-off loses the tenth, so
+// `slosh lagrange --modes` stops at five (docs/user-guide.md quotes the cylinder's figures).
+TEST(BesselSeries, ResolvesFiveSloshModes) {
+    for (const double depth : {0.5, 1.0, 3.0}) {
+        auto s = fem::preset("medium");
+        s.orders = {1}, s.modes = 6;
+        fem::SloshProblem p(test::cylinder_loop(1.0, 4.0), depth, s);
+        p.setup();
+        verify::BesselSeriesOptions bo;
+        bo.modes = 10;
+        const auto r = verify::bessel_series(p.space(), depth, 1.0, 1000, bo);
+        ASSERT_GE(r.modes.size(), 6u);
+        EXPECT_LT(r.rank, 10) << depth;
+        p.solve();
+        const auto& fem = p.modes();
+        ASSERT_EQ(fem.size(), 6u);
+        // resolved: within 2 % of the FEM (1.7 % for the first mode at h/R = 0.5, the basis
+        // error of a shallow cylinder)
+        for (int n = 0; n < 5; ++n)
+            EXPECT_NEAR(r.modes[n].kappa / fem[n].kappa, 1.0, 0.02) << depth << " " << n;
+        EXPECT_GT(r.modes[5].kappa, 10 * fem[5].kappa) << depth;
+        if (depth == 1.0) { // the guide's figures
+            EXPECT_NEAR(r.modes[5].kappa, 1112.06, 0.5);
+            EXPECT_NEAR(fem[5].kappa, 18.0159, 0.001);
+            EXPECT_EQ(r.rank, 9);
+        }
+    }
+}
