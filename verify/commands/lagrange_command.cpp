@@ -144,6 +144,12 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     const Eigen::MatrixXd A = P.A(), Am = m.P.A(), Ac = c.P.A();
     const Eigen::MatrixXd B = P.B(false), Bm = m.P.B(false), Bc = c.P.B(false);
     const Eigen::MatrixXd RA = R.A(), RB = R.B();
+    // The report's xi_n are tank-relative, the FEM's absolute: an entry of A with a coordinate that
+    // tilts the surface (Theta_a(h) != 0) means different motions in the two, so the report's
+    // value is compared with the FEM's in the report's coordinates, xi_rel,n = xi_n + c_n theta(h)
+    // (fem::in_vehicle_frame), shown beside the FEM's own, and no relative difference is formed.
+    const Eigen::MatrixXd A_rel = fem::in_vehicle_frame(P, h).A();
+    auto tilts = [&](int i) { return i < P.q_count() && P.shapes[i].Theta(h) != 0; };
     // error(value, higher order, lower order)
     auto error = [&](double fv, double mv, double cv) {
         return hierarchical_error(has_lower ? cv : NAN, fv, mv, round_off_floor(fv, residual));
@@ -164,19 +170,24 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         double fem;
         ErrorEstimate error;
         double report;
+        double fem_tank_relative; // the FEM in the report's coordinates (= fem where they agree)
+        bool coordinates_differ;
     };
     std::vector<Entry> entries;
     // An entry in the output unit: the value, its error and the report's value divided by it.
     auto entry = [&](const std::string& matrix, int i, int j, bool stiffness, double fv,
-                     ErrorEstimate e, double report) {
+                     ErrorEstimate e, double report, double fv_relative = NAN) {
         const DisplayUnit u = entry_unit(stiffness, units[i], units[j], system);
         e.error /= u.si;
-        return Entry{matrix, i, j, u.symbol, fv / u.si, e, report / u.si};
+        const bool differ = matrix == "A" && (tilts(i) || tilts(j));
+        return Entry{
+            matrix, i, j, u.symbol, fv / u.si, e, report / u.si, (differ ? fv_relative : fv) / u.si,
+            differ};
     };
     for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
-            entries.push_back(
-                entry("A", i, j, false, A(i, j), error(A(i, j), Am(i, j), Ac(i, j)), RA(i, j)));
+            entries.push_back(entry("A", i, j, false, A(i, j), error(A(i, j), Am(i, j), Ac(i, j)),
+                                    RA(i, j), A_rel(i, j)));
             if (i >= nq && j >= nq)
                 entries.push_back(
                     entry("B", i, j, true, B(i, j), error(B(i, j), Bm(i, j), Bc(i, j)), RB(i, j)));
@@ -240,9 +251,13 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                 (R.kappa[k] - P.kappa[k]) / P.kappa[k]);
             t << b;
         }
-        std::snprintf(b, sizeof b, "\n%-4s %-16s %-16s %-9s %17s %11s %17s %17s %10s\n", "", "row",
-                      "column", "unit", "FEM", "FEM error", "report's method", "difference",
-                      "relative");
+        t << "\nxi_rel,n = xi_n + c_n theta(h): the FEM in the report's tank-relative coordinates "
+             "(c_n = X_n / N_n, theta(h) the coordinates' chord rotation at the surface); "
+             "difference = report's method - FEM (xi_rel); no relative difference where the "
+             "coordinates differ (*)\n";
+        std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-9s %17s %11s %18s %17s %17s %10s\n", "",
+                      "row", "column", "unit", "FEM", "FEM error", "FEM (xi_rel)",
+                      "report's method", "difference", "relative");
         t << b;
         // Entries the report's method does not have, and relative differences of zero entries,
         // print as "-".
@@ -254,13 +269,15 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             return std::string(x);
         };
         for (const auto& e : entries) {
-            const double d = e.report - e.fem;
-            std::snprintf(b, sizeof b, "%-4s %-16s %-16s %-9s %17s %11s %17s %17s %10s\n",
-                          e.matrix.c_str(), labels[e.i].c_str(), labels[e.j].c_str(),
-                          e.unit.c_str(), number(e.fem, "%.10g").c_str(),
-                          number(e.error.error, "%.2e").c_str(), number(e.report, "%.10g").c_str(),
-                          number(d, "%.10g").c_str(),
-                          number(e.fem != 0 ? d / std::abs(e.fem) : NAN, "%.2e").c_str());
+            const double d = e.report - e.fem_tank_relative;
+            const std::string rel =
+                e.coordinates_differ ? "*" : number(e.fem != 0 ? d / std::abs(e.fem) : NAN, "%.2e");
+            std::snprintf(
+                b, sizeof b, "%-4s %-16s %-16s %-9s %17s %11s %18s %17s %17s %10s\n",
+                e.matrix.c_str(), labels[e.i].c_str(), labels[e.j].c_str(), e.unit.c_str(),
+                number(e.fem, "%.10g").c_str(), number(e.error.error, "%.2e").c_str(),
+                number(e.fem_tank_relative, "%.10g").c_str(), number(e.report, "%.10g").c_str(),
+                number(d, "%.10g").c_str(), rel.c_str());
             t << b;
         }
         t << "\nreport's named terms (dimensionless; T = pi a^3 rho {...} eq. A.2, P = (pi/2) rho "
@@ -272,7 +289,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
             t << b;
         }
     } else if (o.format == "csv") {
-        t << "matrix,row,column,unit,fem,fem_error,report_method,difference\n";
+        t << "matrix,row,column,unit,fem,fem_error,fem_tank_relative,report_method,difference\n";
         // Entries the report's method does not have are empty fields.
         for (const auto& e : entries) {
             std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(),
@@ -280,10 +297,11 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                           e.unit.c_str(), e.fem + 0.0, e.error.error);
             t << b;
             if (!std::isnan(e.report)) {
-                std::snprintf(b, sizeof b, "%.12g,%.12g", e.report + 0.0, e.report - e.fem + 0.0);
+                std::snprintf(b, sizeof b, "%.12g,%.12g,%.12g", e.fem_tank_relative + 0.0,
+                              e.report + 0.0, e.report - e.fem_tank_relative + 0.0);
                 t << b;
             } else {
-                t << ",";
+                t << ",,";
             }
             t << "\n";
         }
@@ -311,8 +329,12 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                                       {"fem", e.fem},
                                       {"fem_error", e.error.error},
                                       {"fem_error_rule", to_string(e.error.rule)}};
-            if (!std::isnan(e.report))
+            if (!std::isnan(e.report)) {
+                je["fem_tank_relative"] = e.fem_tank_relative;
                 je["report_method"] = e.report;
+                je["difference"] = e.report - e.fem_tank_relative;
+                je["coordinates_differ"] = e.coordinates_differ;
+            }
             json_append(j, "entries", je);
         }
         for (const auto& nt : R.named)

@@ -39,16 +39,18 @@ const ColumnPatterns& patterns() {
             "^(.*_)?shares?$"),
         // Long formats: the unit is in the row ("unit" column): the convergence study, table
         // findings, the propellant matrices (fem, report_method).
-        // The propellant matrices of `lagrange` (fem, fem_error, report_method) and the layer
+        // The propellant matrices of `lagrange` (fem, fem_error, fem_tank_relative, report_method)
+        // and the layer
         // coefficients of `layers --families`: the force columns in the row's "unit", the moment
         // columns in its "moment_unit"; a JSON "value" beside its "unit".
         std::regex("^(coarse|medium|fine|richardson_error_of_fine|table_value|recomputed|"
-                   "difference|tolerance|fem|fem_error|report_method|value|"
+                   "difference|tolerance|fem|fem_error|fem_tank_relative|report_method|value|"
                    "(fem|report)_(cumulative|layer|moment_cumulative)|"
                    // vehicle mode shapes: each entry in its coordinate's unit
                    "shape|mode_[0-9]+)$"),
         std::regex("^(kind|column|reason|status|note|raw|quantity|unit|region|flag|matrix|"
-                   "row_coordinate|family|coordinate|moment_unit|liquid|([a-z_]*_)?pass)$")};
+                   "row_coordinate|family|coordinate|coordinates_differ|moment_unit|liquid|"
+                   "([a-z_]*_)?pass)$")};
     return p;
 }
 

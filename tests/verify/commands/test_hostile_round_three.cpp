@@ -180,7 +180,7 @@ TEST(HostileRoundThree, PrintableNamesAreQuotedForEachLanguage) {
                                                "--format csv -o l.csv --nastran l.bdf");
     ASSERT_EQ(l.status, code::success) << l.err;
     const auto table = slosh::verify::read_csv((dir.path / "l.csv").string()); // throws if ragged
-    EXPECT_EQ(table.header.size(), 8u);
+    EXPECT_EQ(table.header.size(), 9u);
     bool quoted_name = false;
     for (const auto& row : table.rows)
         quoted_name = quoted_name || row[1] == "a,b\"c";

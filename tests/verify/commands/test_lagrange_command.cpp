@@ -33,11 +33,12 @@ TEST(LagrangeCommand, CsvCarriesTheMatricesWithUnits) {
     std::stringstream in(r.out);
     std::string line;
     std::getline(in, line);
-    ASSERT_EQ(line, "matrix,row,column,unit,fem,fem_error,report_method,difference");
+    ASSERT_EQ(line,
+              "matrix,row,column,unit,fem,fem_error,fem_tank_relative,report_method,difference");
     std::map<std::string, std::vector<std::string>> rows;
     while (std::getline(in, line)) {
         const auto f = split(line);
-        ASSERT_EQ(f.size(), 8u) << line;
+        ASSERT_EQ(f.size(), 9u) << line;
         for (int k : {4, 5}) {
             std::size_t used = 0;
             const double v = std::stod(f[k], &used);
@@ -51,12 +52,12 @@ TEST(LagrangeCommand, CsvCarriesTheMatricesWithUnits) {
     const auto& yy = rows.at("A y y");
     EXPECT_EQ(yy[3], "kg");
     EXPECT_NEAR(std::stod(yy[4]), 1000 * M_PI, 1e-9 * 1000 * M_PI); // chi = r: A_qq = M exactly
-    EXPECT_NEAR(std::stod(yy[6]), 1000 * M_PI, 1e-9 * 1000 * M_PI);
+    EXPECT_NEAR(std::stod(yy[7]), 1000 * M_PI, 1e-9 * 1000 * M_PI);
     EXPECT_EQ(rows.at("A pitch pitch")[3], "kg m^2");
     EXPECT_EQ(rows.at("A y pitch")[3], "kg m");
     EXPECT_EQ(rows.at("B xi_1 xi_1")[3], "N/m");
     EXPECT_EQ(rows.at("B_g pitch pitch")[3], "N m");
-    EXPECT_TRUE(rows.at("B_g pitch pitch")[6].empty()); // the report's method has no weight terms
+    EXPECT_TRUE(rows.at("B_g pitch pitch")[7].empty()); // the report's method has no weight terms
     // Each slosh coordinate alone: omega^2 = a_x kappa, and kappa_1 R = e tanh(e h/R).
     const double e = 1.841183781, kappa = e * std::tanh(e),
                  w2 = std::stod(rows.at("B xi_1 xi_1")[4]) / std::stod(rows.at("A xi_1 xi_1")[4]);
@@ -319,4 +320,57 @@ TEST(LagrangeCommand, ModesRangeIsTheDocumentedOne) {
             std::string::npos)
             << r.err;
     }
+}
+
+// The report's xi_n are tank-relative, the FEM's absolute: the entries of A on a tilting
+// coordinate (pitch) differ in definition, so no relative difference is printed for them (table,
+// csv, json) and the comparison is with the FEM transformed to the report's coordinates, where the
+// translation-rotation coupling and the slosh couplings agree to the Ritz basis error.
+TEST(LagrangeCommand, NoRelativeDifferenceBetweenDifferentCoordinates) {
+    const std::string args =
+        "lagrange " + cylinder + " --shapes cases/shapes/rigid-body.toml --format ";
+    const auto table = run_slosh(args + "table"), csv = run_slosh(args + "csv"),
+               json = run_slosh(args + "json");
+    ASSERT_EQ(table.status, 0) << table.err;
+    ASSERT_EQ(csv.status, 0) << csv.err;
+    ASSERT_EQ(json.status, 0) << json.err;
+    int differing = 0;
+    std::stringstream in(table.out);
+    for (std::string line; std::getline(in, line);) {
+        std::stringstream words(line);
+        std::vector<std::string> w;
+        for (std::string x; words >> x;)
+            w.push_back(x);
+        if (w.size() < 4 || w[0] != "A" || (w[1] != "pitch" && w[2] != "pitch"))
+            continue;
+        ++differing;
+        EXPECT_EQ(w.back(), "*") << line; // not a relative difference
+    }
+    EXPECT_EQ(differing, 4); // A y pitch, pitch pitch, pitch xi_1, pitch xi_2
+    std::stringstream c(csv.out);
+    std::string header;
+    std::getline(c, header);
+    for (const auto& column : split(header)) // no relative difference column
+        EXPECT_TRUE(column.find("relative") == std::string::npos || column == "fem_tank_relative")
+            << header;
+    const auto j = nlohmann::json::parse(json.out);
+    int flagged = 0;
+    for (const auto& e : j["entries"]) {
+        for (const auto& [key, value] : e.items())
+            EXPECT_TRUE(key.find("relative") == std::string::npos || key == "fem_tank_relative")
+                << key;
+        if (!e.contains("report_method"))
+            continue;
+        const bool pitch = e["row"] == "pitch" || e["column"] == "pitch";
+        EXPECT_EQ(bool(e["coordinates_differ"]), pitch && e["matrix"] == "A") << e.dump();
+        flagged += bool(e["coordinates_differ"]);
+        EXPECT_NEAR(double(e["difference"]),
+                    double(e["report_method"]) - double(e["fem_tank_relative"]), 1e-9);
+        if (!e["coordinates_differ"])
+            EXPECT_EQ(double(e["fem_tank_relative"]), double(e["fem"]));
+        // in like coordinates the translation-rotation coupling agrees to 0.2 %
+        if (e["row"] == "y" && e["column"] == "pitch")
+            EXPECT_NEAR(double(e["report_method"]) / double(e["fem_tank_relative"]), 1.0, 2e-3);
+    }
+    EXPECT_EQ(flagged, 4);
 }

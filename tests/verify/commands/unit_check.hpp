@@ -573,7 +573,7 @@ inline const std::regex unitless(
 /// Long formats: the value columns whose unit is the same row's `unit` column.
 inline const std::regex row_unit_columns("^(coarse|medium|fine|richardson_error_of_fine|"
                                          "table_value|recomputed|difference|tolerance|fem|"
-                                         "fem_error|report_method|value|"
+                                         "fem_error|fem_tank_relative|report_method|value|"
                                          "(fem|report)_(cumulative|layer|moment_cumulative)|"
                                          "shape|mode_[0-9]+)$");
 
