@@ -59,6 +59,7 @@ add_library(slosh_mesh
   mesh/liquid_region.cpp
   mesh/fill_volume.cpp
   mesh/size_field.cpp
+  mesh/seed_rows.cpp
   mesh/mesher.cpp
   mesh/quadratic_nodes.cpp
   mesh/mesh_io.cpp

@@ -13,6 +13,8 @@
 #include <map>
 #include <string>
 
+#include "mesh/seed_rows.hpp"
+
 namespace slosh::mesh {
 
 namespace {
@@ -286,50 +288,6 @@ constexpr double seed_spacing = 0.68, seed_clearance = 0.6, seed_min_size_ratio 
 constexpr double seed_level_ratio = 0.75;
 constexpr int seed_levels = 5;
 
-using Span = std::pair<double, double>; // an interval of r on one row
-
-// The row's intervals inside the section, between its crossings with the boundary (half-open in
-// z, so a station on the row counts once).
-std::vector<Span> row_spans(const std::vector<Chord>& chords, double z) {
-    std::vector<double> cross;
-    for (const auto& c : chords)
-        if ((c.a.z > z) != (c.b.z > z))
-            cross.push_back(c.a.r + (z - c.a.z) * (c.b.r - c.a.r) / (c.b.z - c.a.z));
-    std::sort(cross.begin(), cross.end());
-    std::vector<Span> spans;
-    for (std::size_t k = 0; k + 1 < cross.size(); k += 2)
-        spans.emplace_back(cross[k], cross[k + 1]);
-    return spans;
-}
-
-// The parts of `spans` (row z) inside the discs where a graded contact makes the size smaller than
-// `below`: outside them no point's size is, and a finer level of seeds has nothing to take.
-std::vector<Span> graded_parts(const std::vector<Span>& spans,
-                               const std::vector<ContactPoint>& graded, const SizeField& size,
-                               double z, double below) {
-    std::vector<Span> discs;
-    for (const auto& c : graded) {
-        const double rho = size.graded_radius(c, below);
-        if (std::abs(z - c.p.z) < rho) {
-            const double w = std::sqrt(rho * rho - (z - c.p.z) * (z - c.p.z));
-            discs.emplace_back(c.p.r - w, c.p.r + w);
-        }
-    }
-    std::sort(discs.begin(), discs.end());
-    std::vector<Span> merged; // the discs' union on the row
-    for (const auto& d : discs)
-        if (!merged.empty() && d.first <= merged.back().second)
-            merged.back().second = std::max(merged.back().second, d.second);
-        else
-            merged.push_back(d);
-    std::vector<Span> inside;
-    for (const auto& s : spans)
-        for (const auto& d : merged)
-            if (std::max(s.first, d.first) < std::min(s.second, d.second))
-                inside.emplace_back(std::max(s.first, d.first), std::min(s.second, d.second));
-    return inside;
-}
-
 std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeField& size,
                                    double r_mid) {
     const ClearanceGrid grid(chords);
@@ -338,6 +296,13 @@ std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeF
     for (const auto& c : size.contacts())
         if (c.exponent > 0 && c.reach > 0)
             graded.push_back(c);
+    // Rows ask these instead of scanning every chord and every graded point (seed_rows.hpp).
+    std::vector<Segment> segments;
+    segments.reserve(chords.size());
+    for (const auto& c : chords)
+        segments.push_back({c.a, c.b});
+    const RowCrossings crossings(segments);
+    const GradedDiscs discs(graded, size);
     std::vector<CPoint> seeds;
     const double row_factor = 0.5 * std::sqrt(3.0);
     for (int level = 0; level <= (graded.empty() ? 0 : seed_levels); ++level) {
@@ -350,9 +315,9 @@ std::vector<CPoint> interior_seeds(const std::vector<Chord>& chords, const SizeF
             const double step = seed_spacing * row_size;
             const double band_lo = seed_min_size_ratio * row_size,
                          band_hi = seed_min_size_ratio * (coarse / fine) * row_size;
-            std::vector<Span> spans = row_spans(chords, z);
+            std::vector<Span> spans = crossings.spans(z);
             if (level > 0)
-                spans = graded_parts(spans, graded, size, z, band_hi);
+                spans = discs.parts(spans, z, band_hi);
             for (const auto& [r0, r1] : spans)
                 for (double r = r0 + (shifted ? 0.5 : 1.0) * step; r < r1;) {
                     const Point p{r, z};

@@ -107,12 +107,41 @@ double SizeField::graded(double s, const ContactPoint& c, Point p) const {
     return std::min(s, std::max(m_min, c.base * std::pow(rho / c.reach, c.exponent)));
 }
 
+namespace {
+// Rounding margin of the shortcuts below (hypot, pow, log2 and the arithmetic are within a few
+// ulps): a shortcut that skipped a point a rounding too early would change the size.
+constexpr double shortcut_slack = 1e-9;
+} // namespace
+
+// graded() without its hypot and pow where they cannot lower s: beyond the reach (squared
+// distances), or where the grading's linear bound already reaches s (rho / reach below 1 to an
+// exponent below 1 is at least rho / reach). Otherwise graded() itself, so the value is the scan's.
+double SizeField::graded_fast(double s, const ContactPoint& c, Point p) const {
+    const double dr = p.r - c.p.r, dz = p.z - c.p.z;
+    const double d2 = dr * dr + dz * dz;
+    if (d2 * (1.0 - shortcut_slack) >= c.reach * c.reach)
+        return s;
+    if (c.exponent <= 1.0 &&
+        (1.0 - shortcut_slack) * std::max(m_min, c.base * std::sqrt(d2) / c.reach) >= s)
+        return s;
+    return graded(s, c, p);
+}
+
 double SizeField::graded_radius(const ContactPoint& c, double size) const {
     // graded(): m_scale * max(m_min, base (rho / reach)^exponent) < size inverted (the floor
     // only raises the size); at or beyond the reach the grading gives nothing smaller.
     if (!(c.exponent > no_grading) || !(size < m_scale * c.base))
         return c.reach;
     return c.reach * std::pow(size / (m_scale * c.base), 1.0 / c.exponent);
+}
+
+double SizeField::graded_radius_bound(const ContactPoint& c, double size) const {
+    // graded_radius's pow has a base below 1 and a power 1 / exponent of at least 1 (exponents of
+    // at most 1): at most its base, and reach times it at most reach times the base, give or take
+    // a few ulps, which the factor covers.
+    if (!(c.exponent > no_grading) || !(size < m_scale * c.base) || !(c.exponent <= 1.0))
+        return c.reach;
+    return std::min(c.reach, c.reach * (size / (m_scale * c.base)) * (1.0 + 1e-9));
 }
 
 double SizeField::by_scan(Point p) const {
@@ -147,6 +176,8 @@ std::uint32_t SizeField::build_node(std::size_t begin, std::size_t end) {
         n.reach_max = std::max(n.reach_max, c.reach);
         n.exponent_max = std::max(n.exponent_max, c.exponent);
     }
+    n.log2_base_min = std::log2(n.base_min);
+    n.log2_reach_max = std::log2(n.reach_max);
     const auto at = static_cast<std::uint32_t>(m_nodes.size());
     m_nodes.push_back(n);
     if (end - begin <= leaf_points)
@@ -171,24 +202,29 @@ void SizeField::build_index() {
     for (const auto& c : m_contacts)
         if (c.exponent > no_grading)
             m_graded.push_back(c);
+    m_log2_min = std::log2(m_min);
     if (m_graded.empty())
         return; // no node: no query looks further than the smooth field
     m_nodes.reserve(2 * (m_graded.size() / leaf_points + 1));
     build_node(0, m_graded.size());
 }
 
-// No member of n gives p a size below this: each is at least the node's distance from p, its
-// reach at most the node's largest, its exponent at most the largest (rho/reach below 1 raised
-// to a larger power is smaller) and its base at least the smallest. Beyond the largest reach no
-// member grades p at all.
-double SizeField::lower_bound(const Node& n, Point p) const {
+// No member of n gives p a size whose log2 is below this: each is at least the node's distance
+// from p, its reach at most the node's largest, its exponent at most the largest (rho/reach below
+// 1 raised to a larger power is smaller) and its base at least the smallest. Beyond the largest
+// reach no member grades p at all. In log2 space the bound costs one log2 (of the squared
+// distance) where it cost a hypot and a pow; the margin covers the rounding of each term, so the
+// bound stays below every member's value and the size stays the scan's.
+double SizeField::log2_lower_bound(const Node& n, Point p) const {
     const double dr = std::max({n.lo.r - p.r, 0.0, p.r - n.hi.r});
     const double dz = std::max({n.lo.z - p.z, 0.0, p.z - n.hi.z});
-    const double d = std::hypot(dr, dz) * (1.0 - bound_slack);
-    if (d >= n.reach_max)
+    const double d2 = dr * dr + dz * dz;
+    if (d2 * (1.0 - bound_slack) >= n.reach_max * n.reach_max)
         return HUGE_VAL;
-    return (1.0 - bound_slack) *
-           std::max(m_min, n.base_min * std::pow(d / n.reach_max, n.exponent_max));
+    // d2 = 0 gives -inf here (the exponent is positive): the floor decides.
+    const double t = n.log2_base_min + n.exponent_max * (0.5 * std::log2(d2) - n.log2_reach_max);
+    const double b = std::max(m_log2_min, t);
+    return b - bound_slack * (1.0 + std::abs(b) + 2.0 * std::abs(n.log2_base_min));
 }
 
 double SizeField::operator()(Point p) const {
@@ -205,19 +241,23 @@ double SizeField::operator()(Point p) const {
     };
     std::array<Pending, max_depth> stack;
     std::size_t top = 0;
-    stack[top++] = {0, lower_bound(m_nodes[0], p)};
+    double log2_s = std::log2(s); // the bounds' space
+    stack[top++] = {0, log2_lower_bound(m_nodes[0], p)};
     while (top > 0) {
         const Pending next = stack[--top];
-        if (!(next.bound < s))
+        if (!(next.bound < log2_s))
             continue;
         const Node& n = m_nodes[next.node];
         if (n.left == 0) {
+            const double before = s;
             for (std::uint32_t k = n.begin; k < n.end; ++k)
-                s = graded(s, m_graded[k], p);
+                s = graded_fast(s, m_graded[k], p);
+            if (s != before)
+                log2_s = std::log2(s);
             continue;
         }
-        const Pending a{n.left, lower_bound(m_nodes[n.left], p)};
-        const Pending b{n.right, lower_bound(m_nodes[n.right], p)};
+        const Pending a{n.left, log2_lower_bound(m_nodes[n.left], p)};
+        const Pending b{n.right, log2_lower_bound(m_nodes[n.right], p)};
         const bool a_first = a.bound <= b.bound;
         stack[top++] = a_first ? b : a;
         stack[top++] = a_first ? a : b;

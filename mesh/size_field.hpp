@@ -54,6 +54,9 @@ class SizeField {
     /// The distance from c within which c's grading makes the size smaller than `size` (m): no
     /// point farther away owes a size below it to c.
     double graded_radius(const ContactPoint& c, double size) const;
+    /// At least graded_radius(c, size), without its pow: the seeds' rows skip by it the points
+    /// whose disc cannot reach them.
+    double graded_radius_bound(const ContactPoint& c, double size) const;
 
   private:
     // A node of the k-d tree over the graded singular points: the box of its points and the
@@ -61,6 +64,8 @@ class SizeField {
     struct Node {
         Point lo{}, hi{};
         double base_min = HUGE_VAL, reach_max = 0.0, exponent_max = 0.0;
+        // The bound is compared in log2 space (one log2 a node instead of hypot and pow).
+        double log2_base_min = 0.0, log2_reach_max = 0.0;
         std::uint32_t begin = 0, end = 0;  // its points: m_graded[begin, end)
         std::uint32_t left = 0, right = 0; // children (0: a leaf; the root is node 0)
     };
@@ -70,10 +75,12 @@ class SizeField {
 
     double smooth_size(Point p) const;
     double graded(double s, const ContactPoint& c, Point p) const;
+    double graded_fast(double s, const ContactPoint& c, Point p) const;
     void build_index();
     std::uint32_t build_node(std::size_t begin, std::size_t end);
-    double lower_bound(const Node& n, Point p) const;
+    double log2_lower_bound(const Node& n, Point p) const;
     double m_h, m_global, m_surface, m_grading, m_min, m_reach, m_scale;
+    double m_log2_min = 0.0;
     int m_order;
     std::vector<ContactPoint> m_contacts;
     // The graded singular points in a k-d tree (median splits, small leaves): a query descends
