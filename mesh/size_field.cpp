@@ -153,9 +153,10 @@ double SizeField::by_scan(Point p) const {
 }
 
 namespace {
-// Points in a leaf of the tree: few enough that a visited leaf costs little, enough that the
-// tree's nodes stay a small fraction of the points.
-constexpr std::size_t leaf_points = 8;
+// Points in a leaf of the tree: few, since a node's log2 bound costs less than a point's hypot and
+// pow (zigzag_wall 8e4: 4.0 s CPU with 4, 4.2 with 8, 4.6 with 16, 5.7 with 32); more than one,
+// so the tree's nodes stay fewer than the points.
+constexpr std::size_t leaf_points = 4;
 // A node's lower bound is compared with this relative margin: hypot and pow are rounded, and a
 // bound a rounding above a member's value must not skip it (the result would then differ from
 // the scan's).
