@@ -13,6 +13,7 @@
 #include "mesh/contour.hpp"
 #include "mesh/liquid_region.hpp"
 #include "mesh/mesher.hpp"
+#include "../tests/mesh/zigzag_wall.hpp"
 
 namespace {
 
@@ -115,16 +116,8 @@ void zigzag_wall(benchmark::State& state) {
     const long points = state.range(0);
     constexpr double height = 2.0, fill = 1.5, amplitude = 0.5; // amplitude in units of dz
     const double dz = height / static_cast<double>(points);
-    Contour c;
-    Point prev{0, 0};
-    auto to = [&](Point p) {
-        c.add(std::make_shared<LineSegment>(prev, p));
-        prev = p;
-    };
-    to({1, 0});
-    for (long k = 1; k <= points; ++k)
-        to({1.0 + (k % 2 == 1 ? amplitude * dz : 0.0), static_cast<double>(k) * dz});
-    to({0, height});
+    const Contour c = slosh::test::zigzag_wall(
+        points, height, [=](long k) { return k % 2 == 1 ? amplitude * dz : 0.0; });
     const LiquidRegion region = clip(c.close(), fill);
     MeshOptions o;
     o.element_order = 3;

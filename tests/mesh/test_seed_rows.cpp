@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mesh/seed_rows.hpp"
+#include "zigzag_wall.hpp"
 
 using namespace slosh::mesh;
 
@@ -13,16 +14,8 @@ namespace {
 LiquidRegion random_zigzag(std::mt19937& rng, int points) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double dz = 2.0 / points;
-    Contour c;
-    Point prev{0, 0};
-    auto to = [&](Point p) {
-        c.add(std::make_shared<LineSegment>(prev, p));
-        prev = p;
-    };
-    to({1, 0});
-    for (int k = 1; k <= points; ++k)
-        to({1.0 + 2.0 * dz * unit(rng), k * dz});
-    to({0, 2.0});
+    const Contour c =
+        slosh::test::zigzag_wall(points, 2.0, [&](long) { return 2.0 * dz * unit(rng); });
     return clip(c.close(), 1.5);
 }
 

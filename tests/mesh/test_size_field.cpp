@@ -8,6 +8,7 @@
 #include "../support.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/size_field.hpp"
+#include "zigzag_wall.hpp"
 
 using namespace slosh::mesh;
 
@@ -72,16 +73,8 @@ TEST(SizeField, TreeQueryEqualsTheScanOnARandomZigzagWall) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     constexpr int points = 3000;
     constexpr double height = 2.0, dz = height / points;
-    Contour c;
-    Point prev{0, 0};
-    auto to = [&](Point p) {
-        c.add(std::make_shared<LineSegment>(prev, p));
-        prev = p;
-    };
-    to({1, 0});
-    for (int k = 1; k <= points; ++k)
-        to({1.0 + 2.0 * dz * unit(rng), k * dz});
-    to({0, height});
+    const Contour c =
+        slosh::test::zigzag_wall(points, height, [&](long) { return 2.0 * dz * unit(rng); });
     const auto region = clip(c.close(), 1.5);
     MeshOptions o;
     o.element_order = 3;
