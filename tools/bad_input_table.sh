@@ -162,6 +162,7 @@ whole=(
   "--tol below the round-off floor|slosh modes --case cases/cylinder-flat.toml --fill '1 m' --tol 1e-300"
   "azimuthal order the mesh cannot resolve (bench)|slosh bench --m 1000"
   "NUL byte in a CSV cell|slosh check-table --table $tmp/nul.csv"
+  "export-vtk output too large|slosh export-vtk --case cases/sphere.toml --fill '0.2 m' --preset fine --orders 0,1,2,3,4,5,6,7,8,9,10 --modes 50 --segments 720 -o $tmp/big.vtu"
 )
 {
   echo "# Bad input and the messages it gets"

@@ -1,5 +1,6 @@
 // slosh export-vtk: mode shapes reconstructed in 3-D, phi = Psi(r, z) cos(m theta), with the
 // free-surface elevation of each mode, eta = kappa phi on F (zero elsewhere), as a .vtu file.
+#include <cstdio>
 #include <ostream>
 
 #include "fem/slosh_problem.hpp"
@@ -14,6 +15,33 @@
 #include "verify/output/output_paths.hpp"
 
 namespace slosh::verify {
+
+namespace {
+
+// The largest .vtu written, in bytes: the grid's fields are held in memory twice (values, then
+// their text) before the file is staged, so a few GiB of output would exhaust this kind of
+// machine after minutes of solving.
+constexpr double max_vtu_bytes = 2.0 * (1ull << 30);
+constexpr double bytes_per_value = 8.0; // a double: the binary encoding's size, ASCII's at least
+
+// Refused before the solve, from the mesh: points of the revolved grid times the fields per point
+// (phi and eta of every mode of every order).
+void check_output_size(int vertices, const ExportVtkOptions& o) {
+    const double points = static_cast<double>(vertices) * o.segments;
+    const double fields = 2.0 * static_cast<double>(o.orders.size()) * o.modes;
+    const double bytes = points * fields * bytes_per_value;
+    if (bytes <= max_vtu_bytes)
+        return;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "export-vtk: the file would hold %.3g points x %.0f fields, at least %.3g GiB "
+                  "(at most %.0f GiB): give fewer --segments, --modes or --orders, or a coarser "
+                  "--preset",
+                  points, fields, bytes / (1ull << 30), max_vtu_bytes / (1ull << 30));
+    throw InputError(b);
+}
+
+} // namespace
 
 int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
     if (o.case_path.empty() || o.fill.empty() || o.output.empty())
@@ -35,6 +63,7 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
     s.modes = o.modes;
     fem::SloshProblem p(tank.contour.close(), h, s);
     p.setup();
+    check_output_size(p.space().vertex_count(), o);
     p.solve();
     // The wedges are linear: the fields at the mesh vertices.
     const ModeFields f =
