@@ -249,6 +249,35 @@ def test_the_docs_example_runs(tmp_path, monkeypatch, capsys):
     assert np.all((masses > 0) & (masses < study["liquid_mass_kg"]))
     printed = capsys.readouterr().out
     assert "slosh_mass_1_kg" in printed
+    # The sentence after the example states the run's numbers: each one equals the run's value
+    # rounded to the digits it is printed with.
+    text = " ".join((SOURCE / "docs" / "python.md").read_text().split())
+    stated = {
+        "fill_height_m": r"fill heights ([\d., and]+) m",
+        "slosh_mass_1_kg": r"first slosh masses ([\d., and]+) kg",
+        "slosh_mass_1_error_kg": r"estimated errors ([\d., and]+) kg",
+        "frequency_1_hz": r"kg\) at ([\d., and]+) Hz",
+    }
+    for column, pattern in stated.items():
+        found = re.search(pattern, text)
+        assert found, f"docs/python.md states no {column}"
+        numbers = re.findall(r"\d+\.\d+", found.group(1))
+        assert len(numbers) == len(study[column]), column
+        for shown, value in zip(numbers, study[column]):
+            half_digit = 0.5 * 10.0 ** -len(shown.split(".")[1])
+            assert abs(float(shown) - value) <= half_digit * (1 + 1e-9), (column, shown, value)
+
+
+def test_the_documented_analog_keys_are_the_keys():
+    """docs/python.md's row for analog() names every key it returns, and no other."""
+    row = next(line for line in (SOURCE / "docs" / "python.md").read_text().splitlines()
+               if line.startswith("| `analog("))
+    top, modes = row.split("and `modes`:")
+    documented_top = set(re.findall(r"`([a-z0-9_]+)`", top.split("|")[2]))
+    documented_modes = set(re.findall(r"`([a-z0-9_]+)`", modes))
+    a = slosh.analog(slosh.load_case(CYLINDER), "1 m", modes=2, preset="coarse", jobs=1)
+    assert documented_top == set(a) - {"modes"}
+    assert documented_modes == set(a["modes"])
 
 
 def test_sweep_in_the_unit_system_asked_for():
