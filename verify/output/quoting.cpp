@@ -54,6 +54,18 @@ std::string html_text(std::string_view s) {
     return o;
 }
 
+std::string html_content(std::string_view s) {
+    std::string o;
+    for (char c : s)
+        switch (c) {
+        case '&': o += "&amp;"; break;
+        case '<': o += "&lt;"; break;
+        case '>': o += "&gt;"; break;
+        default: o += c;
+        }
+    return o;
+}
+
 std::string nastran_text(std::string_view s, std::size_t width) {
     std::string o;
     for (char c : s.substr(0, width)) {

@@ -27,6 +27,10 @@ std::string csv_field(std::string_view s);
 /// references.
 std::string html_text(std::string_view s);
 
+/// Text for HTML element content only (the documents' prose and table cells): &, < and > as
+/// character references, quotes as they are.
+std::string html_content(std::string_view s);
+
 /// Text for a NASTRAN comment or a field of a card image: printable ASCII only (a line break
 /// would start a card, a tab is a field separator to some readers), every other byte written as
 /// '?', cut to `width` characters.

@@ -7,6 +7,7 @@
 #include "fem/parallel.hpp"
 #include "verify/output/output_error.hpp"
 #include "verify/output/run_process.hpp"
+#include "verify/output/quoting.hpp"
 
 namespace slosh::verify {
 
@@ -40,10 +41,7 @@ std::string first_line_of(const std::string& log) {
 }
 
 std::string escape(const std::string& s) {
-    std::string o;
-    for (char c : s)
-        o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-    return o;
+    return html_content(s); // the HTML rule lives with the other languages' (output/quoting)
 }
 
 std::string base64(const std::string& in) {

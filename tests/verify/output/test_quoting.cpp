@@ -94,6 +94,7 @@ TEST(Quoting, HtmlTextEscapesEveryMarkupCharacter) {
     EXPECT_EQ(html_text("<a href='x'>\"&\"</a>"),
               "&lt;a href=&#39;x&#39;&gt;&quot;&amp;&quot;&lt;/a&gt;");
     EXPECT_EQ(html_text("plain"), "plain");
+    EXPECT_EQ(html_content("it's \"<b>\" & more"), "it's \"&lt;b&gt;\" &amp; more");
 }
 
 TEST(Quoting, NastranTextIsPrintableAsciiWithinItsWidth) {
