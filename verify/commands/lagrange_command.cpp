@@ -19,6 +19,7 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/output/atomic_file.hpp"
 #include "verify/output/json_append.hpp"
@@ -29,12 +30,6 @@
 namespace slosh::verify {
 
 namespace {
-
-// The report's ten-function basis (five odd powers, five Bessel functions) resolves five slosh
-// modes: its sixth eigenvalue and above are combinations that nearly vanish on the free surface,
-// kappa 60 to 1e13 1/m against the FEM's 18 to 35 1/m on cylinder-flat and the sphere (a
-// BesselSeries test holds it). Listing them as slosh coordinates would compare noise.
-constexpr int max_ritz_modes = BesselSeriesOptions{}.deep;
 
 struct Solved {
     fem::PropellantMatrices P;
@@ -96,10 +91,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     if (o.case_path.empty() || o.fill.empty() || o.shapes_path.empty())
         throw InputError(
             "lagrange: --case FILE, --fill \"<value> <unit>\" and --shapes FILE are required");
-    if (o.modes < 1 || o.modes > max_ritz_modes)
-        throw InputError("--modes must be 1.." + std::to_string(max_ritz_modes) +
-                         " (the report's ten-function Ritz basis resolves " +
-                         std::to_string(max_ritz_modes) + " slosh modes)");
+    check_ritz_modes(o.modes);
     if (o.format != "table" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be table, csv or json");
     const TankCase tank = load_case(o.case_path);

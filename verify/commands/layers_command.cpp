@@ -16,6 +16,7 @@
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
+#include "verify/commands/order_check.hpp"
 #include "verify/legacy/bessel_series.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -261,8 +262,7 @@ int run_layers(const LayersOptions& o, std::ostream& out) {
         throw InputError("layers: --case FILE and --fill \"<value> <unit>\" are required");
     if (o.layers < 1 || o.layers > 1000)
         throw InputError("--layers must be 1..1000");
-    if (o.modes < 1 || o.modes > 10)
-        throw InputError("--modes must be 1..10 (the Ritz basis has 10 functions)");
+    check_ritz_modes(o.modes); // the report's slosh family is among the outputs
     if (o.format != "text" && o.format != "csv")
         throw InputError("--format must be text or csv");
     const TankCase tank = load_case(o.case_path);
