@@ -2,11 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 #include "../cli_support.hpp"
 
 TEST(BadInputDoc, IsCurrent) {
-    const std::string out = (std::filesystem::temp_directory_path() / "slosh_bad_input.md").string();
+    // Per process: two suites (a sanitizer build beside the plain one) may run it at once.
+    const std::string out = (std::filesystem::temp_directory_path() /
+                             ("slosh_bad_input_" + std::to_string(::getpid()) + ".md"))
+                                .string();
     const std::string cmd = std::string("cd ") + SLOSH_SOURCE_DIR + " && bash tools/bad_input_table.sh " + SLOSH_BINARY +
                             " " + out + " >/dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
