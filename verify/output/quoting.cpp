@@ -29,41 +29,31 @@ std::string csv_field(std::string_view s) {
     return o + "\"";
 }
 
-std::string html_text(std::string_view s) {
-    std::string o;
-    for (char c : s)
-        switch (c) {
-        case '&':
-            o += "&amp;";
-            break;
-        case '<':
-            o += "&lt;";
-            break;
-        case '>':
-            o += "&gt;";
-            break;
-        case '"':
-            o += "&quot;";
-            break;
-        case '\'':
-            o += "&#39;";
-            break;
-        default:
-            o += c;
-        }
-    return o;
-}
+namespace {
 
-std::string html_content(std::string_view s) {
+// HTML's character references; quotes only where the text may stand in an attribute value.
+std::string html_escaped(std::string_view s, bool quotes) {
     std::string o;
     for (char c : s)
         switch (c) {
         case '&': o += "&amp;"; break;
         case '<': o += "&lt;"; break;
         case '>': o += "&gt;"; break;
+        case '"': o += quotes ? "&quot;" : "\""; break;
+        case '\'': o += quotes ? "&#39;" : "'"; break;
         default: o += c;
         }
     return o;
+}
+
+} // namespace
+
+std::string html_text(std::string_view s) {
+    return html_escaped(s, true);
+}
+
+std::string html_content(std::string_view s) {
+    return html_escaped(s, false);
 }
 
 std::string nastran_text(std::string_view s, std::size_t width) {
