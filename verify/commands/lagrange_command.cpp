@@ -129,7 +129,8 @@ std::string csv_text(const Run& r) {
     const auto& labels = r.an.labels;
     slosh::mesh::TextStream t;
     char b[512];
-    t << "matrix,row,column,unit,fem,fem_error,fem_tank_relative,report_method,difference\n";
+    t << "matrix,row_coordinate,column,unit,fem,fem_error,fem_tank_relative,report_method,"
+         "difference\n";
     // Entries the report's method does not have are empty fields.
     for (const auto& e : r.an.entries) {
         std::snprintf(b, sizeof b, "%s,%s,%s,%s,%.12g,%.3g,", e.matrix.c_str(),

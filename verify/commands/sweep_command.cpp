@@ -67,6 +67,10 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
                 for (const auto& c : cols) known += (known.empty() ? "" : ", ") + c.name;
                 throw InputError("--columns: unknown column '" + name + "' (known: " + known + ")");
             }
+            if (std::any_of(chosen.begin(), chosen.end(),
+                            [&](const SweepColumn& c) { return c.name == name; }))
+                throw InputError("--columns: '" + name +
+                                 "' is given twice (a CSV names each column once)");
             chosen.push_back(*it);
         }
         cols = chosen;

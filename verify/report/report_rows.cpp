@@ -73,14 +73,20 @@ void Report::write_row_data() {
                                       "fluid_volume_diff_" + V,
                                       "table_fluid_volume_tolerance_" + V};
     const auto cols = table_columns();
+    // The table's two lambda columns (FCS, GN&C) are compared with the one FEM lambda: its value
+    // and error columns are written once, in the first group.
+    std::vector<bool> with_fem;
     for (const auto& c : cols) {
         const std::string u =
             c.unit.empty() ? "" : "_" + (c.unit == "slug ft^2" ? std::string("slug_ft2") : c.unit);
         const std::string fem = c.key.starts_with("lambda") ? "lambda" : c.key;
-        for (const std::string& n :
-             {"table_" + c.key + u, "fem_" + fem + u, "fem_" + fem + "_error" + u,
-              c.key + "_diff" + u, c.key + "_diff_percent", c.key + "_tolerance" + u,
-              c.key + "_pass"})
+        const bool first = std::find(names.begin(), names.end(), "fem_" + fem + u) == names.end();
+        with_fem.push_back(first);
+        names.push_back("table_" + c.key + u);
+        if (first)
+            names.push_back("fem_" + fem + u), names.push_back("fem_" + fem + "_error" + u);
+        for (const std::string& n : {c.key + "_diff" + u, c.key + "_diff_percent",
+                                     c.key + "_tolerance" + u, c.key + "_pass"})
             names.push_back(n);
     }
     slosh::mesh::TextStream o;
@@ -94,11 +100,14 @@ void Report::write_row_data() {
           << "," << num(r.table_row.volume / Vs) << "," << num(r.volume / Vs) << ","
           << num((r.table_row.volume - r.volume) / Vs) << ","
           << num(r.table_row.volume_tolerance / Vs);
-        for (const auto& c : cols) {
+        for (std::size_t i = 0; i < cols.size(); ++i) {
+            const auto& c = cols[i];
             const double t = c.table(r), f = c.fem(r);
-            o << "," << num(t / c.scale) << "," << num(f / c.scale) << ","
-              << num(c.error(r) / c.scale) << "," << num((t - f) / c.scale) << ","
-              << num(percent(t, f)) << "," << num(std::isfinite(t) ? c.tolerance : NAN) << ","
+            o << "," << num(t / c.scale);
+            if (with_fem[i])
+                o << "," << num(f / c.scale) << "," << num(c.error(r) / c.scale);
+            o << "," << num((t - f) / c.scale) << "," << num(percent(t, f)) << ","
+              << num(std::isfinite(t) ? c.tolerance : NAN) << ","
               << (std::isfinite(t) ? (passes(c, r) ? "pass" : "fail") : "");
         }
         o << "\n";

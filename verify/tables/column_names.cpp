@@ -80,6 +80,10 @@ std::string csv_header(const std::vector<std::string>& names) {
             throw std::logic_error("output column '" + names[k] +
                                    "' has no unit suffix and is not declared "
                                    "dimensionless (verify/tables/column_names.hpp)");
+        // A reader keys columns by name (pandas renames a repeated one): each name once.
+        for (std::size_t j = 0; j < k; ++j)
+            if (names[j] == names[k])
+                throw std::logic_error("output column '" + names[k] + "' is written twice");
         h += (k ? "," : "") + names[k];
     }
     return h + "\n";

@@ -26,7 +26,8 @@ struct ColumnUnit {
 ColumnUnit column_unit(const std::string& name);
 
 /// The CSV header line (with its newline) for these names; throws std::logic_error naming a
-/// column that follows none of the rules, so that no writer can leave the scheme.
+/// column that follows none of the rules or that is named twice, so that no writer can leave
+/// the scheme.
 std::string csv_header(const std::vector<std::string>& names);
 
 } // namespace slosh::verify

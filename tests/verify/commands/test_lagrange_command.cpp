@@ -32,8 +32,8 @@ TEST(LagrangeCommand, CsvCarriesTheMatricesWithUnits) {
     std::stringstream in(r.out);
     std::string line;
     std::getline(in, line);
-    ASSERT_EQ(line,
-              "matrix,row,column,unit,fem,fem_error,fem_tank_relative,report_method,difference");
+    ASSERT_EQ(line, "matrix,row_coordinate,column,unit,fem,fem_error,fem_tank_relative,report_"
+                    "method,difference");
     std::map<std::string, std::vector<std::string>> rows;
     while (std::getline(in, line)) {
         const auto f = split(line);

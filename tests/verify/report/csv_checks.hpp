@@ -1,7 +1,7 @@
 #pragma once
 // Strict reading of a CSV the tool wrote: RFC 4180 rows of equal length (verify::read_csv),
-// every column name declared (verify/tables/column_names.hpp), every numeric field a finite
-// number or empty.
+// every column name declared (verify/tables/column_names.hpp) and given once (a reader keys
+// columns by name: pandas renames a repeated one), every numeric field a finite number or empty.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,6 +26,11 @@ inline void expect_strict_csv(const std::string& path) {
     verify::CsvTable t;
     ASSERT_NO_THROW(t = verify::read_csv(path)) << path;
     ASSERT_FALSE(t.header.empty()) << path;
+    for (std::size_t k = 0; k < t.header.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j)
+            EXPECT_NE(t.header[j], t.header[k])
+                << path << ": column '" << t.header[k] << "' is named twice (columns " << j + 1
+                << " and " << k + 1 << ")";
     for (std::size_t k = 0; k < t.header.size(); ++k) {
         const auto u = verify::column_unit(t.header[k]);
         EXPECT_NE(u.kind, verify::ColumnKind::undeclared)

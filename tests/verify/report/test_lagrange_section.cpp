@@ -28,8 +28,9 @@ using Entries = std::map<std::string, Value>; // "matrix row column"
 // One CSV line split as the unit checker splits it (quotes, a trailing empty cell).
 std::vector<std::string> split(const std::string& line) { return slosh::test::units::split_csv_line(line); }
 
-// A long CSV (matrix, row, column, unit, fem, ..., report_method) by the names of its columns.
-Entries entries_of(const std::string& csv, const std::string& row_name) {
+// A long CSV (matrix, row_coordinate, column, unit, fem, ..., report_method) by the names of its
+// columns: the section's and the command's, which name their columns alike.
+Entries entries_of(const std::string& csv) {
     std::istringstream in(csv);
     std::string line;
     std::getline(in, line);
@@ -41,7 +42,7 @@ Entries entries_of(const std::string& csv, const std::string& row_name) {
         ADD_FAILURE() << "no column " << name << " in " << header.size() << " columns";
         return std::size_t{0};
     };
-    const std::size_t matrix = at("matrix"), row = at(row_name), column = at("column"),
+    const std::size_t matrix = at("matrix"), row = at("row_coordinate"), column = at("column"),
                       unit = at("unit"), fem = at("fem"), report = at("report_method");
     Entries e;
     while (std::getline(in, line)) {
@@ -73,14 +74,14 @@ TEST(LagrangeSection, SameUnitsAndNumbersAsSloshLagrange) {
         const auto s =
             verify::lagrange_section(tank, loop, {fill_in * inch}, fem::preset("coarse"));
         ASSERT_EQ(s.fills.size(), 1u);
-        const Entries section = entries_of(s.csv, "row_coordinate");
+        const Entries section = entries_of(s.csv);
         const auto r = test::run_slosh("lagrange --case " + path +
                                        " --fill '300 in' --shapes cases/shapes/rigid-body.toml "
                                        "--modes " +
                                        std::to_string(verify::lagrange_section_modes) +
                                        " --preset coarse --format csv --units " + system);
         ASSERT_EQ(r.status, 0) << r.err;
-        const Entries command = entries_of(r.out, "row");
+        const Entries command = entries_of(r.out);
         // The section's pitch is about the liquid's centre of mass, rigid-body.toml's about the
         // tank bottom: the pitch entries' values differ, their units do not.
         EXPECT_EQ(section.size(), command.size());

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
+#include <sstream>
 
 #include "../cli_support.hpp"
 #include "../report/csv_checks.hpp"
@@ -23,6 +25,10 @@ TEST(ColumnNames, UnitsAndDeclarations) {
     for (const char* old : {"cylinder_mass", "table_mass", "fem_mass_error", "bessel_xcg"})
         EXPECT_EQ(verify::column_unit(old).kind, verify::ColumnKind::undeclared) << old;
     EXPECT_THROW(verify::csv_header({"h_in", "table_mass"}), std::logic_error);
+    // A name given twice (the report's table_rows.csv wrote fem_lambda for both lambda columns).
+    EXPECT_NO_THROW(verify::csv_header({"fem_lambda", "fem_lambda_error"}));
+    EXPECT_THROW(verify::csv_header({"fem_lambda", "table_lambda_gnc", "fem_lambda"}),
+                 std::logic_error);
 }
 
 TEST(ColumnNames, SweepCompareAndCheckTableWriteStrictCsv) {
@@ -78,4 +84,79 @@ TEST(ColumnNames, SweepCompareAndCheckTableWriteStrictCsv) {
     EXPECT_GT(table_wide, 0);
     for (const auto& f : {sweep, cmp, cmp_table, check})
         std::filesystem::remove(f);
+}
+
+// Every CSV a command writes is strict (expect_strict_csv: each column named once, with its
+// unit): one run of each command and format variant that writes CSV. Every command whose help
+// offers CSV must be in the list, so that a new writer is checked too. (The report's data/ is
+// checked by Report.ReachesAVerdictAReviewerCanSign.)
+TEST(ColumnNames, EveryCommandsCsvNamesEachColumnOnce) {
+    const std::string dir = std::filesystem::temp_directory_path().string() + "/slosh_cols_all_" +
+                            std::to_string(::getpid());
+    std::filesystem::create_directories(dir);
+    struct Writer {
+        std::string command, args, file; // file: where the CSV goes (-o or a side option)
+    };
+    const std::string vehicle = "vehicle --model cases/vehicles/example.toml --preset coarse ";
+    const std::vector<Writer> writers = {
+        {"sweep",
+         "--case cases/sphere.toml --fills '0.5 m' --orders 0,1,2 --modes 3 --accel '1 g0,2 g0' "
+         "--preset coarse -o",
+         "sweep.csv"},
+        {"compare", "--case cases/et-lwt-lo2.toml --fills '300 in' --preset coarse --format csv -o",
+         "compare.csv"},
+        {"check-table", "--table tables/lwt-lo2-slosh.csv --format csv -o", "check.csv"},
+        {"check-table", "--table tables/lwt-lh2-damping.csv --format csv -o", "damping.csv"},
+        {"lagrange",
+         "--case cases/cylinder-flat.toml --fill '1 m' --shapes cases/shapes/rigid-body.toml "
+         "--preset coarse --format csv -o",
+         "lagrange.csv"},
+        {"layers",
+         "--case cases/cylinder-flat.toml --fill '2 m' --layers 4 --modes 2 --preset coarse "
+         "--format csv -o",
+         "layers.csv"},
+        {"layers",
+         "--case cases/cylinder-flat.toml --fill '1 m' --layers 3 --modes 2 --families --preset "
+         "coarse --format csv -o",
+         "families.csv"},
+        {"vehicle", "--liquid all --modes 3 --format csv -o", "vehicle.csv"},
+        {"vehicle", "--liquid analog --modes 3 --shapes", "shapes.csv"},
+        {"vehicle",
+         "--profile cases/vehicles/example-flight-invented.csv --modes 2 --format csv -o",
+         "flight.csv"},
+        {"profile",
+         "--case cases/et-lwt-lo2.toml --profile cases/profiles/et-lwt-lo2-illustrative.csv "
+         "--preset coarse --modes 2 -q -o",
+         "profile.csv"},
+    };
+    std::set<std::string> covered;
+    for (const auto& w : writers) {
+        const std::string file = dir + "/" + w.file;
+        const std::string run =
+            (w.command == "vehicle" ? vehicle : w.command + " ") + w.args + " " + file;
+        const auto r = test::run_slosh(run);
+        ASSERT_EQ(r.status, 0) << run << "\n" << r.err;
+        SCOPED_TRACE(run);
+        test::expect_strict_csv(file);
+        covered.insert(w.command);
+    }
+    // The commands that offer CSV, from the program's own help.
+    const auto help = test::run_slosh("--help");
+    std::istringstream in(help.out.substr(help.out.find("Subcommands:")));
+    std::string line;
+    std::getline(in, line);
+    int commands = 0;
+    for (std::string name; std::getline(in, line);) {
+        std::istringstream words(line);
+        if (!(words >> name))
+            continue;
+        ++commands;
+        std::string text = test::run_slosh(name + " --help").out;
+        for (auto& c : text)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (text.find("csv") != std::string::npos && text.find("--format") != std::string::npos)
+            EXPECT_TRUE(covered.count(name)) << "slosh " << name << " writes CSV: add it here";
+    }
+    EXPECT_GE(commands, 10);
+    std::filesystem::remove_all(dir);
 }
