@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace slosh::verify {
@@ -34,6 +35,30 @@ constexpr double capped_contraction = 0.75;
 constexpr double hierarchy_safety = 2.0;
 
 } // namespace
+
+const std::string& hierarchy_estimate_sentence() {
+    // No bare number: the element orders are named by p, so that the sentence reads the same for
+    // every order and passes the outputs' unit check (tests/verify/commands/unit_check.hpp).
+    static const std::string sentence =
+        "Every value's discretisation error is estimated from element orders p - 1, p and p + 1 "
+        "on the same mesh: the order-p value is reported, its error bounded by the "
+        "observed-contraction rule (docs/theory.md, \"Error estimates\"; first-order elements: "
+        "from p and p + 1 alone).";
+    return sentence;
+}
+
+std::string three_mesh_estimate_sentence(double ratio) {
+    // The numbers are the rule's own constants, so that the sentence follows the code.
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "The convergence study solves three meshes, each %.3g times finer in every size "
+                  "than the last, and estimates the finest one's error by Roache's grid "
+                  "convergence index (safety factor %.3g where the observed order lies within "
+                  "%.3g %% of the theory, safety factor %.3g otherwise; docs/theory.md, \"Error "
+                  "estimates\").",
+                  ratio, consistent_safety, 100 * order_band, conservative_safety);
+    return b;
+}
 
 ErrorEstimate hierarchical_error(double lower, double value, double higher, double floor) {
     const double d_high = value - higher, d_low = lower - value;

@@ -7,6 +7,15 @@
 
 namespace slosh::verify {
 
+/// How the estimate every solution carries is made (hierarchical_error on the solution's own
+/// mesh), as one sentence: the only text any output (JSON "error_estimate", text headers, the
+/// report, the profile figure's data) uses to state it.
+const std::string& hierarchy_estimate_sentence();
+
+/// How the convergence study's estimate is made (three_mesh_error on meshes `ratio` times finer
+/// in every size than the last), as one sentence.
+std::string three_mesh_estimate_sentence(double ratio);
+
 /// Which rule produced an estimate (docs/theory.md states each one).
 enum class EstimateRule {
     asymptotic,    // monotone, observed order near the theoretical one: GCI, Fs = 1.25

@@ -146,9 +146,7 @@ std::string format_sweep(const TankCase& tank, const SweepSettings& s,
         j["units"] = {
             {"length", u.length}, {"volume", u.volume}, {"mass", u.mass}, {"inertia", u.inertia}};
         j["element_order"] = s.problem.element_order;
-        j["error_estimate"] =
-            "grid convergence index (safety factor 3) from a mesh 1.5 times coarser; order 2p "
-            "(eigenvalues), p (analog)";
+        j["error_estimate"] = hierarchy_estimate_sentence();
         for (const auto& r : results) {
             nlohmann::ordered_json row = nlohmann::ordered_json::object();
             for (const auto& c : cols) {

@@ -78,13 +78,13 @@ int bench_sweep(const BenchOptions& o, std::ostream& out) {
     char line[512];
     std::snprintf(
         line, sizeof line,
-        "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate "
-        "(orders p - 1, p, p + 1 on each fill's mesh), P%d, %d threads\n"
+        "slosh bench: sweep of %s over %zu table rows, m = 1, 5 modes, analog and error estimate, "
+        "P%d, %d threads\n%s\n"
         "wall time %.3f s, %.1f ms per fill, mean %ld unknowns per reported mesh, peak memory %.1f "
         "MiB\n",
-        tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs, wall,
-        1e3 * wall / static_cast<double>(fills.size()), unknowns / static_cast<long>(fills.size()),
-        peak_memory_mib());
+        tank.name.c_str(), fills.size(), s.problem.element_order, s.jobs,
+        hierarchy_estimate_sentence().c_str(), wall, 1e3 * wall / static_cast<double>(fills.size()),
+        unknowns / static_cast<long>(fills.size()), peak_memory_mib());
     out << line;
     return 0;
 }

@@ -81,9 +81,12 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
     slosh::mesh::TextStream text;
     if (o.format == "text") {
         text << "slosh compare: " << tank.name << " - " << tank.description << "\n";
-        text << "FEM on the real contour (P" << s.problem.element_order << ", error estimate from a mesh 1.5 times "
-             << "coarser) against the equivalent cylinder (NSTS 08209 3.3.1.2), the published table (FCS lambda; "
-             << "linear in height between readable rows) and the Bessel-series Ritz method (10 functions); "
+        text << hierarchy_estimate_sentence() << "\n";
+        text << "FEM on the real contour (P" << s.problem.element_order
+             << ", with its error estimate) against the equivalent cylinder (NSTS 08209 3.3.1.2), "
+                "the published table (FCS lambda; "
+             << "linear in height between readable rows) and the Bessel-series Ritz method (10 "
+                "functions); "
              << "differences in % of the FEM value\n";
         for (const auto& q : quantities) {
             text << "\n" << q.name << " [" << q.unit_name << "]\n";
@@ -117,6 +120,8 @@ int run_compare(const CompareOptions& o, std::ostream& out) {
         } else {
             nlohmann::ordered_json j = nlohmann::ordered_json::object();
             j["case"] = tank.name;
+            j["element_order"] = s.problem.element_order;
+            j["error_estimate"] = hierarchy_estimate_sentence();
             for (const auto& r : rows) {
                 nlohmann::ordered_json row = nlohmann::ordered_json::object();
                 for (const auto& c : columns) {

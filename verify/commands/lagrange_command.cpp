@@ -74,9 +74,7 @@ std::string table_text(const Run& r) {
                   L.from_si(an.centroid_z), l, L.from_si(an.weight_reference_z), l,
                   Au.from_si(tank.axial_acceleration), Au.symbol.c_str(), an.unknowns,
                   r.element_order);
-    t << b << r.conventions
-      << "\nFEM error: three-mesh estimate (meshes 1.5 and 2.25 times coarser; docs/theory.md, "
-         "\"Error estimates\")."
+    t << b << r.conventions << "\nFEM error: " << hierarchy_estimate_sentence()
       << "\n\nslosh modes (Ritz basis error = report's method against the FEM):\n";
     for (int k = 0; k < P.x_count(); ++k) {
         std::snprintf(
@@ -166,6 +164,8 @@ std::string json_text(const Run& r) {
     j["fill" + Ls] = L.from_si(h);
     j["shapes"] = r.o.shapes_path;
     j["conventions"] = r.conventions;
+    j["element_order"] = r.element_order;
+    j["error_estimate"] = hierarchy_estimate_sentence();
     j["liquid_mass" + Ms] = Mu.from_si(P.liquid_mass);
     j["surface_radius" + Ls] = L.from_si(an.surface_radius);
     j["weight_reference_z" + Ls] = L.from_si(an.weight_reference_z);

@@ -144,8 +144,11 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                                   ? verify::tolerance_element_order
                                   : settings.element_order;
     json["element_order"] = element_order;
-    if (o.tolerance != 0)
+    if (o.tolerance != 0) {
+        // Only a tolerance run estimates errors (the sweep's estimator chooses the mesh).
         json["tolerance"] = o.tolerance;
+        json["error_estimate"] = hierarchy_estimate_sentence();
+    }
     json["damping_method"] = method;
     if (tank.kinematic_viscosity > 0)
         json["kinematic_viscosity" + nus] = nu_unit.from_si(tank.kinematic_viscosity);
@@ -166,6 +169,8 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                       &Au = system.acceleration;
     table << format_row("axial acceleration %.6g %s, P%d elements\n", Au.from_si(ax),
                         Au.symbol.c_str(), element_order);
+    if (o.tolerance != 0)
+        table << hierarchy_estimate_sentence() << "\n";
 
     if (damping) {
         table << "damping: " << method;

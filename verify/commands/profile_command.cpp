@@ -84,7 +84,8 @@ void add_plot(OutputFiles& files, const std::string& plot, const std::string& ta
     const std::string data = f.data.filename().string(), script = f.script.filename().string(),
                       png = f.png.filename().string();
     slosh::mesh::TextStream d;
-    d << plot_marker << ": time [s], then frequency and error [Hz] per mode\n";
+    d << plot_marker << ": time [s], then frequency and error [Hz] per mode\n# "
+      << hierarchy_estimate_sentence() << "\n";
     for (const auto& row : rows) {
         d << num(row[0]);
         for (int n = 0; n < modes; ++n)
@@ -222,8 +223,7 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         nlohmann::ordered_json j = nlohmann::ordered_json::object();
         j["case"] = tank.name;
         j["profile"] = o.profile;
-        j["error_estimate"] =
-            "grid convergence index (safety factor 3) from a mesh 1.5 times coarser";
+        j["error_estimate"] = hierarchy_estimate_sentence();
         j["rows"] = nlohmann::json::array();
         for (const auto& row : rows) {
             nlohmann::ordered_json jr = nlohmann::ordered_json::object();

@@ -13,6 +13,11 @@
 
 namespace slosh::verify::report_sections {
 
+namespace {
+// Each study mesh is this many times finer in every size than the last.
+constexpr double study_refinement = 1.5;
+} // namespace
+
 // A sentence on the observed orders of a study fill against the theory.
 std::string Report::order_sentence(const ConvFill& cf) const {
     // Non-nested meshes scatter observed orders: within a quarter of the theory counts as
@@ -79,7 +84,8 @@ void Report::convergence() {
         cf.theory = 2.0 * s.element_order;
         if (!m_tank.table_walls.empty())
             cf.theory = std::min(cf.theory, table_wall_rate);
-        for (double scale : {1.0, 1 / 1.5, 1 / 2.25}) {
+        for (double scale :
+             {1.0, 1 / study_refinement, 1 / (study_refinement * study_refinement)}) {
             s.orders = {1};
             s.modes = m_o.modes;
             s.mesh.scale = scale;
@@ -96,7 +102,8 @@ void Report::convergence() {
         }
         for (std::size_t i = 0; i < 6; ++i) {
             const double q1 = cf.levels[0].q[i], q2 = cf.levels[1].q[i], q3 = cf.levels[2].q[i];
-            const auto e = three_mesh_error(q3, q2, q1, 1.5, cf.theory, round_off_floor(q3));
+            const auto e =
+                three_mesh_error(q3, q2, q1, study_refinement, cf.theory, round_off_floor(q3));
             const std::string unit = std::string(units[i]) == "mass"      ? m_u.m
                                      : std::string(units[i]) == "length"  ? m_u.l
                                      : std::string(units[i]) == "inertia" ? m_u.i
@@ -115,21 +122,17 @@ void Report::convergence() {
 void Report::write_convergence(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {
     const std::string L = m_u.l;
     heading(h, md, "convergence");
-    h << "<p>The error bars of this report come from elements "
-         "of order p - 1, p and p + 1 "
-         "on each fill's mesh (docs/theory.md, \"Error estimates\"). Independently of them, at "
-         "one fill of each region "
-         "of the tank the preset is solved on three meshes, each 1.5 times finer in every "
-         "size, to show the observed "
-         "order of convergence in the mesh size beside the theory (2p for eigenvalues and the "
-         "analog's values on a mesh "
-         "graded into the corners; at most order 4 on a tabulated wall, which is only once "
-         "differentiable at its rows).</p>\n";
-    md << "Error bars: elements of order p - 1, p, p + 1 on each "
-          "fill's mesh. Below: three "
-          "meshes each 1.5 times finer at one fill per region, observed order in the mesh size "
-          "beside the theory (2p; at "
-          "most order 4 on a tabulated wall).\n\n";
+    // The two methods in their own sentences (verify/analysis/error_estimate.hpp), then what the
+    // study shows.
+    const std::string hierarchy = hierarchy_estimate_sentence(),
+                      study = three_mesh_estimate_sentence(study_refinement);
+    const std::string shows =
+        "The error bars of this report are the first; the study, at one fill of each region of "
+        "the tank, shows the observed order of convergence in the mesh size beside the theory "
+        "(2p for eigenvalues and the analog's values on a mesh graded into the corners; at most "
+        "order 4 on a tabulated wall, which is only once differentiable at its rows).";
+    h << "<p>" << escape(hierarchy) << " " << escape(study) << " " << escape(shows) << "</p>\n";
+    md << hierarchy << " " << study << " " << shows << "\n\n";
     for (const auto& cf : m_conv_fills) {
         h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>"
           << cf.levels[0].unknowns << ", " << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns

@@ -9,6 +9,7 @@
 
 #include "fem/version.hpp"
 #include "mesh/version.hpp"
+#include "verify/analysis/error_estimate.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/report/html_page.hpp"
 
@@ -30,24 +31,21 @@ std::string Report::table_path() const {
     return (fs::path(m_tank.path).parent_path() / m_tank.table).lexically_normal().string();
 }
 
-// The accuracy the sweep ran with, and how its error estimates were made.
+// The accuracy the sweep ran with (how its error estimates are made is the estimator's own
+// sentence, after the settings).
 std::string Report::tolerance_statement() const {
-    const int p = m_settings.problem.element_order;
-    std::string t = "error estimates from elements of order " + std::to_string(p - 1) + ", " +
-                    std::to_string(p) + " and " + std::to_string(p + 1) +
-                    " on each fill's mesh, the order-" + std::to_string(p) +
-                    " values reported (observed contraction, docs/theory.md \"Error estimates\")";
+    std::string t;
     if (m_settings.tolerance > 0) {
         int short_fills = 0;
         for (const auto& r : m_results)
             short_fills += !r.short_of.empty();
-        t += "; tolerance " + g(m_settings.tolerance) +
+        t += "tolerance " + g(m_settings.tolerance) +
              " relative requested on every lambda and the first slosh "
              "mass and depth, reached at " +
              std::to_string(m_results.size() - short_fills) + " of " +
              std::to_string(m_results.size()) + " fills";
     } else {
-        t += "; no tolerance requested (preset " + m_o.preset + " as it is)";
+        t += "no tolerance requested (preset " + m_o.preset + " as it is)";
     }
     return t;
 }
@@ -82,10 +80,12 @@ void Report::write_inputs(slosh::mesh::TextStream& h, slosh::mesh::TextStream& m
       << ", free-surface element size " << g(m_settings.problem.mesh.surface_size)
       << " times the surface radius a, global " << g(m_settings.problem.mesh.global_size)
       << " times a), orders m = 0, 1, 2, " << m_o.modes << " modes each; " << tolerance_statement()
-      << "; " << m_fills.size() << " fills: " << escape(m_fill_source) << ".</p>\n";
+      << "; " << m_fills.size() << " fills: " << escape(m_fill_source) << ". "
+      << escape(hierarchy_estimate_sentence()) << "</p>\n";
     md << " Software: " << mesh::cgal_version() << ", " << fem::library_versions() << ". Preset "
        << m_o.preset << ", P" << m_settings.problem.element_order << ", " << tolerance_statement()
-       << ", " << m_fills.size() << " fills: " << m_fill_source << ".\n\n";
+       << ", " << m_fills.size() << " fills: " << m_fill_source << ". "
+       << hierarchy_estimate_sentence() << "\n\n";
 }
 
 // The appendix of the inputs as given: the case file, the published table's provenance and the
