@@ -191,6 +191,7 @@ add_library(slosh_verify
   verify/output/run_process.cpp
   verify/output/output_paths.cpp
   verify/output/report_folder.cpp
+  verify/output/progress_line.cpp
   verify/report/html_page.cpp
   verify/report/vehicle_report.cpp
   verify/vehicle/vehicle_differences.cpp

@@ -1,12 +1,12 @@
 #include "verify/analysis/flight_profile.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numbers>
 
 #include "mesh/liquid_region.hpp"
 #include "verify/cases/fill_level.hpp"
+#include "verify/output/progress_line.hpp"
 #include "verify/tables/csv_table.hpp"
 
 namespace slosh::verify {
@@ -156,13 +156,10 @@ ProfileRun run_profile(const TankCase& tank, const std::vector<ProfilePoint>& po
         at.axial_acceleration = p.axial_acceleration;
         run.solved.push_back({p, run_sweep(at, {*h}, one).front()});
     };
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        solve(points[i]);
-        if (s.progress) {
-            std::fprintf(stderr, "\rprofile: %zu/%zu times", i + 1, points.size());
-            if (i + 1 == points.size())
-                std::fprintf(stderr, "\n");
-        }
+    ProgressLine progress("profile", "times", points.size(), s.progress);
+    for (const auto& p : points) {
+        solve(p);
+        progress.step();
     }
     return run;
 }

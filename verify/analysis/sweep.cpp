@@ -7,12 +7,12 @@
 #include <exception>
 #include <iterator>
 #include <limits>
-#include <mutex>
 #include <string>
 #include <system_error>
 #include <thread>
 
 #include "mesh/mesher.hpp"
+#include "verify/output/progress_line.hpp"
 
 namespace slosh::verify {
 
@@ -224,8 +224,8 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
         fine.orders.push_back(1);
     std::vector<FillResult> out(fills.size());
     std::vector<std::exception_ptr> errors(fills.size());
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex print;
+    std::atomic<std::size_t> next{0};
+    ProgressLine progress("sweep", "fills", fills.size(), s.progress);
     auto worker = [&] {
         for (std::size_t i; (i = next++) < fills.size();) {
             try {
@@ -233,13 +233,7 @@ std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double
             } catch (...) {
                 errors[i] = std::current_exception();
             }
-            const std::size_t d = ++done;
-            if (s.progress) {
-                std::lock_guard<std::mutex> lock(print);
-                std::fprintf(stderr, "\rsweep: %zu/%zu fills", d, fills.size());
-                if (d == fills.size())
-                    std::fprintf(stderr, "\n");
-            }
+            progress.step();
         }
     };
     if (s.jobs < 1 || s.jobs > max_jobs)

@@ -39,6 +39,8 @@ struct SweepSettings {
     /// Cost limit of a tolerance run: no mesh with more unknowns than this is solved.
     int max_unknowns = 2000000;
     int jobs = 1; // 1..max_jobs
+    /// A progress line on standard error (verify/output/progress_line.hpp): give it only when
+    /// standard error is a terminal and -q is not given.
     bool progress = false;
     /// Also run the Bessel-series Ritz method on each fine mesh.
     bool bessel_series = false;

@@ -166,6 +166,11 @@ void draw_figures(const fs::path& stage, const std::vector<std::string>& names,
         drawn[i] =
             run_process({"gnuplot", "figures/" + names[i] + ".gp"}, stage, log).succeeded() &&
             fs::exists(stage / "figures" / (names[i] + "." + extension));
+        // A drawing that said nothing leaves no empty log beside its figure (gnuplot's
+        // warnings, and a failure's message, stay).
+        std::error_code ec;
+        if (drawn[i] && fs::file_size(log, ec) == 0 && !ec)
+            fs::remove(log, ec);
     });
     for (std::size_t i = 0; i < names.size(); ++i)
         if (!drawn[i])

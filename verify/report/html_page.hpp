@@ -30,8 +30,9 @@ std::string html_items_to_markdown(const std::string& html);
 std::string html_head(const std::string& title);
 
 /// Runs `gnuplot figures/<name>.gp` in `stage` for every name, `jobs` at a time (0: every core;
-/// each its own process writing its own files), each logging to figures/<name>.log; throws
-/// OutputError naming the first figure (in the given order) without figures/<name>.<extension>.
+/// each its own process writing its own files), each logging to figures/<name>.log (removed when
+/// empty); throws OutputError naming the first figure (in the given order) without
+/// figures/<name>.<extension>.
 void draw_figures(const std::filesystem::path& stage, const std::vector<std::string>& names,
                   const std::string& extension, int jobs);
 

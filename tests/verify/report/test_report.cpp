@@ -35,6 +35,14 @@ TEST(Report, IsCompleteAndSelfContained) {
                           "data/surface_modes.csv", "figures/lambda.png", "figures/mesh.png",
                           "figures/potential.png", "figures/contour.png", "figures/lambda.gp"})
         EXPECT_TRUE(fs::exists(report_dir() / f) && fs::file_size(report_dir() / f) > 0) << f;
+    // No empty file anywhere (gnuplot's logs of drawings that said nothing were left, 0 bytes).
+    int files = 0;
+    for (const auto& e : fs::recursive_directory_iterator(report_dir()))
+        if (e.is_regular_file()) {
+            ++files;
+            EXPECT_GT(e.file_size(), 0u) << e.path();
+        }
+    EXPECT_GE(files, 30);
     // Offline: every image is inline, nothing is fetched. (Plain search: the inline images are
     // megabytes long, too long for std::regex's recursion.)
     int images = 0;
