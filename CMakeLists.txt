@@ -157,6 +157,7 @@ add_library(slosh_verify
   verify/vehicle/vehicle_discretisation.cpp
   verify/commands/vehicle_command.cpp
   verify/vehicle/vehicle_flight.cpp
+  verify/vehicle/mode_tracking.cpp
   verify/commands/vehicle_setup.cpp
   verify/commands/vehicle_flight_command.cpp
   verify/report/report.cpp
@@ -168,6 +169,7 @@ add_library(slosh_verify
   verify/report/report_inputs.cpp
   verify/report/report_mode_shapes.cpp
   verify/report/report_sweeps.cpp
+  verify/report/report_difference_figures.cpp
   verify/report/report_geometry_band.cpp
   verify/report/report_rows.cpp
   verify/report/report_higher_modes.cpp
@@ -192,6 +194,7 @@ add_library(slosh_verify
   verify/output/output_paths.cpp
   verify/output/report_folder.cpp
   verify/output/progress_line.cpp
+  verify/output/figure_text.cpp
   verify/report/html_page.cpp
   verify/report/vehicle_report.cpp
   verify/vehicle/vehicle_differences.cpp

@@ -16,6 +16,7 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/output/atomic_file.hpp"
+#include "verify/output/figure_text.hpp"
 #include "verify/output/json_append.hpp"
 #include "verify/output/output_error.hpp"
 #include "verify/output/output_paths.hpp"
@@ -93,17 +94,20 @@ void add_plot(OutputFiles& files, const std::string& plot, const std::string& ta
         d << "\n";
     }
     slosh::mesh::TextStream gp;
-    gp << plot_marker << "\nset terminal pngcairo size 960,600 font 'sans,11'\nset output "
-       << gnuplot_string(png) << "\n"
-       << "set datafile separator ','\nset grid\nset key outside right\n"
+    gp << plot_marker << "\n"
+       << figure_terminal(FigureFormat::png) << "set output " << gnuplot_string(png) << "\n"
+       << "set termoption noenhanced\nset datafile separator ','\nset grid\nset key outside "
+          "right\n"
        << "set title "
        << gnuplot_string(tank_name +
                          ": m = 1 slosh frequencies through the profile (FEM, with error "
                          "estimates)")
-       << "\nset xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\nplot ";
+       << "\nset xlabel " << gnuplot_string("time [s]") << "\nset ylabel "
+       << gnuplot_string("frequency [Hz]") << "\nplot ";
     for (int n = 0; n < modes; ++n)
         gp << (n ? ", " : "") << gnuplot_string(data) << " using 1:" << 2 + 2 * n << ":"
-           << 3 + 2 * n << " with yerrorlines title 'mode " << n + 1 << "'";
+           << 3 + 2 * n << " with yerrorlines title "
+           << gnuplot_string("mode " + std::to_string(n + 1));
     gp << "\n";
     const fs::path folder = fs::absolute(f.png).parent_path();
     TemporaryPath stage(folder / (".tmp.plot." + std::to_string(::getpid())));

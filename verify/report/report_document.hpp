@@ -59,6 +59,18 @@ struct Figure {
     std::string name, caption, script;
 };
 
+// A quantity of section 4's figures (the first lateral mode's lambda, slosh mass and XCG).
+struct SweepQuantity {
+    std::string fig;   // figure name: lambda, mass, xcg (and <fig>_diff)
+    std::string stem;  // comparison.csv and geometry_band.csv: fem_<stem><unit>, ...
+    std::string table; // table_rows.csv's column group: <table>_diff_percent, ...
+    std::string unit;  // column-name suffix ("" for lambda, "_slug", "_in", ...)
+    std::string label; // y axis of the value figure, with its unit
+    std::string words; // the quantity in the captions
+    double Triple::*get;
+    double scale; // report unit in SI
+};
+
 // The convergence study at one fill: three meshes, six quantities.
 struct Conv {
     std::string name, unit;
@@ -129,12 +141,14 @@ class Report {
     void write_documents();
 
     // ---- report_figures.cpp: gnuplot scripts, their drawing, and the columns they plot ----
-    void plot(const std::string& name, const std::string& caption, const std::string& body);
+    void plot(const std::string& name, const std::string& caption, const std::string& body,
+              int key_entries);
     void draw_figures();
     void figure(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md,
                 const std::string& name) const;
     std::string fill_axis() const;
     static std::string six_styles();
+    static std::string sweep_styles();
     std::string comparison_ref(const std::string& name) const;
     std::string header_of(const std::string& file) const;
     std::string csv_ref(const std::string& file, const std::string& name) const;
@@ -156,8 +170,12 @@ class Report {
 
     // ---- report_sweeps.cpp: section 4, the fill sweep against the legacy methods ----
     void sweep();
+    std::vector<SweepQuantity> sweep_quantities() const;
     void plot_sweep_figures();
     void write_sweeps(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
+
+    // ---- report_difference_figures.cpp: section 4, each quantity's difference from the FEM ----
+    void plot_difference_figure(const SweepQuantity& q);
 
     // ---- report_geometry_band.cpp: section 4, the uncertainty of the geometry ----
     void geometry_band();
@@ -236,7 +254,6 @@ class Report {
     Tolerances m_tol;
     std::vector<BandRow> m_band;
     std::string m_band_note;
-    std::array<double, 4> m_potential_box{}; // r0, r1, z0, z1 of the potential map, report units
     // Last: destroyed first, so a report that fails while they run waits for them (their
     // destructors) before the members they read are gone.
     std::future<DampingSection> m_damping;

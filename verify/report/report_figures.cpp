@@ -7,8 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "verify/report/html_page.hpp"
+#include "verify/output/figure_text.hpp"
 #include "verify/output/output_error.hpp"
+#include "verify/output/quoting.hpp"
+#include "verify/report/html_page.hpp"
 
 namespace slosh::verify::report_sections {
 
@@ -25,11 +27,20 @@ std::string ref_in(const std::vector<std::string>& header, const std::string& na
 
 } // namespace
 
-void Report::plot(const std::string& name, const std::string& caption, const std::string& body) {
+void Report::plot(const std::string& name, const std::string& caption, const std::string& body,
+                  int key_entries) {
+    // The key below the plot in two columns: the data keep the figure's width (a key beside
+    // them took a third). The bottom margin holds the tic labels, the x label and the key's
+    // rows (gnuplot's automatic margin lets the key cover the x label).
+    constexpr int key_columns = 2, axis_lines = 4;
+    const int key_rows = (key_entries + key_columns - 1) / key_columns;
     const std::string head =
-        "set terminal pngcairo size 960,600 font 'sans,11'\nset output 'figures/" + name +
-        ".png'\nset termoption noenhanced\nset datafile separator ','\nset key outside right "
-        "top box\nset grid\n";
+        figure_terminal(FigureFormat::png) + "set output " +
+        gnuplot_string("figures/" + name + ".png") +
+        "\nset termoption noenhanced\nset datafile separator ','\nset key outside below center "
+        "horizontal box maxcols " +
+        std::to_string(key_columns) + "\nset bmargin " + std::to_string(axis_lines + key_rows) +
+        "\nset grid\n";
     const fs::path gp = m_stage / "figures" / (name + ".gp");
     spit(gp, head + body + "\n");
     m_figures.push_back({name, caption, body});
@@ -60,7 +71,22 @@ void Report::figure(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md,
 
 // The x axis of every figure over the fill.
 std::string Report::fill_axis() const {
-    return "set xlabel 'fill height h [" + m_u.l + "]'\n";
+    return "set xlabel " + gnuplot_string("fill height h [" + m_u.l + "]") + "\n";
+}
+
+// The styles of section 4's figures: distinct colours and dash types; the table under review as
+// markers at its rows (2, 3); the bands around zero (6: the FEM's discretisation error, 7: its
+// geometry band, 8: the table's tolerance) shaded.
+std::string Report::sweep_styles() {
+    return "set style line 1 lc rgb '#1f4e79' lw 2.5 dt 1\n"
+           "set style line 2 lc rgb '#d62728' pt 7 ps 0.6 lw 1\n"
+           "set style line 3 lc rgb '#ff7f0e' pt 9 ps 0.6 lw 1\n"
+           "set style line 4 lc rgb '#2ca02c' lw 1.5 dt 2\n"
+           "set style line 5 lc rgb '#9467bd' lw 1.5 dt 4\n"
+           "set style line 6 lc rgb '#8c8c8c' lw 1\n"
+           "set style line 7 lc rgb '#17becf' lw 1.5 pt 6 ps 0.8\n"
+           "set style line 8 lc rgb '#d62728' lw 1\n"
+           "set style fill transparent solid 0.2 noborder\n";
 }
 
 // Six line styles, distinct in colour and in dash type (points for style 3).

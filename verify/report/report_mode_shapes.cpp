@@ -8,6 +8,8 @@
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/liquid_region.hpp"
+#include "verify/output/figure_text.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/html_page.hpp"
 
 namespace slosh::verify::report_sections {
@@ -113,20 +115,34 @@ void Report::modes_and_mesh() {
         gd << "\n";
     }
     spit(m_stage / "data" / "potential_m1_n1.dat", gd.str());
-    m_potential_box = {r0 / m_u.L, r1 / m_u.L, z0 / m_u.L, z1 / m_u.L};
-    // Contour of the tank and the fills drawn.
-    slosh::mesh::TextStream ct;
+    // Contour of the tank and the fills drawn; the wall below the free surface (for the map,
+    // whose axes fit the liquid), ending where the wall meets the surface.
+    slosh::mesh::TextStream ct, wet;
     for (const auto& lc : m_loop.curves) {
         if (lc.tag == mesh::BoundaryTag::axis)
             continue;
         const int n = std::max(16, lc.curve->sampling_hint());
+        bool was_wet = false;
+        mesh::Point last{};
         for (int k = 0; k <= n; ++k) {
             const auto q = lc.curve->point(double(k) / n);
             ct << g(q.r / m_u.L, 9) << " " << g(q.z / m_u.L, 9) << "\n";
+            const bool is_wet = q.z <= m_rep;
+            if (k > 0 && is_wet != was_wet) { // the surface between the two samples
+                const double t = (m_rep - last.z) / (q.z - last.z);
+                wet << g((last.r + t * (q.r - last.r)) / m_u.L, 9) << " " << g(m_rep / m_u.L, 9)
+                    << "\n"
+                    << (is_wet ? "" : "\n");
+            }
+            if (is_wet)
+                wet << g(q.r / m_u.L, 9) << " " << g(q.z / m_u.L, 9) << "\n";
+            was_wet = is_wet, last = q;
         }
+        wet << "\n";
     }
     ct << "\n";
     spit(m_stage / "data" / "contour.dat", ct.str());
+    spit(m_stage / "data" / "wetted_wall.dat", wet.str());
     slosh::mesh::TextStream fl;
     const std::size_t step = std::max<std::size_t>(1, m_fills.size() / 8);
     for (std::size_t k = 0; k < m_fills.size(); k += step) {
@@ -144,52 +160,63 @@ void Report::modes_and_mesh() {
 // The tank contour, the mesh, the free-surface profiles and the potential map.
 void Report::plot_mode_figures() {
     const std::string L = m_u.l;
+    const std::string meridian = "set datafile separator whitespace\nset size ratio -1\nset "
+                                 "xlabel " +
+                                 gnuplot_string("r [" + L + "]") + "\nset ylabel " +
+                                 gnuplot_string("z [" + L + "]") + "\n";
+    const std::string contour = gnuplot_string("data/contour.dat"),
+                      fills = gnuplot_string("data/fill_lines.dat");
     plot("contour",
          "Tank contour (meridian, mirrored about the axis) with a selection of the fill levels "
          "of the sweep.",
-         "set datafile separator whitespace\nset size ratio -1\nset xlabel 'r [" + L +
-             "]'\nset ylabel 'z [" + L +
-             "]'\nplot 'data/contour.dat' using 1:2 with lines lw 2 lc rgb '#1f4e79' title "
-             "'wall', '' using (-$1):2 with lines lw 2 lc rgb '#1f4e79' notitle, "
-             "'data/fill_lines.dat' using 1:2 with lines lc rgb '#2ca02c' title 'free "
-             "surfaces', '' using (-$1):2 with lines lc rgb '#2ca02c' notitle");
+         meridian + "plot " + contour + " using 1:2 with lines lw 2 lc rgb '#1f4e79' title " +
+             gnuplot_string("wall") + ", " + contour +
+             " using (-$1):2 with lines lw 2 lc rgb '#1f4e79' notitle, " + fills +
+             " using 1:2 with lines lc rgb '#2ca02c' title " + gnuplot_string("free surfaces") +
+             ", " + fills + " using (-$1):2 with lines lc rgb '#2ca02c' notitle",
+         2);
     plot("mesh",
          "Finite-element mesh of the liquid at h = " + g(m_rep / m_u.L) + " " + L + " (" +
              std::to_string(m_rep_triangles) + " triangles, " + std::to_string(m_rep_unknowns) +
              " unknowns).",
-         "set datafile separator whitespace\nset size ratio -1\nset xlabel 'r [" + L +
-             "]'\nset ylabel 'z [" + L +
-             "]'\nplot 'data/mesh_edges.dat' using 1:2 with lines lw 0.5 lc rgb '#444444' "
-             "title 'elements'");
+         meridian + "plot " + gnuplot_string("data/mesh_edges.dat") +
+             " using 1:2 with lines lw 0.5 lc rgb '#444444' title " + gnuplot_string("elements"),
+         1);
     plot("surface_modes",
          "Free-surface profiles Psi(r, h) of the first modes of m = 0, 1, 2 at h = " +
              g(m_rep / m_u.L) + " " + L + " (each scaled to max |Psi| = 1).",
-         "set xlabel 'r [" + L + "]'\nset ylabel 'Psi / max|Psi| [-]'\n" + six_styles() +
-             "plot for [k=2:" + std::to_string(1 + 3 * profile_modes) +
-             "] 'data/surface_modes.csv' using 1:k with lines ls (k-1) title columnheader(k)");
+         "set xlabel " + gnuplot_string("r [" + L + "]") + "\nset ylabel " +
+             gnuplot_string("Psi / max|Psi| [-]") + "\n" + six_styles() +
+             "plot for [k=2:" + std::to_string(1 + 3 * profile_modes) + "] " +
+             gnuplot_string("data/surface_modes.csv") +
+             " using 1:k with lines ls (k-1) title columnheader(k)",
+         3 * profile_modes);
+    // The map's axes fit the liquid exactly (autoscale fix): the map, its contour lines and the
+    // wetted wall all lie inside, nothing is cut.
+    const std::string potential = gnuplot_string("data/potential_m1_n1.dat"),
+                      lines = gnuplot_string("figures/potential_contours.dat");
     plot("potential",
          "Velocity potential of the first lateral mode (m = 1, n = 1) at h = " + g(m_rep / m_u.L) +
              " " + L +
              " in the meridian plane, scaled to max |Psi| = 1 on the free surface: colour, "
-             "labelled contour lines and the wall.",
-         "set datafile separator whitespace\nset view map\nset size ratio -1\nset xlabel 'r [" + L +
-             "]'\nset ylabel 'z [" + L + "]'\nset xrange [" + g(m_potential_box[0]) + ":" +
-             g(m_potential_box[1]) + "]\nset yrange [" + g(m_potential_box[2]) + ":" +
-             g(m_potential_box[3]) +
-             "]\nset cblabel 'Psi / max|Psi| on the surface [-]'\nset palette rgbformulae "
-             "33,13,10\n"
+             "labelled contour lines and the wetted wall.",
+         meridian + "set view map\nset autoscale xfix\nset autoscale yfix\nset cblabel " +
+             gnuplot_string("Psi / max|Psi| on the surface [-]") +
+             "\nset palette rgbformulae 33,13,10\n"
              // The contour lines first, into a table, then one 2D plot: the map, the lines,
              // their levels as labels and the wall drawn over the map's edge.
              "set contour base\nset cntrparam levels incremental -1,0.2,1\nunset surface\nset "
-             "table 'figures/potential_contours.dat'\n"
-             "splot 'data/potential_m1_n1.dat' using 1:2:3 with lines notitle\nunset "
-             "table\nunset contour\nset key outside right top box\n"
-             "plot 'data/potential_m1_n1.dat' using 1:2:3 with image notitle, "
-             "'figures/potential_contours.dat' using 1:2 with lines "
-             "lc rgb 'black' lw 1 title 'contours of Psi', 'figures/potential_contours.dat' "
-             "using 1:2:(sprintf('%.1f', $3)) every 60 "
-             "with labels boxed font ',9' notitle, 'data/contour.dat' using 1:2 with lines lw "
-             "3 lc rgb '#333333' title 'wall'");
+             "table " +
+             lines + "\nsplot " + potential +
+             " using 1:2:3 with lines notitle\nunset table\nunset contour\nplot " + potential +
+             " using 1:2:3 with image notitle, " + lines +
+             " using 1:2 with lines lc rgb 'black' lw 1 title " +
+             gnuplot_string("contours of Psi") + ", " + lines +
+             " using 1:2:(sprintf('%.1f', $3)) every 60 with labels boxed " +
+             figure_font(FigureFormat::png, true) + " notitle, " +
+             gnuplot_string("data/wetted_wall.dat") +
+             " using 1:2 with lines lw 3 lc rgb '#333333' title " + gnuplot_string("wetted wall"),
+         2);
 }
 
 void Report::write_mesh_and_modes(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const {

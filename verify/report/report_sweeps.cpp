@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "verify/analysis/fill_selection.hpp"
+#include "verify/output/quoting.hpp"
 #include "verify/report/html_page.hpp"
 
 namespace slosh::verify::report_sections {
@@ -76,34 +77,21 @@ void Report::sweep() {
     m_rep = m_fills[m_fills.size() / 2];
 }
 
-// lambda, the slosh mass and its depth over the fill against the table and the legacy methods,
-// and each one's difference from the FEM.
-void Report::plot_sweep_figures() {
+std::vector<SweepQuantity> Report::sweep_quantities() const {
     const std::string L = m_u.l, M = m_u.m;
-    const std::string hx = fill_axis();
-    const std::string cmp = "'data/comparison.csv'", rows = "'data/table_rows.csv'",
-                      band = "'data/geometry_band.csv'";
+    return {{"lambda", "lambda", "lambda_fcs", "", "lambda = omega / sqrt(a_x / a) [-]",
+             "frequency factor", &Triple::lambda, 1.0},
+            {"mass", "slosh_mass", "slosh_mass", "_" + M, "slosh mass [" + M + "]", "slosh mass",
+             &Triple::mass, m_u.M},
+            {"xcg", "slosh_xcg_from_surface", "slosh_xcg_from_surface", "_" + L,
+             "slosh XCG below the surface [" + L + "]", "slosh XCG", &Triple::xcg, m_u.L}};
+}
+
+// lambda, the slosh mass and its depth over the fill against the table and the legacy methods,
+// and each one's difference from the FEM (report_difference_figures.cpp).
+void Report::plot_sweep_figures() {
+    const std::string cmp = gnuplot_string("data/comparison.csv");
     const bool table = has_table_values();
-    // Distinct colours and dash types; the table under review drawn as markers at its rows.
-    const std::string styles = "set style line 1 lc rgb '#1f4e79' lw 2.5 dt 1\nset style line "
-                               "2 lc rgb '#d62728' pt 7 ps 0.6 lw 1\n"
-                               "set style line 3 lc rgb '#ff7f0e' pt 9 ps 0.6 lw 1\nset style "
-                               "line 4 lc rgb '#2ca02c' lw 1.5 dt 2\n"
-                               "set style line 5 lc rgb '#9467bd' lw 1.5 dt 4\nset style line "
-                               "6 lc rgb '#8c8c8c' lw 1\n"
-                               "set style line 7 lc rgb '#17becf' lw 1.5 dt 3\nset style fill "
-                               "transparent solid 0.25 noborder\n";
-    struct Quantity {
-        std::string name, fig, fem, table, label, unit;
-        double scale;
-    };
-    const Quantity quantities[] = {
-        {"lambda", "lambda", "fem_lambda", "table_lambda_fcs", "lambda = omega / sqrt(a_x / a) [-]",
-         "", 1.0},
-        {"slosh_mass", "mass", "fem_slosh_mass_" + M, "table_slosh_mass_" + M,
-         "slosh mass [" + M + "]", M, m_u.M},
-        {"slosh_xcg_from_surface", "xcg", "fem_slosh_xcg_from_surface_" + L,
-         "table_slosh_xcg_from_surface_" + L, "slosh XCG below the surface [" + L + "]", L, m_u.L}};
     // Captions name only what the figure draws: the table where the case has one.
     const std::string against = table ? "against the published table at its rows (markers) and "
                                         "the legacy methods."
@@ -116,79 +104,30 @@ void Report::plot_sweep_figures() {
         "Depth of the first slosh mass below the free surface (NSTS 08209 'slosh XCG from "
         "surface'): FEM (line) " +
             against};
-    for (int q = 0; q < 3; ++q) {
-        const Quantity& x = quantities[q];
-        const std::string u = x.unit.empty() ? "" : "_" + x.unit;
-        std::string p =
-            "plot " + cmp + " using 1:" + comparison_ref(x.fem) + " with lines ls 1 title 'FEM'";
+    const auto quantities = sweep_quantities();
+    for (std::size_t k = 0; k < quantities.size(); ++k) {
+        const SweepQuantity& x = quantities[k];
+        const bool lambda = x.fig == "lambda";
+        std::string p = "plot " + cmp + " using 1:" + comparison_ref("fem_" + x.stem + x.unit) +
+                        " with lines ls 1 title " + gnuplot_string("FEM");
         if (table) {
-            p += ", " + cmp + " using 1:" + comparison_ref(x.table) +
-                 " with points ls 2 title 'table" + (q == 0 ? " FCS" : "") + " (rows)'";
-            if (q == 0)
+            p += ", " + cmp +
+                 " using 1:" + comparison_ref("table_" + x.stem + (lambda ? "_fcs" : "") + x.unit) +
+                 " with points ls 2 title " +
+                 gnuplot_string(std::string("table") + (lambda ? " FCS" : "") + " (rows)");
+            if (lambda)
                 p += ", " + cmp + " using 1:" + comparison_ref("table_lambda_gnc") +
-                     " with points ls 3 title 'table GN&C (rows)'";
+                     " with points ls 3 title " + gnuplot_string("table GN&C (rows)");
         }
-        const std::string stem = q == 0 ? "lambda" : x.name;
-        p += ", " + cmp + " using 1:" + comparison_ref("equivalent_cylinder_" + stem + u) +
-             " with lines ls 4 title 'equivalent cylinder', " + cmp +
-             " using 1:" + comparison_ref("bessel_series_" + stem + u) +
-             " with lines ls 5 title 'Bessel series'";
-        plot(x.fig, captions[q], hx + styles + "set ylabel '" + x.label + "'\n" + p);
-        // Differences from the FEM, in %: the table with its tolerance as error bars, the FEM's
-        // discretisation error and the geometry band around zero.
-        const std::string tcol = q == 0 ? "lambda_fcs" : x.name;
-        // The range of the differences themselves: a tolerance bar of a nearly empty tank (2
-        // slug on a 2 slug mass) must not flatten every curve.
-        double lo = 0, hi = 0;
-        for (const auto& r : m_rows)
-            for (const Triple* t : {&r.table, &r.cylinder, &r.ritz}) {
-                const double v = percent((*t).*(q == 0   ? &Triple::lambda
-                                                : q == 1 ? &Triple::mass
-                                                         : &Triple::xcg),
-                                         r.fem.*(q == 0   ? &Triple::lambda
-                                                 : q == 1 ? &Triple::mass
-                                                          : &Triple::xcg));
-                if (std::isfinite(v))
-                    lo = std::min(lo, v), hi = std::max(hi, v);
-            }
-        constexpr double margin = 0.1; // of the range, on either side
-        const double pad = margin * std::max(hi - lo, 1.0);
-        std::string d = "set yrange [" + g(lo - pad, 3) + ":" + g(hi + pad, 3) +
-                        "]\nset ylabel 'difference from the FEM [%]'\nplot ";
-        d += cmp + " using 1:(100*" + comparison_ref("fem_" + stem + "_error" + u) + "/" +
-             comparison_ref(x.fem) + "):(-100*" + comparison_ref("fem_" + stem + "_error" + u) +
-             "/" + comparison_ref(x.fem) +
-             ") with filledcurves ls 6 title 'FEM discretisation error'";
-        if (!m_band.empty())
-            d += ", " + band + " using 1:(0):(100*" + band_ref(stem + "_geometry_band" + u) + "/" +
-                 band_ref("fem_" + stem + u) +
-                 ") with yerrorbars ls 7 pt 0 title 'FEM geometry band'";
-        if (table) {
-            d += ", " + rows + " using 3:" + row_ref(tcol + "_diff_percent") + ":(100*" +
-                 row_ref(tcol + "_tolerance" + u) + "/" + row_ref("fem_" + stem + u) +
-                 ") with yerrorbars ls 2 title 'table" + (q == 0 ? " FCS" : "") +
-                 " (bars: its tolerance)'";
-            if (q == 0)
-                d += ", " + rows + " using 3:" + row_ref("lambda_gnc_diff_percent") +
-                     " with points ls 3 title 'table GN&C'";
-        }
-        d += ", " + cmp +
-             " using 1:" + comparison_ref("equivalent_cylinder_" + stem + "_diff_percent") +
-             " with lines ls 4 title 'equivalent cylinder', " + cmp +
-             " using 1:" + comparison_ref("bessel_series_" + stem + "_diff_percent") +
-             " with lines ls 5 title 'Bessel series'";
-        plot(x.fig + "_diff",
-             "Difference of the " +
-                 std::string(q == 0   ? "frequency factor"
-                             : q == 1 ? "slosh mass"
-                                      : "slosh XCG") +
-                 " from the FEM in % of the FEM value: " +
-                 (table ? "the table at its rows with its own tolerance as bars; " : "") +
-                 "around zero the FEM's discretisation error (shaded)" +
-                 (m_band.empty() ? std::string(".")
-                                 : " and its geometry band (bars, at the fills of the geometry "
-                                   "band below)."),
-             hx + styles + d);
+        p += ", " + cmp + " using 1:" + comparison_ref("equivalent_cylinder_" + x.stem + x.unit) +
+             " with lines ls 4 title " + gnuplot_string("equivalent cylinder") + ", " + cmp +
+             " using 1:" + comparison_ref("bessel_series_" + x.stem + x.unit) +
+             " with lines ls 5 title " + gnuplot_string("Bessel series");
+        const int entries = 3 + (table ? 1 + lambda : 0); // FEM, table, legacy methods
+        plot(x.fig, captions[k],
+             fill_axis() + sweep_styles() + "set ylabel " + gnuplot_string(x.label) + "\n" + p,
+             entries);
+        plot_difference_figure(x);
     }
 }
 

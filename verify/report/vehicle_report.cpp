@@ -11,6 +11,7 @@
 #include "fem/coupled_vehicle.hpp"
 #include "mesh/text_stream.hpp"
 #include "verify/analysis/comparison.hpp"
+#include "verify/output/figure_text.hpp"
 #include "verify/output/run_process.hpp"
 #include "verify/report/html_page.hpp"
 #include "verify/vehicle/vehicle_differences.hpp"
@@ -35,8 +36,10 @@ constexpr double axis_headroom = 1.2;
 // A slosh bar shorter than this fraction of the largest is not named (its name would sit on the
 // axis over the other coordinates of its tank).
 constexpr double named_bar = 0.05;
-// Characters of a title line that fit the figure's width in the title's font.
-constexpr std::size_t title_width = 100;
+// Characters of a title line that fit the figure's width in the title's (small) font: four
+// fifths of the canvas, the key beside the plot taking the rest.
+const std::size_t title_width =
+    static_cast<std::size_t>(figure_text_columns(FigureFormat::svg, 0.8));
 // Tank colours, repeated beyond the eighth tank: the slosh bars in the full colour, the span in
 // a pale one (opaque: not every SVG renderer draws transparency).
 constexpr const char* tank_colours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
@@ -99,8 +102,9 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
     const fem::CoupledVehicle beams(s); // the Hermite interpolation of the beam coordinates
     const Eigen::VectorXd q = m.shape.head(s.dof_count());
     mesh::TextStream g;
-    g << "set terminal svg size 960,600 font 'sans,11'\nset output 'figures/" << name
-      << ".svg'\nset termoption noenhanced\nset datafile separator ','\nset key outside right "
+    g << figure_terminal(FigureFormat::svg) << "set output "
+      << gnuplot_string("figures/" + name + ".svg")
+      << "\nset termoption noenhanced\nset datafile separator ','\nset key outside right "
          "top box\nset grid\nset xzeroaxis\n";
     // Lines joined by gnuplot's "\n" (a double-quoted string) between the single-quoted texts.
     g << "set title "
@@ -109,7 +113,7 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
                         num(M.from_si(m.generalized_mass), 6) + " " + M.symbol);
     for (const auto& line : shares_lines(d, run, m))
         g << " . \"\\n\" . " << gnuplot_string(line);
-    g << " font ',10'\n";
+    g << " " << figure_font(FigureFormat::svg, true) << "\n";
     g << "set xlabel " << gnuplot_string("z [" + L.symbol + "]") << "\nset ylabel "
       << gnuplot_string("beam deflection w [" + L.symbol + "]") << "\nset yrange ["
       << -axis_headroom << ":" << axis_headroom << "]\n";
@@ -122,7 +126,8 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
           << num(z1, data_digits) << ",graph 1 behind fc rgb '" << span_colours[k % colour_count]
           << "' fs solid 1.0 noborder\n";
         g << "set label " << k + 1 << " " << gnuplot_string(t.name) << " at "
-          << num(0.5 * (z0 + z1), data_digits) << ",graph 0.97 rotate by 90 right font ',8'\n";
+          << num(0.5 * (z0 + z1), data_digits) << ",graph 0.97 rotate by 90 right "
+          << figure_font(FigureFormat::svg, true) << "\n";
     }
     // The deflection along each beam (a blank line between beams: a spring joint is a jump).
     g << "$w << EOD\n";
@@ -191,8 +196,8 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
             plot += ", \\\n  " + block + " using 1:2 axes x1y2 with impulses lw 3 lc rgb '" +
                     tank_colours[k % colour_count] + "' title " +
                     gnuplot_string(d.tanks[k].name + " slosh [" + L.symbol + "]") + ", \\\n  " +
-                    block +
-                    " using 1:2:3 axes x1y2 with labels left offset 0.5,0 font ',8' notitle";
+                    block + " using 1:2:3 axes x1y2 with labels left offset 0.5,0 " +
+                    figure_font(FigureFormat::svg, true) + " notitle";
         }
     }
     g << plot << "\n";

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <ostream>
@@ -15,6 +16,7 @@
 #include "verify/analysis/sweep.hpp"
 #include "verify/cases/nearest_name.hpp"
 #include "verify/cases/unit_system.hpp"
+#include "verify/output/figure_text.hpp"
 #include "verify/output/json_append.hpp"
 #include "verify/output/number_text.hpp"
 #include "verify/output/output_error.hpp"
@@ -22,6 +24,7 @@
 #include "verify/output/quoting.hpp"
 #include "verify/output/run_process.hpp"
 #include "verify/tables/csv_table.hpp"
+#include "verify/vehicle/mode_tracking.hpp"
 
 namespace slosh::verify {
 
@@ -39,6 +42,8 @@ const std::vector<std::string> chart_colours = {"#1f4e79", "#d62728", "#2ca02c",
 const std::vector<int> chart_points = {7, 5, 9, 11, 13, 15, 4, 6, 8, 10};
 // Pixels of the SVG: the width of the report's figures, a panel's height per representation.
 constexpr int chart_width = 960, chart_panel_height = 480;
+// The key below each panel in two columns; the lines of the margin above it (tic labels, x label).
+constexpr std::size_t key_columns = 2, axis_lines = 4;
 
 // The part holding the largest share of the mode's potential energy: 0 the structure, k + 1
 // tank k (the first on a tie).
@@ -176,8 +181,6 @@ std::vector<FlightTime> solve_flight(const VehicleModel& v, const std::string& p
                 // All modes, as the single run solves them (the same numbers), then the listed.
                 VehicleRun r = solve_vehicle(at, structure, tanks, kind, 0, frame);
                 r.modes.resize(std::min(r.modes.size(), static_cast<std::size_t>(modes)));
-                for (auto& m : r.modes)
-                    m.shape = Eigen::VectorXd(); // memory: a time keeps only what is printed
                 f.runs.push_back(std::move(r));
             }
         } catch (const InputError& e) {
@@ -187,6 +190,34 @@ std::vector<FlightTime> solve_flight(const VehicleModel& v, const std::string& p
                                       " s: " + e.what());
         }
     });
+    // Each representation's modes followed through the solved times by their shapes over the
+    // length coordinates (beam deflections and slosh amplitudes, one unit; the rotations left
+    // out), then the shapes dropped: a time keeps only what is printed.
+    for (std::size_t r = 0; r < kinds.size(); ++r) {
+        std::vector<std::size_t> solved;
+        std::vector<std::vector<Eigen::VectorXd>> shapes;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            if (!out[i].skipped.empty())
+                continue;
+            const VehicleRun& run = out[i].runs.at(r);
+            std::vector<Eigen::Index> lengths;
+            for (std::size_t c = 0; c < run.units.size(); ++c)
+                if (run.units[c] == "m")
+                    lengths.push_back(static_cast<Eigen::Index>(c));
+            std::vector<Eigen::VectorXd> at;
+            for (const auto& m : run.modes)
+                at.push_back(m.shape(lengths));
+            solved.push_back(i);
+            shapes.push_back(std::move(at));
+        }
+        const auto tracks = track_modes(shapes);
+        for (std::size_t k = 0; k < solved.size(); ++k)
+            out[solved[k]].tracks.push_back(tracks[k]);
+    }
+    for (auto& f : out)
+        for (auto& r : f.runs)
+            for (auto& m : r.modes)
+                m.shape = Eigen::VectorXd();
     return out;
 }
 
@@ -199,13 +230,17 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
     s << "# slosh vehicle: system frequencies through the flight of vehicle " << v.name << " ("
       << v.path << "), profile " << profile_path << ".\n"
       << "# Every point is one mode at one time, marked by the part holding the largest share "
-         "of the mode's potential energy (the structure, or a tank's slosh).\n"
-      << "set terminal svg size " << chart_width << ","
-      << chart_panel_height * std::max<std::size_t>(panels, 1)
-      << " dynamic font 'sans,11'\nset output " << gnuplot_string(svg_name) << "\n"
-      << "set termoption noenhanced\nset key outside right top box\nset grid\n"
+         "of the mode's potential energy (the structure, or a tank's slosh); a grey line joins "
+         "the points of one mode through time, followed by its shape (MAC), not by its rank.\n"
+      << figure_terminal(FigureFormat::svg, chart_width,
+                         chart_panel_height * static_cast<int>(std::max<std::size_t>(panels, 1)),
+                         true)
+      << "set output " << gnuplot_string(svg_name) << "\n"
+      << "set termoption noenhanced\nset key outside below center horizontal box maxcols "
+      << key_columns << "\nset grid\n"
       << "set logscale y # the slosh and the bending frequencies lie decades apart\n"
-      << "set xlabel 'time [s]'\nset ylabel 'frequency [Hz]'\n";
+      << "set format y '%g'\nset xlabel " << gnuplot_string("time [s]") << "\nset ylabel "
+      << gnuplot_string("frequency [Hz]") << "\n";
     std::vector<std::string> owners = {"structure"};
     for (const auto& k : v.tanks)
         owners.push_back(k.name + " slosh");
@@ -228,6 +263,25 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
             present[r].push_back(o);
             s << "$r" << r << "_o" << o << " << EOD\n" << d.str() << "EOD\n";
         }
+    // Data blocks $r<run>_tracks: each track's points in time order, a blank line between
+    // tracks (gnuplot starts a new line there).
+    for (std::size_t r = 0; r < panels; ++r) {
+        std::map<int, std::vector<std::pair<double, double>>> by_track;
+        for (const auto& f : times)
+            if (r < f.runs.size() && r < f.tracks.size())
+                for (std::size_t k = 0; k < f.runs[r].modes.size(); ++k)
+                    by_track[f.tracks[r].at(k)].emplace_back(f.point.time,
+                                                             f.runs[r].modes[k].frequency);
+        s << "$r" << r << "_tracks << EOD\n";
+        bool first = true;
+        for (const auto& [track, points] : by_track) {
+            s << (first ? "" : "\n");
+            first = false;
+            for (const auto& [time, frequency] : points)
+                s << fixed(time, "%.10g") << " " << fixed(frequency, "%.10g") << "\n";
+        }
+        s << "EOD\n";
+    }
     if (panels > 1)
         s << "set multiplot layout " << panels << ",1\n";
     for (std::size_t r = 0; r < panels; ++r) {
@@ -235,10 +289,16 @@ std::string flight_chart_script(const VehicleModel& v, const std::string& profil
         for (const auto& f : times)
             if (r < f.runs.size())
                 kind = liquid_name(f.runs[r].kind);
-        s << "set title " << gnuplot_string("liquid: " + kind) << "\nplot ";
+        // The key's rows below the panel, under the tic labels and the x label (gnuplot's own
+        // margin lets the key cover the label).
+        const std::size_t rows = (present[r].size() + 1 + key_columns - 1) / key_columns;
+        s << "set bmargin " << axis_lines + rows << "\nset title "
+          << gnuplot_string("liquid: " + kind) << "\nplot $r" << r
+          << "_tracks using 1:2 with lines lw 1 lc rgb '#a0a0a0' title "
+          << gnuplot_string("one mode through time (by shape)");
         for (std::size_t i = 0; i < present[r].size(); ++i) {
             const std::size_t o = present[r][i];
-            s << (i ? ", " : "") << "$r" << r << "_o" << o << " using 1:2 with points pt "
+            s << ", $r" << r << "_o" << o << " using 1:2 with points pt "
               << chart_points[o % chart_points.size()] << " ps 0.8 lc rgb '"
               << chart_colours[o % chart_colours.size()] << "' title " << gnuplot_string(owners[o]);
         }

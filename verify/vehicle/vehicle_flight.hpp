@@ -42,12 +42,15 @@ struct FlightTime {
     std::string skipped; // why the time has no modes (a tank empty or full); empty: solved
     std::vector<FlightTank> tanks; // per tank, when solved
     std::vector<VehicleRun> runs;  // per representation: the `modes` lowest, shapes dropped
+    /// Per representation, per mode of `runs`: its track, the mode followed through the solved
+    /// times by the similarity of its shape (verify/vehicle/mode_tracking.hpp).
+    std::vector<std::vector<int>> tracks;
 };
 
 /// Every time of the profile, `jobs` times at once (each time independent: the results, and so
 /// the output, do not depend on `jobs`). A time where some tank has no free surface is skipped
 /// with the reason; a failing solve throws (InputError, fem::NumericalError) naming the
-/// profile's line.
+/// profile's line. Each representation's modes are tracked through the solved times by shape.
 std::vector<FlightTime> solve_flight(const VehicleModel& v, const std::string& profile_path,
                                      const std::vector<VehicleFlightPoint>& points,
                                      const fem::ProblemSettings& settings,
@@ -56,7 +59,8 @@ std::vector<FlightTime> solve_flight(const VehicleModel& v, const std::string& p
 
 /// The gnuplot script of the frequency-time chart: every listed mode of every solved time a
 /// point (time [s], frequency [Hz]), marked by the part holding the largest share of the mode's
-/// potential energy (the structure or a tank's slosh); one panel per representation; drawn to
+/// potential energy (the structure or a tank's slosh), each track (a mode followed through the
+/// flight by its shape) a line through its points; one panel per representation; drawn to
 /// `svg_name` (relative to the script's folder).
 std::string flight_chart_script(const VehicleModel& v, const std::string& profile_path,
                                 const std::vector<FlightTime>& times, const std::string& svg_name);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 
@@ -179,19 +180,38 @@ TEST(VehicleFlight, ChartHasAPointPerListedModeAndSkippedTimesAreReported) {
     for (std::size_t at = 0; (at = script.find("set title 'liquid: ", at)) != std::string::npos;
          ++at)
         ++panels;
-    // Data lines: every line between "<< EOD" and "EOD".
-    int points = 0;
-    bool inside = false;
+    // Data lines between "<< EOD" and "EOD": the points ($r<run>_o<owner>) and the tracks
+    // ($r<run>_tracks, a blank line between two tracks).
+    int points = 0, on_tracks = 0, tracks = 0;
+    std::string block;
+    std::map<std::string, std::string> last_time; // per track block: the time before
     std::stringstream s(script);
     for (std::string line; std::getline(s, line);) {
-        if (line == "EOD")
-            inside = false;
-        else if (inside)
+        if (line == "EOD") {
+            block.clear();
+        } else if (line.size() > 6 && line.compare(line.size() - 6, 6, "<< EOD") == 0) {
+            block = line.substr(0, line.find(' '));
+            tracks += block.ends_with("_tracks");
+        } else if (block.ends_with("_tracks")) {
+            if (line.empty()) {
+                ++tracks, last_time.erase(block);
+                continue;
+            }
+            // Within a track the times increase: one point per time.
+            const std::string time = line.substr(0, line.find(' '));
+            if (last_time.count(block))
+                EXPECT_GT(std::stod(time), std::stod(last_time[block])) << line;
+            last_time[block] = time;
+            ++on_tracks;
+        } else if (!block.empty()) {
             ++points;
-        else if (line.size() > 6 && line.compare(line.size() - 6, 6, "<< EOD") == 0)
-            inside = true;
+        }
     }
     EXPECT_EQ(points, static_cast<int>(panels) * solved * modes) << script;
+    // Every point is on one track, and the tracks join points: fewer tracks than points.
+    EXPECT_EQ(on_tracks, points);
+    EXPECT_LT(tracks, points);
+    EXPECT_GE(tracks, static_cast<int>(panels) * modes);
     EXPECT_GE(panels, 3u); // fem, analog, frozen at least
     EXPECT_EQ(slosh::test::units::check_gnuplot(script, "si", "vehicle --chart"), 2);
     EXPECT_NE(script.find("title 'S-IC RP-1 slosh'"), std::string::npos) << script;
