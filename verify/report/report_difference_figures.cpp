@@ -160,7 +160,9 @@ void Report::plot_difference_figure(const SweepQuantity& q) {
         d += "set title ";
         for (std::size_t k = 0; k < notes.size(); ++k)
             d += (k ? " . \"\\n\" . " : "") + gnuplot_string(notes[k]);
-        d += " " + figure_font(FigureFormat::png, true) + "\n";
+        d += ' ';
+        d += figure_font(FigureFormat::png, true);
+        d += '\n';
     }
     d += "plot ";
     int entries = 0;
@@ -168,16 +170,17 @@ void Report::plot_difference_figure(const SweepQuantity& q) {
         d += (k ? ", " : "") + curves[k];
         entries += curves[k].find(" notitle") == std::string::npos;
     }
-    plot(q.fig + "_diff",
-         "Difference of the " + q.words +
-             " from the FEM in % of the FEM value: " +
-             (table ? "the table at its rows, its own tolerance as a band around zero (a row "
-                      "inside the band is within it), and the legacy methods; "
-                    : "the legacy methods; ") +
-             "around zero the FEM's discretisation error and its geometry band (tabulated in "
-             "this section) where they show at this scale. The figure names what it does not "
-             "draw and how many points lie beyond its axis.",
-         d, entries);
+    // Built by appending: the caption names only what this case's figure draws.
+    std::string caption = "Difference of the " + q.words + " from the FEM in % of the FEM value: ";
+    if (table)
+        caption += "the table at its rows, its own tolerance as a band around zero (a row inside "
+                   "the band is within it), and ";
+    caption += "the legacy methods; around zero the FEM's discretisation error";
+    if (!m_band.empty())
+        caption += " and its geometry band (tabulated in this section)";
+    caption += " where they show at this scale. The figure names what it does not draw and how "
+               "many points lie beyond its axis.";
+    plot(q.fig + "_diff", caption, d, entries);
 }
 
 } // namespace slosh::verify::report_sections

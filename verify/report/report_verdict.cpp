@@ -170,8 +170,8 @@ std::string Report::verdict() const {
     }
     s << "</ul>\n<p><b>What the error bars cover.</b> The FEM values carry their "
          "discretisation error only, at most "
-      << g(100 * max_relative_error(), 2) << " % of lambda here ("
-      << m_sec.ref("convergence") << "). " << escape(hierarchy_estimate_sentence()) << " ";
+      << g(100 * max_relative_error(), 2) << " % of lambda here (" << m_sec.ref("convergence")
+      << "). " << escape(hierarchy_estimate_sentence()) << " ";
     if (!m_band.empty()) {
         double lam = 0, mass = 0, xcg = 0;
         for (const auto& b : m_band) {
