@@ -13,10 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "docs_text.hpp"
 #include "fem/slosh_problem.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cli_support.hpp"
 #include "verify/legacy/bessel_series.hpp"
+#include "verify/vehicle/vehicle_differences.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace slosh;
 
@@ -24,32 +28,8 @@ namespace {
 
 const std::string source = SLOSH_SOURCE_DIR;
 
-// The guide with every run of spaces and line breaks folded into one space.
-std::string folded(const std::string& path) {
-    std::ifstream in(path);
-    std::string out, word;
-    while (in >> word)
-        out += (out.empty() ? "" : " ") + word;
-    return out;
-}
-
-// printf's text, with the exponent written as the guide writes it: 7.5e6, 3e-5.
-std::string format(const char* f, double x) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, x);
-    std::string t = b;
-    for (const auto& [from, to] :
-         {std::pair<std::string, std::string>{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}})
-        if (const auto at = t.find(from); at != std::string::npos)
-            t.replace(at, from.size(), to);
-    return t;
-}
-
-void expect_in_guide(const std::string& claim) {
-    static const std::string guide = folded(source + "/docs/user-guide.md");
-    EXPECT_NE(guide.find(claim), std::string::npos)
-        << "docs/user-guide.md does not state what the run gives: '" << claim << "'";
-}
+using test::expect_in_guide;
+const auto format = test::guide_number;
 
 // The CSV columns of one sweep row, by name.
 std::map<std::string, std::vector<double>> sweep_columns(const std::string& args) {
@@ -126,4 +106,73 @@ TEST(DocsNumbers, ReportPresetEstimatesOnTheLwtLo2Table) {
                     format("%g", relative[0].second) + " in fill; below 3e-5 elsewhere), " +
                     format("%.2g", largest("slosh_mass_error_slug")) + " slug of slosh mass and " +
                     format("%.2g", largest("slosh_xcg_error_in")) + " in of slosh XCG");
+}
+
+// "slosh vehicle": the differences between the liquid representations and between the frames on
+// the example vehicle, as the guide states them (medium preset, 24 modes). Modes are classed by
+// the fem run's energy share, as the command's differences table does (bending above
+// bending_share); each representation's k-th mode against fem's k-th, frozen liquid's k-th
+// against fem's k-th bending mode. Relative differences with two significant digits, in % or as
+// a power of ten as the guide writes them.
+TEST(DocsNumbers, VehicleRepresentationsAndFramesDifferAsTheGuideSays) {
+    const std::string run = "vehicle --model " + source +
+                            "/cases/vehicles/example.toml --preset medium --modes 24 --format json";
+    const auto all = test::run_slosh(run + " --liquid all");
+    const auto space = test::run_slosh(run + " --liquid fem --frame space");
+    ASSERT_EQ(all.status, 0) << all.err;
+    ASSERT_EQ(space.status, 0) << space.err;
+    const auto runs = nlohmann::json::parse(all.out).at("runs");
+    std::map<std::string, nlohmann::json> modes;
+    for (const auto& r : runs)
+        modes[r.at("liquid").get<std::string>()] = r.at("modes");
+    const auto& fem = modes.at("fem");
+    const auto bending = [&](std::size_t k) {
+        return fem.at(k).at("structure_share").get<double>() > verify::bending_share;
+    };
+    const auto hz = [](const nlohmann::json& m) { return m.at("frequency_hz").get<double>(); };
+    struct Range {
+        double lo = 1e300, hi = 0;
+        void add(double x) { lo = std::min(lo, std::abs(x)), hi = std::max(hi, std::abs(x)); }
+    };
+    // Per representation with slosh coordinates: slosh-dominated and bending modes.
+    std::map<std::string, std::pair<Range, Range>> by;
+    for (const char* kind : {"analog", "lagrangian"})
+        for (std::size_t k = 0; k < fem.size(); ++k) {
+            auto& [slosh_modes, bending_modes] = by[kind];
+            (bending(k) ? bending_modes : slosh_modes)
+                .add(hz(modes.at(kind).at(k)) / hz(fem.at(k)) - 1);
+        }
+    // Frozen liquid's 24 modes are all bending: against fem's first 24 bending modes, which lie
+    // beyond its first 24 modes (the command's table solves fem further for them too).
+    const auto more = test::run_slosh("vehicle --model " + source +
+                                      "/cases/vehicles/example.toml --preset medium --modes 48 "
+                                      "--format json --liquid fem");
+    ASSERT_EQ(more.status, 0) << more.err;
+    const auto fem_more = nlohmann::json::parse(more.out).at("runs").at(0).at("modes");
+    Range frozen;
+    const auto& solid = modes.at("frozen");
+    for (std::size_t k = 0, b = 0; k < fem_more.size() && b < solid.size(); ++k)
+        if (fem_more.at(k).at("structure_share").get<double>() > verify::bending_share)
+            frozen.add(hz(solid.at(b++)) / hz(fem_more.at(k)) - 1);
+    const auto percent = [](double x) { return format("%.2g", 100 * x) + " %"; };
+    const auto power = [](double x) { return format("%.0e", x); };
+    const auto& [analog_slosh, analog_bending] = by.at("analog");
+    const auto& [ritz_slosh, ritz_bending] = by.at("lagrangian");
+    ASSERT_GE(analog_bending.hi, analog_bending.lo); // the vehicle has bending modes among the 24
+    expect_in_guide("the analog's slosh-dominated frequencies differ from the FEM's by " +
+                    power(analog_slosh.lo) + " to " + power(analog_slosh.hi) +
+                    ", its bending frequencies by " + percent(analog_bending.lo) + " to " +
+                    percent(analog_bending.hi) + "; the report's method's by " +
+                    power(ritz_slosh.lo) + " to " + percent(ritz_slosh.hi) + " and " +
+                    percent(ritz_bending.lo) + " to " + percent(ritz_bending.hi) +
+                    "; frozen liquid lowers the bending frequencies by " + percent(frozen.lo) +
+                    " to " + percent(frozen.hi));
+    // The frame: the same fem liquid in the space frame against the vehicle frame.
+    Range slosh_frame, bending_frame;
+    const auto space_modes = nlohmann::json::parse(space.out).at("runs").at(0).at("modes");
+    for (std::size_t k = 0; k < fem.size(); ++k)
+        (bending(k) ? bending_frame : slosh_frame).add(hz(space_modes.at(k)) / hz(fem.at(k)) - 1);
+    expect_in_guide("moves the fem liquid's slosh-dominated frequencies by up to " +
+                    percent(slosh_frame.hi) + " and its bending frequencies by " +
+                    power(bending_frame.hi) + " or less");
 }

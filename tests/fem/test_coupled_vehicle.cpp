@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "../docs_text.hpp"
 #include "fem/coupled_vehicle.hpp"
 #include "fem/propellant_matrices.hpp"
 #include "fem/slosh_problem.hpp"
@@ -318,6 +319,15 @@ TEST(CoupledVehicle, ShortTankOnAStiffBeamFemAndAnalogAgreeOnceTheLeverArmIsIner
             EXPECT_LT(relative(q[k].omega2, f[k].omega2), flexibility) << "mode " << k + 1;
         }
     }
+    // The user guide ("slosh vehicle", why the representations differ) quotes these two.
+    test::expect_in_guide(
+        "Mixing the frames (the FEM in space, the analog at z_n) would move that first slosh "
+        "frequency by " +
+        test::guide_number("%.2f", 100 * relative(a[0].frequency, f[0].frequency)) + " %.");
+    test::expect_in_guide("on that beam the first bending frequency differs by " +
+                          test::guide_number("%.1f", 100 * relative(a[slosh_modes].frequency,
+                                                                    f[slosh_modes].frequency)) +
+                          " %.");
 }
 
 // A fine stiff beam under a low slosh frequency: the lowest omega^2 (20 (rad/s)^2) is 7e-15 of
@@ -405,6 +415,15 @@ TEST(CoupledVehicle, InEitherFrameTheProgramsAnalogMeetsTheFemWithinItsTruncatio
         missing_fraction.push_back(missing);
         first_difference.push_back(d1);
     }
+    // The user guide quotes N = 3 and N = 8 (the third and last of the counts above).
+    constexpr std::size_t three = 2, eight = 5;
+    test::expect_in_guide("their slosh frequencies (omega^2) differ by " +
+                          test::guide_number("%.1e", first_difference[three]) +
+                          " with three modes kept and " +
+                          test::guide_number("%.1e", first_difference[eight]) +
+                          " with eight, below the missing slosh-mass fraction (" +
+                          test::guide_number("%.1e", missing_fraction[three]) + ", " +
+                          test::guide_number("%.1e", missing_fraction[eight]) + ")");
     const double exponent = test::fitted_rate(missing_fraction, first_difference);
     std::printf("first mode: difference ~ (missing fraction)^%.3f\n", exponent);
     EXPECT_GT(exponent, 1.0);
