@@ -451,6 +451,9 @@ TEST(CoupledVehicle, FirstModeOfAFinelyDividedBeamIsConstantUnderRefinement) {
         std::printf("%4d elements: omega^2 %.15g (rad/s)^2, structure share %.3g\n", elements,
                     m[0].omega2, m[0].structure_share);
     }
+    // The user guide ("slosh vehicle", elements) states this test's claim.
+    test::expect_in_guide("keeps its first mode to " + test::guide_number("%.0e", constant) +
+                          " from 50 to 1000 elements");
 }
 
 // Whatever rides on a shear-deformable beam between its nodes moves with the section there: a
