@@ -170,7 +170,7 @@ FillResult solve_fill(const mesh::BoundaryLoop& loop, double h,
 } // namespace
 
 void request_tolerance(SweepSettings& s, double relative, int element_order) {
-    // Above 1 % the three-mesh estimate's own assumptions (asymptotic range) are not met.
+    // Above 1 % the estimate's own assumption (values in the asymptotic range) is not met.
     constexpr double loosest = 1e-2;
     if (!(relative > 0.0) || !(relative <= loosest))
         throw InputError("--tol must be in (0, 0.01] (relative)");
@@ -205,6 +205,26 @@ std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
             out += (k ? ", " : " ") + r.short_of[k];
         out += "\n";
     }
+    return out;
+}
+
+ToleranceDiscretisation discretisation_for_tolerance(const TankCase& tank, double fill,
+                                                     const fem::ProblemSettings& settings,
+                                                     double relative, int element_order) {
+    SweepSettings ss;
+    ss.problem = settings;
+    ss.problem.surface_last_factors = true; // the estimates include the analog's
+    request_tolerance(ss, relative, element_order);
+    ss.jobs = 1;
+    const auto r = run_sweep(tank, {fill}, ss);
+    ToleranceDiscretisation out;
+    out.problem = ss.problem;
+    out.problem.mesh.scale *= r[0].mesh_scale;
+    // lambda = sqrt(kappa a): its relative error is half kappa's.
+    for (const auto& kappa : r[0].kappa)
+        out.largest_lambda_estimate =
+            std::max(out.largest_lambda_estimate, 0.5 * kappa.error / kappa.value);
+    out.shortfall = tolerance_shortfall(tank, ss, r);
     return out;
 }
 

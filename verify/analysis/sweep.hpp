@@ -94,6 +94,21 @@ void request_tolerance(SweepSettings& s, double relative, int element_order);
 std::string tolerance_shortfall(const TankCase& tank, const SweepSettings& s,
                                 const std::vector<FillResult>& results);
 
+/// `slosh modes --tol` at one fill: the discretisation the sweep's estimator finds for
+/// `relative` (request_tolerance's rules; the analog's values included), or the one it stopped
+/// at, its cost limit reached.
+struct ToleranceDiscretisation {
+    fem::ProblemSettings problem; // to solve and print the fill with
+    /// The largest relative error estimate of a frequency factor lambda (half kappa's).
+    double largest_lambda_estimate = 0;
+    /// tolerance_shortfall's line for the fill; empty when the tolerance was reached.
+    std::string shortfall;
+    bool reached() const { return shortfall.empty(); }
+};
+ToleranceDiscretisation discretisation_for_tolerance(const TankCase& tank, double fill,
+                                                     const fem::ProblemSettings& settings,
+                                                     double relative, int element_order);
+
 /// Runs the sweep; results in the order of `fills`. Throws on the first failing fill, naming it,
 /// and ResourceError (after the started workers finished) when a worker thread cannot be created.
 std::vector<FillResult> run_sweep(const TankCase& tank, const std::vector<double>& fills,

@@ -193,24 +193,15 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         std::string accuracy;
         fem::ProblemSettings at = settings;
         if (o.tolerance != 0) {
-            SweepSettings ss;
-            ss.problem = settings;
-            ss.problem.surface_last_factors = true; // the estimates include the analog's
-            request_tolerance(ss, o.tolerance, o.element_order);
-            ss.jobs = 1;
-            const auto r = run_sweep(tank, {h}, ss);
-            at = ss.problem;
-            at.mesh.scale *= r[0].mesh_scale;
-            double worst = 0;
-            for (std::size_t k = 0; k < r[0].kappa.size(); ++k)
-                worst = std::max(worst, 0.5 * r[0].kappa[k].error / r[0].kappa[k].value);
-            const std::string shortfall = tolerance_shortfall(tank, ss, r);
-            accuracy = shortfall.empty() ? format_row("tolerance %.3g relative: reached (largest "
-                                                      "lambda estimate %.2e relative)\n",
-                                                      o.tolerance, worst)
-                                         : shortfall;
-            if (!shortfall.empty())
-                std::cerr << shortfall;
+            const auto d =
+                discretisation_for_tolerance(tank, h, settings, o.tolerance, o.element_order);
+            at = d.problem;
+            accuracy = d.reached() ? format_row("tolerance %.3g relative: reached (largest "
+                                                "lambda estimate %.2e relative)\n",
+                                                o.tolerance, d.largest_lambda_estimate)
+                                   : d.shortfall;
+            if (!d.reached())
+                std::cerr << d.shortfall;
         }
         fem::SloshProblem problem(loop, h, at);
         try {
