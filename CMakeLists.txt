@@ -181,6 +181,7 @@ add_library(slosh_verify
   verify/commands/export_vtk_command.cpp
   verify/analysis/mode_fields.cpp
   verify/analysis/flight_profile.cpp
+  verify/analysis/profile_table.cpp
   verify/commands/profile_command.cpp
   verify/cases/case_file.cpp
   verify/cases/tank_spec.cpp

@@ -55,4 +55,19 @@ DisplayUnit propellant_entry_unit(bool stiffness, int angles, const UnitSystem& 
 
 bool us_output(const TankCase& tank) { return unit_system("", tank, "--units").name == "us"; }
 
+std::string column_token(const std::string& symbol) {
+    std::string t;
+    for (const char c : symbol) {
+        if (c == '^')
+            continue;
+        if (c == '/')
+            t += "_per_";
+        else if (c == ' ')
+            t += "_";
+        else
+            t += c;
+    }
+    return t;
+}
+
 } // namespace slosh::verify

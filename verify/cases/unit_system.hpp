@@ -36,6 +36,10 @@ UnitSystem unit_system(const std::string& name, const TankCase& tank, const std:
 /// inches). `slosh lagrange` and the report's propellant-matrix section both print in it.
 DisplayUnit propellant_entry_unit(bool stiffness, int angles, const UnitSystem& system);
 
+/// A unit symbol as a column-name suffix: "m^3" -> "m3", "ft/s^2" -> "ft_per_s2", "kg m" ->
+/// "kg_m".
+std::string column_token(const std::string& symbol);
+
 /// Whether the tank's outputs are printed in US customary units (its output_units, else the
 /// case's own system).
 bool us_output(const TankCase& tank);

@@ -13,6 +13,7 @@
 
 #include "mesh/text_stream.hpp"
 #include "verify/analysis/flight_profile.hpp"
+#include "verify/analysis/profile_table.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/output/atomic_file.hpp"
@@ -28,31 +29,6 @@
 namespace slosh::verify {
 
 namespace {
-
-// A unit symbol as a column-name suffix: "m^3" -> "m3", "ft/s^2" -> "ft_per_s2".
-std::string token(const std::string& symbol) {
-    std::string t;
-    for (std::size_t i = 0; i < symbol.size(); ++i) {
-        const char c = symbol[i];
-        if (c == '^')
-            continue;
-        if (c == '/')
-            t += "_per_";
-        else if (c == ' ')
-            t += "_";
-        else
-            t += c;
-    }
-    return t;
-}
-
-std::string num(double v) {
-    if (!std::isfinite(v))
-        throw fem::NumericalError("profile: a value is not finite");
-    char b[64];
-    std::snprintf(b, sizeof b, "%.10g", v);
-    return b;
-}
 
 // Any printable name: the script quotes it (gnuplot_string), check_outputs refuses control
 // characters.
@@ -88,9 +64,11 @@ void add_plot(OutputFiles& files, const std::string& plot, const std::string& ta
     d << plot_marker << ": time [s], then frequency and error [Hz] per mode\n# "
       << hierarchy_estimate_sentence() << "\n";
     for (const auto& row : rows) {
-        d << num(row[0]);
-        for (int n = 0; n < modes; ++n)
-            d << "," << num(row[5 + 2 * n]) << "," << num(row[6 + 2 * n]);
+        d << profile_number(row[0]);
+        for (int n = 1; n <= modes; ++n) {
+            const std::size_t f = profile_frequency_column(n);
+            d << "," << profile_number(row[f]) << "," << profile_number(row[f + 1]);
+        }
         d << "\n";
     }
     slosh::mesh::TextStream gp;
@@ -175,82 +153,20 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
                          std::to_string(run.skipped.size()) + " times, the first skipped: " +
                          run.skipped.front().second + ")");
     for (const auto& [p, why] : run.skipped)
-        std::cerr << "slosh profile: " << o.profile << ":" << p.line << ": time " << num(p.time)
-                  << " s skipped: " << why << "\n";
+        std::cerr << "slosh profile: " << o.profile << ":" << p.line << ": time "
+                  << profile_number(p.time) << " s skipped: " << why << "\n";
 
-    const DisplayUnit &L = u.length, &V = u.volume, &M = u.mass, &A = u.acceleration;
-    std::vector<std::string> names = {
-        "time_s", "axial_acceleration_" + token(A.symbol), "liquid_mass_" + token(M.symbol),
-        "liquid_volume_" + token(V.symbol), "fill_height_" + token(L.symbol)};
-    for (int n = 1; n <= o.modes; ++n) {
-        names.push_back("frequency_" + std::to_string(n) + "_hz");
-        names.push_back("frequency_" + std::to_string(n) + "_error_hz");
-    }
-    for (const char* q : {"slosh_mass_1_", "slosh_mass_1_error_"})
-        names.push_back(q + token(M.symbol));
-    for (const char* q : {"slosh_depth_1_", "slosh_depth_1_error_"})
-        names.push_back(q + token(L.symbol));
-    if (tank.has_station)
-        names.push_back("surface_station_" + token(L.symbol));
-
-    std::vector<std::vector<double>> rows;
-    for (const auto& pr : run.solved) {
-        const FillResult& r = pr.fill;
-        std::vector<double> row = {pr.point.time, A.from_si(r.axial_acceleration),
-                                   M.from_si(r.liquid_mass), V.from_si(r.volume),
-                                   L.from_si(r.fill_height)};
-        for (int n = 1; n <= o.modes; ++n) {
-            const auto [f, df] = slosh_frequency(r, n);
-            row.push_back(f);
-            row.push_back(df);
-        }
-        row.push_back(M.from_si(r.analog.modes.at(0).mass));
-        row.push_back(M.from_si(r.slosh_mass.at(0).error));
-        row.push_back(L.from_si(r.analog.modes.at(0).depth));
-        row.push_back(L.from_si(r.slosh_depth.at(0).error));
-        if (tank.has_station)
-            row.push_back(L.from_si(tank.station(r.fill_height)));
-        rows.push_back(std::move(row));
-    }
-
-    slosh::mesh::TextStream text;
-    if (o.format == "csv") {
-        for (std::size_t k = 0; k < names.size(); ++k)
-            text << (k ? "," : "") << names[k];
-        text << "\n";
-        for (const auto& row : rows) {
-            for (std::size_t k = 0; k < row.size(); ++k)
-                text << (k ? "," : "") << num(row[k]);
-            text << "\n";
-        }
-    } else {
-        nlohmann::ordered_json j = nlohmann::ordered_json::object();
-        j["case"] = tank.name;
-        j["profile"] = o.profile;
-        j["error_estimate"] = hierarchy_estimate_sentence();
-        j["rows"] = nlohmann::json::array();
-        for (const auto& row : rows) {
-            nlohmann::ordered_json jr = nlohmann::ordered_json::object();
-            for (std::size_t k = 0; k < row.size(); ++k) {
-                (void)num(row[k]);
-                jr[names[k]] = row[k];
-            }
-            json_append(j, "rows", jr);
-        }
-        j["skipped"] = nlohmann::json::array();
-        for (const auto& [p, why] : run.skipped)
-            json_append(j, "skipped", {{"time_s", p.time}, {"line", p.line}, {"reason", why}});
-        text << j.dump(1) << "\n";
-    }
+    const ProfileTable table = profile_table(tank, run, u, o.modes);
+    const std::string text = format_profile(tank, o.profile, run, table, o.format);
 
     OutputFiles files; // the plot and -o together, only when every one is ready
     if (!o.plot.empty())
-        add_plot(files, o.plot, tank.name, rows, o.modes);
+        add_plot(files, o.plot, tank.name, table.rows, o.modes);
     if (o.output.empty()) {
         files.commit();
-        out << text.str();
+        out << text;
     } else {
-        files.add(o.output, text.str());
+        files.add(o.output, text);
         files.commit();
     }
     return 0;
