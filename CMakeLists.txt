@@ -118,6 +118,7 @@ add_library(slosh_verify
   verify/legacy/cylinder_damping.cpp
   verify/legacy/damping_correlations.cpp
   verify/cases/units.cpp
+  verify/cases/surface_tension.cpp
   verify/cases/unit_system.cpp
   verify/cases/fill_level.cpp
   verify/cases/data_dir.cpp

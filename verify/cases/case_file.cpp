@@ -8,6 +8,7 @@
 #include "mesh/text_stream.hpp"
 #include "verify/cases/fill_level.hpp"
 #include "verify/cases/nearest_name.hpp"
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/tank_spec.hpp"
 #include "verify/cases/toml_fields.hpp"
@@ -38,7 +39,8 @@ const std::vector<std::string> root_keys = {
     "name",  "description", "length_unit", "axial_acceleration", "table",
     "damping_table", "liquid", "fill", "segment", "baffle", "station"};
 const std::vector<std::string> station_keys = {"origin", "direction"};
-const std::vector<std::string> liquid_keys = {"name", "density", "kinematic_viscosity"};
+const std::vector<std::string> liquid_keys = {
+    "name", "density", "kinematic_viscosity", "surface_tension", "contact_angle", "contact_line"};
 const std::vector<std::string> baffle_keys = {"height", "width", "inner_radius", "label"};
 const std::vector<std::string> fill_keys = {"heights", "levels"};
 std::vector<std::string> segment_keys(const std::string& type, bool from_file) {
@@ -118,6 +120,29 @@ void read_station(TankCase& c, const toml::table& t, const std::string& path) {
     c.has_station = true;
 }
 
+// [liquid] surface_tension = "0.072 N/m", contact_angle = "90 deg", contact_line = "free".
+void read_capillarity(TankCase& c, const toml::table& liquid, const std::string& path) {
+    const toml::node* sigma = liquid.get("surface_tension");
+    if (sigma)
+        c.surface_tension = parse_surface_tension(text(liquid, "surface_tension", path, ""),
+                                                  at(path, *sigma) + ": liquid.surface_tension");
+    for (const char* key : {"contact_angle", "contact_line"})
+        if (const toml::node* n = liquid.get(key); n && !sigma)
+            throw InputError(at(path, *n) + ": liquid." + key +
+                             " needs liquid.surface_tension (without it the surface is flat and "
+                             "has no contact angle)");
+    if (const toml::node* theta = liquid.get("contact_angle"))
+        c.contact_angle = parse_contact_angle(text(liquid, "contact_angle", path, ""),
+                                              at(path, *theta) + ": liquid.contact_angle");
+    if (const toml::node* line = liquid.get("contact_line")) {
+        c.contact_line = text(liquid, "contact_line", path, "");
+        if (c.contact_line != "free" && c.contact_line != "pinned")
+            throw InputError(at(path, *line) +
+                             ": liquid.contact_line must be \"free\" or \"pinned\", not '" +
+                             c.contact_line + "'");
+    }
+}
+
 } // namespace
 
 TankCase load_case(const std::string& path) {
@@ -139,6 +164,7 @@ TankCase load_case(const std::string& path) {
             c.kinematic_viscosity = parse_kinematic_viscosity(
                 text(*liquid, "kinematic_viscosity", path, ""),
                 at(path, *liquid->get("kinematic_viscosity")) + ": liquid.kinematic_viscosity");
+        read_capillarity(c, *liquid, path);
     }
     if (root.get("axial_acceleration"))
         c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),

@@ -28,6 +28,11 @@ struct TankCase {
     double density = 1000.0;               // kg/m^3
     double kinematic_viscosity = 0;        // m^2/s; 0: not given (no damping computed)
     double axial_acceleration = standard_gravity; // m/s^2
+    /// [liquid] surface_tension (N/m; 0: not given, the flat-surface model), contact_angle
+    /// through the liquid (rad; 90 deg unless given) and contact_line ("free" or "pinned").
+    double surface_tension = 0;
+    double contact_angle = 1.5707963267948966;
+    std::string contact_line = "free";
     std::vector<double> fills;             // metres
     /// Per fill: the level as the case file gives it when not a height ("50 %"), else empty.
     std::vector<std::string> fill_given;

@@ -88,6 +88,10 @@ const std::map<std::string, double>& mass_units() {
 }
 } // namespace
 
+std::pair<double, std::string> split_quantity(const std::string& text, const std::string& field) {
+    return split(text, field);
+}
+
 NumberStatus read_number(const std::string& text, double& value) {
     std::size_t pos = 0;
     double v = 0;

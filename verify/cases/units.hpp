@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace slosh::verify {
 
@@ -42,6 +43,10 @@ struct FillLevel {
 FillLevel parse_fill(const std::string& text, const std::string& field);
 /// Kinematic viscosity ("m^2/s", "mm^2/s", "cSt", "ft^2/s"), positive; m^2/s.
 double parse_kinematic_viscosity(const std::string& text, const std::string& field);
+
+/// "<number> <unit>" (space optional) as its number and unit; throws InputError naming `field`
+/// when the number is missing or not finite, or the unit is empty.
+std::pair<double, std::string> split_quantity(const std::string& text, const std::string& field);
 
 /// Parses a finite number; throws InputError naming `field`.
 double parse_number(const std::string& text, const std::string& field);

@@ -87,3 +87,29 @@ TEST(CaseFile, DeepKeysAreRefusedBeforeParsing) {
     const auto r = run_slosh("cases --show " + ok.path);
     EXPECT_EQ(r.status, 0) << r.err;
 }
+
+// [liquid] surface_tension, contact_angle and contact_line: each bad value is refused with the
+// file's line; an angle or a line condition without a surface tension too (the flat surface has
+// neither).
+TEST(CaseFile, CapillaryInputsAreCheckedWithTheirLine) {
+    const std::string liquid = "[liquid]\nname = \"water\"\n";
+    expect_refused(case_text("", liquid + "surface_tension = \"-1 N/m\"\n"), modes,
+                   {":5: liquid.surface_tension: surface tension must be positive"});
+    expect_refused(case_text("", liquid + "surface_tension = \"1 N/cm\"\n"), modes,
+                   {":5: liquid.surface_tension: unknown surface tension unit 'N/cm'"});
+    expect_refused(case_text("", liquid + "surface_tension = 0.07\n"), modes,
+                   {":5: 'surface_tension' must be a string"});
+    expect_refused(case_text("", liquid + "surface_tension = \"0.07 N/m\"\ncontact_angle = "
+                                          "\"180 deg\"\n"),
+                   modes, {":6: liquid.contact_angle: contact angle must lie strictly between"});
+    expect_refused(case_text("", liquid + "surface_tension = \"0.07 N/m\"\ncontact_line = "
+                                          "\"sliding\"\n"),
+                   modes,
+                   {":6: liquid.contact_line must be \"free\" or \"pinned\", not 'sliding'"});
+    expect_refused(case_text("", liquid + "contact_angle = \"30 deg\"\n"), modes,
+                   {":5: liquid.contact_angle needs liquid.surface_tension"});
+    expect_refused(case_text("", liquid + "contact_line = \"pinned\"\n"), modes,
+                   {":5: liquid.contact_line needs liquid.surface_tension"});
+    expect_refused(case_text("", liquid + "surface_tensoin = \"0.07 N/m\"\n"), modes,
+                   {":5: unknown key 'surface_tensoin' in [liquid]", "'surface_tension'"});
+}

@@ -1,0 +1,39 @@
+#pragma once
+// The capillary inputs of a case's [liquid] (surface_tension, contact_angle, contact_line), the
+// Bond number every output with an acceleration prints, and the warning for a low acceleration
+// without a surface tension (docs/case-format.md, docs/theory.md "Low gravity").
+#include <string>
+
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+/// The pound-force per inch in N/m (the US unit outputs print surface tension in).
+inline constexpr double lbf_per_in = pound_kg * standard_gravity / inch_m;
+
+/// Surface tension "<number> <unit>" with N/m, mN/m, dyn/cm or lbf/in, positive; N/m.
+double parse_surface_tension(const std::string& text, const std::string& field);
+/// Contact angle "<number> deg", through the liquid, strictly between 0 and 180 deg; radians.
+double parse_contact_angle(const std::string& text, const std::string& field);
+
+/// An axial acceleration as parse_acceleration reads it, but zero allowed (zero gravity, for a
+/// liquid with a surface tension); m/s^2.
+double parse_acceleration_or_zero(const std::string& text, const std::string& field);
+
+/// Bo = rho a_x a^2 / sigma on the free-surface radius a; +inf without a surface tension.
+double bond_number(double density, double axial_acceleration, double radius,
+                   double surface_tension);
+
+/// Below this axial acceleration (1e-2 g0) a case without a surface tension is warned.
+double low_gravity_limit();
+
+/// The one-line warning (ending in a newline) for a case at `axial_acceleration` (m/s^2) with no
+/// surface tension when it lies below low_gravity_limit(); empty otherwise. `source` names the
+/// case file or option.
+std::string low_gravity_warning(double axial_acceleration, double surface_tension,
+                                const std::string& source);
+
+/// "Bond number Bo = 12.3 [-] (...)", or the reason it is infinite.
+std::string bond_number_text(double bond);
+
+} // namespace slosh::verify
