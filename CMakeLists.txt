@@ -100,6 +100,7 @@ add_library(slosh_fem
   fem/coupled_vehicle.cpp
   fem/damping.cpp
   fem/slosh_problem.cpp
+  fem/capillary_problem.cpp
   fem/version.cpp)
 target_include_directories(slosh_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
 # A consumer with the property SLOSH_STATIC_SOLVER (the executable) gets the archives.
@@ -119,6 +120,7 @@ add_library(slosh_verify
   verify/legacy/damping_correlations.cpp
   verify/cases/units.cpp
   verify/cases/surface_tension.cpp
+  verify/legacy/capillary_cylinder.cpp
   verify/cases/unit_system.cpp
   verify/cases/fill_level.cpp
   verify/cases/data_dir.cpp

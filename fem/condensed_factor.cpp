@@ -224,4 +224,16 @@ Eigen::VectorXd CondensedFactor::solve_surface(const Eigen::VectorXd& y) const {
     return x;
 }
 
+Eigen::MatrixXd CondensedFactor::solve_surface(const Eigen::MatrixXd& Y) const {
+    Eigen::MatrixXd W(m_nf, Y.cols());
+    for (int i = 0; i < m_nf; ++i)
+        W.row(m_surface_position[static_cast<std::size_t>(i)] - m_ni) = Y.row(i);
+    m_LFF.triangularView<Eigen::Lower>().solveInPlace(W);
+    m_LFF.transpose().triangularView<Eigen::Upper>().solveInPlace(W);
+    Eigen::MatrixXd X(m_nf, Y.cols());
+    for (int i = 0; i < m_nf; ++i)
+        X.row(i) = W.row(m_surface_position[static_cast<std::size_t>(i)] - m_ni);
+    return X;
+}
+
 } // namespace slosh::fem

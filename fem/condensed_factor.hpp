@@ -88,6 +88,8 @@ class CondensedFactor {
     Eigen::VectorXd solve_interior(const Eigen::VectorXd& b) const;
     /// x = Sigma^-1 y = [A^-1]_FF y, y and x indexed like the constructor's `surface`.
     Eigen::VectorXd solve_surface(const Eigen::VectorXd& y) const;
+    /// The same for each column of Y (two dense triangular solves of all columns at once).
+    Eigen::MatrixXd solve_surface(const Eigen::MatrixXd& Y) const;
 
   private:
     Eigen::VectorXd solve_leading(const Eigen::VectorXd& b, int columns) const;
