@@ -141,6 +141,7 @@ add_library(slosh_verify
   verify/commands/check_table_command.cpp
   verify/analysis/sweep.cpp
   verify/analysis/mode_damping.cpp
+  verify/analysis/capillary_analysis.cpp
   verify/analysis/error_estimate.cpp
   verify/report/damping_section.cpp
   verify/analysis/sweep_table.cpp

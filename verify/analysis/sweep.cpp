@@ -30,6 +30,7 @@ struct Solved {
     double residual; // largest relative eigen-residual of the modes
     std::vector<BesselSeriesMode> bessel;
     std::vector<ModeDamping> damping;
+    std::vector<CapillaryModeRow> capillary;
 };
 
 Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz) {
@@ -47,6 +48,8 @@ Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz
         s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     if (damping_method(tank) != "none")
         s.damping = mode_damping(tank, p, h, 0.0);
+    if (tank.surface_tension > 0)
+        s.capillary = capillary_analysis(tank, p, tank.axial_acceleration).modes;
     for (auto& m : s.modes)
         m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
@@ -121,6 +124,13 @@ FillResult estimate(const Hierarchy& hierarchy, int element_order) {
     for (std::size_t k = 0; k < m.damping.size(); ++k)
         r.damping_ratio.push_back(
             est(f.damping[k].total(), m.damping[k].total(), c.damping[k].total()));
+    r.capillary = m.capillary;
+    for (std::size_t k = 0; k < m.capillary.size(); ++k) {
+        r.capillary_omega.push_back(
+            est(f.capillary[k].omega, m.capillary[k].omega, c.capillary[k].omega));
+        r.capillary_mass.push_back(
+            est(f.capillary[k].slosh_mass, m.capillary[k].slosh_mass, c.capillary[k].slosh_mass));
+    }
     return r;
 }
 
@@ -139,6 +149,10 @@ std::vector<std::string> values_short_of(const FillResult& r, double tolerance) 
         check("lambda m=" + std::to_string(r.modes[k].m) + " n=" + std::to_string(r.modes[k].n),
               0.5 * r.kappa[k].error / std::abs(r.kappa[k].value));
     check("slosh mass 1", r.slosh_mass.at(0).error / std::abs(r.slosh_mass[0].value));
+    for (std::size_t k = 0; k < r.capillary.size(); ++k)
+        check("capillary omega m=" + std::to_string(r.capillary[k].m) +
+                  " n=" + std::to_string(r.capillary[k].n),
+              r.capillary_omega[k].error / std::abs(r.capillary_omega[k].value));
     check("slosh depth 1", r.slosh_depth.at(0).error / std::abs(r.slosh_depth[0].value));
     return out;
 }

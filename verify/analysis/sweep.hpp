@@ -9,6 +9,7 @@
 
 #include "fem/analog.hpp"
 #include "fem/slosh_problem.hpp"
+#include "verify/analysis/capillary_analysis.hpp"
 #include "verify/analysis/error_estimate.hpp"
 #include "verify/analysis/mode_damping.hpp"
 #include "verify/cases/tank_case.hpp"
@@ -74,6 +75,11 @@ struct FillResult {
     /// (baffles in the amplitude-free form); `damping_ratio` with its error estimate.
     std::vector<ModeDamping> damping;
     std::vector<Estimate> damping_ratio;
+    /// With a surface tension: the capillary-gravity modes of the fine mesh (every order, as
+    /// capillary_analysis lists them), and per row the estimates of omega (rad/s) and, for m = 1,
+    /// of the slosh mass (kg; 0 for other orders).
+    std::vector<CapillaryModeRow> capillary;
+    std::vector<Estimate> capillary_omega, capillary_mass;
 };
 
 /// The element order of a `--tol` run that names none: P4, the order whose error estimates the

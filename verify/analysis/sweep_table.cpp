@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/text_stream.hpp"
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/output/json_append.hpp"
@@ -112,6 +113,43 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s,
     return c;
 }
 
+// The Bond number and, per lateral mode n, the capillary-gravity frequency factor
+// lambda = omega sqrt(a / a_x) beside the flat surface's (the column lambda / lambda_n), its
+// estimate, frequency and slosh mass. Without a surface tension Bo is infinite and none is
+// listed.
+void add_capillary_columns(std::vector<Column>& c, const TankCase& tank, const SweepSettings& s) {
+    const Units u = units_for(tank);
+    c.push_back(
+        {"bond_number", [rho = tank.density, sigma = tank.surface_tension](const FillResult& r) {
+             return bond_number(rho, r.axial_acceleration, r.surface_radius, sigma);
+         }});
+    auto row = [](const FillResult& r, int n) -> std::size_t {
+        for (std::size_t k = 0; k < r.capillary.size(); ++k)
+            if (r.capillary[k].m == 1 && r.capillary[k].n == n)
+                return k;
+        throw fem::NumericalError("no m = 1 capillary-gravity mode " + std::to_string(n));
+    };
+    auto factor = [](const FillResult& r) {
+        return std::sqrt(r.surface_radius / r.axial_acceleration);
+    };
+    for (int n = 1; n <= s.problem.modes; ++n) {
+        const std::string k = n == 1 ? "" : "_" + std::to_string(n);
+        c.push_back({"capillary_lambda" + k, [=](const FillResult& r) {
+                         return r.capillary_omega.at(row(r, n)).value * factor(r);
+                     }});
+        c.push_back({"capillary_lambda" + k + "_error", [=](const FillResult& r) {
+                         return r.capillary_omega.at(row(r, n)).error * factor(r);
+                     }});
+        c.push_back({"capillary_frequency" + (n == 1 ? std::string("_1") : k) + "_hz",
+                     [=](const FillResult& r) {
+                         return r.capillary_omega.at(row(r, n)).value / (2 * M_PI);
+                     }});
+        c.push_back(
+            {"capillary_slosh_mass" + (n == 1 ? std::string("_1") : k) + "_" + u.mass,
+             [=](const FillResult& r) { return r.capillary_mass.at(row(r, n)).value / u.M; }});
+    }
+}
+
 std::string number(double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -174,6 +212,8 @@ SweepColumn acceleration_column(const TankCase& tank) {
 std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s,
                                        const std::vector<int>& orders) {
     std::vector<Column> c = columns_for(units_for(tank), s, orders);
+    if (tank.surface_tension > 0)
+        add_capillary_columns(c, tank, s);
     if (damping_method(tank) == "none")
         return c;
     // The first lateral mode's damping (dimensionless; docs/theory.md, "Damping").

@@ -10,10 +10,12 @@
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/capillary_analysis.hpp"
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/mode_damping.hpp"
 #include "verify/analysis/mode_fields.hpp"
 #include "verify/analysis/sweep.hpp"
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
@@ -35,6 +37,68 @@ std::string format_row(const char* fmt, auto... args) {
 void check_finite(double v, const std::string& what) {
     if (!std::isfinite(v))
         throw fem::NumericalError(what + " is not finite");
+}
+
+// The capillary-gravity modes of one fill: a table after the flat-surface one and the JSON
+// object "capillary" (docs/user-guide.md, "Low gravity").
+void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, double ax,
+                     std::ostream& table, nlohmann::ordered_json& jf) {
+    const DisplayUnit &L = system.length, &Mu = system.mass, &F = system.force;
+    const bool us = system.name == "us";
+    const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg",
+                      Ks = us ? "_lbf_per_in" : "_n_per_m";
+    table << format_row("capillary-gravity modes: flat meniscus, contact angle %.6g deg, %s "
+                        "contact line, wall curvature %.6g 1/%s at the line\n",
+                        c.contact_angle * 180.0 / M_PI, c.contact_line.c_str(),
+                        c.wall_curvature * L.si, L.symbol.c_str())
+          << "   m   n  omega [rad/s]         f [Hz]  flat omega [rad/s]  residual [-]\n";
+    nlohmann::ordered_json jc = nlohmann::ordered_json::object();
+    jc["meniscus"] = "flat";
+    jc["contact_angle_deg"] = c.contact_angle * 180.0 / M_PI;
+    jc["contact_line"] = c.contact_line;
+    for (const auto& r : c.modes) {
+        table << format_row("%4d %3d %14.8g %14.8g %19.8g %13.2e\n", r.m, r.n, r.omega,
+                            r.omega / (2 * M_PI), r.omega_flat, r.residual);
+        nlohmann::ordered_json jm = {{"m", r.m},
+                                     {"n", r.n},
+                                     {"omega_rad_per_s", r.omega},
+                                     {"frequency_hz", r.omega / (2 * M_PI)},
+                                     {"flat_surface_omega_rad_per_s", r.omega_flat},
+                                     {"residual", r.residual}};
+        if (r.m == 1) {
+            jm["slosh_mass" + Ms] = Mu.from_si(r.slosh_mass);
+            // A spring in force per length: the unit system's force over its length.
+            jm["spring" + Ks] = r.spring * L.si / F.si;
+            if (r.has_pendulum)
+                jm["pendulum_length" + Ls] = L.from_si(r.pendulum_length);
+            else
+                jm["pendulum_length" + Ls] = nullptr;
+        }
+        json_append(jc, "modes", jm);
+    }
+    bool lateral = false;
+    for (const auto& r : c.modes)
+        lateral = lateral || r.m == 1;
+    if (lateral) {
+        table << format_row("lateral analog (m = 1): slosh masses from the modal force, springs "
+                            "k = m omega^2%s\n",
+                            ax > 0 ? ", pendulum length a_x / omega^2"
+                                   : "; no pendulum at zero gravity (a pendulum's only restoring "
+                                     "force is its weight)");
+        table << format_row(
+            "   n %18s %22s%s\n", ("slosh mass [" + Mu.symbol + "]").c_str(),
+            ("spring [" + F.symbol + "/" + L.symbol + "]").c_str(),
+            ax > 0 ? format_row(" %22s", ("pendulum length [" + L.symbol + "]").c_str()).c_str()
+                   : "");
+        for (const auto& r : c.modes)
+            if (r.m == 1)
+                table << format_row("%4d %18.8g %22.8g", r.n, Mu.from_si(r.slosh_mass),
+                                    r.spring * L.si / F.si)
+                      << (r.has_pendulum ? format_row(" %22.8g", L.from_si(r.pendulum_length))
+                                         : std::string())
+                      << "\n";
+    }
+    jf["capillary"] = jc;
 }
 
 } // namespace
@@ -60,7 +124,10 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         inputs.push_back(in);
     check_outputs({{"-o", o.output}, {"--vtu", o.vtu}, {"--msh", o.msh}}, inputs);
     if (!o.acceleration.empty())
-        tank.axial_acceleration = parse_acceleration(o.acceleration, "--accel");
+        tank.axial_acceleration =
+            tank.surface_tension > 0
+                ? parse_acceleration_or_zero(o.acceleration, "--accel") // capillarity restores
+                : parse_acceleration(o.acceleration, "--accel");
     std::vector<double> fills;
     std::vector<std::string> given; // the fill as the user wrote it, when not a height
     for (const auto& f : o.fills) {
@@ -83,6 +150,9 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         throw InputError("--wave-amplitude must be positive");
     const std::string method = damping_method(tank);
     const bool damping = method != "none";
+    if (damping && !(tank.axial_acceleration > 0))
+        throw InputError("--accel: damping (a viscosity or baffles) at zero gravity is not "
+                         "computed: give an acceleration above 0");
 
     fem::ProblemSettings settings;
     try {
@@ -120,6 +190,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
 
     const mesh::BoundaryLoop loop = tank.contour.close();
     const double ax = tank.axial_acceleration;
+    std::cerr << low_gravity_warning(ax, tank.surface_tension, source);
     const double u = tank.length_unit;
     const std::string& un = tank.length_unit_name;
 
@@ -140,6 +211,13 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
     json["case"] = tank.name;
     json["source"] = source;
     json["axial_acceleration" + As] = system.acceleration.from_si(ax);
+    const DisplayUnit sigma_unit = us ? DisplayUnit{"lbf/in", lbf_per_in} : DisplayUnit{"N/m", 1.0};
+    if (tank.surface_tension > 0) {
+        json[us ? "surface_tension_lbf_per_in" : "surface_tension_n_per_m"] =
+            sigma_unit.from_si(tank.surface_tension);
+        json["contact_angle_deg"] = tank.contact_angle * 180.0 / M_PI;
+        json["contact_line"] = tank.contact_line;
+    }
     const int element_order = o.tolerance != 0 && o.element_order == 0
                                   ? verify::tolerance_element_order
                                   : settings.element_order;
@@ -166,6 +244,10 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                       &Au = system.acceleration;
     table << format_row("axial acceleration %.6g %s, P%d elements\n", Au.from_si(ax),
                         Au.symbol.c_str(), element_order);
+    if (tank.surface_tension > 0)
+        table << format_row("surface tension %.6g %s, contact angle %.6g deg, contact line %s\n",
+                            sigma_unit.from_si(tank.surface_tension), sigma_unit.symbol.c_str(),
+                            tank.contact_angle * 180.0 / M_PI, tank.contact_line.c_str());
 
     if (damping) {
         table << "damping: " << method;
@@ -219,6 +301,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         }
         const double a = problem.region().surface_radius();
         const double V = problem.region_integrals().volume;
+        const double bond = bond_number(tank.density, ax, a, tank.surface_tension);
         table << "\n"
               << (given[i].empty() ? "" : "fill " + given[i] + ": ")
               << format_row("fill h = %.6g %s, free-surface radius a = %.6g %s, liquid volume %.6g "
@@ -230,6 +313,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
               << (tank.has_station ? format_row("free surface at station %.6g %s\n",
                                                 L.from_si(tank.station(h)), L.symbol.c_str())
                                    : std::string())
+              << bond_number_text(bond) << "\n"
               << format_row("mesh: %zu triangles, %d unknowns\n",
                             problem.triangulation().triangles.size(), problem.space().size())
               << accuracy
@@ -247,6 +331,10 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         if (tank.has_station)
             jf["surface_station" + Ls] = L.from_si(tank.station(h));
         jf["surface_radius" + Ls] = L.from_si(a);
+        if (std::isfinite(bond))
+            jf["bond_number"] = bond;
+        else
+            jf["bond_number"] = nullptr; // infinite: no surface tension
         jf["liquid_volume" + Vs] = Vu.from_si(V);
         jf["liquid_mass" + Ms] = Mu.from_si(V * tank.density);
         jf["triangles"] = problem.triangulation().triangles.size();
@@ -278,6 +366,10 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                 jm["damping_ratio"] = zeta[k].total();
             }
             json_append(jf, "modes", jm);
+        }
+        if (tank.surface_tension > 0) {
+            const CapillaryAnalysis c = capillary_analysis(tank, problem, ax);
+            print_capillary(c, system, ax, table, jf);
         }
         json_append(json, "fills", jf);
         // Mesh files carry every node of the element order solved, in the output length unit.

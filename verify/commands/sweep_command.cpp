@@ -11,6 +11,7 @@
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/sweep.hpp"
 #include "verify/analysis/sweep_table.hpp"
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
@@ -81,6 +82,8 @@ int run_sweep_command(const SweepOptions& o, std::ostream& out) {
             accelerations.push_back(parse_acceleration(item, "--accel"));
         cols.insert(cols.begin(), acceleration_column(tank));
     }
+    for (double a : accelerations)
+        std::cerr << low_gravity_warning(a, tank.surface_tension, o.case_path);
     const std::vector<FillResult> results = run_sweep_at(tank, fills, s, accelerations);
 
     std::cerr << tolerance_shortfall(tank, s, results);

@@ -157,3 +157,43 @@ TEST(ModesCommand, DampingColumnsOfTheBaffledCylinder) {
     EXPECT_NEAR(ja["fills"][0]["modes"][0]["damping_ratio_baffles"].get<double>(),
                 md["damping_ratio_baffles"].get<double>() * std::sqrt(0.02), 1e-12);
 }
+
+// Every output with the acceleration prints the Bond number on the free-surface radius: the
+// 10 in cylinder with a liquid of 1000 kg/m^3 and 0.0728 N/m at 1e-3 g0 has
+// Bo = 1000 * 9.80665e-3 * 0.254^2 / 0.0728 = 8.6906. Without a surface tension it is infinite,
+// and below 1e-2 g0 the flat-surface model's assumption is stated on stderr.
+TEST(ModesCommand, PrintsTheBondNumberAndWarnsAtLowGravityWithoutSurfaceTension) {
+    const std::string capillary =
+        "name = \"c\"\nlength_unit = \"in\"\n[liquid]\nname = \"water\"\ndensity = \"1000 "
+        "kg/m^3\"\nsurface_tension = \"0.0728 N/m\"\n" +
+        cylinder_case.substr(cylinder_case.find("[[segment]]"));
+    test::TempFile f(capillary);
+    const double bo = 1000 * 9.80665e-3 * 0.254 * 0.254 / 0.0728;
+    auto r =
+        test::run_slosh("modes --case " + f.path +
+                        " --fill '10 in' --orders 1 --modes 1 --format json --accel '1e-3 g0'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j["fills"][0]["bond_number"].get<double>() / bo, 1.0, 1e-12);
+    EXPECT_NEAR(j["surface_tension_lbf_per_in"].get<double>(), 0.0728 / 175.12683524647638, 1e-15);
+    EXPECT_TRUE(r.err.empty()) << r.err; // a surface tension is given: no warning
+    r = test::run_slosh("modes --case " + f.path +
+                        " --fill '10 in' --orders 1 --modes 1 --accel '1e-3 g0'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Bond number Bo = 8.69"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("surface tension 0.000415699 lbf/in"), std::string::npos) << r.out;
+
+    test::TempFile flat(cylinder_case);
+    r = test::run_slosh("modes --case " + flat.path +
+                        " --fill '10 in' --orders 1 --modes 1 --accel '1e-4 g0'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(test::lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Bo >> 100"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("Bond number: infinite"), std::string::npos) << r.out;
+    r = test::run_slosh("modes --case " + flat.path +
+                        " --fill '10 in' --orders 1 --modes 1 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err; // 1 g0: no warning
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["fills"][0]["bond_number"].is_null());
+}

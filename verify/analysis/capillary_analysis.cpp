@@ -1,0 +1,141 @@
+#include "verify/analysis/capillary_analysis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "verify/cases/surface_tension.hpp"
+#include "verify/cases/units.hpp"
+
+namespace slosh::verify {
+
+namespace {
+
+double angle_between(mesh::Point a, mesh::Point b) {
+    return std::atan2(std::abs(a.r * b.z - a.z * b.r), a.r * b.r + a.z * b.z);
+}
+
+// Signed curvature of a curve (counter-clockwise orientation) at its end t = 1 or start t = 0,
+// from one-sided second-order differences of its derivative, step 1e-5 of the parameter: a
+// truncation error of order 1e-10 relative and a rounding error of order 1e-16 / 1e-5 (measured
+// on a sphere's arc: within 1e-8 of 1 / R, test CapillaryAnalysis.ContactPointsOfTheFlatSurface).
+double curvature_at(const mesh::Curve& c, double t) {
+    constexpr double dt = 1e-5;
+    const double s = t > 0.5 ? -1.0 : 1.0; // step into the curve
+    const mesh::Point d0 = c.derivative(t), d1 = c.derivative(t + s * dt),
+                      d2 = c.derivative(t + 2 * s * dt);
+    const mesh::Point dd = (s / (2 * dt)) * (-3.0 * d0 + 4.0 * d1 - 1.0 * d2);
+    const double speed = std::hypot(d0.r, d0.z);
+    return (d0.r * dd.z - d0.z * dd.r) / (speed * speed * speed);
+}
+
+std::string degrees(double rad) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g deg", rad * 180.0 / std::numbers::pi);
+    return b;
+}
+
+} // namespace
+
+std::vector<ContactPoint> contact_points(const mesh::LiquidRegion& region) {
+    std::vector<ContactPoint> out;
+    for (const auto& loop : region.loops) {
+        const std::size_t n = loop.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (loop[i].tag != mesh::BoundaryTag::free_surface)
+                continue;
+            const mesh::Curve& surface = *loop[i].curve;
+            const auto& before = loop[(i + n - 1) % n];
+            const auto& after = loop[(i + 1) % n];
+            if (before.tag == mesh::BoundaryTag::wall) { // the wall rises to the surface's start
+                const mesh::Point p = surface.start();
+                out.push_back(
+                    {p.r, p.z,
+                     angle_between(surface.derivative(0.0), -1.0 * before.curve->derivative(1.0)),
+                     curvature_at(*before.curve, 1.0)});
+            }
+            if (after.tag == mesh::BoundaryTag::wall) { // the wall leaves the surface's end
+                const mesh::Point p = surface.end();
+                out.push_back(
+                    {p.r, p.z,
+                     angle_between(-1.0 * surface.derivative(1.0), after.curve->derivative(0.0)),
+                     curvature_at(*after.curve, 0.0)});
+            }
+        }
+    }
+    return out;
+}
+
+CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& problem,
+                                     double axial_acceleration) {
+    if (!(tank.surface_tension > 0))
+        throw std::logic_error("capillary_analysis: the case has no surface tension");
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<ContactPoint> contact = contact_points(problem.region());
+    if (contact.size() != 1)
+        throw InputError(tank.path + ": the free surface meets the wall at " +
+                         std::to_string(contact.size()) +
+                         " points: capillary-gravity modes take one contact line (an annular "
+                         "surface is not yet supported)");
+    const ContactPoint& c = contact.front();
+    if (std::abs(c.angle - tank.contact_angle) > flat_meniscus_angle_tolerance)
+        throw InputError(tank.path + ": liquid.contact_angle " + degrees(tank.contact_angle) +
+                         ": at this fill the flat surface meets the wall at " + degrees(c.angle) +
+                         ", the only angle of a flat meniscus; any other curves the meniscus, "
+                         "whose static shape is not built yet");
+    fem::SurfaceGeometry geometry; // flat: psi = k1 = k2 = 0
+    geometry.contact_angle = tank.contact_angle;
+    geometry.wall_curvature = c.wall_curvature;
+    const fem::CapillaryLiquid liquid{tank.density, axial_acceleration, tank.surface_tension,
+                                      tank.contact_line == "pinned" ? fem::ContactLine::pinned
+                                                                    : fem::ContactLine::free};
+    CapillaryAnalysis out;
+    out.bond_number = bond_number(tank.density, axial_acceleration,
+                                  problem.region().surface_radius(), tank.surface_tension);
+    out.contact_angle = tank.contact_angle;
+    out.wall_curvature = c.wall_curvature;
+    out.contact_line = tank.contact_line;
+    std::vector<int> orders;
+    for (int m : problem.settings().orders)
+        if (std::find(orders.begin(), orders.end(), m) == orders.end())
+            orders.push_back(m);
+    for (int m : orders) {
+        const auto r = fem::capillary_modes(problem.space(), problem.stiffness_of(m), m, liquid,
+                                            geometry, problem.settings().modes);
+        if (r.status != fem::EigenStatus::converged)
+            throw fem::NumericalError("capillary-gravity modes, m=" + std::to_string(m) + ": " +
+                                      fem::to_string(r.status) + ": " + r.message);
+        std::vector<double> kappa;
+        for (const auto& md : problem.modes())
+            if (md.m == m)
+                kappa.push_back(md.kappa);
+        for (const auto& md : r.modes) {
+            CapillaryModeRow row;
+            row.m = m;
+            row.n = md.n;
+            row.omega = std::sqrt(md.omega2);
+            const auto k = static_cast<std::size_t>(md.n - 1);
+            row.omega_flat = k < kappa.size() ? std::sqrt(axial_acceleration * kappa[k]) : 0.0;
+            row.residual = md.residual;
+            if (m == 1) {
+                row.slosh_mass = fem::capillary_slosh_mass(problem.space(), md, tank.density);
+                row.spring = row.slosh_mass * md.omega2;
+                row.has_pendulum = axial_acceleration > 0;
+                if (row.has_pendulum)
+                    row.pendulum_length = axial_acceleration / md.omega2;
+            }
+            for (double v :
+                 {row.omega, row.omega_flat, row.slosh_mass, row.spring, row.pendulum_length})
+                if (!std::isfinite(v))
+                    throw fem::NumericalError("capillary-gravity mode m=" + std::to_string(m) +
+                                              " n=" + std::to_string(md.n) + " is not finite");
+            out.modes.push_back(row);
+        }
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+} // namespace slosh::verify
