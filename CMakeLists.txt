@@ -69,6 +69,9 @@ add_library(slosh_mesh
   mesh/contour.cpp
   mesh/liquid_region.cpp
   mesh/fill_volume.cpp
+  mesh/meniscus_profile.cpp
+  mesh/meniscus_wall.cpp
+  mesh/meniscus.cpp
   mesh/size_field.cpp
   mesh/seed_rows.cpp
   mesh/mesher.cpp
