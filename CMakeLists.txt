@@ -72,6 +72,7 @@ add_library(slosh_mesh
   mesh/meniscus_profile.cpp
   mesh/meniscus_wall.cpp
   mesh/meniscus.cpp
+  mesh/meniscus_region.cpp
   mesh/size_field.cpp
   mesh/seed_rows.cpp
   mesh/mesher.cpp

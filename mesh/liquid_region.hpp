@@ -23,6 +23,9 @@ struct LiquidRegion {
     double fill_height = 0;
     /// Free surface intervals [r_inner, r_outer] on z = h.
     std::vector<std::pair<double, double>> free_surface;
+    /// A curved free surface, the static meniscus from the axis to the wall (mesh/meniscus.hpp,
+    /// mesh/meniscus_region.hpp); null for the flat surface z = fill_height.
+    CurvePtr meniscus;
     double length_scale = 1;
 
     /// Largest free-surface radius a (physics.md section 1).

@@ -78,38 +78,11 @@ MeniscusWall::MeniscusWall(const BoundaryLoop& loop, double unit) : m_loop(&loop
         }
     }
     m_perimeter += (m_axis_top - m_axis_bottom);
-    m_lo = m_hi = m_segments.front().a;
-    double mean = 0;
-    for (const auto& s : m_segments) {
-        mean += distance(s.a, s.b);
-        for (const Point q : {s.a, s.b}) {
-            m_lo = {std::min(m_lo.r, q.r), std::min(m_lo.z, q.z)};
-            m_hi = {std::max(m_hi.r, q.r), std::max(m_hi.z, q.z)};
-        }
-    }
-    m_max_radius = m_hi.r;
-    mean /= static_cast<double>(m_segments.size());
-    m_cell = std::max(mean, std::max(m_hi.r - m_lo.r, m_hi.z - m_lo.z) / max_cells_a_side);
-    m_nr = cell(m_hi.r - m_lo.r) + 1;
-    m_nz = cell(m_hi.z - m_lo.z) + 1;
-    std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(m_nr * m_nz));
-    for (std::size_t k = 0; k < m_segments.size(); ++k) {
-        const auto& s = m_segments[k];
-        for (long r = cell(std::min(s.a.r, s.b.r) - m_lo.r);
-             r <= cell(std::max(s.a.r, s.b.r) - m_lo.r); ++r)
-            for (long z = cell(std::min(s.a.z, s.b.z) - m_lo.z);
-                 z <= cell(std::max(s.a.z, s.b.z) - m_lo.z); ++z)
-                cells[static_cast<std::size_t>(z * m_nr + r)].push_back(k);
-    }
-    m_start.push_back(0);
-    for (const auto& c : cells) {
-        m_items.insert(m_items.end(), c.begin(), c.end());
-        m_start.push_back(m_items.size());
-    }
-}
-
-long MeniscusWall::cell(double x) const {
-    return static_cast<long>(std::floor(x / m_cell));
+    std::vector<Segment> plain;
+    for (const auto& w : m_segments)
+        plain.push_back({w.a, w.b});
+    m_grid = std::make_unique<SegmentGrid>(plain, max_cells_a_side);
+    m_max_radius = m_grid->hi().r;
 }
 
 Point MeniscusWall::point(std::size_t i, double t) const {
@@ -147,28 +120,21 @@ double MeniscusWall::volume_to(std::size_t i, double t) const {
 }
 
 std::optional<std::size_t> MeniscusWall::nearest_segment(Point p, double radius) const {
-    const long r0 = std::max(0L, cell(p.r - radius - m_lo.r)),
-               r1 = std::min(m_nr - 1, cell(p.r + radius - m_lo.r));
-    const long z0 = std::max(0L, cell(p.z - radius - m_lo.z)),
-               z1 = std::min(m_nz - 1, cell(p.z + radius - m_lo.z));
     std::optional<std::size_t> best;
     double best_d = radius;
-    for (long z = z0; z <= z1; ++z)
-        for (long r = r0; r <= r1; ++r) {
-            const auto k = static_cast<std::size_t>(z * m_nr + r);
-            for (std::size_t j = m_start[k]; j < m_start[k + 1]; ++j) {
-                const Segment& w = m_segments[m_items[j]];
-                const Point e = w.b - w.a;
-                const double len2 = e.r * e.r + e.z * e.z;
-                const double u =
-                    len2 > 0
-                        ? std::clamp(((p.r - w.a.r) * e.r + (p.z - w.a.z) * e.z) / len2, 0.0, 1.0)
-                        : 0.0;
-                const double d = distance(p, w.a + u * e);
-                if (d < best_d)
-                    best_d = d, best = m_items[j];
-            }
-        }
+    m_grid->any_in_box(
+        {p.r - radius, p.z - radius}, {p.r + radius, p.z + radius}, [&](std::size_t i) {
+            const WallSegment& w = m_segments[i];
+            const Point e = w.b - w.a;
+            const double len2 = e.r * e.r + e.z * e.z;
+            const double u =
+                len2 > 0 ? std::clamp(((p.r - w.a.r) * e.r + (p.z - w.a.z) * e.z) / len2, 0.0, 1.0)
+                         : 0.0;
+            const double d = distance(p, w.a + u * e);
+            if (d < best_d)
+                best_d = d, best = i;
+            return false;
+        });
     return best;
 }
 
@@ -221,7 +187,7 @@ std::optional<MeniscusWall::Crossing> MeniscusWall::first_crossing(const YoungLa
         const Point p = at(i), q = at(i + 1);
         const double step = distance(p, q);
         if (const auto k = nearest_segment(q, step)) {
-            const Segment& w = m_segments[*k];
+            const WallSegment& w = m_segments[*k];
             std::size_t c = w.loop_curve;
             double t = 0.5 * (w.ta + w.tb);
             near[i + 1] = signed_distance(q, c, t);
@@ -230,34 +196,25 @@ std::optional<MeniscusWall::Crossing> MeniscusWall::first_crossing(const YoungLa
         // A chord across the wall: the profile crosses it (transversally) in the step.
         const Point lo{std::min(p.r, q.r), std::min(p.z, q.z)},
             hi{std::max(p.r, q.r), std::max(p.z, q.z)};
-        if (hi.r < m_lo.r || lo.r > m_hi.r || hi.z < m_lo.z || lo.z > m_hi.z)
-            continue;
-        const long r0 = std::max(0L, cell(lo.r - m_lo.r)),
-                   r1 = std::min(m_nr - 1, cell(hi.r - m_lo.r));
-        const long c0 = std::max(0L, cell(lo.z - m_lo.z)),
-                   c1 = std::min(m_nz - 1, cell(hi.z - m_lo.z));
         double best = HUGE_VAL, best_t = 0;
         std::size_t best_curve = 0;
         const Point d = q - p;
-        for (long z = c0; z <= c1; ++z)
-            for (long r = r0; r <= r1; ++r) {
-                const auto k = static_cast<std::size_t>(z * m_nr + r);
-                for (std::size_t j = m_start[k]; j < m_start[k + 1]; ++j) {
-                    const Segment& w = m_segments[m_items[j]];
-                    const Point e = w.b - w.a;
-                    const double den = cross(d, e);
-                    if (den == 0.0)
-                        continue;
-                    const double a = cross(w.a - p, e) / den, b = cross(w.a - p, d) / den;
-                    if (a < 0.0 || a > 1.0 + end_slack || b < -end_slack || b > 1.0 + end_slack)
-                        continue;
-                    if (a < best) {
-                        best = a;
-                        best_t = w.ta + std::clamp(b, 0.0, 1.0) * (w.tb - w.ta);
-                        best_curve = w.loop_curve;
-                    }
-                }
+        m_grid->any_in_box(lo, hi, [&](std::size_t j) {
+            const WallSegment& w = m_segments[j];
+            const Point e = w.b - w.a;
+            const double den = cross(d, e);
+            if (den == 0.0)
+                return false;
+            const double a = cross(w.a - p, e) / den, b = cross(w.a - p, d) / den;
+            if (a < 0.0 || a > 1.0 + end_slack || b < -end_slack || b > 1.0 + end_slack)
+                return false;
+            if (a < best) {
+                best = a;
+                best_t = w.ta + std::clamp(b, 0.0, 1.0) * (w.tb - w.ta);
+                best_curve = w.loop_curve;
             }
+            return false;
+        });
         // A knot nearest the wall among its neighbours, within a step of it: the profile may
         // pass beyond the wall and back inside the steps on either side.
         if (i >= 1 && near[i] < HUGE_VAL && near[i] <= near[i - 1] && near[i] <= near[i + 1] &&
@@ -302,13 +259,16 @@ std::optional<MeniscusWall::Crossing> MeniscusWall::settle(const YoungLaplacePro
     return std::nullopt;
 }
 
+double MeniscusWall::distance_at(const YoungLaplaceProfile& g, double z0, double s, std::size_t& c,
+                                 double& t) const {
+    const ProfileState x = g.at(s);
+    return signed_distance({x.r, x.zeta + z0}, c, t);
+}
+
 std::optional<MeniscusWall::Crossing> MeniscusWall::refine(const YoungLaplaceProfile& g, double z0,
                                                            double a, double b, std::size_t c,
                                                            double t) const {
-    auto h = [&](double s) {
-        const ProfileState x = g.at(s);
-        return signed_distance({x.r, x.zeta + z0}, c, t);
-    };
+    auto h = [&](double s) { return distance_at(g, z0, s, c, t); };
     const double ha = h(a), hb = h(b);
     if (!(ha > 0.0) || !(hb <= 0.0)) {
         // Both ends on one side: a chord across a corner of the wall polyline only, or a
@@ -331,10 +291,7 @@ std::optional<MeniscusWall::Crossing> MeniscusWall::refine(const YoungLaplacePro
 std::optional<MeniscusWall::Crossing> MeniscusWall::graze(const YoungLaplaceProfile& g, double z0,
                                                           double a, double b, std::size_t c,
                                                           double t) const {
-    auto h = [&](double s) {
-        const ProfileState x = g.at(s);
-        return signed_distance({x.r, x.zeta + z0}, c, t);
-    };
+    auto h = [&](double s) { return distance_at(g, z0, s, c, t); };
     constexpr int bits = std::numeric_limits<double>::digits;
     std::uintmax_t iterations = newton_iterations;
     const auto [s_min, h_min] = boost::math::tools::brent_find_minima(h, a, b, bits, iterations);

@@ -5,11 +5,13 @@
 // (chords of the profile's steps against a bucketed polyline of the wall, then Newton on the
 // true curves), and integrates pi r^2 dz along the wall up to a point.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "mesh/contour.hpp"
 #include "mesh/meniscus_profile.hpp"
+#include "mesh/segment_grid.hpp"
 
 namespace slosh::mesh {
 
@@ -45,7 +47,7 @@ class MeniscusWall {
     double perimeter() const { return m_perimeter; }
 
   private:
-    struct Segment {
+    struct WallSegment {
         Point a, b;
         std::size_t loop_curve;
         double ta, tb;
@@ -53,6 +55,9 @@ class MeniscusWall {
     // The signed distance of p from the wall (positive inside: the loop runs counter-clockwise),
     // from the foot (loop_curve, t) on, which it updates.
     double signed_distance(Point p, std::size_t& loop_curve, double& t) const;
+    // The signed distance of the profile's point at arc length s, apex at z0.
+    double distance_at(const YoungLaplaceProfile& profile, double z0, double s,
+                       std::size_t& loop_curve, double& t) const;
     // The wall segment nearest p within `radius`, if any.
     std::optional<std::size_t> nearest_segment(Point p, double radius) const;
     // The true crossing near a step whose chord crosses the wall's polyline.
@@ -65,7 +70,6 @@ class MeniscusWall {
     // crossing when it passes beyond (a meniscus nearly tangent to the wall).
     std::optional<Crossing> graze(const YoungLaplaceProfile& profile, double z0, double a, double b,
                                   std::size_t loop_curve, double t) const;
-    long cell(double x) const;
 
     const BoundaryLoop* m_loop;
     double m_unit;
@@ -73,12 +77,8 @@ class MeniscusWall {
     std::vector<std::size_t> m_position; // loop curve -> position in m_order
     std::vector<double> m_volume_before; // pi int r^2 dz over the pieces before, by position
     double m_capacity = 0, m_axis_bottom = 0, m_axis_top = 0, m_max_radius = 0, m_perimeter = 0;
-    std::vector<Segment> m_segments;
-    // Segments bucketed on a uniform grid (cells of m_cell a side from m_lo), compressed rows.
-    Point m_lo{}, m_hi{};
-    double m_cell = 1;
-    long m_nr = 1, m_nz = 1;
-    std::vector<std::size_t> m_start, m_items;
+    std::vector<WallSegment> m_segments;
+    std::unique_ptr<SegmentGrid> m_grid;
 };
 
 } // namespace slosh::mesh

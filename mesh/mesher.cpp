@@ -14,6 +14,7 @@
 #include <string>
 
 #include "mesh/seed_rows.hpp"
+#include "mesh/segment_grid.hpp"
 
 namespace slosh::mesh {
 
@@ -196,71 +197,35 @@ class ChordGrid {
     std::map<std::pair<long, long>, std::vector<std::size_t>> m_cells;
 };
 
-// The boundary chords bucketed on a uniform grid in compressed rows, for the question "is any
-// chord within d of p": the interior seeds keep clear of the boundary. Cells of the mean chord,
-// but at most max_cells_a_side a side: a contact line graded to 1e-4 of the radius makes many
-// short chords, and the grid's cells would outnumber the triangles.
+// The boundary chords bucketed (mesh/segment_grid.hpp), for the question "is any chord within d
+// of p": the interior seeds keep clear of the boundary.
 class ClearanceGrid {
   public:
-    explicit ClearanceGrid(const std::vector<Chord>& chords) : m_chords(&chords) {
-        constexpr double max_cells_a_side = 1024;
-        m_lo = m_hi = chords.front().a;
-        double mean = 0;
-        for (const auto& c : chords) {
-            mean += distance(c.a, c.b);
-            for (const Point q : {c.a, c.b}) {
-                m_lo = {std::min(m_lo.r, q.r), std::min(m_lo.z, q.z)};
-                m_hi = {std::max(m_hi.r, q.r), std::max(m_hi.z, q.z)};
-            }
-        }
-        mean /= static_cast<double>(chords.size());
-        m_cell = std::max(mean, std::max(m_hi.r - m_lo.r, m_hi.z - m_lo.z) / max_cells_a_side);
-        m_nr = index(m_hi.r - m_lo.r) + 1;
-        m_nz = index(m_hi.z - m_lo.z) + 1;
-        std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(m_nr * m_nz));
-        for (std::size_t i = 0; i < chords.size(); ++i) {
-            const auto& c = chords[i];
-            for (long r = index(std::min(c.a.r, c.b.r) - m_lo.r);
-                 r <= index(std::max(c.a.r, c.b.r) - m_lo.r); ++r)
-                for (long z = index(std::min(c.a.z, c.b.z) - m_lo.z);
-                     z <= index(std::max(c.a.z, c.b.z) - m_lo.z); ++z)
-                    cells[static_cast<std::size_t>(z * m_nr + r)].push_back(i);
-        }
-        m_start.push_back(0);
-        for (const auto& c : cells) {
-            m_items.insert(m_items.end(), c.begin(), c.end());
-            m_start.push_back(m_items.size());
-        }
-    }
+    explicit ClearanceGrid(const std::vector<Chord>& chords)
+        : m_chords(&chords), m_grid(segments_of(chords), max_cells_a_side) {}
     bool any_within(Point p, double d) const {
-        const long r0 = std::max(0L, index(p.r - d - m_lo.r)),
-                   r1 = std::min(m_nr - 1, index(p.r + d - m_lo.r));
-        const long z0 = std::max(0L, index(p.z - d - m_lo.z)),
-                   z1 = std::min(m_nz - 1, index(p.z + d - m_lo.z));
-        for (long z = z0; z <= z1; ++z)
-            for (long r = r0; r <= r1; ++r) {
-                const auto k = static_cast<std::size_t>(z * m_nr + r);
-                for (std::size_t j = m_start[k]; j < m_start[k + 1]; ++j) {
-                    const Chord& c = (*m_chords)[m_items[j]];
-                    const double s = std::clamp(projection(p, c), 0.0, 1.0);
-                    if (distance(p, c.a + s * (c.b - c.a)) < d)
-                        return true;
-                }
-            }
-        return false;
+        return m_grid.any_in_box({p.r - d, p.z - d}, {p.r + d, p.z + d}, [&](std::size_t i) {
+            const Chord& c = (*m_chords)[i];
+            const double s = std::clamp(projection(p, c), 0.0, 1.0);
+            return distance(p, c.a + s * (c.b - c.a)) < d;
+        });
     }
 
     /// The corners of the chords' bounding box.
-    Point lo() const { return m_lo; }
-    Point hi() const { return m_hi; }
+    Point lo() const { return m_grid.lo(); }
+    Point hi() const { return m_grid.hi(); }
 
   private:
-    long index(double x) const { return static_cast<long>(std::floor(x / m_cell)); }
+    static constexpr double max_cells_a_side = 1024;
+    static std::vector<Segment> segments_of(const std::vector<Chord>& chords) {
+        std::vector<Segment> s;
+        s.reserve(chords.size());
+        for (const auto& c : chords)
+            s.push_back({c.a, c.b});
+        return s;
+    }
     const std::vector<Chord>* m_chords;
-    double m_cell = 1;
-    Point m_lo{}, m_hi{};
-    long m_nr = 0, m_nz = 0;
-    std::vector<std::size_t> m_start, m_items;
+    SegmentGrid m_grid;
 };
 
 // Interior points laid in rows before the refinement, for large meshes. Refining from the
@@ -478,14 +443,17 @@ TriMesh triangulate(const LiquidRegion& region, const MeshOptions& options) {
             // The axis is exactly r = 0 and the free surface exactly z = h.
             mesh.vertices[v] = {snapped[v].second.r, snapped[v].second.z};
         }
+    // A flat surface is exactly z = h; a meniscus is its curve, where the vertices are already.
+    const bool flat = region.meniscus == nullptr;
     for (const auto& e : mesh.boundary) {
         if (e.tag == BoundaryTag::axis) mesh.vertices[e.v0][0] = mesh.vertices[e.v1][0] = 0.0;
-        if (e.tag == BoundaryTag::free_surface)
+        if (e.tag == BoundaryTag::free_surface && flat)
             mesh.vertices[e.v0][1] = mesh.vertices[e.v1][1] = region.fill_height;
     }
     for (auto& e : mesh.boundary) {
         if (e.tag == BoundaryTag::axis) e.mid[0] = 0.0;
-        if (e.tag == BoundaryTag::free_surface) e.mid[1] = region.fill_height;
+        if (e.tag == BoundaryTag::free_surface && flat)
+            e.mid[1] = region.fill_height;
     }
     // Bad elements: inverted after snapping, or with an angle below what any input corner
     // explains (CGAL keeps angles near 20.7 degrees away from small input angles).

@@ -22,6 +22,8 @@ constexpr double grading_margin = 0.75;
 constexpr double corner_reach = 0.25;
 // Exponents at or below this are ungraded corners (integer pi/alpha gives exactly 0).
 constexpr double no_grading = 1e-12;
+// Points of a curved free surface the depth is interpolated between, at least.
+constexpr int meniscus_samples = 256;
 } // namespace
 
 SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
@@ -40,7 +42,22 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
     for (auto [r0, r1] : g.free_surface)
         if (r0 > 0.0)
             m_surface = std::min(m_surface, (r1 - r0) / across_annulus);
-    m_surface = std::min(m_surface, (g.fill_height - zmin) / across_depth);
+    // A curved surface (the meniscus): its height over r, for the depth, sampled at the
+    // curve's own density.
+    double lowest_surface = g.fill_height;
+    if (g.meniscus) {
+        const int samples = std::max(meniscus_samples, 4 * g.meniscus->sampling_hint());
+        std::vector<Point> p;
+        for (int k = 0; k <= samples; ++k)
+            p.push_back(g.meniscus->point(static_cast<double>(k) / samples));
+        std::sort(p.begin(), p.end(), [](Point p0, Point p1) { return p0.r < p1.r; });
+        for (const Point q : p) {
+            m_surface_r.push_back(q.r);
+            m_surface_z.push_back(q.z);
+            lowest_surface = std::min(lowest_surface, q.z);
+        }
+    }
+    m_surface = std::min(m_surface, (lowest_surface - zmin) / across_depth);
     m_global = std::max(m_global, m_surface);
     m_grading = o.grading;
     m_min = o.min_size * a;
@@ -90,13 +107,27 @@ SizeField::SizeField(const LiquidRegion& g, const MeshOptions& o) {
 }
 
 double SizeField::smooth_size(Point p) const {
-    const double depth = std::max(0.0, m_h - p.z);
+    const double depth = std::max(0.0, surface_height(p.r) - p.z);
     // Far below the surface every mode has decayed (the slowest, m = 1 n = 1, like
     // exp(-1.84 d/a)); the error there scales like size^(2p) exp(-3.68 d/a), so the cap may grow
     // like exp(far_growth d/a) with far_growth < 1.84/p without that error growing with depth.
     const double far = std::max(0.0, depth / m_reach - far_depth);
     const double cap = m_global * std::exp(std::min(far_growth / m_order * far, max_exponent));
     return std::min(cap, m_surface * (1.0 + m_grading * depth / m_reach));
+}
+
+double SizeField::surface_height(double r) const {
+    if (m_surface_r.empty())
+        return m_h;
+    const auto it = std::upper_bound(m_surface_r.begin(), m_surface_r.end(), r);
+    if (it == m_surface_r.begin())
+        return m_surface_z.front();
+    if (it == m_surface_r.end())
+        return m_surface_z.back();
+    const auto k = static_cast<std::size_t>(it - m_surface_r.begin());
+    const double r0 = m_surface_r[k - 1], r1 = m_surface_r[k];
+    const double w = r1 > r0 ? (r - r0) / (r1 - r0) : 0.0;
+    return m_surface_z[k - 1] + w * (m_surface_z[k] - m_surface_z[k - 1]);
 }
 
 // Each singular point grades the size from the smooth field's value there, within `reach`.

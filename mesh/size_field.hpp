@@ -74,6 +74,8 @@ class SizeField {
     static constexpr std::size_t max_depth = 64;
 
     double smooth_size(Point p) const;
+    // The free surface's height at radius r: the fill height, or the meniscus's.
+    double surface_height(double r) const;
     double graded(double s, const ContactPoint& c, Point p) const;
     double graded_fast(double s, const ContactPoint& c, Point p) const;
     void build_index();
@@ -83,6 +85,8 @@ class SizeField {
     double m_log2_min = 0.0;
     int m_order;
     std::vector<ContactPoint> m_contacts;
+    // A meniscus's points sorted by radius (empty: flat).
+    std::vector<double> m_surface_r, m_surface_z;
     // The graded singular points in a k-d tree (median splits, small leaves): a query descends
     // nearest first and skips every node whose bound cannot lower the size found so far, so it
     // visits the few points that decide its size, not every point whose neighbourhood reaches it
