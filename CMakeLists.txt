@@ -130,6 +130,7 @@ add_library(slosh_verify
   verify/cases/nearest_name.cpp
   verify/cases/plain_text.cpp
   verify/output/quoting.cpp
+  verify/output/meniscus_csv.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
