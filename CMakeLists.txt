@@ -69,6 +69,10 @@ add_library(slosh_mesh
   mesh/contour.cpp
   mesh/liquid_region.cpp
   mesh/fill_volume.cpp
+  mesh/meniscus_profile.cpp
+  mesh/meniscus_wall.cpp
+  mesh/meniscus.cpp
+  mesh/meniscus_region.cpp
   mesh/size_field.cpp
   mesh/seed_rows.cpp
   mesh/mesher.cpp
@@ -129,6 +133,7 @@ add_library(slosh_verify
   verify/cases/nearest_name.cpp
   verify/cases/plain_text.cpp
   verify/output/quoting.cpp
+  verify/output/meniscus_csv.cpp
   verify/cases/contour_file.cpp
   verify/tables/csv_table.cpp
   verify/tables/table_contour.cpp
