@@ -186,7 +186,8 @@ add_library(slosh_verify
   verify/cases/vehicle_file.cpp
   verify/cases/shapes_file.cpp
   verify/output/atomic_file.cpp
-  verify/report/nastran_bulk.cpp
+  verify/export/nastran_cards.cpp
+  verify/export/nastran_liquid.cpp
   verify/output/temporaries.cpp
   verify/output/run_process.cpp
   verify/output/output_paths.cpp

@@ -17,14 +17,15 @@ namespace fs = std::filesystem;
 namespace {
 
 // The layers from the bottom: meshing, finite elements, inputs and reference models, output
-// plumbing, analyses, documents, the command line, the Python module. A room may include its
-// own layer and those below it, never above.
+// plumbing, analyses, exports to other programs (NASTRAN), documents, the command line, the
+// Python module. A room may include its own layer and those below it, never above.
 const std::vector<std::vector<std::string>> layers = {
     {"mesh"},
     {"fem"},
     {"verify/cases", "verify/tables", "verify/legacy"},
     {"verify/output"},
     {"verify/analysis", "verify/vehicle"},
+    {"verify/export"},
     {"verify/report"},
     {"verify/commands"},
     {"python"}};

@@ -118,11 +118,23 @@ struct LayersOptions {
 
 int run_layers(const LayersOptions& o, std::ostream& out);
 
+/// The NASTRAN options `slosh lagrange` and `slosh vehicle` share
+/// (verify/export/nastran_cards.hpp).
+struct NastranOptions {
+    std::string frame;              // --nastran-frame: vehicle or space; empty: --frame's
+    std::string position = "0,0,0"; // --nastran-position X,Y,Z (m, basic)
+    std::string axis = "0,0,1";     // --nastran-axis X,Y,Z (basic)
+    int grid = 0;                   // --nastran-grid: the model's GRID, 0 none
+    int id_base = 1000;             // --nastran-id-base
+    std::string prefix = "LIQ";     // --nastran-prefix
+};
+
 struct LagrangeOptions {
     std::string case_path, fill, shapes_path;
     int modes = 3;
     std::string preset = "medium", format = "table", output;
     std::string nastran, nastran_analog; // bulk data files: DMIG; CONM2/CELAS2 (always SI)
+    NastranOptions nastran_options;
     std::string units;                   // si or us; empty: the case's own
 };
 

@@ -15,11 +15,12 @@
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/order_check.hpp"
+#include "verify/export/nastran_liquid.hpp"
 #include "verify/output/atomic_file.hpp"
 #include "verify/output/json_append.hpp"
 #include "verify/output/output_paths.hpp"
 #include "verify/output/quoting.hpp"
-#include "verify/report/nastran_bulk.hpp"
+#include "verify/vehicle/vehicle_model.hpp"
 
 namespace slosh::verify {
 
@@ -216,14 +217,15 @@ std::string json_text(const Run& r) {
     return t.str();
 }
 
-// --nastran and --nastran-analog: the matrices as DMIG and the analog as CONM2/CELAS2 cards.
-void add_nastran(OutputFiles& files, const Run& r, const ShapeSet& shapes) {
+// --nastran and --nastran-analog: the matrices as DMIG and the analog as CONM2/CELAS2 cards, in
+// one acceleration frame on one tank grid (verify/export/nastran_liquid.hpp).
+void add_nastran(OutputFiles& files, const Run& r, const ShapeSet& shapes,
+                 const NastranChoice& choice) {
     const TankCase& tank = r.tank;
     const LagrangeOptions& o = r.o;
     const LagrangeAnalysis& an = r.an;
     const fem::PropellantMatrices& P = an.matrices;
-    const double h = r.h, z0 = an.weight_reference_z;
-    const NastranIds ids;
+    const double h = r.h;
     char run[160];
     std::snprintf(run, sizeof run,
                   " (%.10g m), %d unknowns (order %d); liquid mass %.10g kg, a_x %.10g m/s^2.", h,
@@ -231,22 +233,32 @@ void add_nastran(OutputFiles& files, const Run& r, const ShapeSet& shapes) {
     const std::vector<std::string> header = {"slosh lagrange: case " + tank.name + ", shapes " +
                                              o.shapes_path + ", preset " + o.preset + ", fill " +
                                              o.fill + run};
+    const double grid_z = tank_grid_height(shapes.shapes, an.weight_reference_z);
     try {
         if (!o.nastran.empty()) {
-            NastranMatrices nm;
+            NastranLiquid nm;
             nm.header = header;
-            nm.header.push_back(r.conventions);
             nm.labels = an.labels;
             nm.units = an.units;
-            nm.dofs = nastran_dofs(shapes.shapes, P.x_count(), ids);
-            nm.A = an.A;
-            nm.B = an.B;
-            nm.B_g = P.B_g;
-            files.add(o.nastran, nastran_matrices(nm, ids));
+            nm.shapes = shapes.shapes;
+            nm.grid_z = grid_z;
+            if (choice.frame == AccelerationFrame::vehicle) {
+                const fem::PropellantMatrices V = fem::in_vehicle_frame(P, h);
+                nm.A = V.A();
+                nm.B = V.B(false);
+            } else {
+                nm.A = an.A;
+                nm.B = an.B;
+                nm.B_g = P.B_g;
+            }
+            files.add(o.nastran, nastran_liquid_matrices(nm, choice));
         }
         if (!o.nastran_analog.empty())
             files.add(o.nastran_analog,
-                      nastran_analog(an.analog, tank_grid_height(shapes.shapes, z0), header, ids));
+                      nastran_liquid_analog(analog_in_frame(an.analog, choice.frame), grid_z,
+                                            header, choice));
+    } catch (const InputError&) {
+        throw;
     } catch (const std::runtime_error& e) {
         throw fem::NumericalError(e.what());
     }
@@ -267,6 +279,9 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     check_outputs(
         {{"-o", o.output}, {"--nastran", o.nastran}, {"--nastran-analog", o.nastran_analog}},
         inputs);
+    const NastranOptions& no = o.nastran_options;
+    const NastranChoice choice = nastran_choice(no.frame, AccelerationFrame::vehicle, no.position,
+                                                no.axis, no.grid, no.id_base, no.prefix);
     const ShapeSet shapes = load_shapes(o.shapes_path);
     const double h = select_fill(tank, o.fill, "--fill");
     const UnitSystem system = unit_system(o.units, tank, "--units");
@@ -285,7 +300,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
                                                  : json_text(r);
     OutputFiles files; // written together, only when everything succeeded
     if (!o.nastran.empty() || !o.nastran_analog.empty())
-        add_nastran(files, r, shapes);
+        add_nastran(files, r, shapes, choice);
     if (o.output.empty())
         out << text;
     else

@@ -72,6 +72,20 @@ const CLI::Validator known_preset(
     "coarse|medium|fine");
 
 /// A failed write to standard output (disk full, closed) is an error like any other.
+// The options of every NASTRAN export (verify/export/nastran_cards.hpp): checked when the
+// command runs, each with a one-line error naming it.
+void add_nastran_options(CLI::App* app, verify::NastranOptions& o) {
+    app->add_option("--nastran-frame", o.frame,
+                    "NASTRAN files: vehicle or space (default: the command's frame)");
+    app->add_option("--nastran-position", o.position,
+                    "NASTRAN files: X,Y,Z in m (basic) of the tank frame's origin");
+    app->add_option("--nastran-axis", o.axis, "NASTRAN files: X,Y,Z, the tank axis in basic");
+    app->add_option("--nastran-grid", o.grid,
+                    "NASTRAN files: the model's GRID the tank is rigid with");
+    app->add_option("--nastran-id-base", o.id_base, "NASTRAN files: first ID of every kind (1000)");
+    app->add_option("--nastran-prefix", o.prefix, "NASTRAN files: matrix-name prefix (LIQ)");
+}
+
 int checked_stdout(int status) {
     errno = 0;
     std::cout.flush();
@@ -252,6 +266,7 @@ int run(int argc, char** argv) {
     lagrange->add_option("--nastran", lgo.nastran, "NASTRAN bulk data of the FEM matrices (DMIG)");
     lagrange->add_option("--nastran-analog", lgo.nastran_analog,
                          "NASTRAN bulk data of the spring-mass analog (CONM2, CELAS2)");
+    add_nastran_options(lagrange, lgo.nastran_options);
     lagrange->add_option("--units", lgo.units,
                          "si or us (default: the case's own; NASTRAN files stay SI)");
 

@@ -98,6 +98,13 @@ std::vector<LiquidKind> liquid_kinds(const std::string& option, AccelerationFram
     return {k};
 }
 
+fem::MechanicalAnalog analog_in_frame(fem::MechanicalAnalog a, AccelerationFrame frame) {
+    if (frame == AccelerationFrame::space)
+        for (auto& m : a.modes)
+            m.height += m.pendulum_length;
+    return a;
+}
+
 fem::BeamStructure build_structure(const VehicleModel& v) {
     fem::BeamStructure s;
     // Heights of each beam's nodes: stations, their subdivisions, lumped masses.
@@ -286,14 +293,7 @@ fem::CoupledVehicle couple(const VehicleModel& v, const fem::BeamStructure& stru
                     c.attach_matrices(k, span, L.A_qq, L.A_qx, L.A_xx, L.B_xx);
                 }
             } else if (kind == LiquidKind::analog) {
-                fem::MechanicalAnalog a = t.analog;
-                // In space the liquid's force acts at the pendulum hinge (the inertial lever
-                // arm), not at z_n, whose depth d_n counts the moment of the weight of a slosh
-                // mass displaced in a frame that turns with the tank (docs/theory.md).
-                if (frame == AccelerationFrame::space)
-                    for (auto& m : a.modes)
-                        m.height += m.pendulum_length;
-                c.attach_analog(k, t.beam, t.offset, a);
+                c.attach_analog(k, t.beam, t.offset, analog_in_frame(t.analog, frame));
             } else {
                 c.attach_masses(t.beam, t.layers);
             }

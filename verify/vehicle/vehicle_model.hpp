@@ -56,6 +56,12 @@ struct TankSolution {
     std::vector<fem::CoupledVehicle::PointMass> layers;
 };
 
+/// The analog as the frame sees it: in space each slosh mass's spring acts at its pendulum hinge
+/// z_n + L_n (the inertial lever arm), in the vehicle frame at z_n, whose depth d_n counts the
+/// moment of the slosh mass's weight in a frame turning with the tank (docs/theory.md,
+/// "Acceleration frame").
+fem::MechanicalAnalog analog_in_frame(fem::MechanicalAnalog analog, AccelerationFrame frame);
+
 /// The structure of the vehicle file; throws InputError for an inconsistent model.
 fem::BeamStructure build_structure(const VehicleModel& v);
 

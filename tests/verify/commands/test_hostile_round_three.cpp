@@ -184,7 +184,10 @@ TEST(HostileRoundThree, PrintableNamesAreQuotedForEachLanguage) {
     std::istringstream bdf(slurp((dir.path / "l.bdf").string()));
     for (std::string line; std::getline(bdf, line);) {
         EXPECT_LE(line.size(), 80u) << line;
-        EXPECT_NE(line.rfind("GRID", 0), 0u) << "a GRID card: " << line;
+        // The file's one GRID is its own tank grid (large field, ID 1000): the name's "GRID 9"
+        // stays on a comment line.
+        if (line.rfind("GRID", 0) == 0)
+            EXPECT_EQ(line.rfind("GRID*   1000 ", 0), 0u) << "a GRID card from a name: " << line;
     }
 }
 

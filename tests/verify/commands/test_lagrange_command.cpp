@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "../cli_support.hpp"
-#include "../report/nastran_reader.hpp"
+#include "../export/nastran_reader.hpp"
 #include "unit_check.hpp"
 
 using slosh::test::run_slosh;
@@ -106,18 +106,19 @@ TEST(LagrangeCommand, BadShapesFailInOneLineAndWriteNothing) {
     }
 }
 
-// --nastran and --nastran-analog: the strict fixed-field reader parses both files, the DMIG
-// terms on the degrees of freedom the header names reproduce the matrices of the JSON output
-// (same run) to the 10 printed digits, and the CONM2/CELAS2 cards the analog.
+// --nastran and --nastran-analog in the space frame (the JSON's): the strict fixed-field reader
+// parses both files, the DMIG terms on the degrees of freedom the header names reproduce the
+// matrices of the JSON output (same run) to the 10 printed digits, and the CONM2/CELAS2 cards
+// the analog (springs in x only: the plane of the DMIG).
 TEST(LagrangeCommand, NastranBulkDataReproducesTheMatrices) {
     const auto dir = std::filesystem::temp_directory_path();
     const std::string tag = std::to_string(::getpid());
     const std::string json = (dir / ("slosh_lagrange_" + tag + ".json")).string(),
                       dmig = (dir / ("slosh_lagrange_" + tag + ".bdf")).string(),
                       analog = (dir / ("slosh_lagrange_analog_" + tag + ".bdf")).string();
-    const auto r = run_slosh("lagrange " + cylinder +
-                             " --shapes cases/shapes/rigid-body.toml --format json -o " + json +
-                             " --nastran " + dmig + " --nastran-analog " + analog);
+    const auto r = run_slosh(
+        "lagrange " + cylinder + " --shapes cases/shapes/rigid-body.toml --format json -o " + json +
+        " --nastran " + dmig + " --nastran-analog " + analog + " --nastran-frame space");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(slosh::test::slurp(json));
     const auto bulk = slosh::test::read_bulk(slosh::test::slurp(dmig));
@@ -136,7 +137,7 @@ TEST(LagrangeCommand, NastranBulkDataReproducesTheMatrices) {
     EXPECT_EQ(dof.at("pitch"), std::make_pair(1000, 5));
     const auto matrices = slosh::test::read_dmig(bulk);
     const std::map<std::string, std::string> names = {
-        {"A", "MLIQ"}, {"B", "KLIQ"}, {"B_g", "KGLIQ"}};
+        {"A", "LIQM"}, {"B", "LIQK"}, {"B_g", "LIQKG"}};
     std::map<std::string, std::size_t> seen;
     for (const auto& e : j["entries"]) {
         const auto& d = matrices.at(names.at(e["matrix"]));
@@ -166,12 +167,11 @@ TEST(LagrangeCommand, NastranBulkDataReproducesTheMatrices) {
     }
     const auto& a = j["analog"];
     double expected_mass = a["fixed_mass_kg"];
-    ASSERT_EQ(springs.size(), 2 * a["modes"].size());
+    ASSERT_EQ(springs.size(), a["modes"].size());
     for (std::size_t k = 0; k < a["modes"].size(); ++k) {
         expected_mass += double(a["modes"][k]["mass_kg"]);
         const double spring = a["modes"][k]["spring_n_per_m"];
-        EXPECT_NEAR(springs[2 * k], spring, 5e-10 * spring);
-        EXPECT_NEAR(springs[2 * k + 1], spring, 5e-10 * spring);
+        EXPECT_NEAR(springs[k], spring, 5e-10 * spring);
     }
     // The analog's masses add up to the liquid's (the fixed mass closes the sum), each to 10
     // digits.

@@ -1,0 +1,274 @@
+// The NASTRAN files slosh writes, as a user's deck uses them, solved by the tests' own model
+// (tests/verify/export/nastran_model.hpp): `slosh lagrange --nastran/--nastran-analog` of a flat
+// cylinder, free-floating and included on a beam at z = 10 m along basic z and along basic x,
+// against `slosh vehicle` of the same frame; two tanks in one deck; `slosh vehicle --nastran`
+// against the same run's frequencies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../cli_support.hpp"
+#include "../export/nastran_model.hpp"
+#include "verify/export/nastran_cards.hpp"
+
+using slosh::test::run_slosh;
+using slosh::test::slurp;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Scratch {
+    fs::path dir;
+    explicit Scratch(const std::string& name)
+        : dir(fs::temp_directory_path() /
+              ("slosh_nastran_" + name + "_" + std::to_string(::getpid()))) {
+        fs::create_directories(dir);
+    }
+    ~Scratch() { fs::remove_all(dir); }
+    std::string operator/(const std::string& f) const { return (dir / f).string(); }
+};
+
+const std::string source = SLOSH_SOURCE_DIR;
+const std::string lagrange_case = "lagrange --case cases/cylinder-flat.toml --fill \"1 m\" "
+                                  "--preset coarse --modes 3 --shapes cases/shapes/rigid-body.toml";
+
+// A vehicle of three uniform beams joined rigidly: `lower` from 0 to 9 m, the stiff `tank` beam
+// from 9 to 13 m (a node at 10 m, where the tank's z = 0 sits) and `upper` from 13 to 20 m. The
+// tank beam's EI (1e16 N m^2, 3e7 times the others') makes it a rigid body to 1e-8 of the
+// modes' strain energy, so that slosh vehicle's liquid spread over it and the NASTRAN tank rigid
+// with its grid at 10 m are the same model. Free-floating: one stiff beam alone, of negligible
+// mass (1e-9 kg/m: its pitch inertia, 1e-9 kg m^2, against the liquid's 1e3 kg m^2; at 1e-6
+// kg/m it moved the vehicle frame's frequencies by 7e-9).
+std::string vehicle_file(bool free_floating) {
+    const std::string head = "name = \"nastran test\"\nlength_unit = \"m\"\n"
+                             "axial_acceleration = \"9.80665 m/s^2\"\n";
+    auto beam = [](const std::string& name, const std::string& z, double mu, double ei, int el) {
+        char b[512];
+        std::snprintf(
+            b, sizeof b,
+            "[[beam]]\nname = \"%s\"\nz = [%s]\nmass_per_length = { unit = \"kg/m\", "
+            "values = [%s] }\nbending_stiffness = { unit = \"N m^2\", values = [%s] }\n"
+            "elements = %d\n\n",
+            name.c_str(), z.c_str(),
+            [&] {
+                std::string v;
+                char m[32];
+                std::snprintf(m, sizeof m, "%.6e", mu);
+                for (std::size_t k = 0, n = std::count(z.begin(), z.end(), ',') + 1; k < n; ++k)
+                    v += (k ? ", " : "") + std::string(m);
+                return v;
+            }()
+                .c_str(),
+            [&] {
+                std::string v;
+                char e[32];
+                std::snprintf(e, sizeof e, "%.6e", ei);
+                for (std::size_t k = 0, n = std::count(z.begin(), z.end(), ',') + 1; k < n; ++k)
+                    v += (k ? ", " : "") + std::string(e);
+                return v;
+            }()
+                .c_str(),
+            el);
+        return std::string(b);
+    };
+    const std::string tank =
+        "[[tank]]\nname = \"flat\"\ncase = \"" + source +
+        "/cases/cylinder-flat.toml\"\nbeam = \"tank\"\nz = " + (free_floating ? "0.0" : "10.0") +
+        "\nfill = \"1 m\"\nmodes = 3\n";
+    if (free_floating)
+        return head + beam("tank", "-1.0, 3.0", 1e-9, 1e16, 1) + tank;
+    return head + beam("lower", "0.0, 9.0", 500, 5e8, 3) +
+           beam("tank", "9.0, 10.0, 13.0", 500, 1e16, 1) +
+           beam("upper", "13.0, 20.0", 500, 5e8, 2) +
+           "[[joint]]\nlower = \"lower\"\nupper = \"tank\"\n\n[[joint]]\nlower = \"tank\"\nupper = "
+           "\"upper\"\n\n" +
+           tank;
+}
+
+// The elastic frequencies (Hz) slosh vehicle prints for a liquid in a frame.
+std::vector<double> vehicle_hz(const std::string& model, const std::string& liquid,
+                               const std::string& frame, const std::string& extra = "") {
+    const auto r = run_slosh("vehicle --model " + model + " --liquid " + liquid + " --frame " +
+                             frame + " --preset coarse --modes 12 --format json" + extra);
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::vector<double> hz;
+    if (r.status != 0)
+        return hz;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const auto& m : j["runs"][0]["modes"])
+        hz.push_back(m["frequency_hz"]);
+    return hz;
+}
+
+// The user's beam deck of vehicle_file(false): GRIDs every node along `axis` in basic, their
+// displacement system CORD2R 1 turned as the tank frame (z along the axis), held out of plane,
+// CBARs of the beams' EI and mass per length (MAT1 E = 1, PBAR I1 = I2 = EI, NSM = mu).
+std::string beam_deck(const Eigen::Vector3d& axis) {
+    using namespace slosh::verify;
+    NastranPlacement p;
+    p.axis = axis;
+    std::string out =
+        tank_frame_card(1, p) + large_card("MAT1", {"1", nastran_real16(1.0), nastran_real16(1.0)});
+    const std::vector<double> z = {0, 3, 6, 9, 10, 13, 16.5, 20};
+    for (std::size_t k = 0; k < z.size(); ++k) {
+        const Eigen::Vector3d x = z[k] * axis.normalized();
+        out += large_card("GRID", {std::to_string(k + 1), "", nastran_real16(x.x()),
+                                   nastran_real16(x.y()), nastran_real16(x.z()), "1", "2346"});
+    }
+    for (std::size_t k = 0; k + 1 < z.size(); ++k) {
+        const bool stiff = z[k] >= 9 && z[k] < 13;
+        const double ei = stiff ? 1e16 : 5e8;
+        out +=
+            large_card("PBAR", {std::to_string(k + 1), "1", nastran_real16(1.0), nastran_real16(ei),
+                                nastran_real16(ei), nastran_real16(1.0), nastran_real16(500.0)});
+        out += large_card("CBAR", {std::to_string(k + 1), std::to_string(k + 1),
+                                   std::to_string(k + 1), std::to_string(k + 2),
+                                   nastran_real16(1.0), nastran_real16(0.0), nastran_real16(0.0)});
+    }
+    return out;
+}
+
+slosh::test::CaseControl dmig_control(const std::string& prefix) {
+    slosh::test::CaseControl c;
+    c.m2gg = {prefix + "M"};
+    c.k2gg = {prefix + "K"};
+    return c;
+}
+
+void expect_same(const std::vector<double>& nastran, const std::vector<double>& vehicle,
+                 std::size_t count, double tolerance, const std::string& what) {
+    ASSERT_GE(nastran.size(), count) << what;
+    ASSERT_GE(vehicle.size(), count) << what;
+    double largest = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        EXPECT_NEAR(nastran[k] / vehicle[k] - 1, 0, tolerance)
+            << what << " mode " << k + 1 << ": " << nastran[k] << " Hz against " << vehicle[k]
+            << " Hz";
+        largest = std::max(largest, std::abs(nastran[k] / vehicle[k] - 1));
+    }
+    // The figure the commit messages and docs quote.
+    std::printf("%s: %zu modes, largest relative difference %.2e (tolerance %.0e)\n", what.c_str(),
+                count, largest, tolerance);
+}
+
+} // namespace
+
+// A free-floating rigid tank: both files of one run, in either frame, give slosh vehicle's
+// frequencies of that frame (its stiff, massless beam: the tank rigid to 1e-10) to 1e-8, with
+// the two rigid-body modes found, and the two frames differ (the issue's 0.8750 against 1.1394
+// Hz came from mixing them).
+TEST(NastranDecks, FreeFloatingTankMatchesSloshVehicleInEitherFrame) {
+    const Scratch s("free");
+    std::ofstream(s / "free.toml") << vehicle_file(true);
+    std::vector<double> first;
+    for (const std::string frame : {"vehicle", "space"}) {
+        const auto r =
+            run_slosh(lagrange_case + " --nastran " + (s / "l.bdf") + " --nastran-analog " +
+                      (s / "a.bdf") + " --nastran-frame " + frame);
+        ASSERT_EQ(r.status, 0) << r.err;
+        int rigid = 0;
+        const auto dmig = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(slurp(s / "l.bdf")), dmig_control("LIQ"), &rigid);
+        EXPECT_EQ(rigid, 2) << frame;
+        const auto analog = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(slurp(s / "a.bdf")), {}, &rigid);
+        EXPECT_EQ(rigid, 2) << frame;
+        EXPECT_EQ(dmig.size(), 3u);
+        EXPECT_EQ(analog.size(), 3u);
+        expect_same(dmig, vehicle_hz(s / "free.toml", "fem", frame), 3, 1e-8, frame + " DMIG");
+        expect_same(analog, vehicle_hz(s / "free.toml", "analog", frame), 3, 1e-8,
+                    frame + " analog");
+        // The header states the frame.
+        EXPECT_NE(slurp(s / "l.bdf").find("Acceleration frame: " + frame), std::string::npos);
+        EXPECT_NE(slurp(s / "a.bdf").find("Acceleration frame: " + frame), std::string::npos);
+        if (first.empty())
+            first = dmig;
+        else
+            EXPECT_GT(std::abs(dmig[0] / first[0] - 1), 1e-3) << "the frames give the same model";
+    }
+}
+
+// The tank included on a beam deck at z = 10 m (RBE2 to the beam's GRID 5 there), with the
+// vehicle axis along basic z and along basic x: the same frequencies as slosh vehicle to 1e-6
+// (the beams' own discretisation is the same; what differs is the stiff tank beam's 1e-8).
+TEST(NastranDecks, TankOnABeamMatchesSloshVehicleAlongAnyAxis) {
+    const Scratch s("beam");
+    std::ofstream(s / "beam.toml") << vehicle_file(false);
+    const std::string frame = "vehicle";
+    const auto fem = vehicle_hz(s / "beam.toml", "fem", frame);
+    const auto analog = vehicle_hz(s / "beam.toml", "analog", frame);
+    for (const Eigen::Vector3d axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)}) {
+        const Eigen::Vector3d at = 10 * axis;
+        char place[160];
+        std::snprintf(place, sizeof place,
+                      " --nastran-grid 5 --nastran-position %g,%g,%g --nastran-axis %g,%g,%g",
+                      at.x(), at.y(), at.z(), axis.x(), axis.y(), axis.z());
+        const auto r = run_slosh(lagrange_case + " --nastran " + (s / "l.bdf") +
+                                 " --nastran-analog " + (s / "a.bdf") + place);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const std::string deck = beam_deck(axis);
+        std::ofstream(s / "with_dmig.bdf") << deck << "INCLUDE 'l.bdf'\n";
+        std::ofstream(s / "with_analog.bdf") << deck << "INCLUDE 'a.bdf'\n";
+        int rigid = 0;
+        const auto d = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(
+                slosh::test::nastran_expand_includes(slurp(s / "with_dmig.bdf"), s.dir)),
+            dmig_control("LIQ"), &rigid);
+        EXPECT_EQ(rigid, 2);
+        const auto a = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(
+                slosh::test::nastran_expand_includes(slurp(s / "with_analog.bdf"), s.dir)),
+            {}, &rigid);
+        EXPECT_EQ(rigid, 2);
+        const std::string what = axis.x() == 1 ? "axis x" : "axis z";
+        expect_same(d, fem, 8, 1e-6, what + " DMIG");
+        expect_same(a, analog, 8, 1e-6, what + " analog");
+    }
+    // Two tanks in one deck, each with its own ID base and prefix, on grids 3 and 5: no ID or
+    // name twice (the reader refuses a duplicate), and the same base twice is refused.
+    const auto r1 = run_slosh(lagrange_case + " --nastran " + (s / "t1.bdf") +
+                              " --nastran-grid 3 --nastran-position 0,0,6 --nastran-prefix T1");
+    const auto r2 = run_slosh(lagrange_case + " --nastran " + (s / "t2.bdf") +
+                              " --nastran-grid 5 --nastran-position 0,0,10 --nastran-prefix T2 "
+                              "--nastran-id-base 2000");
+    ASSERT_EQ(r1.status, 0) << r1.err;
+    ASSERT_EQ(r2.status, 0) << r2.err;
+    slosh::test::CaseControl both;
+    both.m2gg = {"T1M", "T2M"};
+    both.k2gg = {"T1K", "T2K"};
+    const std::string two = beam_deck({0, 0, 1}) + slurp(s / "t1.bdf") + slurp(s / "t2.bdf");
+    const auto model = slosh::test::assemble_nastran(slosh::test::read_bulk(two), both);
+    EXPECT_EQ(model.matrices, (std::set<std::string>{"T1M", "T1K", "T2M", "T2K"}));
+    EXPECT_EQ(slosh::test::nastran_modes(model).rigid, 2);
+    const auto r3 = run_slosh(lagrange_case + " --nastran " + (s / "t3.bdf") +
+                              " --nastran-grid 5 --nastran-position 0,0,10 --nastran-prefix T3");
+    ASSERT_EQ(r3.status, 0) << r3.err;
+    EXPECT_THROW(slosh::test::assemble_nastran(slosh::test::read_bulk(beam_deck({0, 0, 1}) +
+                                                                      slurp(s / "t1.bdf") +
+                                                                      slurp(s / "t3.bdf")),
+                                               both),
+                 std::runtime_error);
+}
+
+// Bad NASTRAN options: one line naming the option, exit status 2, no file.
+TEST(NastranDecks, BadOptionsFailInOneLine) {
+    const Scratch s("bad");
+    for (const auto& [option, name] : std::vector<std::pair<std::string, std::string>>{
+             {"--nastran-frame sideways", "--nastran-frame"},
+             {"--nastran-prefix TOOLONGX", "--nastran-prefix"},
+             {"--nastran-prefix lower", "--nastran-prefix"},
+             {"--nastran-id-base 0", "--nastran-id-base"},
+             {"--nastran-axis 0,0,0", "--nastran-axis"},
+             {"--nastran-position 1,2", "--nastran-position"},
+             {"--nastran-grid 1000", "--nastran-grid"}}) {
+        const auto r = run_slosh(lagrange_case + " --nastran " + (s / "x.bdf") + " " + option);
+        EXPECT_EQ(r.status, 2) << option << ": " << r.err;
+        EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(s / "x.bdf")) << option;
+    }
+}

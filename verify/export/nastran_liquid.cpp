@@ -1,0 +1,226 @@
+#include "verify/export/nastran_liquid.hpp"
+
+#include <cstdio>
+
+#include "verify/output/quoting.hpp"
+
+namespace slosh::verify {
+
+namespace {
+
+// DMIG header: "0" in field 3, form 6 (symmetric), input type 2 (double precision).
+constexpr int symmetric_form = 6;
+constexpr int double_precision = 2;
+constexpr int x_component = 1, pitch_component = 5;
+// A coordinate's name in the degree-of-freedom map: the longest that keeps the line within a
+// card image's 80 columns beside the widest degree of freedom ("GRID 99999999 component 5").
+constexpr std::size_t max_label_width = 28;
+const char* const rigid_all = "123456";
+const char* const rigid_but_x = "23456";
+const char* const out_of_plane = "2346"; // PS of a free tank grid: y, axial, roll, yaw held
+
+std::string integer(int v) {
+    return std::to_string(v);
+}
+
+std::string dof_text(const NastranDof& d) {
+    return d.component == 0 ? "SPOINT " + integer(d.point)
+                            : "GRID " + integer(d.point) + " component " + integer(d.component);
+}
+
+std::string dmig(const std::string& name, const Eigen::MatrixXd& M,
+                 const std::vector<NastranDof>& dofs) {
+    std::string out =
+        large_card("DMIG", {name, "0", integer(symmetric_form), integer(double_precision)});
+    for (int j = 0; j < M.cols(); ++j) {
+        std::vector<std::string> f = {name, integer(dofs[j].point), integer(dofs[j].component), ""};
+        for (int i = 0; i <= j; ++i) {
+            if (M(i, j) == 0.0)
+                continue; // a column entry lists its nonzero terms only
+            f.insert(f.end(), {integer(dofs[i].point), integer(dofs[i].component),
+                               nastran_real16(M(i, j)), ""});
+        }
+        if (f.size() > 4)
+            out += large_card("DMIG", f);
+    }
+    return out;
+}
+
+// The cards both files begin with: the tank frame, the tank grid (held out of plane when it
+// floats free) and the RBE2 to the model's grid.
+std::string tank_cards(const NastranChoice& c, double grid_z) {
+    const int base = c.naming.id_base;
+    std::string out = tank_frame_card(base, c.placement);
+    const bool free = c.placement.attach_grid == 0;
+    out += frame_grid(base, base, {0, 0, grid_z}, free ? out_of_plane : "");
+    if (!free)
+        out += small_card(
+            "RBE2", {integer(base), integer(c.placement.attach_grid), rigid_all, integer(base)});
+    return out;
+}
+
+std::string frame_words(AccelerationFrame f) {
+    return f == AccelerationFrame::vehicle
+               ? "measured from the plane normal to the tank axis at the surface (tank-relative, "
+                 "the vehicle frame)"
+               : "measured from the plane normal to the undeflected axis (absolute, the space "
+                 "frame)";
+}
+
+} // namespace
+
+std::vector<NastranDof> nastran_dofs(const std::vector<fem::DeflectionShape>& shapes,
+                                     int slosh_coordinates, int tank_grid, int first_spoint) {
+    std::vector<NastranDof> out;
+    bool translation = false, rotation = false;
+    int spoint = first_spoint;
+    for (const auto& s : shapes) {
+        if (s.kind == fem::ShapeKind::translation && !translation) {
+            translation = true;
+            out.push_back({tank_grid, x_component});
+        } else if (s.kind == fem::ShapeKind::rotation && !rotation) {
+            rotation = true;
+            out.push_back({tank_grid, pitch_component});
+        } else {
+            out.push_back({spoint++, 0});
+        }
+    }
+    for (int n = 0; n < slosh_coordinates; ++n)
+        out.push_back({spoint++, 0});
+    return out;
+}
+
+double tank_grid_height(const std::vector<fem::DeflectionShape>& shapes, double fallback_z) {
+    for (const auto& s : shapes)
+        if (s.kind == fem::ShapeKind::rotation)
+            return -s.W(0.0); // W = z - z_ref
+    return fallback_z;
+}
+
+std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice& c) {
+    const int n = static_cast<int>(m.labels.size()), base = c.naming.id_base;
+    const std::vector<NastranDof> dofs =
+        nastran_dofs(m.shapes, n - static_cast<int>(m.shapes.size()), base, base + 1);
+    std::vector<int> spoints;
+    for (const auto& d : dofs)
+        if (d.component == 0)
+            spoints.push_back(d.point);
+    const int count = 1 + static_cast<int>(spoints.size());
+    check_nastran_choice(c, count);
+    const std::string P = c.naming.prefix, Mn = P + "M", Kn = P + "K", Gn = P + "KG";
+    const bool weight = m.B_g.size() > 0;
+    std::vector<std::string> head = m.header;
+    head.push_back("");
+    const std::string spoint_range =
+        spoints.empty() ? ""
+                        : ", SPOINT " + integer(spoints.front()) + " to " + integer(spoints.back());
+    for (const auto& l :
+         placement_lines(c, base,
+                         "CORD2R " + integer(base) + "; GRID " + integer(base) + spoint_range +
+                             (c.placement.attach_grid ? "; RBE2 element " + integer(base) : "") +
+                             "; matrices " + Mn + ", " + Kn + (weight ? ", " + Gn : "")))
+        head.push_back(l);
+    head.push_back("Coordinates: the shapes' q_a (m or rad), then xi_n, the free-surface "
+                   "elevation (m) of m = 1 mode n at the outer contact line, " +
+                   frame_words(c.frame) +
+                   ". T = qdot^T A qdot / 2, P = q^T B q / 2. In-plane only: components 1 "
+                   "(x) and 5 (rotation about y) of the tank grid in the tank frame; its y, "
+                   "axial and roll components get nothing from this file.");
+    head.push_back("Degrees of freedom (GRID " + integer(base) +
+                   " and the SPOINTs are defined below):");
+    std::string map;
+    for (int i = 0; i < n; ++i) {
+        char b[160];
+        std::snprintf(b, sizeof b, "$ coordinate %2d %-16s %-4s %s\n", i + 1,
+                      nastran_text(m.labels[i], max_label_width).c_str(), m.units[i].c_str(),
+                      dof_text(dofs[i]).c_str());
+        map += b;
+    }
+    std::vector<std::string> tail = {
+        "",
+        "Matrices: " + Mn + " = A (kg, kg m, kg m^2), " + Kn +
+            " = B without the weight terms (N/m, N, N m)" +
+            (weight ? ", " + Gn +
+                          " = B_g, the liquid's weight on the shapes' coordinates (N/m, N, N m), "
+                          "for a model that does not carry the axial-acceleration terms itself"
+                    : " (no B_g: the weight terms are derived for an acceleration fixed in "
+                      "space, write --nastran-frame space for them)") +
+            ". DMIG*, double precision, form 6 (upper triangle by columns, zero terms left out), "
+            "16-character fields with 10 significant digits.",
+        "Case control the model must supply (above BEGIN BULK): M2GG = " + Mn + " and K2GG = " +
+            Kn + (weight ? " (or K2GG = " + Kn + ", " + Gn + " to add the weight terms)" : "") +
+            "; the bulk data: INCLUDE this file. Include either this file or the analog file of "
+            "the same run, never both: they define the same CORD2R and GRID and count the "
+            "liquid once each."};
+    std::string out = nastran_comments(head) + map + nastran_comments(tail);
+    out += tank_cards(c, m.grid_z);
+    out += spoint_cards(spoints);
+    out += dmig(Mn, m.A, dofs);
+    out += dmig(Kn, m.B, dofs);
+    if (weight) {
+        const std::vector<NastranDof> q_dofs(dofs.begin(), dofs.begin() + m.B_g.rows());
+        out += dmig(Gn, m.B_g, q_dofs);
+    }
+    return out;
+}
+
+std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double grid_z,
+                                  const std::vector<std::string>& header, const NastranChoice& c) {
+    const int base = c.naming.id_base, modes = static_cast<int>(analog.modes.size());
+    const int points = 1 + 2 * modes, elements = 2 + 4 * modes;
+    check_nastran_choice(c, std::max(points, elements));
+    const bool turns = c.frame == AccelerationFrame::vehicle;
+    std::vector<std::string> head = header;
+    head.push_back("");
+    for (const auto& l : placement_lines(c, base,
+                                         "CORD2R " + integer(base) + "; GRID " + integer(base) +
+                                             " to " + integer(base + points - 1) + "; elements " +
+                                             integer(c.placement.attach_grid ? base : base + 1) +
+                                             " to " + integer(base + elements - 1)))
+        head.push_back(l);
+    char b[1024];
+    std::snprintf(b, sizeof b,
+                  "Spring-mass analog of the same solve, in the x-z plane of the tank frame: the "
+                  "fixed mass m_0 = %.10g kg at z_0 = %.10g m (CONM2 on GRID %d at z = %.10g m, "
+                  "offset along the axis), pitch inertia I_0 = %.10g kg m^2 about x and y at the "
+                  "fixed mass, none about the axis. Per slosh mode n a mass grid point (free in x "
+                  "only: RBE2 23456 to the tank grid) with a CONM2 m_n, an attachment grid point "
+                  "at the same height (RBE2 123456) and a CELAS2 k_n in x between them, at %s.",
+                  analog.fixed_mass, analog.fixed_height, base, grid_z, analog.fixed_inertia,
+                  turns ? "z_n (the vehicle frame: d_n counts the moment of the slosh mass's "
+                          "weight in a frame turning with the tank)"
+                        : "the pendulum hinge z_n + L_n (the space frame)");
+    head.push_back(b);
+    for (const auto& s : analog.modes) {
+        std::snprintf(b, sizeof b, "mode %d: m_%d = %.10g kg, k_%d = %.10g N/m at z = %.10g m", s.n,
+                      s.n, s.mass, s.n, s.spring, s.height);
+        head.push_back(b);
+    }
+    head.push_back("The CONM2 masses also move with the tank in y and along the axis (a CONM2 is "
+                   "isotropic): hold those components in a model of the x-z plane. No matrices "
+                   "and no case control: INCLUDE this file in the bulk data. Include either "
+                   "this file or the DMIG file of the same run, never both.");
+    std::string out = nastran_comments(head) + tank_cards(c, grid_z);
+    int eid = base + 1, grid = base + 1;
+    const std::string zero = nastran_real16(0.0), frame = integer(base);
+    out += large_card("CONM2",
+                      {integer(eid++), integer(base), frame, nastran_real16(analog.fixed_mass),
+                       zero, zero, nastran_real16(analog.fixed_height - grid_z), "",
+                       nastran_real16(analog.fixed_inertia), zero,
+                       nastran_real16(analog.fixed_inertia), zero, zero, zero});
+    for (const auto& s : analog.modes) {
+        const int mass_grid = grid++, attach_grid = grid++;
+        for (int g : {mass_grid, attach_grid})
+            out += frame_grid(g, base, {0, 0, s.height});
+        out += small_card("RBE2", {integer(eid++), integer(base), rigid_but_x, integer(mass_grid)});
+        out += small_card("RBE2", {integer(eid++), integer(base), rigid_all, integer(attach_grid)});
+        out += large_card("CONM2",
+                          {integer(eid++), integer(mass_grid), frame, nastran_real16(s.mass)});
+        out += large_card("CELAS2",
+                          {integer(eid++), nastran_real16(s.spring), integer(mass_grid),
+                           integer(x_component), integer(attach_grid), integer(x_component)});
+    }
+    return out;
+}
+
+} // namespace slosh::verify
