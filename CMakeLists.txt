@@ -188,6 +188,7 @@ add_library(slosh_verify
   verify/output/atomic_file.cpp
   verify/export/nastran_cards.cpp
   verify/export/nastran_liquid.cpp
+  verify/export/nastran_vehicle.cpp
   verify/output/temporaries.cpp
   verify/output/run_process.cpp
   verify/output/output_paths.cpp

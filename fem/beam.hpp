@@ -78,6 +78,11 @@ class BeamStructure {
         double translational, rotational;
     };
     const std::vector<Spring>& springs() const { return m_springs; }
+    struct Lumped {
+        int node;
+        double mass, inertia; // kg, kg m^2 (pitch, about its own centre)
+    };
+    const std::vector<Lumped>& lumped_masses() const { return m_lumped; }
 
     /// The assembled matrices (dof_count square).
     Eigen::MatrixXd mass() const;
@@ -87,10 +92,6 @@ class BeamStructure {
     Eigen::MatrixXd rigid_modes(double z_ref) const;
 
   private:
-    struct Lumped {
-        int node;
-        double mass, inertia;
-    };
     void check_node(int node, const char* what) const;
     std::vector<double> m_z;
     std::vector<int> m_beam;

@@ -183,6 +183,8 @@ struct VehicleOptions {
     std::string profile; // flight profile CSV: the modes at every time
     std::string chart;   // with a profile: frequency-time chart (gnuplot script)
     int jobs = 0;        // with a profile: times solved at once; 0: every core
+    std::string nastran; // SOL 103 deck of the vehicle (verify/export/nastran_vehicle.hpp)
+    NastranOptions nastran_options;
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);

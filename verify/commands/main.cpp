@@ -285,6 +285,9 @@ int run(int argc, char** argv) {
     vehicle->add_option("-o,--output", vo.output, "output file");
     vehicle->add_option("--shapes", vo.shapes, "write the mode shapes to this CSV file");
     vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
+    vehicle->add_option("--nastran", vo.nastran,
+                        "NASTRAN SOL 103 deck of the vehicle with one --liquid (always SI)");
+    add_nastran_options(vehicle, vo.nastran_options);
     vehicle->add_option("--report", vo.report,
                         "write an HTML report with mode-shape figures into this folder");
     vehicle->add_option("--profile", vo.profile, "flight profile CSV: the modes at every time");

@@ -15,6 +15,7 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/commands/vehicle_setup.hpp"
+#include "verify/export/nastran_vehicle.hpp"
 #include "verify/output/atomic_file.hpp"
 #include "verify/output/json_append.hpp"
 #include "verify/output/number_text.hpp"
@@ -97,6 +98,23 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     const UnitSystem& system = setup.system;
     const AccelerationFrame frame = setup.frame;
     const std::vector<LiquidKind>& left_out = setup.left_out;
+    std::optional<NastranChoice> nastran;
+    if (!o.nastran.empty()) {
+        const NastranOptions& no = o.nastran_options;
+        if (kinds.size() != 1)
+            throw InputError("--nastran: the deck holds one representation of the liquid: give "
+                             "--liquid fem, lagrangian, analog or frozen");
+        if (!no.frame.empty() && no.frame != frame_name(frame))
+            throw InputError("--nastran-frame " + no.frame +
+                             ": the deck is the model solved, in "
+                             "--frame " +
+                             frame_name(frame) + " (give --frame " + no.frame + ")");
+        nastran =
+            nastran_choice(no.frame, frame, no.position, no.axis, no.grid, no.id_base, no.prefix);
+        if (nastran->placement.attach_grid != 0)
+            throw InputError("--nastran-grid: the vehicle deck defines all its grids (give the "
+                             "vehicle's place with --nastran-position and --nastran-axis)");
+    }
     const DisplayUnit &L = system.length, &Mu = system.mass, &Au = system.acceleration;
     const bool us = system.name == "us";
     const std::string Ls = us ? "_in" : "_m", Ms = us ? "_slug" : "_kg";
@@ -300,6 +318,18 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     // leaves none of them.
     if (report)
         report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset});
+    if (nastran) {
+        try {
+            files.add(o.nastran, nastran_vehicle_deck(v, s, tanks, kinds.front(), *nastran, o.modes,
+                                                      {"slosh vehicle: " + v.name + " (" + v.path +
+                                                       "), preset " + o.preset + ", liquid " +
+                                                       liquid_name(kinds.front()) + "."}));
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            throw fem::NumericalError(e.what());
+        }
+    }
     if (!o.output.empty())
         files.add(o.output, t.str());
     files.commit();

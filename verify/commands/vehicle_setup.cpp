@@ -34,7 +34,8 @@ VehicleSetup vehicle_setup(const VehicleOptions& o) {
     check_outputs({{"-o", o.output},
                    {"--shapes", o.shapes},
                    {"--chart", o.chart},
-                   {"--chart (its SVG)", svg}},
+                   {"--chart (its SVG)", svg},
+                   {"--nastran", o.nastran}},
                   inputs);
     TankCase own; // the vehicle file's length unit picks the default system
     own.length_unit_name = s.model.length_unit_name;

@@ -184,6 +184,27 @@ std::string nastran_comments(const std::vector<std::string>& lines) {
     return out;
 }
 
+std::string dmig_cards(const std::string& name, const Eigen::MatrixXd& M,
+                       const std::vector<NastranDof>& dofs) {
+    // DMIG header: "0" in field 3, form 6 (symmetric), input type 2 (double precision).
+    constexpr int symmetric_form = 6, double_precision = 2;
+    std::string out = large_card(
+        "DMIG", {name, "0", std::to_string(symmetric_form), std::to_string(double_precision)});
+    for (int j = 0; j < M.cols(); ++j) {
+        std::vector<std::string> f = {name, std::to_string(dofs[j].point),
+                                      std::to_string(dofs[j].component), ""};
+        for (int i = 0; i <= j; ++i) {
+            if (M(i, j) == 0.0)
+                continue; // a column entry lists its nonzero terms only
+            f.insert(f.end(), {std::to_string(dofs[i].point), std::to_string(dofs[i].component),
+                               nastran_real16(M(i, j)), ""});
+        }
+        if (f.size() > large_fields_per_line)
+            out += large_card("DMIG", f);
+    }
+    return out;
+}
+
 std::string spoint_cards(const std::vector<int>& points) {
     std::string out;
     for (std::size_t k = 0; k < points.size(); k += small_fields_per_line) {
@@ -212,7 +233,7 @@ std::string frame_grid(int id, int frame, const Eigen::Vector3d& x, const std::s
 }
 
 std::vector<std::string> placement_lines(const NastranChoice& c, int tank_grid,
-                                         const std::string& ids_used) {
+                                         const std::string& ids_used, const std::string& system) {
     const NastranPlacement& p = c.placement;
     const Eigen::Matrix3d T = tank_frame(p.axis);
     const bool turns = c.frame == AccelerationFrame::vehicle;
@@ -226,10 +247,9 @@ std::vector<std::string> placement_lines(const NastranChoice& c, int tank_grid,
     out.push_back("Units: SI throughout: kg, m, s, N, rad (mass kg, stiffness N/m, N, N m; "
                   "inertia kg m^2). A model in other units must convert these entries.");
     out.push_back("Placement: CORD2R " + std::to_string(c.naming.id_base) +
-                  " (defined below, in basic) is the tank's frame: origin at the case's z = 0, " +
-                  vector_text(p.origin) + " m in basic; its z along the tank axis " +
-                  vector_text(T.col(2)) + "; its x, the plane of the lateral motion, " +
-                  vector_text(T.col(0)) +
+                  " (defined below, in basic) is " + system + ", " + vector_text(p.origin) +
+                  " m in basic; its z along the axis " + vector_text(T.col(2)) +
+                  "; its x, the plane of the lateral motion, " + vector_text(T.col(0)) +
                   ". Every GRID of this file has CP = CD = that system, so the file may be "
                   "included anywhere in a model unchanged.");
     if (p.attach_grid > 0)

@@ -46,6 +46,12 @@ struct NastranChoice {
     NastranNaming naming;
 };
 
+/// A degree of freedom: a grid point's component 1..6, or a scalar point (component 0).
+struct NastranDof {
+    int point = 0;
+    int component = 0;
+};
+
 /// The largest identification number a field of 8 characters holds.
 constexpr int nastran_max_id = 99999999;
 /// The longest matrix-name prefix: NASTRAN names are 8 characters, the longest suffix "KG".
@@ -81,6 +87,10 @@ std::string large_card(const std::string& name, std::vector<std::string> fields)
 std::string small_card(const std::string& name, const std::vector<std::string>& fields);
 /// '$' comment lines, words wrapped within a card image's 80 columns, printable ASCII only.
 std::string nastran_comments(const std::vector<std::string>& lines);
+/// A DMIG* matrix `name` (large field, double precision, symmetric: form 6, the upper triangle
+/// by columns, zero terms left out) of M on the degrees of freedom `dofs` (its rows).
+std::string dmig_cards(const std::string& name, const Eigen::MatrixXd& M,
+                       const std::vector<NastranDof>& dofs);
 /// SPOINT entries (small field, eight to a line).
 std::string spoint_cards(const std::vector<int>& points);
 
@@ -90,8 +100,9 @@ std::string tank_frame_card(int id, const NastranPlacement& p);
 /// (empty: none).
 std::string frame_grid(int id, int frame, const Eigen::Vector3d& x, const std::string& ps = "");
 
-/// The comment lines stating the placement, the frame and the IDs, for every file's header.
+/// The comment lines stating the placement, the frame and the IDs, for every file's header;
+/// `system` says what the CORD2R is ("the tank's frame: origin at the case's z = 0").
 std::vector<std::string> placement_lines(const NastranChoice& c, int tank_grid,
-                                         const std::string& ids_used);
+                                         const std::string& ids_used, const std::string& system);
 
 } // namespace slosh::verify

@@ -8,9 +8,6 @@ namespace slosh::verify {
 
 namespace {
 
-// DMIG header: "0" in field 3, form 6 (symmetric), input type 2 (double precision).
-constexpr int symmetric_form = 6;
-constexpr int double_precision = 2;
 constexpr int x_component = 1, pitch_component = 5;
 // A coordinate's name in the degree-of-freedom map: the longest that keeps the line within a
 // card image's 80 columns beside the widest degree of freedom ("GRID 99999999 component 5").
@@ -18,6 +15,7 @@ constexpr std::size_t max_label_width = 28;
 const char* const rigid_all = "123456";
 const char* const rigid_but_x = "23456";
 const char* const out_of_plane = "2346"; // PS of a free tank grid: y, axial, roll, yaw held
+const char* const tank_system = "the tank's frame: origin at the case's z = 0";
 
 std::string integer(int v) {
     return std::to_string(v);
@@ -26,24 +24,6 @@ std::string integer(int v) {
 std::string dof_text(const NastranDof& d) {
     return d.component == 0 ? "SPOINT " + integer(d.point)
                             : "GRID " + integer(d.point) + " component " + integer(d.component);
-}
-
-std::string dmig(const std::string& name, const Eigen::MatrixXd& M,
-                 const std::vector<NastranDof>& dofs) {
-    std::string out =
-        large_card("DMIG", {name, "0", integer(symmetric_form), integer(double_precision)});
-    for (int j = 0; j < M.cols(); ++j) {
-        std::vector<std::string> f = {name, integer(dofs[j].point), integer(dofs[j].component), ""};
-        for (int i = 0; i <= j; ++i) {
-            if (M(i, j) == 0.0)
-                continue; // a column entry lists its nonzero terms only
-            f.insert(f.end(), {integer(dofs[i].point), integer(dofs[i].component),
-                               nastran_real16(M(i, j)), ""});
-        }
-        if (f.size() > 4)
-            out += large_card("DMIG", f);
-    }
-    return out;
 }
 
 // The cards both files begin with: the tank frame, the tank grid (held out of plane when it
@@ -118,7 +98,8 @@ std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice&
          placement_lines(c, base,
                          "CORD2R " + integer(base) + "; GRID " + integer(base) + spoint_range +
                              (c.placement.attach_grid ? "; RBE2 element " + integer(base) : "") +
-                             "; matrices " + Mn + ", " + Kn + (weight ? ", " + Gn : "")))
+                             "; matrices " + Mn + ", " + Kn + (weight ? ", " + Gn : ""),
+                         tank_system))
         head.push_back(l);
     head.push_back("Coordinates: the shapes' q_a (m or rad), then xi_n, the free-surface "
                    "elevation (m) of m = 1 mode n at the outer contact line, " +
@@ -155,11 +136,11 @@ std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice&
     std::string out = nastran_comments(head) + map + nastran_comments(tail);
     out += tank_cards(c, m.grid_z);
     out += spoint_cards(spoints);
-    out += dmig(Mn, m.A, dofs);
-    out += dmig(Kn, m.B, dofs);
+    out += dmig_cards(Mn, m.A, dofs);
+    out += dmig_cards(Kn, m.B, dofs);
     if (weight) {
         const std::vector<NastranDof> q_dofs(dofs.begin(), dofs.begin() + m.B_g.rows());
-        out += dmig(Gn, m.B_g, q_dofs);
+        out += dmig_cards(Gn, m.B_g, q_dofs);
     }
     return out;
 }
@@ -176,7 +157,8 @@ std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double gr
                                          "CORD2R " + integer(base) + "; GRID " + integer(base) +
                                              " to " + integer(base + points - 1) + "; elements " +
                                              integer(c.placement.attach_grid ? base : base + 1) +
-                                             " to " + integer(base + elements - 1)))
+                                             " to " + integer(base + elements - 1),
+                                         tank_system))
         head.push_back(l);
     char b[1024];
     std::snprintf(b, sizeof b,

@@ -15,12 +15,6 @@
 
 namespace slosh::verify {
 
-/// A degree of freedom: a grid point's component 1..6, or a scalar point (component 0).
-struct NastranDof {
-    int point = 0;
-    int component = 0;
-};
-
 /// Where each coordinate lives: the first rigid translation on the tank grid's component 1 (x of
 /// the tank frame), the first rigid rotation on its component 5 (rotation about the frame's y,
 /// which moves a point at height z by (z - z_ref) in x: the coupling note's W = z - z_ref,

@@ -272,3 +272,53 @@ TEST(NastranDecks, BadOptionsFailInOneLine) {
         EXPECT_FALSE(fs::exists(s / "x.bdf")) << option;
     }
 }
+
+// slosh vehicle --nastran: the complete SOL 103 deck of the example vehicle (six tanks), read
+// by the tests' model under its own case control, gives the frequencies the same run prints to
+// 1e-6 (the analog as CONM2/CELAS2 tied to the beams by MPC; the FEM liquid, the report's method
+// and the frozen liquid as DMIG), in either frame, with its two rigid-body modes, and placed
+// along basic x the same.
+TEST(NastranDecks, VehicleDeckMatchesSloshVehicle) {
+    const Scratch s("vehicle");
+    for (const auto& [liquid, place] : std::vector<std::pair<std::string, std::string>>{
+             {"analog", ""},
+             {"fem", ""},
+             {"lagrangian", ""},
+             {"frozen", ""},
+             {"fem", " --frame space"},
+             {"analog", " --frame space --nastran-prefix V2"},
+             {"analog", " --nastran-axis 1,0,0 --nastran-position 5,-2,1 --nastran-id-base 7"}}) {
+        const auto r =
+            run_slosh("vehicle --model cases/vehicles/example.toml --preset coarse "
+                      "--modes 10 --format json --liquid " +
+                      liquid + " -o " + (s / "v.json") + " --nastran " + (s / "v.bdf") + place);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto j = nlohmann::json::parse(slurp(s / "v.json"));
+        std::vector<double> printed;
+        for (const auto& m : j["runs"][0]["modes"])
+            printed.push_back(m["frequency_hz"]);
+        const auto deck = slosh::test::read_nastran_deck(slurp(s / "v.bdf"));
+        int rigid = 0;
+        const auto hz = slosh::test::nastran_frequencies(deck.bulk, deck.control, &rigid);
+        EXPECT_EQ(rigid, 2) << liquid << place;
+        expect_same(hz, printed, 10, 1e-6, "example " + liquid + place);
+    }
+}
+
+// slosh vehicle --nastran refuses what the deck cannot be, in one line, before any file.
+TEST(NastranDecks, VehicleDeckRefusesWhatItCannotBe) {
+    const Scratch s("vehicle_bad");
+    for (const auto& [option, name] : std::vector<std::pair<std::string, std::string>>{
+             {"--liquid all", "--nastran"},
+             {"--nastran-grid 5", "--nastran-grid"},
+             {"--nastran-frame space", "--nastran-frame"},
+             {"--nastran-prefix abc", "--nastran-prefix"}}) {
+        const auto r = run_slosh("vehicle --model cases/vehicles/example.toml --preset coarse "
+                                 "--nastran " +
+                                 (s / "x.bdf") + " " + option);
+        EXPECT_EQ(r.status, 2) << option << ": " << r.err;
+        EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(s / "x.bdf")) << option;
+    }
+}
