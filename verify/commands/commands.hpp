@@ -127,6 +127,7 @@ struct NastranOptions {
     int grid = 0;                   // --nastran-grid: the model's GRID, 0 none
     int id_base = 1000;             // --nastran-id-base
     std::string prefix = "LIQ";     // --nastran-prefix
+    std::string motion = "planar";  // --nastran-motion: planar or 3d
 };
 
 struct LagrangeOptions {

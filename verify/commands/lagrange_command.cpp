@@ -242,6 +242,7 @@ void add_nastran(OutputFiles& files, const Run& r, const ShapeSet& shapes,
             nm.units = an.units;
             nm.shapes = shapes.shapes;
             nm.grid_z = grid_z;
+            nm.liquid_mass = P.liquid_mass;
             if (choice.frame == AccelerationFrame::vehicle) {
                 const fem::PropellantMatrices V = fem::in_vehicle_frame(P, h);
                 nm.A = V.A();
@@ -281,7 +282,7 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
         inputs);
     const NastranOptions& no = o.nastran_options;
     const NastranChoice choice = nastran_choice(no.frame, AccelerationFrame::vehicle, no.position,
-                                                no.axis, no.grid, no.id_base, no.prefix);
+                                                no.axis, no.grid, no.id_base, no.prefix, no.motion);
     const ShapeSet shapes = load_shapes(o.shapes_path);
     const double h = select_fill(tank, o.fill, "--fill");
     const UnitSystem system = unit_system(o.units, tank, "--units");

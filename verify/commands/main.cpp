@@ -84,6 +84,8 @@ void add_nastran_options(CLI::App* app, verify::NastranOptions& o) {
                     "NASTRAN files: the model's GRID the tank is rigid with");
     app->add_option("--nastran-id-base", o.id_base, "NASTRAN files: first ID of every kind (1000)");
     app->add_option("--nastran-prefix", o.prefix, "NASTRAN files: matrix-name prefix (LIQ)");
+    app->add_option("--nastran-motion", o.motion,
+                    "NASTRAN files: planar (x-z plane) or 3d (both planes and axial)");
 }
 
 int checked_stdout(int status) {

@@ -109,8 +109,11 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
                              ": the deck is the model solved, in "
                              "--frame " +
                              frame_name(frame) + " (give --frame " + no.frame + ")");
-        nastran =
-            nastran_choice(no.frame, frame, no.position, no.axis, no.grid, no.id_base, no.prefix);
+        nastran = nastran_choice(no.frame, frame, no.position, no.axis, no.grid, no.id_base,
+                                 no.prefix, no.motion);
+        if (nastran->three_d)
+            throw InputError("--nastran-motion 3d: the vehicle deck is slosh vehicle's model, "
+                             "lateral motion in one plane (give --nastran-motion planar)");
         if (nastran->placement.attach_grid != 0)
             throw InputError("--nastran-grid: the vehicle deck defines all its grids (give the "
                              "vehicle's place with --nastran-position and --nastran-axis)");

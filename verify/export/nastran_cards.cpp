@@ -67,8 +67,12 @@ Eigen::Vector3d nastran_vector(const std::string& text, const std::string& optio
 
 NastranChoice nastran_choice(const std::string& frame, AccelerationFrame default_frame,
                              const std::string& position, const std::string& axis, int grid,
-                             int id_base, const std::string& prefix) {
+                             int id_base, const std::string& prefix, const std::string& motion) {
     NastranChoice c;
+    if (motion != "planar" && motion != "3d")
+        throw InputError("--nastran-motion: '" + nastran_text(motion, 32) +
+                         "' is not planar or 3d");
+    c.three_d = motion == "3d";
     if (frame.empty())
         c.frame = default_frame;
     else if (frame == "vehicle" || frame == "space")

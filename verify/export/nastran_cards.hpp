@@ -42,6 +42,10 @@ struct NastranNaming {
 /// What every NASTRAN output shares.
 struct NastranChoice {
     AccelerationFrame frame = AccelerationFrame::vehicle;
+    /// A tank's files in 3-D: both lateral planes (x on components 1 and 5, y on 2 and 4, each
+    /// with its own slosh coordinates) and the axial liquid mass (component 3), instead of the
+    /// x-z plane only (slosh vehicle's model).
+    bool three_d = false;
     NastranPlacement placement;
     NastranNaming naming;
 };
@@ -62,7 +66,8 @@ constexpr std::size_t nastran_max_prefix = 6;
 /// InputError naming the option.
 NastranChoice nastran_choice(const std::string& frame, AccelerationFrame default_frame,
                              const std::string& position, const std::string& axis, int grid,
-                             int id_base, const std::string& prefix);
+                             int id_base, const std::string& prefix,
+                             const std::string& motion = "planar");
 
 /// "X,Y,Z" (three reals) for option `option`; throws InputError naming it.
 Eigen::Vector3d nastran_vector(const std::string& text, const std::string& option);

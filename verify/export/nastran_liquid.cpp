@@ -15,6 +15,9 @@ constexpr std::size_t max_label_width = 28;
 const char* const rigid_all = "123456";
 const char* const rigid_but_x = "23456";
 const char* const out_of_plane = "2346"; // PS of a free tank grid: y, axial, roll, yaw held
+const char* const roll = "6"; // PS of a free 3-D tank grid: no roll inertia in potential flow
+constexpr int y_component = 2, axial_component = 3, pitch_x_component = 4;
+const char* const rigid_but_lateral = "3456";
 const char* const tank_system = "the tank's frame: origin at the case's z = 0";
 
 std::string integer(int v) {
@@ -32,7 +35,7 @@ std::string tank_cards(const NastranChoice& c, double grid_z) {
     const int base = c.naming.id_base;
     std::string out = tank_frame_card(base, c.placement);
     const bool free = c.placement.attach_grid == 0;
-    out += frame_grid(base, base, {0, 0, grid_z}, free ? out_of_plane : "");
+    out += frame_grid(base, base, {0, 0, grid_z}, free ? (c.three_d ? roll : out_of_plane) : "");
     if (!free)
         out += small_card(
             "RBE2", {integer(base), integer(c.placement.attach_grid), rigid_all, integer(base)});
@@ -77,10 +80,87 @@ double tank_grid_height(const std::vector<fem::DeflectionShape>& shapes, double 
     return fallback_z;
 }
 
-std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice& c) {
+namespace {
+
+// The coordinates of a 3-D file: the x plane's, the y plane's (the first translation on
+// component 2, the first rotation on component 4 with its sign reversed: a rotation about x
+// moves a point at height z by -theta (z - z_ref) in y; the rest on their own SPOINTs), and
+// the axial translation; with the labels, units and signs.
+struct Coordinates {
+    std::vector<NastranDof> dofs;
+    std::vector<std::string> labels, units;
+    std::vector<double> signs;
+    int per_plane = 0;
+};
+
+Coordinates coordinates(const NastranLiquid& m, const NastranChoice& c) {
     const int n = static_cast<int>(m.labels.size()), base = c.naming.id_base;
-    const std::vector<NastranDof> dofs =
-        nastran_dofs(m.shapes, n - static_cast<int>(m.shapes.size()), base, base + 1);
+    Coordinates out;
+    out.per_plane = n;
+    out.dofs = nastran_dofs(m.shapes, n - static_cast<int>(m.shapes.size()), base, base + 1);
+    out.labels = m.labels;
+    out.units = m.units;
+    out.signs.assign(n, 1.0);
+    if (!c.three_d)
+        return out;
+    int spoint = base + 1;
+    for (const auto& d : out.dofs)
+        if (d.component == 0)
+            spoint = std::max(spoint, d.point + 1);
+    for (int i = 0; i < n; ++i) {
+        const NastranDof& d = out.dofs[i];
+        NastranDof y = d;
+        double sign = 1;
+        if (d.component == x_component)
+            y.component = y_component;
+        else if (d.component == pitch_component)
+            y.component = pitch_x_component, sign = -1;
+        else
+            y.point = spoint++;
+        out.dofs.push_back(y);
+        out.labels.push_back(m.labels[i] + ".y");
+        out.units.push_back(m.units[i]);
+        out.signs.push_back(sign);
+    }
+    out.dofs.push_back({base, axial_component});
+    out.labels.push_back("axial");
+    out.units.push_back("m");
+    out.signs.push_back(1);
+    return out;
+}
+
+// A matrix of the x plane in the coordinates of `k` (the first `rows` of each plane): the plane
+// itself, the y plane with its signs, and `axial` on the axial coordinate when it is there.
+Eigen::MatrixXd in_coordinates(const Eigen::MatrixXd& X, const Coordinates& k, double axial) {
+    if (k.dofs.size() == static_cast<std::size_t>(k.per_plane))
+        return X;
+    const int n = static_cast<int>(X.rows());
+    const bool whole = n == k.per_plane;
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(2 * n + (whole ? 1 : 0), 2 * n + (whole ? 1 : 0));
+    out.topLeftCorner(n, n) = X;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            out(n + i, n + j) = X(i, j) * k.signs[k.per_plane + i] * k.signs[k.per_plane + j];
+    if (whole)
+        out(2 * n, 2 * n) = axial;
+    return out;
+}
+
+// The degrees of freedom of the first `rows` coordinates of each plane (B_g: the shapes').
+std::vector<NastranDof> plane_rows(const Coordinates& k, int rows) {
+    std::vector<NastranDof> out(k.dofs.begin(), k.dofs.begin() + rows);
+    if (k.dofs.size() != static_cast<std::size_t>(k.per_plane))
+        out.insert(out.end(), k.dofs.begin() + k.per_plane, k.dofs.begin() + k.per_plane + rows);
+    return out;
+}
+
+} // namespace
+
+std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice& c) {
+    const int base = c.naming.id_base;
+    const Coordinates k = coordinates(m, c);
+    const std::vector<NastranDof>& dofs = k.dofs;
+    const int n = static_cast<int>(dofs.size());
     std::vector<int> spoints;
     for (const auto& d : dofs)
         if (d.component == 0)
@@ -101,20 +181,29 @@ std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice&
                              "; matrices " + Mn + ", " + Kn + (weight ? ", " + Gn : ""),
                          tank_system))
         head.push_back(l);
-    head.push_back("Coordinates: the shapes' q_a (m or rad), then xi_n, the free-surface "
-                   "elevation (m) of m = 1 mode n at the outer contact line, " +
-                   frame_words(c.frame) +
-                   ". T = qdot^T A qdot / 2, P = q^T B q / 2. In-plane only: components 1 "
-                   "(x) and 5 (rotation about y) of the tank grid in the tank frame; its y, "
-                   "axial and roll components get nothing from this file.");
+    head.push_back(
+        "Coordinates: the shapes' q_a (m or rad), then xi_n, the free-surface "
+        "elevation (m) of m = 1 mode n at the outer contact line, " +
+        frame_words(c.frame) + ". T = qdot^T A qdot / 2, P = q^T B q / 2. " +
+        (c.three_d
+             ? std::string("3-D: the x plane on components 1 and 5 of the tank grid, the y "
+                           "plane (coordinates '.y') on 2 and 4 (a rotation about x moves a "
+                           "point at height z by -theta (z - z_ref) in y: its sign reversed), "
+                           "each plane's slosh coordinates on their own SPOINTs, the liquid's "
+                           "mass on component 3 (axial: the liquid moving with the tank, its "
+                           "m = 0 slosh left out) and nothing on roll (6): potential flow in "
+                           "an axisymmetric tank has no roll inertia.")
+             : std::string("In-plane only: components 1 (x) and 5 (rotation about "
+                           "y) of the tank grid in the tank frame; its y, axial "
+                           "and roll components get nothing from this file.")));
     head.push_back("Degrees of freedom (GRID " + integer(base) +
                    " and the SPOINTs are defined below):");
     std::string map;
     for (int i = 0; i < n; ++i) {
         char b[160];
-        std::snprintf(b, sizeof b, "$ coordinate %2d %-16s %-4s %s\n", i + 1,
-                      nastran_text(m.labels[i], max_label_width).c_str(), m.units[i].c_str(),
-                      dof_text(dofs[i]).c_str());
+        std::snprintf(b, sizeof b, "$ coordinate %2d %-16s %-4s %s%s\n", i + 1,
+                      nastran_text(k.labels[i], max_label_width).c_str(), k.units[i].c_str(),
+                      dof_text(dofs[i]).c_str(), k.signs[i] < 0 ? " (sign reversed)" : "");
         map += b;
     }
     std::vector<std::string> tail = {
@@ -136,19 +225,18 @@ std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice&
     std::string out = nastran_comments(head) + map + nastran_comments(tail);
     out += tank_cards(c, m.grid_z);
     out += spoint_cards(spoints);
-    out += dmig_cards(Mn, m.A, dofs);
-    out += dmig_cards(Kn, m.B, dofs);
-    if (weight) {
-        const std::vector<NastranDof> q_dofs(dofs.begin(), dofs.begin() + m.B_g.rows());
-        out += dmig_cards(Gn, m.B_g, q_dofs);
-    }
+    out += dmig_cards(Mn, in_coordinates(m.A, k, m.liquid_mass), dofs);
+    out += dmig_cards(Kn, in_coordinates(m.B, k, 0.0), dofs);
+    if (weight)
+        out += dmig_cards(Gn, in_coordinates(m.B_g, k, 0.0),
+                          plane_rows(k, static_cast<int>(m.B_g.rows())));
     return out;
 }
 
 std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double grid_z,
                                   const std::vector<std::string>& header, const NastranChoice& c) {
     const int base = c.naming.id_base, modes = static_cast<int>(analog.modes.size());
-    const int points = 1 + 2 * modes, elements = 2 + 4 * modes;
+    const int points = 1 + 2 * modes, elements = 2 + 5 * modes;
     check_nastran_choice(c, std::max(points, elements));
     const bool turns = c.frame == AccelerationFrame::vehicle;
     std::vector<std::string> head = header;
@@ -162,13 +250,17 @@ std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double gr
         head.push_back(l);
     char b[1024];
     std::snprintf(b, sizeof b,
-                  "Spring-mass analog of the same solve, in the x-z plane of the tank frame: the "
+                  "Spring-mass analog of the same solve, %s: the "
                   "fixed mass m_0 = %.10g kg at z_0 = %.10g m (CONM2 on GRID %d at z = %.10g m, "
                   "offset along the axis), pitch inertia I_0 = %.10g kg m^2 about x and y at the "
-                  "fixed mass, none about the axis. Per slosh mode n a mass grid point (free in x "
-                  "only: RBE2 23456 to the tank grid) with a CONM2 m_n, an attachment grid point "
-                  "at the same height (RBE2 123456) and a CELAS2 k_n in x between them, at %s.",
+                  "fixed mass, none about the axis. Per slosh mode n a mass grid point (free %s: "
+                  "RBE2 %s to the tank grid) with a CONM2 m_n, an attachment grid point "
+                  "at the same height (RBE2 123456) and a CELAS2 k_n %s between them, at %s.",
+                  c.three_d ? "in 3-D (both lateral planes)" : "in the x-z plane of the tank frame",
                   analog.fixed_mass, analog.fixed_height, base, grid_z, analog.fixed_inertia,
+                  c.three_d ? "in x and y" : "in x only",
+                  c.three_d ? rigid_but_lateral : rigid_but_x,
+                  c.three_d ? "in x and one in y" : "in x",
                   turns ? "z_n (the vehicle frame: d_n counts the moment of the slosh mass's "
                           "weight in a frame turning with the tank)"
                         : "the pendulum hinge z_n + L_n (the space frame)");
@@ -178,8 +270,12 @@ std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double gr
                       s.n, s.mass, s.n, s.spring, s.height);
         head.push_back(b);
     }
-    head.push_back("The CONM2 masses also move with the tank in y and along the axis (a CONM2 is "
-                   "isotropic): hold those components in a model of the x-z plane. No matrices "
+    head.push_back(std::string(c.three_d ? "The CONM2 masses move with the tank along the axis "
+                                           "(the DMIG file's axial liquid mass). "
+                                         : "The CONM2 masses also move with the tank in y and "
+                                           "along the axis (a CONM2 is isotropic): hold those "
+                                           "components in a model of the x-z plane. ") +
+                   "No matrices "
                    "and no case control: INCLUDE this file in the bulk data. Include either "
                    "this file or the DMIG file of the same run, never both.");
     std::string out = nastran_comments(head) + tank_cards(c, grid_z);
@@ -194,13 +290,17 @@ std::string nastran_liquid_analog(const fem::MechanicalAnalog& analog, double gr
         const int mass_grid = grid++, attach_grid = grid++;
         for (int g : {mass_grid, attach_grid})
             out += frame_grid(g, base, {0, 0, s.height});
-        out += small_card("RBE2", {integer(eid++), integer(base), rigid_but_x, integer(mass_grid)});
+        out +=
+            small_card("RBE2", {integer(eid++), integer(base),
+                                c.three_d ? rigid_but_lateral : rigid_but_x, integer(mass_grid)});
         out += small_card("RBE2", {integer(eid++), integer(base), rigid_all, integer(attach_grid)});
         out += large_card("CONM2",
                           {integer(eid++), integer(mass_grid), frame, nastran_real16(s.mass)});
-        out += large_card("CELAS2",
-                          {integer(eid++), nastran_real16(s.spring), integer(mass_grid),
-                           integer(x_component), integer(attach_grid), integer(x_component)});
+        for (int comp : {x_component, y_component})
+            if (comp == x_component || c.three_d)
+                out += large_card("CELAS2",
+                                  {integer(eid++), nastran_real16(s.spring), integer(mass_grid),
+                                   integer(comp), integer(attach_grid), integer(comp)});
     }
     return out;
 }

@@ -31,9 +31,10 @@ struct NastranLiquid {
     std::vector<std::string> header;        // the run, as comment lines (without "$ ")
     std::vector<std::string> labels, units; // per coordinate (units "m" or "rad")
     std::vector<fem::DeflectionShape> shapes;
-    Eigen::MatrixXd A, B; // all coordinates in the choice's frame, SI (kg, m, rad; N)
-    Eigen::MatrixXd B_g;  // the shapes' block (space frame only; empty: not written)
-    double grid_z = 0;    // m: the tank grid's height in the tank frame (tank_grid_height)
+    Eigen::MatrixXd A, B;   // all coordinates in the choice's frame, SI (kg, m, rad; N)
+    Eigen::MatrixXd B_g;    // the shapes' block (space frame only; empty: not written)
+    double grid_z = 0;      // m: the tank grid's height in the tank frame (tank_grid_height)
+    double liquid_mass = 0; // kg: the axial mass of a 3-D file (NastranChoice::three_d)
 };
 
 /// The file of the matrices: CORD2R, the tank grid, the RBE2 to the model's grid, SPOINTs, DMIG*

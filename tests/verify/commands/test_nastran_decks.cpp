@@ -264,7 +264,8 @@ TEST(NastranDecks, BadOptionsFailInOneLine) {
              {"--nastran-id-base 0", "--nastran-id-base"},
              {"--nastran-axis 0,0,0", "--nastran-axis"},
              {"--nastran-position 1,2", "--nastran-position"},
-             {"--nastran-grid 1000", "--nastran-grid"}}) {
+             {"--nastran-grid 1000", "--nastran-grid"},
+             {"--nastran-motion sideways", "--nastran-motion"}}) {
         const auto r = run_slosh(lagrange_case + " --nastran " + (s / "x.bdf") + " " + option);
         EXPECT_EQ(r.status, 2) << option << ": " << r.err;
         EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
@@ -312,7 +313,8 @@ TEST(NastranDecks, VehicleDeckRefusesWhatItCannotBe) {
              {"--liquid all", "--nastran"},
              {"--nastran-grid 5", "--nastran-grid"},
              {"--nastran-frame space", "--nastran-frame"},
-             {"--nastran-prefix abc", "--nastran-prefix"}}) {
+             {"--nastran-prefix abc", "--nastran-prefix"},
+             {"--nastran-motion 3d", "--nastran-motion"}}) {
         const auto r = run_slosh("vehicle --model cases/vehicles/example.toml --preset coarse "
                                  "--nastran " +
                                  (s / "x.bdf") + " " + option);
@@ -320,5 +322,55 @@ TEST(NastranDecks, VehicleDeckRefusesWhatItCannotBe) {
         EXPECT_EQ(slosh::test::lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(s / "x.bdf")) << option;
+    }
+}
+
+// --nastran-motion 3d: both lateral planes and the axial mass. A free-floating tank in 3-D
+// (only roll held) has the five rigid-body motions (three translations, two pitches) and each of
+// slosh vehicle's in-plane frequencies twice, once per plane, from both files to 1e-8; the two
+// files are one model in 3-D. Included rigid with a model grid on the tank's axis along an
+// oblique axis: the same.
+TEST(NastranDecks, ThreeDimensionalFilesCarryBothPlanesAndTheAxialMass) {
+    const Scratch s("threed");
+    std::ofstream(s / "free.toml") << vehicle_file(true);
+    const auto fem = vehicle_hz(s / "free.toml", "fem", "vehicle");
+    const auto analog = vehicle_hz(s / "free.toml", "analog", "vehicle");
+    ASSERT_GE(fem.size(), 3u);
+    ASSERT_GE(analog.size(), 3u);
+    auto twice = [](const std::vector<double>& hz) {
+        std::vector<double> out;
+        for (std::size_t k = 0; k < 3; ++k)
+            out.insert(out.end(), {hz[k], hz[k]});
+        return out;
+    };
+    for (const std::string place :
+         {std::string(""), std::string(" --nastran-grid 1 --nastran-axis 1,2,3")}) {
+        const auto r = run_slosh(lagrange_case + " --nastran-motion 3d --nastran " + (s / "l.bdf") +
+                                 " --nastran-analog " + (s / "a.bdf") + place);
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::string model;
+        if (!place.empty()) {
+            // GRID 1 on the tank axis 2 m below the tank grid (the case's z = -2), its
+            // displacement system turned as the tank frame, roll held.
+            slosh::verify::NastranPlacement p;
+            p.axis = {1, 2, 3};
+            const Eigen::Vector3d x = -2.0 * p.axis.normalized();
+            model =
+                slosh::verify::tank_frame_card(1, p) +
+                slosh::verify::large_card("GRID", {"1", "", slosh::verify::nastran_real16(x.x()),
+                                                   slosh::verify::nastran_real16(x.y()),
+                                                   slosh::verify::nastran_real16(x.z()), "1", "6"});
+        }
+        int rigid = 0;
+        const auto d = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(model + slurp(s / "l.bdf")), dmig_control("LIQ"), &rigid);
+        EXPECT_EQ(rigid, 5) << place;
+        const auto a = slosh::test::nastran_frequencies(
+            slosh::test::read_bulk(model + slurp(s / "a.bdf")), {}, &rigid);
+        EXPECT_EQ(rigid, 5) << place;
+        EXPECT_EQ(d.size(), 6u);
+        EXPECT_EQ(a.size(), 6u);
+        expect_same(d, twice(fem), 6, 1e-8, "3-D DMIG" + place);
+        expect_same(a, twice(analog), 6, 1e-8, "3-D analog" + place);
     }
 }
