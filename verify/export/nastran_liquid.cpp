@@ -1,5 +1,6 @@
 #include "verify/export/nastran_liquid.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "verify/output/quoting.hpp"
@@ -222,6 +223,16 @@ std::string nastran_liquid_matrices(const NastranLiquid& m, const NastranChoice&
             "; the bulk data: INCLUDE this file. Include either this file or the analog file of "
             "the same run, never both: they define the same CORD2R and GRID and count the "
             "liquid once each."};
+    // A shape other than the first translation and rotation is a generalized coordinate on an
+    // SPOINT: say how a model ties one that is a grid's displacement (issue 33, item 5).
+    if (std::any_of(dofs.begin(), dofs.begin() + static_cast<long>(m.shapes.size()),
+                    [](const NastranDof& d) { return d.component == 0; }))
+        tail.push_back("Shapes on SPOINTs: each is the generalized coordinate q_a of its shape. "
+                       "Where q_a is a displacement of a model GRID G, component C (a beam end's "
+                       "deflection, a nodal w or theta in the tank frame's x-z plane), tie it by "
+                       "an MPC with the SPOINT dependent, 'MPC SID S 0 1.0 G C -1.0' (S = q_a "
+                       "at G, C), selected by MPC = SID in case control; a shape with no such "
+                       "GRID stays a free coordinate with the liquid's mass only.");
     std::string out = nastran_comments(head) + map + nastran_comments(tail);
     out += tank_cards(c, m.grid_z);
     out += spoint_cards(spoints);

@@ -136,7 +136,8 @@ TEST(NastranLiquid, DmigReproducesTheMatricesOnTheChosenIdsAndNames) {
     EXPECT_EQ(named, 5);
     for (const std::string stated :
          {"SI throughout", "M2GG = T2M and K2GG = T2K", "Acceleration frame: vehicle",
-          "CORD2R 42000", "SPOINT 42001 to 42003", "RBE2 element 42000", "model's GRID 7"})
+          "CORD2R 42000", "SPOINT 42001 to 42003", "RBE2 element 42000", "model's GRID 7",
+          "Shapes on SPOINTs", "'MPC SID S 0 1.0 G C -1.0'"})
         EXPECT_NE(header.find(stated), std::string::npos) << stated << " in: " << header;
     // No unit the numbers are not in (the header said "(unit in or rad)").
     for (const std::string unit : {"(in)", "(in,", "unit in", "lbf", "slug"})
@@ -301,6 +302,9 @@ TEST(NastranLiquid, EveryPlacementGivesTheSameModes) {
         frequencies(verify::nastran_liquid_matrices(m, choice(1000, "LIQ")), "LIQ", &rigid);
     EXPECT_EQ(rigid, 2); // x translation and pitch
     ASSERT_EQ(ref_dmig.size(), 2u);
+    // Rigid-body shapes only: no shape on an SPOINT, so no word on tying one.
+    EXPECT_EQ(verify::nastran_liquid_matrices(m, choice(1000, "LIQ")).find("Shapes on SPOINTs"),
+              std::string::npos);
     const auto ref_analog =
         frequencies(verify::nastran_liquid_analog(a, 0.25, {}, choice(1000, "LIQ")), "", &rigid);
     EXPECT_EQ(rigid, 2);
