@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli_support.hpp"
+#include "../export/nastran_deck.hpp"
 #include "../export/nastran_model.hpp"
 #include "verify/export/nastran_cards.hpp"
 
