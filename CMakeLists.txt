@@ -198,7 +198,9 @@ add_library(slosh_verify
   verify/cases/vehicle_file.cpp
   verify/cases/shapes_file.cpp
   verify/output/atomic_file.cpp
-  verify/report/nastran_bulk.cpp
+  verify/export/nastran_cards.cpp
+  verify/export/nastran_liquid.cpp
+  verify/export/nastran_vehicle.cpp
   verify/output/temporaries.cpp
   verify/output/run_process.cpp
   verify/output/output_paths.cpp

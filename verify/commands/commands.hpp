@@ -118,11 +118,24 @@ struct LayersOptions {
 
 int run_layers(const LayersOptions& o, std::ostream& out);
 
+/// The NASTRAN options `slosh lagrange` and `slosh vehicle` share
+/// (verify/export/nastran_cards.hpp).
+struct NastranOptions {
+    std::string frame;              // --nastran-frame: vehicle or space; empty: --frame's
+    std::string position = "0,0,0"; // --nastran-position X,Y,Z (m, basic)
+    std::string axis = "0,0,1";     // --nastran-axis X,Y,Z (basic)
+    int grid = 0;                   // --nastran-grid: the model's GRID, 0 none
+    int id_base = 1000;             // --nastran-id-base
+    std::string prefix = "LIQ";     // --nastran-prefix
+    std::string motion = "planar";  // --nastran-motion: planar or 3d
+};
+
 struct LagrangeOptions {
     std::string case_path, fill, shapes_path;
     int modes = 3;
     std::string preset = "medium", format = "table", output;
     std::string nastran, nastran_analog; // bulk data files: DMIG; CONM2/CELAS2 (always SI)
+    NastranOptions nastran_options;
     std::string units;                   // si or us; empty: the case's own
 };
 
@@ -171,6 +184,8 @@ struct VehicleOptions {
     std::string profile; // flight profile CSV: the modes at every time
     std::string chart;   // with a profile: frequency-time chart (gnuplot script)
     int jobs = 0;        // with a profile: times solved at once; 0: every core
+    std::string nastran; // SOL 103 deck of the vehicle (verify/export/nastran_vehicle.hpp)
+    NastranOptions nastran_options;
 };
 
 int run_vehicle(const VehicleOptions& o, std::ostream& out);
