@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "mesh/fill_volume.hpp"
 #include "mesh/text_stream.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/units.hpp"
@@ -30,27 +31,35 @@ Units units_for(const TankCase& c) {
 
 using Column = SweepColumn;
 
+constexpr double percent = 100.0;
+
 std::vector<Column> columns_for(const Units& u, const SweepSettings& s,
-                                const std::vector<int>& orders) {
+                                const std::vector<int>& orders, double capacity) {
     std::vector<Column> c;
     const double L = u.L, V = u.V, M = u.M, I = u.I;
-    auto mode1 = [](const FillResult& r, int n) -> const fem::SloshMass& {
-        return r.analog.modes.at(n);
+    auto mode = [](const FillResult& r, int n) -> const fem::SloshMass& {
+        return r.analog.modes.at(static_cast<std::size_t>(n - 1));
     };
     auto lambda = [](const FillResult& r, int m, int n, bool err) {
         const Estimate e = lambda_of(r, m, n);
         return err ? e.error : e.value;
     };
-    // NSTS 08209 order first.
+    const bool imperial = u.mass == "slug";
+    // NSTS 08209 prints the analog's spring in lbf/ft.
+    const double spring_unit = imperial ? pound_kg * standard_gravity / foot_m : 1.0;
+    const std::string spring_suffix = imperial ? "lbf_per_ft" : "n_per_m";
+    // NSTS 08209 order first. Its slosh mass, XCG and lambda (and their errors) are mode 1's
+    // under the names of the release before the one scheme for every mode below: aliases of
+    // slosh_mass_1_<mass>, slosh_depth_1_<length>, lambda_1 and their _error columns, kept for
+    // one release (docs/user-guide.md, "Column names").
     c.push_back({"fluid_volume_" + u.volume, [V](const FillResult& r) { return r.volume / V; }});
     c.push_back(
         {"surface_height_" + u.length, [L](const FillResult& r) { return r.fill_height / L; }});
     c.push_back(
         {"surface_radius_" + u.length, [L](const FillResult& r) { return r.surface_radius / L; }});
-    c.push_back(
-        {"slosh_mass_" + u.mass, [=](const FillResult& r) { return mode1(r, 0).mass / M; }});
+    c.push_back({"slosh_mass_" + u.mass, [=](const FillResult& r) { return mode(r, 1).mass / M; }});
     c.push_back({"slosh_xcg_from_surface_" + u.length,
-                 [=](const FillResult& r) { return mode1(r, 0).depth / L; }});
+                 [=](const FillResult& r) { return mode(r, 1).depth / L; }});
     c.push_back({"lambda", [=](const FillResult& r) { return lambda(r, 1, 1, false); }});
     c.push_back({"lambda_error", [=](const FillResult& r) { return lambda(r, 1, 1, true); }});
     c.push_back({"slosh_mass_error_" + u.mass,
@@ -58,30 +67,35 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s,
     c.push_back({"slosh_xcg_error_" + u.length,
                  [L](const FillResult& r) { return r.slosh_depth.at(0).error / L; }});
     c.push_back({"liquid_mass_" + u.mass, [M](const FillResult& r) { return r.liquid_mass / M; }});
-    c.push_back({"frequency_1_hz",
-                 [](const FillResult& r) { return r.analog.modes.at(0).omega / (2 * M_PI); }});
-    c.push_back({"spring_1_" + std::string(u.mass == "slug" ? "lbf_per_ft" : "n_per_m"),
-                 [u](const FillResult& r) {
-                     return r.analog.modes.at(0).spring /
-                            (u.mass == "slug" ? pound_kg * standard_gravity / foot_m : 1.0);
-                 }});
-    c.push_back({"pendulum_length_1_" + u.length,
-                 [=](const FillResult& r) { return mode1(r, 0).pendulum_length / L; }});
-    c.push_back({"hinge_below_surface_1_" + u.length,
-                 [=](const FillResult& r) { return mode1(r, 0).hinge_depth / L; }});
-    for (int n = 2; n <= s.problem.modes; ++n) {
-        const std::string k = std::to_string(n);
-        c.push_back({"lambda_" + k, [=](const FillResult& r) { return lambda(r, 1, n, false); }});
+    // The liquid's share of the tank's capacity, as a fill "50 %" means it, and the ullage.
+    c.push_back({"fill_percent",
+                 [capacity](const FillResult& r) { return r.volume / capacity * percent; }});
+    c.push_back({"ullage_volume_" + u.volume,
+                 [=](const FillResult& r) { return (capacity - r.volume) / V; }});
+    // Every m = 1 mode n alike: frequency, lambda, the analog's slosh mass and its depth below
+    // the surface with their error estimates, spring, pendulum and hinge.
+    for (int n = 1; n <= s.problem.modes; ++n) {
+        std::string k = "_"; // appended: gcc 12's -Wrestrict false positive on "_" + string
+        k += std::to_string(n);
+        c.push_back({"frequency" + k + "_hz",
+                     [=](const FillResult& r) { return mode(r, n).omega / (2 * M_PI); }});
+        c.push_back({"lambda" + k, [=](const FillResult& r) { return lambda(r, 1, n, false); }});
         c.push_back(
-            {"lambda_" + k + "_error", [=](const FillResult& r) { return lambda(r, 1, n, true); }});
-        c.push_back({"slosh_mass_" + k + "_" + u.mass,
-                     [=](const FillResult& r) { return mode1(r, n - 1).mass / M; }});
-        c.push_back({"slosh_mass_" + k + "_error_" + u.mass,
+            {"lambda" + k + "_error", [=](const FillResult& r) { return lambda(r, 1, n, true); }});
+        c.push_back({"slosh_mass" + k + "_" + u.mass,
+                     [=](const FillResult& r) { return mode(r, n).mass / M; }});
+        c.push_back({"slosh_mass" + k + "_error_" + u.mass,
                      [=](const FillResult& r) { return r.slosh_mass.at(n - 1).error / M; }});
-        c.push_back({"slosh_depth_" + k + "_" + u.length,
-                     [=](const FillResult& r) { return mode1(r, n - 1).depth / L; }});
-        c.push_back({"slosh_depth_" + k + "_error_" + u.length,
+        c.push_back({"slosh_depth" + k + "_" + u.length,
+                     [=](const FillResult& r) { return mode(r, n).depth / L; }});
+        c.push_back({"slosh_depth" + k + "_error_" + u.length,
                      [=](const FillResult& r) { return r.slosh_depth.at(n - 1).error / L; }});
+        c.push_back({"spring" + k + "_" + spring_suffix,
+                     [=](const FillResult& r) { return mode(r, n).spring / spring_unit; }});
+        c.push_back({"pendulum_length" + k + "_" + u.length,
+                     [=](const FillResult& r) { return mode(r, n).pendulum_length / L; }});
+        c.push_back({"hinge_below_surface" + k + "_" + u.length,
+                     [=](const FillResult& r) { return mode(r, n).hinge_depth / L; }});
     }
     c.push_back(
         {"fixed_mass_" + u.mass, [M](const FillResult& r) { return r.fixed_mass.value / M; }});
@@ -171,7 +185,8 @@ SweepColumn acceleration_column(const TankCase& tank) {
 
 std::vector<SweepColumn> sweep_columns(const TankCase& tank, const SweepSettings& s,
                                        const std::vector<int>& orders) {
-    std::vector<Column> c = columns_for(units_for(tank), s, orders);
+    std::vector<Column> c =
+        columns_for(units_for(tank), s, orders, mesh::tank_capacity(tank.contour.close()));
     if (damping_method(tank) == "none")
         return c;
     // The first lateral mode's damping (dimensionless; docs/theory.md, "Damping").

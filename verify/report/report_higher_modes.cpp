@@ -52,7 +52,7 @@ void Report::plot_higher_mode_figures() {
          "Frequency factors of the first " + std::to_string(m_o.modes) +
              " lateral (m = 1) modes over the fill.",
          hx + six_styles() + "set ylabel " + gnuplot_string("lambda_n [-]") + "\nplot " + sw +
-             " using 2:" + column_ref("lambda") + " with lines ls 1 title " +
+             " using 2:" + column_ref("lambda_1") + " with lines ls 1 title " +
              gnuplot_string("n = 1") + higher_mode_plots(sw),
          m_o.modes);
     // Fractions of the liquid mass; the residual's log axis labelled 1e-8, not 0.00000001.
@@ -67,7 +67,7 @@ void Report::plot_higher_mode_figures() {
          hx + six_styles() + "set ylabel " + gnuplot_string("fraction of liquid mass [-]") +
              "\nset y2label " + gnuplot_string("sum-rule residual [-]") +
              "\nset y2tics\nset logscale y2\nset format y2 '%.0te%T'\nplot " + sw +
-             " using 2:" + fraction("slosh_mass_" + mass_tag()) + " with lines ls 1 title " +
+             " using 2:" + fraction("slosh_mass_1_" + mass_tag()) + " with lines ls 1 title " +
              gnuplot_string("slosh mass, mode 1") + ", " + sw +
              " using 2:" + fraction("fixed_mass_" + mass_tag()) + " with lines ls 2 title " +
              gnuplot_string("fixed mass (modes kept)") + ", " + sw +

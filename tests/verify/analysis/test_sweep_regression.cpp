@@ -59,19 +59,24 @@ TEST(SweepRegression, ValuesAgreeWithTheEarlierBuildWithinTheirErrorEstimates) {
         ASSERT_EQ(r.status, 0) << run.tank << ": " << r.err;
         const auto before = verify::read_csv(data + run.tank + ".csv");
         const auto after = verify::read_csv(now.path);
-        ASSERT_EQ(before.header, after.header) << run.tank << ": the sweep's columns changed";
+        // Every column of the earlier build is still there by its name (the mode-1 names of
+        // that release are aliases now, docs/user-guide.md "Column names"); new ones are added.
+        for (const auto& name : before.header)
+            ASSERT_NE(std::find(after.header.begin(), after.header.end(), name), after.header.end())
+                << run.tank << ": the sweep lost its column " << name;
         ASSERT_EQ(before.rows.size(), after.rows.size()) << run.tank;
         for (std::size_t k = 0; k < before.header.size(); ++k) {
             const std::string& name = before.header[k];
             const std::string err = error_column(name, before.header);
             if (err.empty())
                 continue; // volumes, counts, derived values: their sources are compared
-            const std::size_t ke = before.column(err);
+            const std::size_t ke = before.column(err), ka = after.column(name),
+                              kae = after.column(err);
             for (std::size_t i = 0; i < before.rows.size(); ++i) {
                 double a = 0, b = 0, ea = 0, eb = 0;
                 std::string why;
                 const bool in_before = before.number(i, k, a, why) && before.number(i, ke, ea, why);
-                const bool in_after = after.number(i, k, b, why) && after.number(i, ke, eb, why);
+                const bool in_after = after.number(i, ka, b, why) && after.number(i, kae, eb, why);
                 ASSERT_EQ(in_before, in_after) << run.tank << " row " << i + 1 << " " << name;
                 if (!in_before)
                     continue; // an empty field (a mode the fill does not have) in both
