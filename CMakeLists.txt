@@ -137,6 +137,7 @@ add_library(slosh_verify
   verify/tables/damping_table_check.cpp
   verify/commands/check_table_command.cpp
   verify/analysis/sweep.cpp
+  verify/analysis/fill_modes.cpp
   verify/analysis/mode_damping.cpp
   verify/analysis/error_estimate.cpp
   verify/report/damping_section.cpp

@@ -10,6 +10,7 @@
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
+#include "verify/analysis/fill_modes.hpp"
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/mode_damping.hpp"
 #include "verify/analysis/mode_fields.hpp"
@@ -30,11 +31,6 @@ std::string format_row(const char* fmt, auto... args) {
     char buf[512];
     std::snprintf(buf, sizeof buf, fmt, args...);
     return buf;
-}
-
-void check_finite(double v, const std::string& what) {
-    if (!std::isfinite(v))
-        throw fem::NumericalError(what + " is not finite");
 }
 
 } // namespace
@@ -242,9 +238,7 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
                      "   m   n %18s    lambda [-]  omega [rad/s]         f [Hz]  residual [-]",
                      ("kappa [1/" + L.symbol + "]").c_str())
               << (damping ? "  zeta_wall [-]  zeta_baffles [-]" : "") << "\n";
-        const std::vector<ModeDamping> zeta =
-            damping ? mode_damping(tank, problem, h, amplitude)
-                    : std::vector<ModeDamping>(problem.modes().size());
+        const std::vector<ModeValues> values = fill_modes(tank, problem, h, ax, damping, amplitude);
         nlohmann::ordered_json jf = nlohmann::ordered_json::object();
         jf["fill_height" + Ls] = L.from_si(h);
         if (!given[i].empty())
@@ -259,28 +253,24 @@ int run_modes(const ModesOptions& o, std::ostream& out) {
         jf["status"] = "converged";
         if (o.tolerance != 0)
             jf["tolerance_reached"] = accuracy.rfind("tolerance", 0) == 0;
-        for (std::size_t k = 0; k < problem.modes().size(); ++k) {
-            const auto& md = problem.modes()[k];
-            const double lambda = std::sqrt(md.kappa * a), omega = std::sqrt(md.kappa * ax);
-            const double f = omega / (2.0 * M_PI);
-            for (double v : {md.kappa, lambda, omega, f, md.residual})
-                check_finite(v, "mode m=" + std::to_string(md.m) + " n=" + std::to_string(md.n));
+        for (const ModeValues& v : values) {
             // kappa has the unit 1/length: per output unit it is kappa times the unit's length.
-            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e", md.m, md.n,
-                                md.kappa * L.si, lambda, omega, f, md.residual)
-                  << (damping ? format_row(" %14.6e %17.6e", zeta[k].wall, zeta[k].baffles) : "")
+            table << format_row("%4d %3d %18.12g %13.10f %14.8g %14.8g %13.2e", v.m, v.n,
+                                v.kappa * L.si, v.lambda, v.omega, v.frequency, v.residual)
+                  << (damping ? format_row(" %14.6e %17.6e", v.damping.wall, v.damping.baffles)
+                              : "")
                   << "\n";
-            nlohmann::ordered_json jm = {{"m", md.m},
-                                         {"n", md.n},
-                                         {"kappa" + perL, md.kappa * L.si},
-                                         {"lambda", lambda},
-                                         {"omega_rad_per_s", omega},
-                                         {"frequency_hz", f},
-                                         {"residual", md.residual}};
+            nlohmann::ordered_json jm = {{"m", v.m},
+                                         {"n", v.n},
+                                         {"kappa" + perL, v.kappa * L.si},
+                                         {"lambda", v.lambda},
+                                         {"omega_rad_per_s", v.omega},
+                                         {"frequency_hz", v.frequency},
+                                         {"residual", v.residual}};
             if (damping) {
-                jm["damping_ratio_wall"] = zeta[k].wall;
-                jm["damping_ratio_baffles"] = zeta[k].baffles;
-                jm["damping_ratio"] = zeta[k].total();
+                jm["damping_ratio_wall"] = v.damping.wall;
+                jm["damping_ratio_baffles"] = v.damping.baffles;
+                jm["damping_ratio"] = v.damping.total();
             }
             json_append(jf, "modes", jm);
         }
