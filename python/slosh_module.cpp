@@ -24,7 +24,10 @@
 #include "mesh/liquid_region.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/text_stream.hpp"
+#include "python/binding_parts.hpp"
+#include "verify/analysis/fill_modes.hpp"
 #include "verify/analysis/fill_selection.hpp"
+#include "verify/analysis/mode_damping.hpp"
 #include "verify/analysis/sweep.hpp"
 #include "verify/analysis/sweep_table.hpp"
 #include "verify/cases/tank_case.hpp"
@@ -41,7 +44,7 @@ namespace py = pybind11;
 using namespace slosh;
 using verify::InputError;
 
-namespace {
+namespace slosh::python {
 
 py::array_t<double> to_array(const std::vector<double>& v) {
     return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
@@ -66,6 +69,20 @@ fem::ProblemSettings problem_settings(const std::string& preset, int element_ord
     }
     return s;
 }
+
+/// A square NumPy array (n x n) with every entry NaN until set.
+py::array_t<double> square(std::size_t n) {
+    py::array_t<double> a({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(n)});
+    std::fill(a.mutable_data(), a.mutable_data() + a.size(), std::nan(""));
+    return a;
+}
+
+} // namespace slosh::python
+
+using slosh::python::problem_settings;
+using slosh::python::to_array;
+
+namespace {
 
 /// Fill heights (m) from fill texts with units ("1.5 m", "50 %", "10 ft^3"); none: the case's.
 std::vector<double> fill_heights(const verify::TankCase& tank,
@@ -117,7 +134,8 @@ std::vector<verify::FillResult> solve_sweep(const verify::TankCase& tank,
 /// arrays. Same settings as the CLI, so the same numbers to the last digit.
 py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::string>> fills,
                const std::vector<int>& orders, int n_modes, const std::string& preset,
-               int element_order, const std::string& acceleration) {
+               int element_order, const std::string& acceleration,
+               const std::string& wave_amplitude) {
     if (n_modes < 1)
         throw InputError("modes must be at least 1");
     if (orders.empty())
@@ -138,11 +156,24 @@ py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::stri
                           : verify::parse_acceleration(acceleration, "acceleration");
     const std::vector<double> heights = fill_heights(tank, fills);
     const mesh::BoundaryLoop loop = tank.contour.close();
+    // As `slosh modes --wave-amplitude`: the baffles' drag at that wave height, else the
+    // amplitude-free form.
+    const double amplitude =
+        wave_amplitude.empty() ? 0.0 : verify::parse_length(wave_amplitude, "wave_amplitude");
+    if (!wave_amplitude.empty() && !(amplitude > 0))
+        throw InputError("wave_amplitude must be positive");
+    const std::string method = verify::damping_method(tank);
+    const bool damping = method != "none";
 
     py::dict result;
     result["case"] = tank.name;
     result["axial_acceleration_m_per_s2"] = ax;
     result["element_order"] = settings.element_order;
+    result["damping_method"] = method;
+    if (tank.kinematic_viscosity > 0)
+        result["kinematic_viscosity_m2_per_s"] = tank.kinematic_viscosity;
+    if (!tank.baffles.empty())
+        result["wave_amplitude_m"] = amplitude; // 0: the amplitude-free form of Miles's relation
     py::list per_fill;
     for (double h : heights) {
         fem::SloshProblem problem(loop, h, settings);
@@ -154,19 +185,19 @@ py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::stri
         const double a = problem.region().surface_radius();
         const double V = problem.region().volume();
         std::vector<int> m, n;
-        std::vector<double> kappa, lambda, omega, f, residual;
-        for (const auto& md : problem.modes()) {
-            m.push_back(md.m);
-            n.push_back(md.n);
-            kappa.push_back(md.kappa);
-            lambda.push_back(std::sqrt(md.kappa * a));
-            omega.push_back(std::sqrt(md.kappa * ax));
-            f.push_back(omega.back() / (2.0 * M_PI));
-            residual.push_back(md.residual);
-            for (double v : {kappa.back(), lambda.back(), omega.back(), residual.back()})
-                if (!std::isfinite(v))
-                    throw fem::NumericalError("mode m=" + std::to_string(md.m) +
-                                              " n=" + std::to_string(md.n) + " is not finite");
+        std::vector<double> kappa, lambda, omega, f, residual, wall, baffles, total;
+        for (const verify::ModeValues& v :
+             verify::fill_modes(tank, problem, h, ax, damping, amplitude)) {
+            m.push_back(v.m);
+            n.push_back(v.n);
+            kappa.push_back(v.kappa);
+            lambda.push_back(v.lambda);
+            omega.push_back(v.omega);
+            f.push_back(v.frequency);
+            residual.push_back(v.residual);
+            wall.push_back(v.damping.wall);
+            baffles.push_back(v.damping.baffles);
+            total.push_back(v.damping.total());
         }
         py::dict jm;
         jm["m"] = to_array(m);
@@ -176,6 +207,11 @@ py::dict modes(const verify::TankCase& tank, std::optional<std::vector<std::stri
         jm["omega_rad_per_s"] = to_array(omega);
         jm["frequency_hz"] = to_array(f);
         jm["residual"] = to_array(residual);
+        if (damping) {
+            jm["damping_ratio_wall"] = to_array(wall);
+            jm["damping_ratio_baffles"] = to_array(baffles);
+            jm["damping_ratio"] = to_array(total);
+        }
         py::dict jf;
         jf["fill_height_m"] = h;
         jf["surface_radius_m"] = a;
@@ -231,31 +267,26 @@ py::dict sweep(const verify::TankCase& loaded, std::optional<std::vector<std::st
     return out;
 }
 
-/// The m = 1 mechanical analog at one fill, SI, with the sweep's error estimates.
+/// The m = 1 mechanical analog at one fill, SI, with the sweep's error estimates: the columns of
+/// `slosh sweep --units si` as numbers (the same names and doubles), then per mode as arrays.
 py::dict analog(const verify::TankCase& loaded, const std::string& fill, int n_modes,
                 const std::string& preset, int element_order, int jobs,
                 const std::string& acceleration) {
     verify::TankCase tank = loaded;
     if (!acceleration.empty())
         tank.axial_acceleration = verify::parse_acceleration(acceleration, "acceleration");
+    tank.output_units = "si";
     const double h = verify::select_fill(tank, fill, "fill");
     const verify::SweepSettings s = sweep_settings(preset, element_order, n_modes, {1}, 0, jobs);
     const verify::FillResult r = solve_sweep(tank, {h}, s, {tank.axial_acceleration}).at(0);
     const fem::MechanicalAnalog& a = r.analog;
     py::dict out;
+    for (const auto& c : verify::sweep_columns(tank, s, {1}))
+        out[py::str(c.name)] = c.value(r);
+    // The names of `slosh modes` for what the sweep calls surface_height_m and fluid_volume_m3.
     out["fill_height_m"] = r.fill_height;
-    out["surface_radius_m"] = r.surface_radius;
     out["liquid_volume_m3"] = r.volume;
-    out["liquid_mass_kg"] = r.liquid_mass;
     out["axial_acceleration_m_per_s2"] = r.axial_acceleration;
-    out["fixed_mass_kg"] = r.fixed_mass.value;
-    out["fixed_mass_error_kg"] = r.fixed_mass.error;
-    out["fixed_mass_height_m"] = r.fixed_height.value;
-    out["fixed_mass_height_error_m"] = r.fixed_height.error;
-    out["fixed_inertia_kg_m2"] = r.fixed_inertia.value;
-    out["fixed_inertia_error_kg_m2"] = r.fixed_inertia.error;
-    out["impulsive_mass_kg"] = r.impulsive_mass.value;
-    out["sum_rule_residual_kg"] = a.sum_rule_residual;
     std::vector<int> n;
     std::vector<double> omega, f, mass, mass_err, depth, depth_err, height, spring, length, hinge;
     for (std::size_t k = 0; k < a.modes.size(); ++k) {
@@ -399,5 +430,7 @@ PYBIND11_MODULE(_slosh, m) {
     m.def("modes", &modes);
     m.def("sweep", &sweep);
     m.def("analog", &analog);
+    m.def("lagrange", &slosh::python::lagrange);
+    m.def("vehicle", &slosh::python::vehicle);
     m.def("write_report", &write_report);
 }

@@ -18,6 +18,7 @@ except ImportError as _missing:
     ) from None
 
 from . import _arguments as _check
+from . import _results
 from . import _slosh
 from ._slosh import (Case, ContourError, InputError, MeshError, NumericalError, OutputError,
                      ResourceError)
@@ -25,7 +26,8 @@ from .tank import Tank
 
 __version__ = _slosh.__version__
 __all__ = ["Case", "ContourError", "InputError", "MeshError", "NumericalError", "OutputError",
-           "ResourceError", "Tank", "analog", "load_case", "modes", "sweep", "write_report"]
+           "ResourceError", "Tank", "analog", "damping", "lagrange", "load_case", "modes", "sweep",
+           "vehicle", "write_report"]
 
 
 def load_case(path):
@@ -45,14 +47,36 @@ def _fills(fills):
     return None if fills is None else _check.quantities(fills, "fills")
 
 
+def _modes(case, fills, orders, n_modes, preset, element_order, acceleration, wave_amplitude):
+    return _results.Fills(_slosh.modes(
+        _check.case(case), _fills(fills), _check.integers(orders, "orders"),
+        _check.integer(n_modes, "modes"), _check.text(preset, "preset"),
+        _check.integer(element_order, "element_order"),
+        _check.quantity(acceleration, "acceleration"),
+        _check.quantity(wave_amplitude, "wave_amplitude")))
+
+
 def modes(case, fills=None, orders=(1,), modes=5, preset="medium", element_order=0,
-          acceleration=""):
+          acceleration="", wave_amplitude=""):
     """Modes at each fill (texts with units; None: the case's own fills), as `slosh modes
-    --format json`. `acceleration` ("1 g0", "9.8 m/s^2") overrides the case's."""
-    return _slosh.modes(_check.case(case), _fills(fills), _check.integers(orders, "orders"),
-                        _check.integer(modes, "modes"), _check.text(preset, "preset"),
-                        _check.integer(element_order, "element_order"),
-                        _check.quantity(acceleration, "acceleration"))
+    --format json`. `acceleration` ("1 g0", "9.8 m/s^2") overrides the case's. For a case with a
+    kinematic viscosity or ring baffles, each mode's damping ratios too (`wave_amplitude`, a
+    length such as "0.05 m", as `--wave-amplitude`; "": the amplitude-free form)."""
+    return _modes(case, fills, orders, modes, preset, element_order, acceleration, wave_amplitude)
+
+
+def damping(case, fills=None, orders=(1,), modes=5, preset="medium", element_order=0,
+            acceleration="", wave_amplitude=""):
+    """The damping ratio of every mode at each fill, as `slosh modes` gives it for a case with a
+    kinematic viscosity (the wall's Stokes layer) or ring baffles (their drag at
+    `wave_amplitude`, "": the amplitude-free form): the result of `modes()`, refused for a case
+    with neither. The sweep's damping columns carry their error estimates."""
+    result = _modes(case, fills, orders, modes, preset, element_order, acceleration,
+                    wave_amplitude)
+    if result["damping_method"] == "none":
+        raise InputError(f"case: {result['case']} has no damping: give its liquid a "
+                         "kinematic_viscosity or the tank ring baffles")
+    return result
 
 
 def sweep(case, fills=None, fill_range="", table_rows=False, modes=5, orders=(1,), preset="",
@@ -75,24 +99,48 @@ def sweep(case, fills=None, fill_range="", table_rows=False, modes=5, orders=(1,
     table_rows = _check.flag(table_rows, "table_rows")
     if _check.text(preset, "preset") == "":
         preset = _slosh.report_preset if table_rows else "medium"
-    return _slosh.sweep(_check.case(case), _fills(fills), _check.quantity(fill_range, "fill_range"),
-                        table_rows, _check.integer(modes, "modes"),
-                        _check.integers(orders, "orders"), _check.text(preset, "preset"),
-                        _check.integer(element_order, "element_order"),
-                        _check.real(tolerance, "tolerance"), _check.integer(jobs, "jobs"),
-                        _check.text(units, "units"),
-                        [] if accelerations is None
-                        else _check.quantities(accelerations, "accelerations"))
+    return _results.Columns(_slosh.sweep(
+        _check.case(case), _fills(fills), _check.quantity(fill_range, "fill_range"), table_rows,
+        _check.integer(modes, "modes"), _check.integers(orders, "orders"),
+        _check.text(preset, "preset"), _check.integer(element_order, "element_order"),
+        _check.real(tolerance, "tolerance"), _check.integer(jobs, "jobs"),
+        _check.text(units, "units"),
+        [] if accelerations is None else _check.quantities(accelerations, "accelerations")))
 
 
 def analog(case, fill, modes=5, preset="medium", element_order=0, jobs=0, acceleration=""):
-    """The m = 1 mechanical analog at one fill (SI) with its error estimates. `acceleration`
-    ("1 g0", "9.8 m/s^2") overrides the case's."""
-    return _slosh.analog(_check.case(case), _check.quantity(fill, "fill"),
-                         _check.integer(modes, "modes"), _check.text(preset, "preset"),
-                         _check.integer(element_order, "element_order"),
-                         _check.integer(jobs, "jobs"),
-                         _check.quantity(acceleration, "acceleration"))
+    """The m = 1 mechanical analog at one fill (SI) with its error estimates: the columns of
+    `slosh sweep --units si` (frequency_N_hz, slosh_mass_N_kg, slosh_depth_N_m, ...) as numbers,
+    and `modes`, the same per mode as arrays. `acceleration` ("1 g0", "9.8 m/s^2") overrides the
+    case's."""
+    return _results.Analog(_slosh.analog(
+        _check.case(case), _check.quantity(fill, "fill"), _check.integer(modes, "modes"),
+        _check.text(preset, "preset"), _check.integer(element_order, "element_order"),
+        _check.integer(jobs, "jobs"), _check.quantity(acceleration, "acceleration")))
+
+
+def lagrange(case, fill, shapes, modes=3, preset="medium", units=""):
+    """The propellant's mass and stiffness matrices A, B, B_g at one fill in the coordinates of the
+    shapes file `shapes`, as `slosh lagrange --format json`: NumPy arrays over `coordinates`
+    (units in `coordinate_units`), each entry's unit in `units_A`, ..., with the FEM error
+    estimates (`A_error`), the report's method (`A_report_method`) and `named_terms`. `units`:
+    "si" or "us" (default the case's own)."""
+    return _results.Matrices(_slosh.lagrange(
+        _check.case(case), _check.quantity(fill, "fill"), _check.path(shapes, "shapes"),
+        _check.integer(modes, "modes"), _check.text(preset, "preset"),
+        _check.text(units, "units")))
+
+
+def vehicle(model, liquid="fem", frame="vehicle", modes=10, preset="medium", units=""):
+    """The coupled modes of the vehicle file `model` with its tanks' liquid as `liquid` (fem,
+    lagrangian, analog, frozen or all), the axial acceleration along the vehicle or fixed in
+    space (`frame`), as `slosh vehicle --format json`: per representation (`runs`, by name) the
+    lowest `modes` frequencies with their beam-discretisation error estimates (NaN where there
+    is none: null in the CLI's JSON), shares and shapes."""
+    return _results.Vehicle(_slosh.vehicle(
+        _check.path(model, "model"), _check.text(liquid, "liquid"), _check.text(frame, "frame"),
+        _check.integer(modes, "modes"), _check.text(preset, "preset"),
+        _check.text(units, "units")))
 
 
 def write_report(case_path, output_dir, preset=_slosh.report_preset, modes=5, jobs=0,

@@ -23,13 +23,19 @@ import slosh
 SOURCE = Path(os.environ.get("SLOSH_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 CYLINDER = str(SOURCE / "cases" / "cylinder-flat.toml")  # R = 1 m, flat bottom, 4 m tall
 MISSING = str(SOURCE / "cases" / "no-such-case.toml")
+BAFFLED = str(SOURCE / "cases" / "cylinder-baffled.toml")  # the cylinder with damping
+SHAPES = str(SOURCE / "cases" / "shapes" / "rigid-body.toml")
+VEHICLE = str(SOURCE / "cases" / "vehicles" / "example.toml")
 NAN = float("nan")
 
 # Valid arguments, cheap ones: a bad value in one argument is the only mistake of a call.
 VALID = {"case": CYLINDER, "fills": ["1 m"], "fill": "1 m", "orders": [1], "modes": 1,
          "preset": "coarse", "element_order": 0, "acceleration": "", "fill_range": "",
          "table_rows": False, "tolerance": 0.0, "jobs": 1, "units": "", "accelerations": None,
-         "path": CYLINDER, "case_path": CYLINDER, "force": False}
+         "path": CYLINDER, "case_path": CYLINDER, "force": False, "shapes": SHAPES,
+         "model": VEHICLE, "liquid": "fem", "frame": "vehicle", "wave_amplitude": ""}
+# Where a function needs another valid value: damping() refuses a case without damping.
+VALID_FOR = {"damping": {"case": BAFFLED}}
 
 # Bad values of every kind per argument: wrong types, NaN, numbers without their unit, missing
 # files, fills beyond the tank (4 m tall, 12.57 m^3), out-of-range and unknown values.
@@ -58,6 +64,12 @@ BAD = {
     "tolerance": ["1e-3", None, NAN, math.inf, -1.0, 0.5, True, [1e-3]],
     "output_dir": [42, None, NAN, os.path.join(CYLINDER, "report")],  # under a file
     "force": ["yes", 1, None, NAN],
+    # A case file is no shapes file, nor a vehicle file.
+    "shapes": [42, None, NAN, b"x.toml", MISSING, CYLINDER, str(SOURCE / "cases")],
+    "model": [42, None, NAN, b"x.toml", MISSING, CYLINDER, str(SOURCE / "cases")],
+    "liquid": [5, None, NAN, "water", ["fem"]],
+    "frame": [5, None, NAN, "rocket", ["vehicle"]],
+    "wave_amplitude": [0.05, NAN, "nan m", "0 m", "-1 m", "0.05", "1 kg", None, ["0.05 m"]],
 }
 
 
@@ -66,7 +78,7 @@ def case_method(case, fill):
 
 
 FUNCTIONS = [slosh.load_case, case_method, slosh.modes, slosh.sweep, slosh.analog,
-             slosh.write_report]
+             slosh.damping, slosh.lagrange, slosh.vehicle, slosh.write_report]
 
 
 def parameters(function):
@@ -95,7 +107,8 @@ def call_id(call):
 @pytest.mark.parametrize("call", CALLS, ids=[call_id(c) for c in CALLS])
 def test_a_bad_argument_raises_the_package_exception(call, tmp_path):
     function, name, value = call
-    arguments = {p.name: VALID.get(p.name) for p in parameters(function)}
+    valid = {**VALID, **VALID_FOR.get(function.__name__, {})}
+    arguments = {p.name: valid.get(p.name) for p in parameters(function)}
     if "output_dir" in arguments:
         arguments["output_dir"] = str(tmp_path / "report")
     arguments[name] = value

@@ -269,14 +269,19 @@ def test_the_docs_example_runs(tmp_path, monkeypatch, capsys):
 
 
 def test_the_documented_analog_keys_are_the_keys():
-    """docs/python.md's row for analog() names every key it returns, and no other."""
+    """docs/python.md's row for analog() names every key it returns, and no other: the sweep's
+    columns, the keys it names beside them, and those of `modes`."""
     row = next(line for line in (SOURCE / "docs" / "python.md").read_text().splitlines()
                if line.startswith("| `analog("))
     top, modes = row.split("and `modes`:")
+    assert '`sweep(case, [fill], units="si")`' in top
     documented_top = set(re.findall(r"`([a-z0-9_]+)`", top.split("|")[2]))
     documented_modes = set(re.findall(r"`([a-z0-9_]+)`", modes))
-    a = slosh.analog(slosh.load_case(CYLINDER), "1 m", modes=2, preset="coarse", jobs=1)
-    assert documented_top == set(a) - {"modes"}
+    case = slosh.load_case(CYLINDER)
+    a = slosh.analog(case, "1 m", modes=2, preset="coarse", jobs=1)
+    columns = slosh.sweep(case, ["1 m"], modes=2, preset="coarse", jobs=1, units="si")
+    assert documented_top.isdisjoint(columns)
+    assert documented_top | set(columns) == set(a) - {"modes"}
     assert documented_modes == set(a["modes"])
 
 

@@ -27,9 +27,9 @@ void check_orders(const std::vector<int>& orders, const fem::ProblemSettings& se
     }
 }
 
-void check_ritz_modes(int modes) {
+void check_ritz_modes(int modes, const char* option) {
     if (modes < 1 || modes > max_ritz_modes)
-        throw InputError("--modes must be 1.." + std::to_string(max_ritz_modes) +
+        throw InputError(std::string(option) + " must be 1.." + std::to_string(max_ritz_modes) +
                          " (the report's ten-function Ritz basis resolves " +
                          std::to_string(max_ritz_modes) + " slosh modes)");
 }

@@ -12,7 +12,8 @@ namespace slosh::verify {
 void check_orders(const std::vector<int>& orders, const fem::ProblemSettings& settings,
                   const char* option);
 
-/// Throws InputError for a --modes outside 1..max_ritz_modes, with the reason.
-void check_ritz_modes(int modes);
+/// Throws InputError naming `option` for a count of modes outside 1..max_ritz_modes, with the
+/// reason.
+void check_ritz_modes(int modes, const char* option = "--modes");
 
 } // namespace slosh::verify
