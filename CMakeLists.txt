@@ -195,6 +195,7 @@ add_library(slosh_verify
   verify/output/report_folder.cpp
   verify/output/progress_line.cpp
   verify/output/figure_text.cpp
+  verify/output/number_text.cpp
   verify/report/html_page.cpp
   verify/report/vehicle_report.cpp
   verify/vehicle/vehicle_differences.cpp

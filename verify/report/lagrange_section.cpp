@@ -10,11 +10,17 @@
 #include "fem/propellant_matrices.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/legacy/lagrangian_method.hpp"
+#include "verify/output/number_text.hpp"
 #include "verify/tables/column_names.hpp"
 
 namespace slosh::verify {
 
 namespace {
+
+// Digits of the running text: the liquid mass and the pitch entries (no error bar: the
+// report's default), kappa_n (the Ritz basis differs from the FEM by 1e-5 to 1e-1 relative:
+// five digits show it), relative differences.
+constexpr int prose_digits = 6, kappa_digits = 5, difference_digits = 2;
 
 std::string fmt(const char* format, double v) {
     char b[64];
@@ -176,14 +182,15 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
        << " s).\n\n";
     for (const auto& f : at) {
         h << "<h3>Fill h = " << fmt("%.6g", f.h / L) << " " << Lname << "</h3>\n<p>Liquid mass "
-          << fmt("%.10g", sys.mass.from_si(f.mass)) << " " << sys.mass.symbol
+          << quantity(sys.mass.from_si(f.mass), sys.mass.symbol, prose_digits)
           << ", centre of mass z = " << fmt("%.6g", f.centroid_z / L) << " " << Lname
           << ", surface radius " << fmt("%.6g", f.surface_radius / L) << " " << Lname
           << "; kappa_n FEM / Ritz:";
         for (std::size_t k = 0; k < f.kappa_fem.size(); ++k)
-            h << (k ? ";" : "") << " " << fmt("%.8g", f.kappa_fem[k] * L) << " / "
-              << fmt("%.8g", f.kappa_ritz[k] * L) << " 1/" << Lname << " (relative difference "
-              << fmt("%+.2e", relative(f.kappa_ritz[k], f.kappa_fem[k])) << ")";
+            h << (k ? ";" : "") << " " << prose_number(f.kappa_fem[k] * L, kappa_digits) << " / "
+              << prose_number(f.kappa_ritz[k] * L, kappa_digits) << " 1/" << Lname
+              << " (relative difference "
+              << prose_number(relative(f.kappa_ritz[k], f.kappa_fem[k]), difference_digits) << ")";
         h << ".</p>\n<table><tr><th>matrix</th><th>row</th><th>column</th><th>unit</th><th>FEM</th>"
              "<th>FEM, tank-relative</th><th>report's method</th><th>difference</th>"
              "<th>relative</th></tr>\n";
@@ -242,18 +249,20 @@ LagrangeSection lagrange_section(const TankCase& tank, const mesh::BoundaryLoop&
         const Entry& pp = entry(f, "A", "pitch", "pitch");
         const DisplayUnit u = in_units(pp);
         pitch_signs += (pitch_signs.empty() ? "" : "; ") + fmt("%.6g", f.h / L) + " " + Lname +
-                       ": FEM " + fmt("%.6g", u.from_si(pp.fem_tank_relative)) + " " + u.symbol +
-                       ", the report's " + fmt("%.6g", u.from_si(pp.report)) + " " + u.symbol;
+                       ": FEM " +
+                       quantity(u.from_si(pp.fem_tank_relative), u.symbol, prose_digits) +
+                       ", the report's " + quantity(u.from_si(pp.report), u.symbol, prose_digits);
     }
     slosh::mesh::TextStream p;
     p << "<p><b>What the differences mean.</b> Translation: both methods give A[y][y] = the "
          "liquid mass (largest relative difference "
-      << fmt("%.1e", worst_translation)
+      << prose_number(worst_translation, difference_digits)
       << " here), because a uniform lateral velocity of the layers is itself the potential flow. "
          "The "
          "slosh couplings A[y][xi_n] and the slosh block A[xi][xi], B[xi][xi] differ by the "
          "error of the ten-function Ritz basis (its kappa_n differ from the FEM's by up to "
-      << fmt("%.1e", worst_ritz) << " relative, these entries by up to " << fmt("%.1e", worst_slosh)
+      << prose_number(worst_ritz, difference_digits) << " relative, these entries by up to "
+      << prose_number(worst_slosh, difference_digits)
       << " relative here). Rotation: the two methods use different slosh coordinates and "
          "different liquids. The FEM's xi_n is the absolute elevation, so with every xi_n held "
          "at zero the surface stays level while the tank turns and the liquid the turning walls "

@@ -135,26 +135,30 @@ void Report::write_convergence(slosh::mesh::TextStream& h, slosh::mesh::TextStre
     md << hierarchy << " " << study << " " << shows << "\n\n";
     for (const auto& cf : m_conv_fills) {
         h << "<h3>h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")</h3>\n<p>"
-          << cf.levels[0].unknowns << ", " << cf.levels[1].unknowns << ", " << cf.levels[2].unknowns
-          << " unknowns; theoretical order " << g(cf.theory, 2) << ". "
-          << escape(order_sentence(cf)) << "</p>\n"
+          << whole_number(cf.levels[0].unknowns) << ", " << whole_number(cf.levels[1].unknowns)
+          << ", " << whole_number(cf.levels[2].unknowns) << " unknowns; theoretical order "
+          << g(cf.theory, 2) << ". " << escape(order_sentence(cf)) << "</p>\n"
           << "<table><tr><th>quantity</th><th>unit</th><th>coarse</th><th>medium</th><th>fine</"
              "th><th>observed order</th><th>"
              "theory</th><th>error of fine</th></tr>\n";
         md << "### h = " << g(cf.fill / m_u.L) << " " << L << " (" << cf.region << ")\n\n"
-           << cf.levels[0].unknowns << ", " << cf.levels[1].unknowns << ", "
-           << cf.levels[2].unknowns << " unknowns; theoretical order " << g(cf.theory, 2) << ". "
-           << order_sentence(cf)
+           << whole_number(cf.levels[0].unknowns) << ", " << whole_number(cf.levels[1].unknowns)
+           << ", " << whole_number(cf.levels[2].unknowns) << " unknowns; theoretical order "
+           << g(cf.theory, 2) << ". " << order_sentence(cf)
            << "\n\n| quantity | unit | coarse | medium | fine | observed order | theory | "
            << "error of fine |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
         for (const auto& c : cf.conv) {
-            h << "<tr><td>" << c.name << "</td><td>" << escape(c.unit) << "</td><td>" << g(c.q1, 10)
-              << "</td><td>" << g(c.q2, 10) << "</td><td>" << g(c.q3, 10) << "</td><td>"
-              << g(c.order, 3) << "</td><td>" << g(cf.theory, 2) << "</td><td>" << g(c.error, 2)
-              << "</td></tr>\n";
-            md << "| " << c.name << " | " << c.unit << " | " << g(c.q1, 10) << " | " << g(c.q2, 10)
-               << " | " << g(c.q3, 10) << " | " << g(c.order, 3) << " | " << g(cf.theory, 2)
-               << " | " << g(c.error, 2) << " |\n";
+            // The three meshes' values to the decimal place of the finest one's error, so that
+            // their differences show and no digit below the error does.
+            const std::string q1 = value_with_error(c.q1, c.error).value,
+                              q2 = value_with_error(c.q2, c.error).value,
+                              q3 = value_with_error(c.q3, c.error).value,
+                              error = value_with_error(c.q3, c.error).error;
+            h << "<tr><td>" << c.name << "</td><td>" << escape(c.unit) << "</td><td>" << q1
+              << "</td><td>" << q2 << "</td><td>" << q3 << "</td><td>" << g(c.order, 3)
+              << "</td><td>" << g(cf.theory, 2) << "</td><td>" << escape(error) << "</td></tr>\n";
+            md << "| " << c.name << " | " << c.unit << " | " << q1 << " | " << q2 << " | " << q3
+               << " | " << g(c.order, 3) << " | " << g(cf.theory, 2) << " | " << error << " |\n";
         }
         h << "</table>\n";
         md << "\n";

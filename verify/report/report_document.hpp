@@ -22,6 +22,7 @@
 #include "verify/analysis/sweep_table.hpp"
 #include "verify/analysis/tank_regions.hpp"
 #include "verify/cases/tank_case.hpp"
+#include "verify/output/number_text.hpp"
 #include "verify/report/damping_section.hpp"
 #include "verify/report/lagrange_section.hpp"
 #include "verify/report/report.hpp"
@@ -44,12 +45,10 @@ struct Units {
     std::string force, moment;
 };
 
-// "1 row", "3 rows".
-inline std::string count_of(std::size_t n, const std::string& one, const std::string& many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-// Every number in the report's text and data is printed through this.
+// A number of the report's data files (full precision: they are for machines) and of its
+// tables of computed values without an error bar. Values with an error bar, table values and
+// numbers in running text go through verify/output/number_text (value_with_error,
+// Report::table_value, prose_number and quantity).
 inline std::string g(double v, int digits = 6) {
     return short_number(v, digits);
 }
@@ -94,6 +93,7 @@ struct TableColumnSpec {
         unit;                // key: column stem in data/table_rows.csv; unit "" = dimensionless
     double scale, tolerance; // report unit in SI; the table's tolerance in report units
     std::function<double(const ComparisonRow&)> table, fem, error;
+    double table_unit = 1; // the published table's unit in SI (slug, in: NSTS 08209 3.3.1.2)
 };
 
 // The geometry band at one fill: how far the table's thinning tolerances and the wall
@@ -119,6 +119,7 @@ struct SignoffRow {
     double worst_h = 0;                  // m
     std::string worst_region, worst_flag;
     int worst_row = 0, worst_line = 0;
+    std::size_t decimals = 0; // of the table's values (verify/output/number_text)
     std::string consequence, finding;
     std::vector<std::string> failing_regions; // regions with a row beyond tolerance + error
 };
@@ -186,6 +187,8 @@ class Report {
     double xcg_tolerance() const;
     std::vector<TableColumnSpec> table_columns() const;
     static bool passes(const TableColumnSpec& c, const ComparisonRow& r);
+    std::size_t table_decimals(const TableColumnSpec& c) const;
+    std::string table_value(const TableColumnSpec& c, double v) const;
     bool has_table_values() const;
     std::string flag_text(std::size_t k) const;
     void write_row_data();

@@ -199,20 +199,25 @@ void Report::band_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md)
     for (const auto& b : m_band) {
         const auto& r = m_rows[b.row];
         const auto t = b.total();
+        // Each value with the digits of its discretisation error, the geometry's changes as error
+        // bars (verify/output/number_text).
+        const ValueWithError lam = value_with_error(r.fem.lambda, r.fem_error.lambda),
+                             mass = value_with_error(r.fem.mass / m_u.M, r.fem_error.mass / m_u.M),
+                             xcg = value_with_error(r.fem.xcg / m_u.L, r.fem_error.xcg / m_u.L);
         const std::string cells[] = {g(r.h / m_u.L),
                                      region_name(m_assess[b.row].region),
-                                     g(r.fem.lambda, 7),
-                                     g(r.fem_error.lambda, 2),
-                                     g(b.radius.lambda, 2),
-                                     g(b.height.lambda, 2),
-                                     g(b.interpolation.lambda, 2),
-                                     g(100 * t.lambda / r.fem.lambda, 2),
-                                     g(r.fem.mass / m_u.M, 7),
-                                     g(r.fem_error.mass / m_u.M, 2),
-                                     g(100 * t.mass / r.fem.mass, 2),
-                                     g(r.fem.xcg / m_u.L, 7),
-                                     g(r.fem_error.xcg / m_u.L, 2),
-                                     g(100 * t.xcg / r.fem.xcg, 2)};
+                                     lam.value,
+                                     lam.error,
+                                     error_text(b.radius.lambda),
+                                     error_text(b.height.lambda),
+                                     error_text(b.interpolation.lambda),
+                                     error_text(100 * t.lambda / r.fem.lambda),
+                                     mass.value,
+                                     mass.error,
+                                     error_text(100 * t.mass / r.fem.mass),
+                                     xcg.value,
+                                     xcg.error,
+                                     error_text(100 * t.xcg / r.fem.xcg)};
         h << "<tr>";
         md << "|";
         for (const auto& c : cells)

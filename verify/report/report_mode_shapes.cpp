@@ -177,8 +177,8 @@ void Report::plot_mode_figures() {
          2);
     plot("mesh",
          "Finite-element mesh of the liquid at h = " + g(m_rep / m_u.L) + " " + L + " (" +
-             std::to_string(m_rep_triangles) + " triangles, " + std::to_string(m_rep_unknowns) +
-             " unknowns).",
+             count_of(m_rep_triangles, "triangle", "triangles") + ", " +
+             count_of(static_cast<std::size_t>(m_rep_unknowns), "unknown", "unknowns") + ").",
          meridian + "plot " + gnuplot_string("data/mesh_edges.dat") +
              " using 1:2 with lines lw 0.5 lc rgb '#444444' title " + gnuplot_string("elements"),
          1);

@@ -34,16 +34,31 @@ std::vector<TableColumnSpec> Report::table_columns() const {
             {"slosh_mass", "slosh mass", m_u.m, M, mass_tolerance(),
              [](const ComparisonRow& r) { return r.table.mass; },
              [](const ComparisonRow& r) { return r.fem.mass; },
-             [](const ComparisonRow& r) { return r.fem_error.mass; }},
+             [](const ComparisonRow& r) { return r.fem_error.mass; }, slug_kg},
             {"slosh_xcg_from_surface", "slosh XCG (depth below the surface)", m_u.l, L,
              xcg_tolerance(), [](const ComparisonRow& r) { return r.table.xcg; },
              [](const ComparisonRow& r) { return r.fem.xcg; },
-             [](const ComparisonRow& r) { return r.fem_error.xcg; }}};
+             [](const ComparisonRow& r) { return r.fem_error.xcg; }, inch_m}};
 }
 
 // Within the table's tolerance: |table - FEM| <= tolerance + the FEM's discretisation error.
 bool Report::passes(const TableColumnSpec& c, const ComparisonRow& r) {
     return std::abs(c.table(r) - c.fem(r)) / c.scale <= c.tolerance + c.error(r) / c.scale;
+}
+
+// The decimals the table publishes a column with (the most of any of its rows), in report units.
+std::size_t Report::table_decimals(const TableColumnSpec& c) const {
+    std::size_t d = 0;
+    for (const auto& r : m_rows)
+        if (const double t = c.table(r); std::isfinite(t))
+            d = std::max(d, published_decimals(t / c.table_unit));
+    return decimals_in(d, c.table_unit, c.scale);
+}
+
+// A value of the table's column (or a difference from it) in report units `v`, with the
+// table's own decimals.
+std::string Report::table_value(const TableColumnSpec& c, double v) const {
+    return at_decimals(v, table_decimals(c));
 }
 
 bool Report::has_table_values() const {
@@ -151,10 +166,9 @@ void Report::row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) 
             for (const auto& c : cols) {
                 if (c.key == "lambda_gnc")
                     continue;
-                h << "<td>" << g(c.fem(r) / c.scale, 8) << " &plusmn; "
-                  << g(c.error(r) / c.scale, 2) << "</td>";
-                md << " " << g(c.fem(r) / c.scale, 8) << " | " << g(c.error(r) / c.scale, 2)
-                   << " |";
+                const ValueWithError f = value_with_error(c.fem(r) / c.scale, c.error(r) / c.scale);
+                h << "<td>" << f.value << " &plusmn; " << escape(f.error) << "</td>";
+                md << " " << f.value << " | " << f.error << " |";
             }
             h << "</tr>\n";
             md << "\n";
@@ -189,15 +203,22 @@ void Report::row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) 
         return "<th>table " + escape(c.label) + u + "</th><th>FEM" + u + " +/- error</th><th>diff" +
                u + " (%)</th><th>pass (tol. " + escape(tol) + ")</th>";
     };
-    auto column_cells = [&](const TableColumnSpec& c, const ComparisonRow& r) {
+    // The table's value with its published decimals, the FEM's with the digits its error
+    // bar gives (verify/output/number_text), the difference with the table's decimals.
+    std::vector<std::size_t> decimals;
+    for (const auto& c : cols)
+        decimals.push_back(table_decimals(c));
+    auto column_cells = [&](std::size_t k, const ComparisonRow& r) {
+        const TableColumnSpec& c = cols[k];
         const double t = c.table(r), f = c.fem(r);
         const std::string pass = std::isfinite(t) ? (passes(c, r) ? "pass" : "fail") : "";
-        md << " " << g(t / c.scale, 6) << " | " << g(f / c.scale, 8) << " | "
-           << g(c.error(r) / c.scale, 2) << " | " << g((t - f) / c.scale, 4) << " ("
+        const ValueWithError fe = value_with_error(f / c.scale, c.error(r) / c.scale);
+        const std::string tv = at_decimals(t / c.scale, decimals[k]),
+                          dv = at_decimals((t - f) / c.scale, decimals[k]);
+        md << " " << tv << " | " << fe.value << " | " << fe.error << " | " << dv << " ("
            << g(percent(t, f), 3) << ") | " << pass << " |";
-        return "<td>" + g(t / c.scale, 6) + "</td><td>" + g(f / c.scale, 8) + " &plusmn; " +
-               g(c.error(r) / c.scale, 2) + "</td><td>" + g((t - f) / c.scale, 4) + " (" +
-               g(percent(t, f), 3) + ")</td><td>" + pass + "</td>";
+        return "<td>" + tv + "</td><td>" + fe.value + " &plusmn; " + escape(fe.error) +
+               "</td><td>" + dv + " (" + g(percent(t, f), 3) + ")</td><td>" + pass + "</td>";
     };
     // Columns 0-1 of the first table: lambda (FCS, GN&C); the rest in the second.
     constexpr std::size_t first_table_columns = 2;
@@ -231,7 +252,7 @@ void Report::row_table(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) 
            << region_name(a.region) << " | " << flag << " | " << g(r.table_row.volume / m_u.V, 7)
            << " | " << g(r.volume / m_u.V, 7) << " | " << g(dv, 3) << " |";
         for (std::size_t c = 0; c < cols.size(); ++c)
-            (c < first_table_columns ? body1 : body2) += column_cells(cols[c], r);
+            (c < first_table_columns ? body1 : body2) += column_cells(c, r);
         body1 += "</tr>\n", body2 += "</tr>\n";
         md << "\n";
     }

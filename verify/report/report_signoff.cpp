@@ -53,14 +53,14 @@ std::string Report::consequence(const TableColumnSpec& c, const ComparisonRow& r
         // lambda = omega / sqrt(a_x / a), a the surface radius: f = lambda sqrt(a_x / a) / 2 pi.
         const double per_lambda =
             std::sqrt(m_tank.axial_acceleration / r.radius) / (2 * std::numbers::pi);
-        return "frequency " + g(d * per_lambda, 3) + " Hz (FEM " + g(c.fem(r) * per_lambda, 4) +
-               " Hz at " + acceleration_text() + ")";
+        return "frequency " + quantity(d * per_lambda, "Hz", 3) + " (FEM " +
+               quantity(c.fem(r) * per_lambda, "Hz") + " at " + acceleration_text() + ")";
     }
     if (c.key == "slosh_mass")
-        return "slosh force " + g(d / m_u.M * m_u.g0, 4) + " " + m_u.force +
+        return "slosh force " + quantity(d / m_u.M * m_u.g0, m_u.force) +
                " per g of lateral acceleration";
     return "moment of the slosh force about the surface " +
-           g(r.fem.mass / m_u.M * d / m_u.L * m_u.g0, 4) + " " + m_u.moment +
+           quantity(r.fem.mass / m_u.M * d / m_u.L * m_u.g0, m_u.moment) +
            " per g (FEM slosh mass times the depth's deviation)";
 }
 
@@ -69,6 +69,7 @@ std::vector<SignoffRow> Report::signoff_rows(const DampingSection& damping) cons
     for (const auto& c : table_columns()) {
         SignoffRow s;
         s.key = c.key, s.label = c.label, s.unit = c.unit, s.tolerance = c.tolerance;
+        s.decimals = table_decimals(c);
         std::map<TankRegion, std::pair<int, int>> by_region; // compared, holding
         std::size_t worst = m_rows.size();
         for (std::size_t k = 0; k < m_rows.size(); ++k) {
@@ -128,7 +129,11 @@ std::vector<SignoffRow> Report::signoff_rows(const DampingSection& damping) cons
         s.worst_h = worst->height;
         s.worst_region = region_name(m_regions->at(worst->height));
         // At resonance the response is 1 / (2 zeta) times the static one.
-        auto amplification = [](double pct) { return g(percent_per_unit / (2 * pct), 3); };
+        auto amplification = [](double pct) {
+            return prose_number(percent_per_unit / (2 * pct), 3);
+        };
+        for (const auto& d : damping.rows)
+            s.decimals = std::max(s.decimals, published_decimals(d.table_percent));
         s.consequence = "resonant amplification 1/(2 zeta): table factor " +
                         amplification(worst->table_percent) + ", slosh factor " +
                         amplification(worst->slosh_percent);
@@ -240,7 +245,8 @@ void Report::write_signoff(slosh::mesh::TextStream& h, slosh::mesh::TextStream& 
                             : "no tolerance (" + count_of(s.compared, "row", "rows") + ")",
             s.has_tolerance ? std::to_string(s.within_error) + of : "-",
             // lambda is dimensionless: its number follows its name.
-            (s.unit.empty() ? "lambda " + g(s.worst, 4) : g(s.worst, 4) + " " + escape(s.unit)) +
+            (s.unit.empty() ? "lambda " + at_decimals(s.worst, s.decimals)
+                            : at_decimals(s.worst, s.decimals) + " " + escape(s.unit)) +
                 " (" + g(s.worst_percent, 3) + " %)",
             "h = " + g(s.worst_h / m_u.L, 5) + " " + L + ", " + s.worst_region +
                 (s.worst_row ? ", row " + std::to_string(s.worst_row) : std::string()) +

@@ -59,7 +59,8 @@ std::string Report::verdict() const {
                           : "is <b>not</b> reproduced by the equivalent cylinder")
           << " of NSTS 08209 section 3.3.1.2: slosh check-table recomputes " << m_findings.checked
           << " of its " << m_findings.rows << " rows from their own volume and radius, and " << off
-          << " of them differ from that model by more than the table's "
+          << (off == 1 ? " of them differs" : " of them differ")
+          << " from that model by more than the table's "
           << "tolerances (" << m_sec.ref("validation") << "). "
           << "The FEM solves the potential-flow problem that model approximates by a cylinder "
              "on the tank's own contour, the "
@@ -107,11 +108,12 @@ std::string Report::verdict() const {
         constexpr double within_percent = 1.0; // the threshold the legacy-method summary also uses
         s << "<li><b>" << escape(c.label) << "</b>: the table is " << sense << " by up to "
           << g(std::abs(worst), 3) << " % in the " << region_name(m_assess[at].region) << " ("
-          << (c.unit.empty() ? "lambda " : "") << g(c.table(m_rows[at]) / c.scale, 5) << " against "
-          << g(c.fem(m_rows[at]) / c.scale, 6) << (c.unit.empty() ? "" : " " + c.unit)
-          << " at h = " << g(m_rows[at].h / m_u.L) << " " << L << ", row "
-          << m_rows[at].table_row.row << ", source line " << m_rows[at].table_row.source_line
-          << "). By region:";
+          << (c.unit.empty() ? "lambda " : "") << table_value(c, c.table(m_rows[at]) / c.scale)
+          << " against "
+          << escape(value_pm_error(c.fem(m_rows[at]) / c.scale, c.error(m_rows[at]) / c.scale))
+          << (c.unit.empty() ? "" : " " + c.unit) << " at h = " << g(m_rows[at].h / m_u.L) << " "
+          << L << ", row " << m_rows[at].table_row.row << ", source line "
+          << m_rows[at].table_row.source_line << "). By region:";
         for (TankRegion reg : {TankRegion::aft_dome, TankRegion::barrel, TankRegion::ogive,
                                TankRegion::forward_dome, TankRegion::nose}) {
             double lo = 1e300, hi = -1e300;
@@ -151,19 +153,20 @@ std::string Report::verdict() const {
                     md_pct = percent(r.table.mass * r.table.xcg, r.fem.mass * r.fem.xcg);
             }
             if (c.key == "slosh_mass")
-                s << " Consequence: the table's slosh mass is " << g(std::abs(worst_m) / m_u.M, 4)
-                  << " " << M << (worst_m < 0 ? " short" : " over") << " at "
-                  << g(m_rows[at_m].h / m_u.L) << " " << L << ", a slosh force "
-                  << g(std::abs(worst_m) / m_u.M * g0, 4) << " " << force
+                s << " Consequence: the table's slosh mass is "
+                  << table_value(c, std::abs(worst_m) / m_u.M) << " " << M
+                  << (worst_m < 0 ? " short" : " over") << " at " << g(m_rows[at_m].h / m_u.L)
+                  << " " << L << ", a slosh force "
+                  << quantity(std::abs(worst_m) / m_u.M * g0, force)
                   << (worst_m < 0 ? " too small" : " too large")
                   << " per g of lateral acceleration.";
             else
                 s << " Consequence: with the slosh mass, the table's m_1 d_1 is "
-                  << g(std::abs(worst_md) / (m_u.M * arm), 4) << " "
-                  << (m_u.imperial ? "slug in" : "kg m") << (worst_md < 0 ? " short" : " over")
-                  << " (" << g(md_pct, 3) << " %, at " << g(m_rows[at_md].h / m_u.L) << " " << L
+                  << quantity(std::abs(worst_md) / (m_u.M * arm), m_u.imperial ? "slug in" : "kg m")
+                  << (worst_md < 0 ? " short" : " over") << " (" << g(md_pct, 3) << " %, at "
+                  << g(m_rows[at_md].h / m_u.L) << " " << L
                   << "): the slosh force's moment about the free surface is off by "
-                  << g(std::abs(worst_md) / (m_u.M * arm) * g0, 4) << " " << moment
+                  << quantity(std::abs(worst_md) / (m_u.M * arm) * g0, moment)
                   << " per g of lateral acceleration.";
         }
         s << "</li>\n";
@@ -235,11 +238,12 @@ std::string Report::volume_finding(const std::string& where) const {
       << ", " << region_name(m_regions->at(at_abs)) << "). "
       << "Where the difference is the table's own: its liquid volume is not the volume of "
          "revolution of its radius column"
-      << (m_check_done
-              ? " (slosh check-table finds " + std::to_string(m_findings.count("volume-contour")) +
-                    " volume increments beyond 2 % and " + g(cubic_foot_m3 / m_u.V) + " " + m_u.v +
-                    ", " + m_sec.ref("validation") + ")"
-              : std::string())
+      << (m_check_done ? " (slosh check-table finds " +
+                             count_of(m_findings.count("volume-contour"), "volume increment",
+                                      "volume increments") +
+                             " beyond 2 % and " + g(cubic_foot_m3 / m_u.V) + " " + m_u.v + ", " +
+                             m_sec.ref("validation") + ")"
+                       : std::string())
       << ". The table gives no reason; its only stated adjustment is the feedline volume "
          "subtracted below the adjustment "
          "station (NSTS 08209 section 3.3.1.2). "
@@ -294,10 +298,13 @@ std::string Report::conclusions() const {
         for (const auto& f : m_findings.findings)
             if (f.kind == "systematic")
                 s << "<li>Table validation: " << escape(f.reason) << ".</li>\n";
-        s << "<li>Table validation: " << m_findings.count("garbled")
-          << " unreadable or suspect rows, " << m_findings.count("out-of-tolerance")
-          << " rows out of the table's tolerances, " << m_findings.count("volume-contour")
-          << " volume increments inconsistent with the radius column.</li>\n";
+        s << "<li>Table validation: "
+          << count_of(m_findings.count("garbled"), "unreadable or suspect row",
+                      "unreadable or suspect rows")
+          << ", " << count_of(m_findings.count("out-of-tolerance"), "row", "rows")
+          << " out of the table's tolerances, "
+          << count_of(m_findings.count("volume-contour"), "volume increment", "volume increments")
+          << " inconsistent with the radius column.</li>\n";
     }
     return s.str();
 }

@@ -41,10 +41,12 @@ inline std::set<std::string> text_units(const std::string& system) {
 // Words after a number that make it a count; words before a number that make it an index, an
 // order or a named dimensionless quantity.
 inline const std::set<std::string> counts_after = {
-    "triangles",  "unknowns", "segments",   "rows",     "left", "layers", "volume",
-    "modes",      "nodes",    "elements",   "threads",  "runs", "thread", "fills",
-    "table",      "slosh",    "recomputed", "readable", "of",   "times",  "functions",
-    "unreadable", "relative", "pi"}; // ("2 pi r dz": a constant factor of a formula)
+    "triangles", "unknowns", "segments", "rows", "left", "layers", "volume", "modes", "nodes",
+    "elements", "threads", "runs", "thread", "fills", "table", "slosh", "recomputed", "readable",
+    "of", "times", "functions", "unreadable", "relative", "pi",
+    // singular counts ("1 row", "1 mode") and the vehicle report's ("5 of 8 frequencies")
+    "row", "mode", "frequencies", "tanks", "beams", "spring",
+    "bending"}; // ("2 pi r dz": a constant factor of a formula)
 inline const std::set<std::string> index_before = {"mode",
                                                    "row",
                                                    "line",
@@ -71,9 +73,13 @@ inline const std::set<std::string> dimensionless_before = {"lambda", "h/R", "dif
 // Words joining the numbers of a list or a range that takes the unit after its last number
 // ("1 / 5 / 10 %", "1.5 and 2.25 times", "from 151 to 251 in", "42.41 against 52.33 slug").
 // Numbers side by side are a list too: their commas are stripped ("569, 1167, 1842 unknowns").
-inline const std::set<std::string> list_joins = {"/", "and", "to", "..", "against"};
+// "0.3346 ± 0.0000046 Hz": a value and its error bar share the unit after the bar.
+inline const std::set<std::string> list_joins = {"/",       "and",    "to", "..",
+                                                 "against", "\u00b1", "+/-"};
 
-inline const std::regex number_re(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
+// Numbers of running text carry thousands separators ("15,060 lbf").
+inline const std::regex
+    number_re(R"(^[-+]?(\d{1,3}(,\d{3})+(\.\d*)?|\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
 
 inline bool is_number(const std::string& t) {
     return std::regex_match(t, number_re);

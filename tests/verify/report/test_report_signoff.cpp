@@ -106,7 +106,7 @@ TEST(ReportSignoff, FirstTableAboveTheFoldWithTheCountsOfTheData) {
         EXPECT_EQ(r.cells[1], std::to_string(c.within) + of);
         EXPECT_EQ(r.cells[2], std::to_string(c.within_error) + of);
         EXPECT_EQ(r.cells[6], c.finding);
-        // The largest deviation at the 4 significant digits it is printed with.
+        // The largest deviation at the table's decimals it is printed with (at least 4 digits).
         std::smatch number;
         ASSERT_TRUE(std::regex_search(r.cells[3], number, std::regex("-?[0-9.]+(e[-+][0-9]+)?")));
         const double shown = std::stod(number[0]);
