@@ -198,6 +198,7 @@ add_library(slosh_verify
   verify/output/number_text.cpp
   verify/report/html_page.cpp
   verify/report/vehicle_report.cpp
+  verify/report/vehicle_report_text.cpp
   verify/vehicle/vehicle_differences.cpp
   verify/commands/modes_command.cpp
   verify/commands/bench_command.cpp)

@@ -168,6 +168,7 @@ struct VehicleOptions {
     std::string shapes;  // mode shapes CSV, when given
     std::string units;   // si or us; empty: the vehicle file's length_unit's system
     std::string report;  // HTML report folder (vehicle.html, figures/), when given
+    bool pdf = false;    // with a report: also print vehicle.pdf (headless Chromium)
     std::string profile; // flight profile CSV: the modes at every time
     std::string chart;   // with a profile: frequency-time chart (gnuplot script)
     int jobs = 0;        // with a profile: times solved at once; 0: every core

@@ -272,6 +272,7 @@ int run(int argc, char** argv) {
     vehicle->add_option("--units", vo.units, "si or us (default: the vehicle file's own)");
     vehicle->add_option("--report", vo.report,
                         "write an HTML report with mode-shape figures into this folder");
+    vehicle->add_flag("--pdf", vo.pdf, "with --report: also print vehicle.pdf (headless Chromium)");
     vehicle->add_option("--profile", vo.profile, "flight profile CSV: the modes at every time");
     vehicle->add_option("--chart", vo.chart,
                         "with --profile: frequency-time chart (gnuplot script; SVG beside it when "

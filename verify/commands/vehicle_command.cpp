@@ -86,6 +86,8 @@ std::string differences_table(const std::vector<VehicleRun>& runs, std::size_t l
 int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     if (o.model.empty())
         throw InputError("vehicle: --model FILE is required");
+    if (o.pdf && o.report.empty())
+        throw InputError("vehicle: --pdf needs --report DIR (it prints the report's vehicle.html)");
     if (!o.profile.empty())
         return run_vehicle_flight(o, out); // verify/commands/vehicle_flight_command.cpp
     if (!o.chart.empty())
@@ -115,7 +117,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     // staged aside: a failing solve leaves no folder.
     std::optional<VehicleReport> report;
     if (!o.report.empty())
-        report.emplace(o.report);
+        report.emplace(o.report, o.pdf);
     VehicleModes solved = vehicle_modes(v, settings, kinds, frame);
     const fem::BeamStructure& s = solved.structure;
     std::vector<TankSolution>& tanks = solved.tanks; // the error estimate re-solves with them
@@ -299,7 +301,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     // The report first (its drawing is what fails most), then the files together: a failure
     // leaves none of them.
     if (report)
-        report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset});
+        report->write({v, s, tanks, runs, system, listed, structure_mass, o.preset, errors});
     if (!o.output.empty())
         files.add(o.output, t.str());
     files.commit();

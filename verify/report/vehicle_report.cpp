@@ -11,9 +11,13 @@
 #include "fem/coupled_vehicle.hpp"
 #include "mesh/text_stream.hpp"
 #include "verify/analysis/comparison.hpp"
+#include "verify/cases/units.hpp"
 #include "verify/output/figure_text.hpp"
+#include "verify/output/number_text.hpp"
 #include "verify/output/run_process.hpp"
 #include "verify/report/html_page.hpp"
+#include "verify/report/pdf_print.hpp"
+#include "verify/report/vehicle_report_text.hpp"
 #include "verify/vehicle/vehicle_differences.hpp"
 
 namespace slosh::verify {
@@ -21,6 +25,7 @@ namespace slosh::verify {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace vehicle_report_text;
 
 // Points per beam element of a drawn deflection: the Hermite cubic between two nodes is drawn
 // as eight chords, closer to the curve than the figure's line width.
@@ -28,8 +33,8 @@ constexpr int samples_per_element = 8;
 // Digits of the drawn data: the mode-shape CSV's (--shapes), so the figure and the CSV agree
 // at the nodes to the printed digits.
 constexpr int data_digits = 10;
-// Digits of the tables: the table output's.
-constexpr int table_digits = 8, share_digits = 4;
+// Digits of a value without an error bar in a title (the report's default) and of a share.
+constexpr int title_digits = 6, share_digits = 3;
 // Headroom of the deflection and slosh axes over their largest value (the curve between nodes
 // may exceed the largest nodal deflection, 1 length unit, slightly).
 constexpr double axis_headroom = 1.2;
@@ -53,19 +58,6 @@ std::string num(double v, int digits) {
     return short_number(v + 0.0, digits);
 }
 
-// What a representation is, in words (a representation without words here is named only).
-std::string liquid_text(LiquidKind k) {
-    static const std::map<std::string, std::string> words = {{"fem", "exact potential flow"},
-                                                             {"analog", "spring-mass analog"},
-                                                             {"frozen", "frozen liquid, no slosh"}};
-    const auto it = words.find(liquid_name(k));
-    return it == words.end() ? liquid_name(k) : it->second;
-}
-
-std::string figure_name(const VehicleRun& r, std::size_t mode) {
-    return "mode_" + liquid_name(r.kind) + "_" + std::to_string(mode + 1);
-}
-
 // The tank a slosh coordinate ("<tank>.xi_1") belongs to, and the coordinate's own name.
 std::pair<std::size_t, std::string> slosh_owner(const std::vector<TankSolution>& tanks,
                                                 const std::string& label) {
@@ -81,9 +73,10 @@ std::pair<std::size_t, std::string> slosh_owner(const std::vector<TankSolution>&
 std::vector<std::string> shares_lines(const VehicleReportData& d, const VehicleRun& r,
                                       const fem::CoupledMode& m) {
     std::vector<std::string> lines = {"energy shares: structure " +
-                                      num(100 * m.structure_share, 3) + " %"};
+                                      num(100 * m.structure_share, share_digits) + " %"};
     for (std::size_t k = 0; has_slosh(r) && k < d.tanks.size() && k < m.tank_shares.size(); ++k) {
-        const std::string share = d.tanks[k].name + " " + num(100 * m.tank_shares[k], 3) + " %";
+        const std::string share =
+            d.tanks[k].name + " " + num(100 * m.tank_shares[k], share_digits) + " %";
         if (lines.back().size() + share.size() + 2 > title_width)
             lines.back() += ",", lines.push_back(share);
         else
@@ -106,11 +99,17 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
       << gnuplot_string("figures/" + name + ".svg")
       << "\nset termoption noenhanced\nset datafile separator ','\nset key outside right "
          "top box\nset grid\nset xzeroaxis\n";
+    // The frequency with its beam-discretisation error where the run has one.
+    const auto run_at = static_cast<std::size_t>(&run - d.runs.data());
+    const double error = run_at < d.errors.size() && mode < d.errors[run_at].hz.size()
+                             ? d.errors[run_at].hz[mode]
+                             : std::nan("");
     // Lines joined by gnuplot's "\n" (a double-quoted string) between the single-quoted texts.
     g << "set title "
       << gnuplot_string("mode " + std::to_string(mode + 1) + ", " + liquid_name(run.kind) +
-                        " liquid: " + num(m.frequency, table_digits) + " Hz, generalized mass " +
-                        num(M.from_si(m.generalized_mass), 6) + " " + M.symbol);
+                        " liquid: " + value_pm_error(m.frequency, error) +
+                        " Hz, generalized mass " +
+                        quantity(M.from_si(m.generalized_mass), M.symbol, title_digits));
     for (const auto& line : shares_lines(d, run, m))
         g << " . \"\\n\" . " << gnuplot_string(line);
     g << " " << figure_font(FigureFormat::svg, true) << "\n";
@@ -204,16 +203,19 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
     return g.str();
 }
 
-VehicleReport::VehicleReport(const std::string& dir) : m_folder(dir, false, "--report") {}
+VehicleReport::VehicleReport(const std::string& dir, bool pdf)
+    : m_folder(dir, false, "--report"), m_pdf(pdf) {
+    if (pdf && !pdf_browser_available())
+        throw InputError(std::string("vehicle --pdf: headless Chromium is not installed ('") +
+                         pdf_browser + "' is not on PATH; Debian package chromium)");
+}
 
 void VehicleReport::write(const VehicleReportData& d) {
     const fs::path& stage = m_folder.stage();
     fs::create_directories(stage / "figures");
-    const DisplayUnit &L = d.system.length, &M = d.system.mass, &A = d.system.acceleration;
-    const std::string l = L.symbol, mu = M.symbol;
     std::vector<std::string> names;
     for (const auto& r : d.runs)
-        for (std::size_t m = 0; m < std::min(r.modes.size(), d.listed); ++m) {
+        for (std::size_t m = 0; m < shown(d, r); ++m) {
             const std::string name = figure_name(r, m);
             spit(stage / "figures" / (name + ".gp"), mode_shape_script(d, r, m, name));
             names.push_back(name);
@@ -222,125 +224,39 @@ void VehicleReport::write(const VehicleReportData& d) {
     if (gnuplot)
         draw_figures(stage, names, "svg", static_cast<int>(std::thread::hardware_concurrency()));
 
+    const auto differences = representation_differences(d.runs, d.listed);
+    SectionNumbers sec;
+    sec.add("summary", "Summary");
+    sec.add("assumptions", "Assumptions and limits");
+    sec.add("vehicle", "Vehicle");
+    sec.add("tanks", "Tanks");
+    sec.add("modes", "System modes");
+    if (!differences.empty())
+        sec.add("differences", "Differences between the representations");
+    sec.add("shapes", "Mode shapes", true);
+
     const VehicleModel& v = d.model;
     mesh::TextStream h;
     h << html_head("slosh vehicle: " + v.name);
-    h << "<h1>Coupled modes of a vehicle: " << escape(v.name) << "</h1>\n<p>"
-      << escape(v.description) << "</p>\n<p>Vehicle file <code>" << escape(v.path)
+    h << "<h1>Coupled modes of a vehicle: " << escape(v.name) << "</h1>\n<p class='byline'>"
+      << escape(v.description) << "</p>\n<p class='byline'>Vehicle file <code>" << escape(v.path)
       << "</code>; written by slosh " << SLOSH_REPORT_VERSION << " (tank FEM preset "
       << escape(d.preset) << ").</p>\n";
-    h << "<h2>1. Vehicle</h2>\n<p>Structure: " << d.structure.node_count() << " nodes, "
-      << d.structure.elements().size() << " elements, mass " << num(M.from_si(d.structure_mass), 6)
-      << " " << mu << "; axial acceleration " << num(A.from_si(v.axial_acceleration), 6) << " "
-      << A.symbol << "; reference z " << num(L.from_si(v.reference_z), 6) << " " << l
-      << " (the centre of the rigid-body rotation).</p>\n<p>" << escape(vehicle_conventions(l, mu, d.runs.front().frame))
-      << "</p>\n";
-
-    h << "<h2>2. Tanks</h2>\n<table><tr><th>tank</th><th>case</th><th>beam</th><th>fill height ["
-      << l << "]</th><th>liquid mass [" << mu << "]</th><th>z bottom [" << l
-      << "]</th><th>z surface [" << l
-      << "]</th><th>slosh coordinates</th><th>first slosh frequency, tank-fixed "
-         "[Hz]</th></tr>\n";
-    for (std::size_t i = 0; i < d.tanks.size(); ++i) {
-        const TankSolution& k = d.tanks[i];
-        const double first =
-            std::sqrt(v.axial_acceleration * k.kappa.front()) / (2 * std::numbers::pi);
-        h << "<tr><td>" << escape(k.name) << "</td><td>" << escape(v.tanks[i].case_path)
-          << "</td><td>" << escape(v.beams[k.beam].name) << "</td><td>"
-          << num(L.from_si(k.fill_height), table_digits) << "</td><td>"
-          << num(M.from_si(k.liquid_mass), table_digits) << "</td><td>"
-          << num(L.from_si(k.z_bottom + k.offset), table_digits) << "</td><td>"
-          << num(L.from_si(k.fill_height + k.offset), table_digits) << "</td><td>" << k.kappa.size()
-          << " modes</td><td>" << num(first, table_digits) << "</td></tr>\n";
-    }
-    h << "</table>\n<p>Fill heights in the tank's own frame; z bottom and z surface (the liquid's "
-         "lowest point and its free surface) in the vehicle's.</p>\n";
-
-    h << "<h2>3. System modes</h2>\n";
-    for (const auto& r : d.runs) {
-        h << "<h3>Liquid: " << liquid_name(r.kind) << " (" << liquid_text(r.kind)
-          << ")</h3>\n<table><tr><th>mode</th><th>frequency [Hz]</th><th>omega "
-             "[rad/s]</th><th>generalized mass ["
-          << mu << "]</th><th>structure share [-]</th>";
-        for (const auto& k : d.tanks)
-            h << "<th>" << escape(k.name) << " slosh share [-]</th>";
-        h << "</tr>\n";
-        for (std::size_t m = 0; m < std::min(r.modes.size(), d.listed); ++m) {
-            const auto& md = r.modes[m];
-            h << "<tr><td>" << m + 1 << "</td><td>" << num(md.frequency, table_digits)
-              << "</td><td>" << num(std::sqrt(md.omega2), table_digits) << "</td><td>"
-              << num(M.from_si(md.generalized_mass), table_digits) << "</td><td>"
-              << num(md.structure_share, share_digits) << "</td>";
-            for (double sh : md.tank_shares)
-                h << "<td>" << num(sh, share_digits) << "</td>";
-            h << "</tr>\n";
-        }
-        h << "</table>\n";
-    }
-
-    const auto differences = representation_differences(d.runs, d.listed);
-    if (!differences.empty()) {
-        h << "<h2>4. Differences between the representations</h2>\n";
-        for (const auto& df : differences) {
-            const std::string ref = liquid_name(df.reference), rep = liquid_name(df.kind);
-            h << "<h3>" << rep << " against " << ref << "</h3>\n<p>"
-              << (df.against_bending
-                      ? "The k-th mode of " + rep +
-                            " (no slosh coordinates) against the k-th bending mode of " + ref +
-                            " (a mode whose structure share exceeds the ratio " +
-                            num(bending_share, 3) + ")."
-                      : "The k-th mode of " + rep + " against the k-th of " + ref +
-                            " (both have the same slosh coordinates).")
-              << "</p>\n<table><tr><th>mode</th>"
-              << (df.against_bending ? "<th>" + ref + " mode</th>" : std::string()) << "<th>" << ref
-              << " [Hz]</th><th>" << rep << " [Hz]</th><th>difference [-]</th></tr>\n";
-            for (const auto& row : df.rows) {
-                h << "<tr><td>" << row.mode + 1 << "</td>";
-                if (df.against_bending)
-                    h << "<td>mode " << row.reference_mode + 1 << "</td>";
-                char rel[32];
-                std::snprintf(rel, sizeof rel, "%+.2e", row.relative);
-                h << "<td>" << num(row.reference_hz, table_digits) << "</td><td>"
-                  << num(row.hz, table_digits) << "</td><td>" << rel << "</td></tr>\n";
-            }
-            h << "</table>\n";
-        }
-        h << "<p>" << escape(vehicle_differences_note()) << "</p>\n";
-    }
-
-    h << "<h2>" << (differences.empty() ? "4" : "5")
-      << ". Mode shapes</h2>\n<p>As the coupling report's Figs. 12-49 give each system mode's "
-         "shape with its frequency and generalized mass on top: each figure is one mode of one "
-         "liquid representation. Along the vehicle (z, horizontal) the beam deflection w(z) "
-         "(left axis) is drawn through the elements' Hermite shapes, not only at the nodes; the "
-         "tanks' spans (liquid bottom to free surface) are shaded; each slosh coordinate (fem: "
-         "xi_n, the free-surface elevation at the wall; analog: x_n, the slosh mass's "
-         "displacement) stands as a bar at its tank's free-surface height on the right axis, "
-         "whose scale is its own (slosh amplitudes of a slosh mode dwarf the beam's). The title "
-         "gives the frequency, the generalized mass and the energy shares. One figure per "
-         "representation: their k-th modes are not one mode (frozen liquid has no slosh modes) "
-         "and their slosh coordinates mean different things; the differences are in the tables "
-         "above.</p>\n";
-    if (!gnuplot)
-        h << "<p>gnuplot is not installed: the figures were not drawn. Each script in "
-             "<code>figures/</code> draws its figure when run with gnuplot in this folder.</p>\n";
-    for (const auto& r : d.runs) {
-        if (r.modes.empty())
-            continue;
-        h << "<h3>Liquid: " << liquid_name(r.kind) << "</h3>\n";
-        for (std::size_t m = 0; m < std::min(r.modes.size(), d.listed); ++m) {
-            const std::string name = figure_name(r, m);
-            const std::string caption = "System mode " + std::to_string(m + 1) + ", liquid " +
-                                        liquid_name(r.kind) + " (" + liquid_text(r.kind) + ").";
-            if (gnuplot)
-                h << figure_html(stage, name, "svg", caption);
-            else
-                h << "<p>" << escape(caption) << " Script: <code>figures/" << name
-                  << ".gp</code>.</p>\n";
-        }
-    }
+    std::string summary = sec.html_heading("summary");
+    summary.insert(3, " class='run-on'");
+    h << summary << summary_html(d, sec, differences);
+    h << sec.html_heading("assumptions") << assumptions_html(d);
+    h << sec.html_heading("vehicle") << vehicle_html(d);
+    h << sec.html_heading("tanks") << tanks_html(d);
+    h << sec.html_heading("modes") << modes_html(d);
+    if (!differences.empty())
+        h << sec.html_heading("differences") << differences_html(differences);
+    h << "<h1 class='appendices'>Appendices</h1>\n"
+      << sec.html_heading("shapes") << shapes_html(d, stage, gnuplot);
     h << "</body></html>\n";
     spit(stage / "vehicle.html", h.str());
+    if (m_pdf)
+        print_html_to_pdf(stage / "vehicle.html", stage / "vehicle.pdf");
     m_folder.commit();
 }
 

@@ -1,8 +1,12 @@
 #pragma once
-// The HTML section of `slosh vehicle --report DIR`: the vehicle, its tanks, the system modes of
-// each liquid representation and their differences, and a figure of every listed mode's shape
-// (beam deflection along the vehicle, the tanks' spans, each slosh coordinate at its tank's free
-// surface), in the look of `slosh report`. The folder appears whole or not at all.
+// The report of `slosh vehicle --report DIR`, to the tank report's standard: a summary first
+// (the coupled frequencies with their error estimates, the liquid representations, the largest
+// effect of slosh on the bending modes), the run's assumptions, the vehicle, its tanks, the
+// system modes of each liquid representation and their differences, numbered without gaps
+// (section_numbers), and in an appendix a figure of every listed mode's shape (beam deflection
+// along the vehicle, the tanks' spans, each slosh coordinate at its tank's free surface); the
+// tank report's stylesheet and print (--pdf). The sections' text: vehicle_report_text. The
+// folder appears whole or not at all.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -11,6 +15,7 @@
 #include "verify/cases/unit_system.hpp"
 #include "verify/cases/vehicle_file.hpp"
 #include "verify/output/report_folder.hpp"
+#include "verify/vehicle/vehicle_discretisation.hpp"
 #include "verify/vehicle/vehicle_model.hpp"
 
 namespace slosh::verify {
@@ -25,6 +30,8 @@ struct VehicleReportData {
     std::size_t listed = 0;    // modes listed per representation
     double structure_mass = 0; // kg
     std::string preset;        // the tanks' FEM preset
+    /// Per run: the beam-discretisation errors of its listed frequencies.
+    const std::vector<FrequencyErrors>& errors;
 };
 
 /// The gnuplot script drawing mode `mode` (0-based) of `run` into figures/<name>.svg, its data
@@ -36,14 +43,17 @@ std::string mode_shape_script(const VehicleReportData& d, const VehicleRun& run,
 class VehicleReport {
   public:
     /// Decides how the report reaches `dir` before any work (see ReportFolder); throws
-    /// OutputError naming --report.
-    explicit VehicleReport(const std::string& dir);
+    /// OutputError naming --report, and InputError when `pdf` is asked for without headless
+    /// Chromium.
+    VehicleReport(const std::string& dir, bool pdf);
     /// Writes vehicle.html and figures/ into the staging folder, draws the figures when gnuplot
-    /// is installed and moves the folder into place.
+    /// is installed, prints vehicle.pdf as the tank report prints (verify/report/pdf_print) when
+    /// asked, and moves the folder into place.
     void write(const VehicleReportData& d);
 
   private:
     ReportFolder m_folder;
+    bool m_pdf;
 };
 
 } // namespace slosh::verify
