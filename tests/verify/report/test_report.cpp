@@ -2,6 +2,7 @@
 // the table's value; every image loads in a real browser (when Chromium is installed).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -106,7 +107,14 @@ void per_row_table_traces_every_fill_to_its_source_row() {
         EXPECT_EQ(line_of_row[r[row]], r[line]) << "row " << r[row] << " is not from that source line";
         EXPECT_NEAR(std::stod(cells[5]), std::stod(r[vt]), 1e-6 * std::stod(r[vt]) + 0.01) << key;
         EXPECT_NEAR(std::stod(cells[6]), std::stod(r[vf]), 1e-6 * std::stod(r[vf]) + 0.01) << key;
-        EXPECT_NEAR(std::stod(cells[9].substr(0, cells[9].find(' '))), std::stod(r[lam]), 1e-7) << key;
+        // The FEM lambda to the digits its error bar gives (verify/output/number_text): within
+        // half a unit of its last printed digit.
+        const std::string fem = cells[9].substr(0, cells[9].find(' '));
+        const auto dot = fem.find('.');
+        const int decimals = dot == std::string::npos ? 0 : static_cast<int>(fem.size() - dot - 1);
+        EXPECT_NEAR(std::stod(fem), std::stod(r[lam]), 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9))
+            << key;
+        EXPECT_GE(decimals, 4) << key << ": " << cells[9]; // the table's own 4 decimals, at least
         EXPECT_TRUE(r[pass] == "pass" || r[pass] == "fail");
         EXPECT_EQ(cells[11], r[pass]) << key;
     }
