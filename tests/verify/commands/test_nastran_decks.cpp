@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../../docs_text.hpp"
 #include "../cli_support.hpp"
 #include "../export/nastran_deck.hpp"
 #include "../export/nastran_model.hpp"
@@ -166,6 +167,7 @@ TEST(NastranDecks, FreeFloatingTankMatchesSloshVehicleInEitherFrame) {
     const Scratch s("free");
     std::ofstream(s / "free.toml") << vehicle_file(true);
     std::vector<double> first;
+    std::vector<std::vector<double>> frames; // DMIG frequencies, vehicle frame then space
     for (const std::string frame : {"vehicle", "space"}) {
         const auto r =
             run_slosh(lagrange_case + " --nastran " + (s / "l.bdf") + " --nastran-analog " +
@@ -190,7 +192,18 @@ TEST(NastranDecks, FreeFloatingTankMatchesSloshVehicleInEitherFrame) {
             first = dmig;
         else
             EXPECT_GT(std::abs(dmig[0] / first[0] - 1), 1e-3) << "the frames give the same model";
+        frames.push_back(dmig);
     }
+    // The user guide ("--nastran-frame") quotes the two frames' coupled slosh modes.
+    const auto hz = [](const std::vector<double>& f) {
+        std::string t;
+        for (std::size_t k = 0; k < f.size(); ++k)
+            t += (k ? ", " : "") + slosh::test::guide_number("%.4f", f[k]);
+        return t;
+    };
+    slosh::test::expect_in_guide("has its coupled slosh modes at " + hz(frames.at(0)) +
+                                 " Hz in the vehicle frame and " + hz(frames.at(1)) +
+                                 " Hz in space");
 }
 
 // The tank included on a beam deck at z = 10 m (RBE2 to the beam's GRID 5 there), with the
