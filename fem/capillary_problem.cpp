@@ -361,4 +361,32 @@ double capillary_slosh_mass(const FunctionSpace& V, const CapillaryMode& mode, d
     return density * density * X * X / mu;
 }
 
+double capillary_slosh_mass_height(const FunctionSpace& V, const CapillaryMode& mode) {
+    if (mode.m != 1)
+        throw std::invalid_argument("capillary_slosh_mass_height: an m = 1 mode");
+    const SparseMatrix M = surface_mass(V);
+    Eigen::VectorXd r(V.size());
+    for (int i = 0; i < V.size(); ++i)
+        r[i] = V.nodes()[static_cast<std::size_t>(i)][0];
+    const double X = std::numbers::pi * r.dot(M * mode.eta);
+    // The angular momentum of the contents about the y axis per unit velocity,
+    // pi oint phi (z n_r - r n_z) r ds; along the counter-clockwise boundary n_r ds = dz dt and
+    // n_z ds = -dr dt, so the integrand is phi r (z dz + r dr) dt. On an isoparametric edge of
+    // order p it has degree 4p - 1 in t: 2p + 1 Gauss points integrate it exactly.
+    const LineRule g = gauss_legendre(2 * V.order() + 1);
+    double moment = 0;
+    for (const auto& e : V.boundary()) {
+        if (e.tag == mesh::BoundaryTag::axis)
+            continue; // r = 0 there
+        for (std::size_t q = 0; q < g.x.size(); ++q) {
+            const EdgePoint p = V.edge_point(e, g.x[q]);
+            moment += g.w[q] * p.value(e, mode.phi, V.order()) * p.r * (p.z * p.dz + p.r * p.dr);
+        }
+    }
+    moment *= std::numbers::pi;
+    if (!(std::abs(X) > 0) || !std::isfinite(moment))
+        throw std::runtime_error("capillary_slosh_mass_height: the mode has no lateral force");
+    return moment / X;
+}
+
 } // namespace slosh::fem

@@ -107,4 +107,13 @@ CapillaryResult capillary_modes(const FunctionSpace& V, const SparseMatrix& K, i
 /// sigma = 0 it is fem/analog's m_n = rho kappa X_n^2 / N_n.
 double capillary_slosh_mass(const FunctionSpace& V, const CapillaryMode& mode, double density);
 
+/// The height z_n (m, in the mesh's z) of an m = 1 mode's slosh mass: where the analog's mass
+/// (on its spring, its displaced weight counted as at 1 g) gives the mode's pitching moment on
+/// the tank. The moment comes from the angular momentum balance of the contents, so it holds
+/// whatever carries the load to the wall (pressure or the contact line's pull):
+///     z_n = pi oint phi (z n_r - r n_z) r ds / X,   X = pi int_F r eta r ds,
+/// over every boundary edge off the axis (docs/theory.md, "Analog at low gravity"). At sigma = 0
+/// it is fem/analog's h - d_n.
+double capillary_slosh_mass_height(const FunctionSpace& V, const CapillaryMode& mode);
+
 } // namespace slosh::fem

@@ -198,6 +198,16 @@ TEST(CapillaryModes, WithoutSurfaceTensionReproduceTheGravitySolver) {
             ++k;
         }
     }
+    // The slosh-mass height from the modal moment is fem/analog's h - d_n, whose closed form
+    // used omega^2 = a_x kappa and Green's identity with x z: the same discrete modes, so to the
+    // eigen-solution's accuracy, relative to the radius.
+    const fem::MechanicalAnalog analog = p.analog(rho, gravity.axial_acceleration);
+    const auto r = fem::capillary_modes(p.space(), p.stiffness_of(1), 1, gravity, {}, 4);
+    ASSERT_EQ(r.status, fem::EigenStatus::converged) << r.message;
+    for (std::size_t k = 0; k < analog.modes.size() && k < r.modes.size(); ++k)
+        EXPECT_NEAR(fem::capillary_slosh_mass_height(p.space(), r.modes[k]), analog.modes[k].height,
+                    1e-8 * Rs)
+            << "n=" << k + 1;
 }
 
 // Free contact line, contact angle 90 degrees, flat cylinder: omega^2 = (a_x k + sigma k^3/rho)
@@ -298,5 +308,83 @@ TEST(CapillaryModes, SloshMassesOfTheFreeEdgeCylinderAreTheGravityOnes) {
         std::printf("Bo = %g: first slosh mass %.6f of the liquid mass free, %.6f pinned\n", bond,
                     fem::capillary_slosh_mass(p.space(), r.modes[0], rho) / M,
                     fem::capillary_slosh_mass(p.space(), pinned.modes[0], rho) / M);
+    }
+}
+
+// The free-edge cylinder's shapes do not depend on Bo, so neither does the height at which its
+// modal moment puts the slosh mass: it is the 1-g one at every Bo, zero gravity included, whose
+// closed form is NSTS 08209's d_n = (2 R / e) tanh(e h / 2 R) below the surface, e = j'_{1,n}
+// (physics.md section 3). The contact line's pull enters the moment at low Bo; the height
+// stays. Fine preset, P4: to 1e-7 of the radius, as the masses above.
+TEST(CapillaryModes, SloshMassHeightsOfTheFreeEdgeCylinderAreTheGravityOnes) {
+    auto p = cylinder_problem("fine");
+    for (double bond : {0.0, 1.0, 1e4}) {
+        const auto r =
+            fem::capillary_modes(p.space(), p.stiffness_of(1), 1, liquid_at(bond), {}, 3);
+        ASSERT_EQ(r.status, fem::EigenStatus::converged) << r.message;
+        for (const auto& md : r.modes) {
+            const double e = verify::bessel_derivative_root(1, md.n);
+            const double exact = depth - (2 * R / e) * std::tanh(e * depth / (2 * R));
+            EXPECT_NEAR(fem::capillary_slosh_mass_height(p.space(), md), exact, 1e-7 * R)
+                << "Bo=" << bond << " n=" << md.n;
+        }
+        const auto pinned = fem::capillary_modes(p.space(), p.stiffness_of(1), 1,
+                                                 liquid_at(bond, fem::ContactLine::pinned), {}, 1);
+        ASSERT_EQ(pinned.status, fem::EigenStatus::converged) << pinned.message;
+        std::printf("Bo = %g: first slosh mass %.6f m below the surface free, %.6f m pinned\n",
+                    bond, depth - fem::capillary_slosh_mass_height(p.space(), r.modes[0]),
+                    depth - fem::capillary_slosh_mass_height(p.space(), pinned.modes[0]));
+    }
+}
+
+// Half a sphere of liquid, flat meniscus at the equator, contact angle 90 degrees (an equilibrium
+// at any Bo): the wall's pressure acts through the centre and so does the contact line's pull
+// (along the meniscus, normal to the wall), so the liquid exerts no moment about the centre. The
+// analog's moment about it, m omega^2 z x + m a_x x, then vanishes: the slosh mass sits a_x /
+// omega^2 below the centre (the pendulum's hinge at the centre, physics.md section 2), at the
+// centre itself at zero gravity. It tests the moment integral on a curved wall with the contact
+// line's pull. On the mesh the wall is the isoparametric P2 circle, not the sphere, so the
+// identity holds to the wall's geometric error: the largest difference over the first three
+// modes, relative to the radius, on three meshes halving, falls at the order of the isoparametric
+// eigen-solution, h^(2p) = h^4 (measured 4.7-4.8: the coarsest mesh lies before the asymptotic
+// range), asserted in [3.5, 6], and is below 1e-7 on the finest (measured 1.1e-8).
+TEST(CapillaryModes, SloshMassInAHalfSphereHangsFromTheCentre) {
+    const double Rs = 0.8, sigma = 0.02;
+    fem::SurfaceGeometry g;
+    g.wall_curvature = 1.0 / Rs;
+    for (double bond : {0.0, 1.0, 10.0}) {
+        const fem::CapillaryLiquid liquid{rho, bond * sigma / (rho * Rs * Rs), sigma,
+                                          fem::ContactLine::free};
+        std::vector<double> h, worst;
+        for (double scale : {1.0, 0.5, 0.25}) {
+            fem::ProblemSettings s = fem::preset("coarse");
+            s.mesh.scale = scale;
+            fem::SloshProblem p(test::sphere_loop(Rs), 0.0, s);
+            p.setup();
+            std::vector<Eigen::VectorXd> neutral;
+            if (bond == 0) { // the rigid rotation about the centre, a zero mode (theory.md)
+                Eigen::VectorXd r = Eigen::VectorXd::Zero(p.space().size());
+                for (int i : p.space().surface_dofs())
+                    r[i] = p.space().nodes()[static_cast<std::size_t>(i)][0];
+                neutral.push_back(r);
+            }
+            const auto res =
+                fem::capillary_modes(p.space(), p.stiffness_of(1), 1, liquid, g, 3, neutral);
+            ASSERT_EQ(res.status, fem::EigenStatus::converged) << res.message;
+            double w = 0;
+            for (const auto& md : res.modes) {
+                const double z = fem::capillary_slosh_mass_height(p.space(), md);
+                w = std::max(w, std::abs(z + liquid.axial_acceleration / md.omega2) / Rs);
+            }
+            h.push_back(scale);
+            worst.push_back(w);
+        }
+        const double order = test::fitted_rate(h, worst);
+        std::printf("half sphere, Bo = %g: slosh mass's distance from a_x / omega^2 below the "
+                    "centre, over the radius: %.2e %.2e %.2e, observed order %.2f\n",
+                    bond, worst[0], worst[1], worst[2], order);
+        EXPECT_GT(order, 3.5) << "Bo=" << bond;
+        EXPECT_LT(order, 6.0) << "Bo=" << bond;
+        EXPECT_LT(worst.back(), 1e-7) << "Bo=" << bond;
     }
 }

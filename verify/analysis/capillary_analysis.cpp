@@ -221,12 +221,16 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
             if (m == 1) {
                 row.slosh_mass = fem::capillary_slosh_mass(*V, md, tank.density);
                 row.spring = row.slosh_mass * md.omega2;
+                row.slosh_height = fem::capillary_slosh_mass_height(*V, md);
+                row.slosh_depth = out.shape.flat_height - row.slosh_height;
                 row.has_pendulum = axial_acceleration > 0;
-                if (row.has_pendulum)
+                if (row.has_pendulum) {
                     row.pendulum_length = axial_acceleration / md.omega2;
+                    row.hinge_depth = row.slosh_depth - row.pendulum_length;
+                }
             }
-            for (double v :
-                 {row.omega, row.omega_flat, row.slosh_mass, row.spring, row.pendulum_length})
+            for (double v : {row.omega, row.omega_flat, row.slosh_mass, row.spring,
+                             row.pendulum_length, row.slosh_height, row.hinge_depth})
                 if (!std::isfinite(v))
                     throw fem::NumericalError("capillary-gravity mode m=" + std::to_string(m) +
                                               " n=" + std::to_string(md.n) + " is not finite");

@@ -45,6 +45,11 @@ struct CapillaryModeRow {
     /// exists only for a_x > 0 (has_pendulum).
     double slosh_mass = 0, spring = 0, pendulum_length = 0;
     bool has_pendulum = false;
+    /// m = 1: the slosh mass's height from the modal moment (m, the tank's z;
+    /// fem::capillary_slosh_mass_height), its depth below the flat surface of the same volume
+    /// (m; the fill height), and with a pendulum the hinge's depth below it, depth - length (m;
+    /// negative: above it).
+    double slosh_height = 0, slosh_depth = 0, hinge_depth = 0;
 };
 
 /// A zero-frequency mode the static configuration has by symmetry (fem::capillary_modes'

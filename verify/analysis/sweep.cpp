@@ -130,6 +130,8 @@ FillResult estimate(const Hierarchy& hierarchy, int element_order) {
             est(f.capillary[k].omega, m.capillary[k].omega, c.capillary[k].omega));
         r.capillary_mass.push_back(
             est(f.capillary[k].slosh_mass, m.capillary[k].slosh_mass, c.capillary[k].slosh_mass));
+        r.capillary_depth.push_back(est(f.capillary[k].slosh_depth, m.capillary[k].slosh_depth,
+                                        c.capillary[k].slosh_depth));
     }
     return r;
 }
@@ -153,6 +155,17 @@ std::vector<std::string> values_short_of(const FillResult& r, double tolerance) 
         check("capillary omega m=" + std::to_string(r.capillary[k].m) +
                   " n=" + std::to_string(r.capillary[k].n),
               r.capillary_omega[k].error / std::abs(r.capillary_omega[k].value));
+    for (std::size_t k = 0; k < r.capillary.size(); ++k)
+        if (r.capillary[k].m == 1 && r.capillary[k].n == 1) {
+            check("capillary slosh mass 1",
+                  r.capillary_mass[k].error / std::abs(r.capillary_mass[k].value));
+            // A capillary slosh mass may sit at the surface's level (half a sphere at zero
+            // gravity: at its centre), where a relative depth means nothing: relative to the
+            // larger of the depth and the free-surface radius, the length the mode lives on.
+            check("capillary slosh depth 1",
+                  r.capillary_depth[k].error /
+                      std::max(std::abs(r.capillary_depth[k].value), r.surface_radius));
+        }
     check("slosh depth 1", r.slosh_depth.at(0).error / std::abs(r.slosh_depth[0].value));
     return out;
 }

@@ -79,9 +79,9 @@ struct FillResult {
     std::vector<Estimate> damping_ratio;
     /// With a surface tension: the capillary-gravity modes of the fine mesh (every order, as
     /// capillary_analysis lists them), and per row the estimates of omega (rad/s) and, for m = 1,
-    /// of the slosh mass (kg; 0 for other orders).
+    /// of the slosh mass (kg) and its depth below the surface (m; both 0 for other orders).
     std::vector<CapillaryModeRow> capillary;
-    std::vector<Estimate> capillary_omega, capillary_mass;
+    std::vector<Estimate> capillary_omega, capillary_mass, capillary_depth;
 };
 
 /// The element order of a `--tol` run that names none: P4, the order whose error estimates the

@@ -142,8 +142,8 @@ std::vector<Column> columns_for(const Units& u, const SweepSettings& s,
 
 // The Bond number and, per lateral mode n, the capillary-gravity frequency factor
 // lambda = omega sqrt(a / a_x) beside the flat surface's (the column lambda / lambda_n), its
-// estimate, frequency and slosh mass. Without a surface tension Bo is infinite and none is
-// listed.
+// estimate, frequency, slosh mass and its depth with their estimates, spring, pendulum and hinge.
+// Without a surface tension Bo is infinite and none is listed.
 void add_capillary_columns(std::vector<Column>& c, const TankCase& tank, const SweepSettings& s) {
     const Units u = units_for(tank);
     c.push_back(
@@ -189,6 +189,16 @@ void add_capillary_columns(std::vector<Column>& c, const TankCase& tank, const S
         c.push_back(
             {"capillary_slosh_mass" + (n == 1 ? std::string("_1") : k) + "_" + u.mass,
              [=](const FillResult& r) { return r.capillary_mass.at(row(r, n)).value / u.M; }});
+        c.push_back({"capillary_slosh_mass" + nk + "_error_" + u.mass, [=](const FillResult& r) {
+                         return r.capillary_mass.at(row(r, n)).error / u.M;
+                     }});
+        // Below the flat surface of the same volume, from the modal moment (docs/theory.md).
+        c.push_back({"capillary_slosh_depth" + nk + "_" + u.length, [=](const FillResult& r) {
+                         return r.capillary_depth.at(row(r, n)).value / u.L;
+                     }});
+        c.push_back({"capillary_slosh_depth" + nk + "_error_" + u.length, [=](const FillResult& r) {
+                         return r.capillary_depth.at(row(r, n)).error / u.L;
+                     }});
         c.push_back({"capillary_spring" + nk + "_" + spring_suffix, [=](const FillResult& r) {
                          return r.capillary.at(row(r, n)).spring / spring_unit;
                      }});
@@ -197,6 +207,12 @@ void add_capillary_columns(std::vector<Column>& c, const TankCase& tank, const S
                      [=](const FillResult& r) {
                          const CapillaryModeRow& m = r.capillary.at(row(r, n));
                          return m.has_pendulum ? m.pendulum_length / u.L : std::nan("");
+                     },
+                     true});
+        c.push_back({"capillary_hinge_below_surface" + nk + "_" + u.length,
+                     [=](const FillResult& r) {
+                         const CapillaryModeRow& m = r.capillary.at(row(r, n));
+                         return m.has_pendulum ? m.hinge_depth / u.L : std::nan("");
                      },
                      true});
     }

@@ -99,10 +99,15 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
             jm["slosh_mass" + Ms] = Mu.from_si(r.slosh_mass);
             // A spring in force per length: the unit system's force over its length.
             jm["spring" + Ks] = r.spring * L.si / F.si;
-            if (r.has_pendulum)
+            jm["slosh_depth" + Ls] = L.from_si(r.slosh_depth);
+            jm["slosh_height" + Ls] = L.from_si(r.slosh_height);
+            if (r.has_pendulum) {
                 jm["pendulum_length" + Ls] = L.from_si(r.pendulum_length);
-            else
+                jm["hinge_below_surface" + Ls] = L.from_si(r.hinge_depth);
+            } else {
                 jm["pendulum_length" + Ls] = nullptr;
+                jm["hinge_below_surface" + Ls] = nullptr;
+            }
         }
         json_append(jc, "modes", jm);
     }
@@ -111,21 +116,27 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
         lateral = lateral || r.m == 1;
     if (lateral) {
         table << format_row("lateral analog (m = 1): slosh masses from the modal force, springs "
-                            "k = m omega^2%s\n",
-                            ax > 0 ? ", pendulum length a_x / omega^2"
+                            "k = m omega^2, depths below the flat surface of the same volume from "
+                            "the modal moment%s\n",
+                            ax > 0 ? ", pendulum length a_x / omega^2 and its hinge's depth"
                                    : "; no pendulum at zero gravity (a pendulum's only restoring "
                                      "force is its weight)");
-        table << format_row(
-            "   n %18s %22s%s\n", ("slosh mass [" + Mu.symbol + "]").c_str(),
-            ("spring [" + F.symbol + "/" + L.symbol + "]").c_str(),
-            ax > 0 ? format_row(" %22s", ("pendulum length [" + L.symbol + "]").c_str()).c_str()
-                   : "");
+        const std::string Lb = "[" + L.symbol + "]";
+        table << format_row("   n %18s %22s %18s%s\n", ("slosh mass [" + Mu.symbol + "]").c_str(),
+                            ("spring [" + F.symbol + "/" + L.symbol + "]").c_str(),
+                            ("depth " + Lb).c_str(),
+                            ax > 0 ? format_row(" %22s %18s", ("pendulum length " + Lb).c_str(),
+                                                ("hinge depth " + Lb).c_str())
+                                         .c_str()
+                                   : "");
         for (const auto& r : c.modes)
             if (r.m == 1)
-                table << format_row("%4d %18.8g %22.8g", r.n, Mu.from_si(r.slosh_mass),
-                                    r.spring * L.si / F.si)
-                      << (r.has_pendulum ? format_row(" %22.8g", L.from_si(r.pendulum_length))
-                                         : std::string())
+                table << format_row("%4d %18.8g %22.8g %18.8g", r.n, Mu.from_si(r.slosh_mass),
+                                    r.spring * L.si / F.si, L.from_si(r.slosh_depth))
+                      << (r.has_pendulum
+                              ? format_row(" %22.8g %18.8g", L.from_si(r.pendulum_length),
+                                           L.from_si(r.hinge_depth))
+                              : std::string())
                       << "\n";
     }
     jf["capillary"] = jc;

@@ -2,7 +2,7 @@
 // fill, the sweep over axial accelerations from 1 g0 down to 1e-6 g0 (the columns of
 // `slosh sweep --accel`, in data/bond_sweep.csv), its first capillary-gravity frequency factor
 // against the Bond number beside the flat surface's, and the same fill at zero gravity
-// (data/zero_gravity.csv) with its frequency and slosh mass and why it has no pendulum.
+// (data/zero_gravity.csv) with its frequency, slosh mass and depth and why it has no pendulum.
 #include "verify/report/report_document.hpp"
 
 #include <cmath>
@@ -112,7 +112,8 @@ void Report::write_low_gravity(slosh::mesh::TextStream& h, slosh::mesh::TextStre
                                 "lambda, flat [-]",
                                 "omega, capillary [rad/s]",
                                 "omega, flat [rad/s]",
-                                "slosh mass, capillary [" + m_u.m + "]"};
+                                "slosh mass, capillary [" + m_u.m + "]",
+                                "slosh depth, capillary [" + m_u.l + "]"};
     h << "<table id='low_gravity'><thead><tr>";
     md << "|";
     for (const auto& c : head)
@@ -138,7 +139,8 @@ void Report::write_low_gravity(slosh::mesh::TextStream& h, slosh::mesh::TextStre
                                      g(lambda_of(*r, 1, 1).value),
                                      g(c.omega),
                                      g(c.omega_flat),
-                                     g(c.slosh_mass / m_u.M)};
+                                     g(c.slosh_mass / m_u.M),
+                                     g(c.slosh_depth / m_u.L)};
         h << "<tr>";
         md << "|";
         for (const auto& v : cells)

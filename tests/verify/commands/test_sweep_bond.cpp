@@ -77,10 +77,20 @@ TEST(SweepBond, CapillaryModeAgainstTheClosedFormAtEveryBondNumber) {
         EXPECT_NEAR(r.at("flat_omega_1_rad_per_s"), flat, 1e-8 * flat + 1e-15);
         const double lambda_flat = std::sqrt(k * radius * std::tanh(k * fill));
         EXPECT_NEAR(r.at("lambda_1"), lambda_flat, 1e-8 * lambda_flat);
+        // The slosh mass's depth from the modal moment: this cylinder's shapes do not depend on
+        // Bo, so it is the 1-g closed form d_1 = (2 R / e) tanh(e h / 2 R) (NSTS 08209's "SLOSH
+        // XCG FROM SURFACE", physics.md section 3) at every Bo, within its estimate.
+        const double e = verify::bessel_derivative_root(1, 1);
+        const double d1 = (2 * radius / e) * std::tanh(e * fill / (2 * radius));
+        const double depth = r.at("capillary_slosh_depth_1_m");
+        EXPECT_NEAR(depth / d1, 1.0, 1e-7) << "a_x " << ax;
+        EXPECT_LE(std::abs(depth - d1), r.at("capillary_slosh_depth_1_error_m")) << ax;
+        EXPECT_NEAR(r.at("slosh_depth_1_m"), d1, 1e-7 * d1);
         if (ax == 0) {
             // Zero gravity: no frequency factor, no pendulum; omega and the slosh mass given.
             EXPECT_TRUE(std::isnan(r.at("capillary_lambda")));
             EXPECT_TRUE(std::isnan(r.at("capillary_pendulum_length_1_m")));
+            EXPECT_TRUE(std::isnan(r.at("capillary_hinge_below_surface_1_m")));
             EXPECT_TRUE(std::isnan(r.at("pendulum_length_1_m")));
             EXPECT_GT(r.at("capillary_slosh_mass_1_kg"), 0.0);
             continue;
@@ -101,10 +111,12 @@ TEST(SweepBond, CapillaryModeAgainstTheClosedFormAtEveryBondNumber) {
         last_excess = excess;
         EXPECT_NEAR(r.at("capillary_pendulum_length_1_m"), ax / (omega * omega),
                     1e-8 * ax / (omega * omega));
+        EXPECT_NEAR(r.at("capillary_hinge_below_surface_1_m"),
+                    depth - r.at("capillary_pendulum_length_1_m"), 1e-9 * radius);
     }
     // Only the zero-gravity row's undefined values are empty: frequency factor and its error,
-    // both pendulums and the flat hinge.
-    EXPECT_EQ(empty, 5);
+    // both pendulums and both hinges.
+    EXPECT_EQ(empty, 6);
 }
 
 TEST(SweepBond, JsonAndTableHoldTheCsvNumbers) {

@@ -117,6 +117,7 @@ TEST(ReportLowGravity, TheFigurePlotsTheSweepAndHidesNoPoint) {
     }
     EXPECT_GT(z.at("capillary_omega_1_rad_per_s").at(0), 0.0);
     EXPECT_GT(z.at("capillary_slosh_mass_1_kg").at(0), 0.0);
+    EXPECT_GT(z.at("capillary_slosh_depth_1_m").at(0), 0.0);
     for (const auto& e : fs::directory_iterator(dir / "data")) {
         EXPECT_FALSE(std::regex_search(slurp(e.path().string()), not_a_number)) << e.path();
     }
