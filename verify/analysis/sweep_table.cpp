@@ -320,8 +320,8 @@ std::string zero_gravity_note(const std::vector<FillResult>& results) {
         if (!(r.axial_acceleration > 0))
             return "zero gravity (a_x = 0): no frequency factor omega sqrt(a / a_x) and no "
                    "pendulum length a_x / omega^2 (a pendulum's only restoring force is its "
-                   "weight, and there is none): the capillary modes' omega, slosh mass and spring "
-                   "k = m omega^2 are given, the surface tension restoring";
+                   "weight, and there is none): the capillary modes' omega, slosh mass, its depth "
+                   "and spring k = m omega^2 are given, the surface tension restoring";
     return "";
 }
 

@@ -160,9 +160,16 @@ TankCase load_case(const std::string& path) {
                 at(path, *liquid->get("kinematic_viscosity")) + ": liquid.kinematic_viscosity");
         read_capillarity(c, *liquid, path);
     }
-    if (root.get("axial_acceleration"))
-        c.axial_acceleration = parse_acceleration(text(root, "axial_acceleration", path, ""),
-                                                  at(path, *root.get("axial_acceleration")) + ": axial_acceleration");
+    // Zero gravity only for a liquid with a surface tension: capillarity alone restores (the
+    // [liquid] table is read above).
+    if (const toml::node* ax = root.get("axial_acceleration")) {
+        const std::string where = at(path, *ax) + ": axial_acceleration";
+        const std::string given = text(root, "axial_acceleration", path, "");
+        c.axial_acceleration = parse_acceleration_or_zero(given, where);
+        if (!(c.axial_acceleration > 0) && !(c.surface_tension > 0))
+            throw InputError(where + ": zero gravity needs [liquid] surface_tension (without one "
+                                     "nothing restores the surface)");
+    }
     const toml::table* fill = sub_table(root, "fill", path);
     if (fill) {
         check_keys(*fill, fill_keys, path, "[fill]");

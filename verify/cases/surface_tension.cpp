@@ -92,6 +92,21 @@ std::string low_gravity_warning(double axial_acceleration, double surface_tensio
     return b;
 }
 
+std::string flat_surface_warning(double axial_acceleration, double surface_tension,
+                                 const std::string& source, const std::string& command) {
+    if (!(surface_tension > 0))
+        return low_gravity_warning(axial_acceleration, surface_tension, source);
+    if (!(axial_acceleration < low_gravity_limit()))
+        return "";
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "slosh: warning: %s: axial acceleration %.3g g0 is below 0.01 g0: %s gives the "
+                  "flat-surface model's values, without the surface tension's stiffness (the "
+                  "capillary-gravity modes and their analog: slosh modes, slosh sweep)\n",
+                  source.c_str(), axial_acceleration / standard_gravity, command.c_str());
+    return b;
+}
+
 std::string bond_number_text(double bond) {
     if (std::isinf(bond))
         return "no surface tension: Bo infinite";

@@ -40,6 +40,14 @@ double low_gravity_limit();
 std::string low_gravity_warning(double axial_acceleration, double surface_tension,
                                 const std::string& source);
 
+/// For a command whose values are the flat-surface model's only (`command`, e.g. "slosh
+/// lagrange"): the one-line warning (ending in a newline) that they leave the surface tension's
+/// stiffness out, for a case with one below low_gravity_limit() (the capillary-gravity modes
+/// and their analog are in `slosh modes` and `slosh sweep`); low_gravity_warning's without one;
+/// empty otherwise.
+std::string flat_surface_warning(double axial_acceleration, double surface_tension,
+                                 const std::string& source, const std::string& command);
+
 /// "Bond number Bo = 12.3 [-] (rho a_x a^2 / sigma, a the free-surface radius)", or, infinite,
 /// "no surface tension: Bo infinite": the one sentence every text output prints.
 std::string bond_number_text(double bond);

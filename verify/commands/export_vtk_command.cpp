@@ -1,12 +1,14 @@
 // slosh export-vtk: mode shapes reconstructed in 3-D, phi = Psi(r, z) cos(m theta), with the
 // free-surface elevation of each mode, eta = kappa phi on F (zero elsewhere), as a .vtu file.
 #include <cstdio>
+#include <iostream>
 #include <ostream>
 
 #include "fem/slosh_problem.hpp"
 #include "mesh/revolve.hpp"
 #include "verify/analysis/fill_selection.hpp"
 #include "verify/analysis/mode_fields.hpp"
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/tank_case.hpp"
 #include "verify/cases/unit_system.hpp"
 #include "verify/commands/commands.hpp"
@@ -54,6 +56,8 @@ int run_export_vtk(const ExportVtkOptions& o, std::ostream& out) {
         throw InputError(std::string("--vtk-format: ") + e.what());
     }
     const TankCase tank = load_case(o.case_path);
+    std::cerr << flat_surface_warning(tank.axial_acceleration, tank.surface_tension, o.case_path,
+                                      "slosh export-vtk");
     check_outputs({{"-o", o.output}}, case_inputs(tank));
     const UnitSystem system = unit_system(o.units, tank, "--units");
     const double h = select_fill(tank, o.fill, "--fill");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -316,6 +317,13 @@ int run_lagrange(const LagrangeOptions& o, std::ostream& out) {
     if (o.format != "table" && o.format != "csv" && o.format != "json")
         throw InputError("--format must be table, csv or json");
     const TankCase tank = load_case(o.case_path);
+    if (!(tank.axial_acceleration > 0))
+        throw InputError(o.case_path +
+                         ": axial_acceleration is 0 (zero gravity): the propellant matrices are "
+                         "the flat-surface model's, whose slosh stiffness is the liquid's weight, "
+                         "none there (the capillary-gravity modes and their analog: slosh modes)");
+    std::cerr << flat_surface_warning(tank.axial_acceleration, tank.surface_tension, o.case_path,
+                                      "slosh lagrange");
     auto inputs = case_inputs(tank);
     inputs.push_back({"--shapes", o.shapes_path});
     check_outputs(

@@ -119,11 +119,12 @@ int run_profile_command(const ProfileOptions& o, std::ostream& out) {
         check_outputs(outputs, inputs);
     }
     const std::vector<ProfilePoint> points = read_profile(o.profile);
-    // The profile gives the accelerations: each time below 1e-2 g0 without a surface tension
-    // warns as --accel does.
+    // The profile gives the accelerations: each time below 1e-2 g0 warns, without a surface
+    // tension as --accel does, with one that the profile's values are the flat surface's.
     for (const auto& p : points)
-        std::cerr << low_gravity_warning(p.axial_acceleration, tank.surface_tension,
-                                         o.profile + ":" + std::to_string(p.line));
+        std::cerr << flat_surface_warning(p.axial_acceleration, tank.surface_tension,
+                                          o.profile + ":" + std::to_string(p.line),
+                                          "slosh profile");
 
     SweepSettings s;
     try {

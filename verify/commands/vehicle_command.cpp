@@ -2,6 +2,7 @@
 // tanks' liquid in one of four representations (exact potential flow, the report's Lagrangian
 // method, spring-mass analog, frozen), or all side by side with their differences, with the axial
 // acceleration along the vehicle or fixed in space.
+#include <iostream>
 #include <optional>
 #include <ostream>
 
@@ -29,6 +30,7 @@ int run_vehicle(const VehicleOptions& o, std::ostream& out) {
     const VehicleModel& v = setup.model;
     const UnitSystem& system = setup.system;
     const AccelerationFrame frame = setup.frame;
+    std::cerr << flat_surface_warnings(v, v.axial_acceleration);
     std::optional<NastranChoice> nastran;
     if (!o.nastran.empty()) {
         const NastranOptions& no = o.nastran_options;

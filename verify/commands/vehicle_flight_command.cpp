@@ -1,5 +1,6 @@
 // slosh vehicle --profile: the vehicle's coupled modes at every time of a flight profile, as a
 // table, CSV or JSON, and their frequency-time chart (gnuplot script, SVG beside it).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <ostream>
@@ -24,6 +25,11 @@ int run_vehicle_flight(const VehicleOptions& o, std::ostream& out) {
     const UnitSystem& system = setup.system;
     const std::filesystem::path svg = std::filesystem::path(o.chart).replace_extension(".svg");
     const auto points = read_vehicle_profile(o.profile, v);
+    if (!points.empty())
+        std::cerr << flat_surface_warnings(
+            v, std::min_element(points.begin(), points.end(), [](const auto& a, const auto& b) {
+                   return a.axial_acceleration < b.axial_acceleration;
+               })->axial_acceleration);
     const std::vector<FlightTime> times =
         solve_flight(v, o.profile, points, setup.settings, kinds, o.modes,
                      o.jobs > 0 ? o.jobs : default_jobs(), setup.frame);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "verify/cases/surface_tension.hpp"
 #include "verify/cases/units.hpp"
 #include "verify/commands/commands.hpp"
 #include "verify/output/output_paths.hpp"
@@ -41,6 +42,14 @@ VehicleSetup vehicle_setup(const VehicleOptions& o) {
     own.length_unit_name = s.model.length_unit_name;
     s.system = unit_system(o.units, own, "--units");
     return s;
+}
+
+std::string flat_surface_warnings(const VehicleModel& v, double lowest_acceleration) {
+    std::string out;
+    for (const auto& k : v.tanks)
+        out += flat_surface_warning(lowest_acceleration, k.tank.surface_tension,
+                                    k.case_path + " (tank " + k.name + ")", "slosh vehicle");
+    return out;
 }
 
 } // namespace slosh::verify

@@ -1,5 +1,6 @@
 #pragma once
 // What every `slosh vehicle` run starts from: its options checked and the vehicle file read.
+#include <string>
 #include <vector>
 
 #include "verify/cases/unit_system.hpp"
@@ -19,5 +20,9 @@ struct VehicleSetup {
     UnitSystem system; // --units, default the vehicle file's length unit's system
 };
 VehicleSetup vehicle_setup(const VehicleOptions& o);
+
+/// flat_surface_warning for each tank of `v` at the lowest axial acceleration the run solves
+/// (m/s^2): the coupled modes use every tank's flat-surface modes.
+std::string flat_surface_warnings(const VehicleModel& v, double lowest_acceleration);
 
 } // namespace slosh::verify

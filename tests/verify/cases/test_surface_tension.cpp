@@ -57,3 +57,18 @@ TEST(SurfaceTension, LowGravityWarning) {
     EXPECT_EQ(low_gravity_warning(1e-2 * 9.80665, 0.0, "t"), "");
     EXPECT_EQ(low_gravity_warning(1e-4 * 9.80665, 0.07, "t"), "");
 }
+
+// The commands whose values are the flat surface's: with a surface tension below 1e-2 g0 they say
+// the surface tension's stiffness is left out, naming themselves; without one the low-gravity
+// warning; nothing at or above the limit.
+TEST(SurfaceTension, FlatSurfaceWarning) {
+    const double g0 = 9.80665;
+    const std::string w = flat_surface_warning(1e-4 * g0, 0.07, "tank.toml", "slosh lagrange");
+    EXPECT_EQ(w.rfind("slosh: warning: tank.toml: axial acceleration 0.0001 g0", 0), 0u) << w;
+    EXPECT_NE(w.find("slosh lagrange gives the flat-surface model's values"), std::string::npos);
+    EXPECT_EQ(w.find('\n'), w.size() - 1);
+    EXPECT_EQ(flat_surface_warning(1e-2 * g0, 0.07, "t", "slosh lagrange"), "");
+    EXPECT_EQ(flat_surface_warning(1e-4 * g0, 0.0, "t", "slosh lagrange"),
+              low_gravity_warning(1e-4 * g0, 0.0, "t"));
+    EXPECT_FALSE(flat_surface_warning(0.0, 0.07, "t", "x").empty());
+}

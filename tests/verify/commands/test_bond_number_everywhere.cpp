@@ -5,6 +5,7 @@
 // tension: Bo infinite" and every JSON has bond_number null.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -150,6 +151,28 @@ TEST(BondNumberEverywhere, ModesSweepProfileLagrangeAndCases) {
 
     expect_text_bond(run_ok("cases --show " + c.path).out, bo, "cases --show");
 
+    // Below 1e-2 g0 with a surface tension: the commands whose values are the flat surface's
+    // say so on stderr (naming themselves), those that solve the capillary-gravity modes do not.
+    const std::string left_out = "gives the flat-surface model's values, without the surface "
+                                 "tension's stiffness";
+    for (const auto& [cmd, args] : std::vector<std::pair<std::string, std::string>>{
+             {"lagrange", lag},
+             {"profile", prof},
+             {"export-vtk", "export-vtk --case " + c.path +
+                                " --fill '5 cm' --preset coarse "
+                                "--modes 1 -o " +
+                                (fs::temp_directory_path() /
+                                 ("slosh_bond_" + std::to_string(::getpid()) + ".vtu"))
+                                    .string()}}) {
+        const auto w = run_ok(args);
+        EXPECT_NE(w.err.find("slosh " + cmd + " " + left_out), std::string::npos) << w.err;
+        EXPECT_NE(w.err.find(cmd == "profile" ? profile.path + ":3" : c.path), std::string::npos)
+            << w.err; // the profile's 1e-4 g0 time, on its line 3
+    }
+    fs::remove(fs::temp_directory_path() / ("slosh_bond_" + std::to_string(::getpid()) + ".vtu"));
+    EXPECT_EQ(run_ok("modes --case " + c.path + fill).err.find(left_out), std::string::npos);
+    EXPECT_EQ(run_ok(sweep + " --format csv").err.find(left_out), std::string::npos);
+
     // Without a surface tension: the same words in every text, null in every JSON, and the
     // low-gravity warning where the acceleration is below 1e-2 g0.
     for (const std::string text : {"modes --case " + flat.path + fill,
@@ -201,6 +224,14 @@ TEST(BondNumberEverywhere, VehicleAndItsFlight) {
     test::TempFile flight("time_s,axial_acceleration_g0,t:fill_height_cm\n0,1,5\n10,1e-3,5\n",
                           ".csv");
     const std::string fl = run + " --profile " + flight.path;
+    // The coupled modes use the flat-surface ones: said at 1e-3 g0 (the flight's lowest), not at
+    // the vehicle file's 1e-2 g0, the limit.
+    const std::string left_out = "slosh vehicle gives the flat-surface model's values";
+    EXPECT_EQ(run_ok(run).err.find(left_out), std::string::npos);
+    const auto said = run_ok(fl).err;
+    EXPECT_NE(said.find(c.path + " (tank t): axial acceleration 0.001 g0"), std::string::npos)
+        << said;
+    EXPECT_NE(said.find(left_out), std::string::npos) << said;
     const auto text = run_ok(fl).out;
     const auto printed = printed_bond_numbers(text);
     ASSERT_EQ(printed.size(), 2u) << text;
@@ -233,4 +264,47 @@ TEST(BondNumberEverywhere, Report) {
     for (const auto& row : j["rows"])
         EXPECT_NEAR(row["bond_number"].get<double>() / bo, 1.0, json_digits);
     fs::remove_all(dir);
+}
+
+// A case file at zero gravity: taken with a surface tension (capillarity alone restores; modes
+// and sweep solve it as --accel "0 g0" does), refused without one naming the file, its line and
+// the field; `slosh lagrange` refuses it (its propellant matrices' slosh stiffness is the
+// liquid's weight) in one line.
+TEST(BondNumberEverywhere, ZeroGravityCaseFile) {
+    auto zero_g = [](bool sigma) {
+        std::string t = case_text(sigma);
+        const std::string from = "axial_acceleration = \"1e-3 g0\"";
+        t.replace(t.find(from), from.size(), "axial_acceleration = \"0 g0\"");
+        return t;
+    };
+    test::TempFile c(zero_g(true)), flat(zero_g(false));
+    const auto j =
+        nlohmann::json::parse(run_ok("modes --case " + c.path +
+                                     " --fill '5 cm' --preset coarse --modes 1 --orders 1 "
+                                     "--format json")
+                                  .out);
+    EXPECT_EQ(j["axial_acceleration_m_per_s2"].get<double>(), 0.0);
+    EXPECT_EQ(j["fills"][0]["bond_number"].get<double>(), 0.0);
+    const auto& mode = j["fills"][0]["capillary"]["modes"][0];
+    EXPECT_GT(mode["omega_rad_per_s"].get<double>(), 0.0);
+    EXPECT_TRUE(mode["pendulum_length_m"].is_null());
+    const auto sweep = run_ok("sweep --case " + c.path +
+                              " --fills '5 cm' --preset coarse "
+                              "--modes 1 -q -j 1 --format csv");
+    EXPECT_NE(sweep.err.find("zero gravity (a_x = 0)"), std::string::npos) << sweep.err;
+    EXPECT_GT(csv_column(sweep.out, "capillary_omega_1_rad_per_s").at(0), 0.0);
+
+    const auto refused = test::run_slosh("modes --case " + flat.path + " --fill '5 cm'");
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(refused.err.find(flat.path + ":3"), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("axial_acceleration: zero gravity needs [liquid] surface_tension"),
+              std::string::npos)
+        << refused.err;
+    const auto lag = test::run_slosh("lagrange --case " + c.path +
+                                     " --fill '5 cm' --shapes cases/shapes/rigid-body.toml");
+    EXPECT_EQ(lag.status, 2);
+    EXPECT_NE(lag.err.find(c.path + ": axial_acceleration is 0 (zero gravity)"), std::string::npos)
+        << lag.err;
+    EXPECT_EQ(std::count(lag.err.begin(), lag.err.end(), '\n'), 1) << lag.err;
+    EXPECT_TRUE(lag.out.empty());
 }
