@@ -126,22 +126,40 @@ double omega_of(const verify::CapillaryAnalysis& c, int m, int n) {
 
 } // namespace
 
-// Under a curved meniscus (a cylinder at 45 deg, Bo = 10) the lowest modes of m = 0 and 1
-// converge at the Ritz order 2p = 4 of P2: the observed order from the differences of four
-// meshes halving, log2(|w_1 - w_2| / |w_2 - w_3|) and the next, asserted in [3.3, 5] (the
-// geometry enters through psi, k1, k2 at the quadrature points, exact to the meniscus's
-// tolerance, and the P2 boundary through the mid nodes is third order; the coarsest mesh may
-// lie before the asymptotic range).
+// Under a curved meniscus (a cylinder at 45 deg, Bo = 10) the lowest modes of m = 0 and 1, and
+// the first slosh mass and its depth, converge at the Ritz order 2p = 4 of P2: the observed order
+// from the differences of four meshes halving, log2(|w_1 - w_2| / |w_2 - w_3|) and the next,
+// asserted in [3.3, 5] (the geometry enters through psi, k1, k2 at the quadrature points, exact to
+// the meniscus's tolerance, and the P2 boundary through the mid nodes is third order; the coarsest
+// mesh may lie before the asymptotic range).
 TEST(CapillaryAnalysis, CurvedMeniscusModesConvergeAtOrderFour) {
     const auto c = curved_case(45, 10);
     const auto loop = test::cylinder_loop(1.0, 2.0);
     std::vector<std::vector<double>> w(2); // m = 0, 1
+    std::vector<double> mass, depth;       // m = 1, n = 1
     for (double scale : {1.0, 0.5, 0.25, 0.125}) {
         auto p = solved(loop, 1.0, scale, {0, 1}, 1);
         const auto a = verify::capillary_analysis(c.tank, p, c.ax);
         ASSERT_EQ(a.meniscus, "curved");
         for (int m : {0, 1})
             w[static_cast<std::size_t>(m)].push_back(omega_of(a, m, 1));
+        for (const auto& r : a.modes)
+            if (r.m == 1 && r.n == 1)
+                mass.push_back(r.slosh_mass), depth.push_back(r.slosh_depth);
+    }
+    for (const auto* v : {&mass, &depth}) {
+        const double o1 = std::log2(std::abs((*v)[0] - (*v)[1]) / std::abs((*v)[1] - (*v)[2]));
+        const double o2 = std::log2(std::abs((*v)[1] - (*v)[2]) / std::abs((*v)[2] - (*v)[3]));
+        std::printf("curved meniscus, theta 45 deg, Bo 10, m = 1, n = 1: %s %.12g %.12g %.12g "
+                    "%.12g, observed orders %.2f %.2f\n",
+                    v == &mass ? "slosh mass [kg]" : "slosh depth [m]", (*v)[0], (*v)[1], (*v)[2],
+                    (*v)[3], o1, o2);
+        // Measured 3.9 (mass X^2 / mu) and 3.7 (height J / X) on the finest three: the
+        // eigenvalues' 2p. A linear functional of the mode such as X need converge only at
+        // p + 1 = 3 in general; the floor 3.3 sits above it, so a lost superconvergence (a
+        // boundary integral on the wrong edges, a geometry off the curve) fails here.
+        EXPECT_GT(o2, 3.3);
+        EXPECT_LT(o2, 5.0);
     }
     for (int m : {0, 1}) {
         const auto& v = w[static_cast<std::size_t>(m)];
