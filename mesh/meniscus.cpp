@@ -28,6 +28,10 @@ constexpr double apex_margin = 1e-9;
 // The integration's tolerance a step, relative to the solver's: the global error is the sum
 // over the steps (hundreds).
 constexpr double step_tolerance_ratio = 1e-3;
+// A trial whose volume misses the target by more than this many times what the apex height's
+// tolerance allows did not meet it; its contact point within corner_reach (unit) of a wall vertex
+// passes through that corner.
+constexpr double volume_slack = 1e3, corner_reach = 1e-6;
 // Iterations of each bracketed root (TOMS 748 converges in tens; the cap only bounds a hang).
 constexpr std::uintmax_t max_root_iterations = 400;
 // A meniscus meeting the wall tangentially (contact angle 0 or 180 degrees where the curve would
@@ -69,6 +73,9 @@ struct Trial {
     std::optional<MeniscusWall::Crossing> crossing;
     double residual = 0; // contact angle reached minus asked
     double volume = 0;   // unit^3
+    /// Not regular: no apex height gives the volume, which jumps across z0 (where the meniscus
+    /// passes through a corner of the wall and meets the piece beyond it far away, or not at all).
+    bool volume_missed = false;
 
     bool regular() const { return status == MeniscusStatus::converged; }
     // The shooting function: the residual, or where none exists the side of the root the
@@ -85,12 +92,14 @@ struct Trial {
 class Shooter {
   public:
     Shooter(const BoundaryLoop& loop, const MeniscusInput& in, double unit)
-        : m_wall(loop, unit), m_in(in) {
+        : m_wall(loop, unit), m_in(in), m_unit(unit) {
         m_gravity = in.bond_number * (unit / in.reference_length) * (unit / in.reference_length);
         m_target = in.volume / (unit * unit * unit);
     }
 
     const MeniscusWall& wall() const { return m_wall; }
+    double unit() const { return m_unit; }
+    double contact_angle() const { return m_in.contact_angle; }
 
     Trial trial(double u) const {
         Trial t;
@@ -152,6 +161,15 @@ class Shooter {
         t.volume = m_wall.volume_to(t.crossing->loop_curve, t.crossing->t) - pi * x.v;
         const Point dw = m_wall.derivative(t.crossing->loop_curve, t.crossing->t);
         t.residual = interior_angle(dw, x.psi) - m_in.contact_angle;
+        // The apex height's tolerance leaves at most the widest section times it in the volume:
+        // a volume missed by far more jumps across z0 (toms748 closed on the jump).
+        const double allowed =
+            volume_slack * z_tol * pi * m_wall.max_radius() * m_wall.max_radius();
+        if (std::abs(t.volume - m_target) > allowed) {
+            t.status = MeniscusStatus::no_equilibrium;
+            t.volume_missed = true;
+            return t;
+        }
         t.status = MeniscusStatus::converged;
         return t;
     }
@@ -159,7 +177,7 @@ class Shooter {
   private:
     MeniscusWall m_wall;
     const MeniscusInput& m_in;
-    double m_gravity = 0, m_target = 0;
+    double m_unit = 1, m_gravity = 0, m_target = 0;
 };
 
 std::string failure_reason(const Trial& t) {
@@ -186,6 +204,10 @@ constexpr double contact_jump = 2e-2;
 // jump or the branch's end.
 constexpr double branch_step = 0.5, least_branch_step = 1e-13;
 
+// Two trials whose contact points lie on two wall pieces this close together (unit) met the wall
+// on either side of the vertex between them.
+constexpr double corner_gap = 1e-9;
+
 bool moved(const Trial& a, const Trial& b, double by) {
     if (a.regular() != b.regular())
         return true;
@@ -201,7 +223,19 @@ bool moved(const Trial& a, const Trial& b, double by) {
 // or b is where the branch ended without one (false). The root of the shooting function nearest
 // the flat surface along the branch is the meniscus: a bracket of the whole range of u found a
 // root where the contact jumped from a cone's wall to its lid past a tangency.
-bool follow_branch(const Shooter& shooter, Trial& a, Trial& b) {
+// How the branch ended: a bracket of the root (a and b on its two sides), at a corner of the wall
+// that holds the line (a and b on its two sides, the angle's residual changing sign across it),
+// or without either.
+enum class BranchEnd { bracket, corner, none };
+
+// A vertex of the wall between the two trials' contact points, which the contact point crossed
+// continuously while the angle to the wall jumped by the wall's turn there.
+bool across_corner(const Trial& a, const Trial& b) {
+    return a.regular() && b.regular() && a.crossing->loop_curve != b.crossing->loop_curve &&
+           distance(a.crossing->p, b.crossing->p) <= corner_gap;
+}
+
+BranchEnd follow_branch(const Shooter& shooter, Trial& a, Trial& b) {
     const double direction = a.value() > 0 ? 1.0 : -1.0;
     const Trial flat = a;
     auto sign = [](const Trial& t) { return t.value() > 0; };
@@ -224,20 +258,58 @@ bool follow_branch(const Shooter& shooter, Trial& a, Trial& b) {
     step = std::abs(b.u - a.u);
     for (;;) {
         const bool jump = a.regular() && moved(a, b, contact_jump);
-        if (sign(b) != sign(a) && (!jump || !b.regular()) &&
+        if (sign(b) != sign(a) && (!jump || !b.regular()) && !b.volume_missed &&
             (a.regular() || step <= least_branch_step))
-            return true; // a continuous change of sign, or the tangential border of the branch
+            return BranchEnd::bracket; // a continuous change of sign, or the branch's tangential
+                                       // border
         if (sign(b) != sign(a) || jump || !b.regular()) {
             // Past the end of the branch or across a jump: closer.
             step *= 0.5;
-            if (step <= least_branch_step)
-                return sign(b) != sign(a) && !b.regular() ? true : false;
+            if (step <= least_branch_step) {
+                // A corner: the angle jumps by the wall's turn while the contact point moves on.
+                // Where the angle asked lies within the jump the edge holds the line (Gibbs's
+                // condition); else the branch goes on along the next piece.
+                if (across_corner(a, b)) {
+                    if (sign(b) != sign(a))
+                        return BranchEnd::corner;
+                    a = b;
+                } else if (const auto beyond =
+                               a.regular() && b.volume_missed
+                                   ? shooter.wall().beyond_corner(a.crossing->loop_curve,
+                                                                  a.crossing->t, corner_reach)
+                                   : std::nullopt) {
+                    // a reached a corner past which the meniscus meets the wall far away or
+                    // not at all: held there where the angle asked lies between its angles to
+                    // the two pieces; else on past the menisci through the corner, to the first
+                    // that meets the wall again.
+                    const double residual_beyond =
+                        interior_angle(*beyond, a.profile->at(a.crossing->s).psi) -
+                        shooter.contact_angle();
+                    if ((a.residual > 0) != (residual_beyond > 0)) {
+                        b = a;
+                        b.residual = residual_beyond;
+                        return BranchEnd::corner;
+                    }
+                    Trial c = b;
+                    for (double leap = least_branch_step; !c.regular(); leap *= 2.0) {
+                        if (std::abs(b.u) + leap >= max_u)
+                            return BranchEnd::none;
+                        c = shooter.trial(direction * (std::abs(b.u) + leap));
+                        if (!c.regular() && !c.volume_missed)
+                            return BranchEnd::none;
+                    }
+                    a = c;
+                    step = least_branch_step;
+                } else
+                    return sign(b) != sign(a) && !b.regular() ? BranchEnd::bracket
+                                                              : BranchEnd::none;
+            }
         } else {
             a = b;
             step = std::min(2.0 * step, branch_step);
         }
         if (std::abs(a.u) >= max_u)
-            return false;
+            return BranchEnd::none;
         b = shooter.trial(direction * std::min(std::abs(a.u) + step, max_u));
     }
 }
@@ -360,6 +432,37 @@ MeniscusPoint MeniscusCurve::at(double s) const {
             m_profile->azimuthal_curvature(x) / m_unit};
 }
 
+namespace {
+
+// The meniscus of the trial `best` into `m`, converged.
+Meniscus held(const Shooter& shooter, const Trial& best, Meniscus m, const MeniscusInput& in) {
+    const double unit = shooter.unit();
+    const auto& c = *best.crossing;
+    const ProfileState x = best.profile->at(c.s);
+    const MeniscusWall& wall = shooter.wall();
+    m.status = MeniscusStatus::converged;
+    m.apex_height = best.z0 * unit;
+    m.apex_curvature = best.k0 / unit;
+    m.volume = best.volume * unit * unit * unit;
+    m.angle_residual = best.residual;
+    m.contact.p = unit * c.p;
+    m.contact.loop_curve = c.loop_curve;
+    m.contact.curve_t = c.t;
+    m.contact.s = c.s * unit;
+    m.contact.psi = x.psi;
+    m.contact.contact_angle = best.residual + in.contact_angle;
+    const Point d = wall.derivative(c.loop_curve, c.t),
+                dd = wall.second_derivative(c.loop_curve, c.t);
+    m.contact.wall_angle = std::atan2(d.z, d.r);
+    m.contact.wall_curvature = (d.r * dd.z - d.z * dd.r) / std::pow(norm(d), 3) / unit;
+    m.curve = std::make_shared<const MeniscusCurve>(best.profile, unit, best.z0, c.s);
+    for (int k = 0; k < in.points; ++k)
+        m.points.push_back(m.curve->at(m.curve->arc_length() * k / (in.points - 1)));
+    return m;
+}
+
+} // namespace
+
 Meniscus solve_meniscus(const BoundaryLoop& loop, const MeniscusInput& in) {
     check_input(loop, in);
     const double unit = loop.length_scale;
@@ -373,7 +476,8 @@ Meniscus solve_meniscus(const BoundaryLoop& loop, const MeniscusInput& in) {
     Trial best = a;
     if (!(a.regular() && std::abs(a.residual) <= in.tolerance)) {
         Trial b;
-        if (!follow_branch(shooter, a, b)) {
+        const BranchEnd end = follow_branch(shooter, a, b);
+        if (end == BranchEnd::none) {
             m.status = MeniscusStatus::no_equilibrium;
             m.message =
                 "no axisymmetric meniscus meets the wall at " + degrees(in.contact_angle) +
@@ -385,6 +489,14 @@ Meniscus solve_meniscus(const BoundaryLoop& loop, const MeniscusInput& in) {
                 (a.regular() ? degrees(a.residual + in.contact_angle) : std::string("no value")) +
                 " at most, beyond which " + failure_reason(b);
             return m;
+        }
+        if (end == BranchEnd::corner) {
+            // Held at the corner: the meniscus that reaches it, the side before it (its contact
+            // point within corner_gap of the vertex); its angle to the wall beyond says how far
+            // the edge holds it.
+            m.corner_angle_beyond = b.residual + in.contact_angle;
+            m.at_corner = true;
+            return held(shooter, a, m, in);
         }
         Trial lo = a.u < b.u ? a : b, hi = a.u < b.u ? b : a;
         auto f = [&](double u) {
@@ -425,28 +537,7 @@ Meniscus solve_meniscus(const BoundaryLoop& loop, const MeniscusInput& in) {
         }
     }
 
-    const auto& c = *best.crossing;
-    const ProfileState x = best.profile->at(c.s);
-    const MeniscusWall& wall = shooter.wall();
-    m.status = MeniscusStatus::converged;
-    m.apex_height = best.z0 * unit;
-    m.apex_curvature = best.k0 / unit;
-    m.volume = best.volume * unit * unit * unit;
-    m.angle_residual = best.residual;
-    m.contact.p = unit * c.p;
-    m.contact.loop_curve = c.loop_curve;
-    m.contact.curve_t = c.t;
-    m.contact.s = c.s * unit;
-    m.contact.psi = x.psi;
-    m.contact.contact_angle = best.residual + in.contact_angle;
-    const Point d = wall.derivative(c.loop_curve, c.t),
-                dd = wall.second_derivative(c.loop_curve, c.t);
-    m.contact.wall_angle = std::atan2(d.z, d.r);
-    m.contact.wall_curvature = (d.r * dd.z - d.z * dd.r) / std::pow(norm(d), 3) / unit;
-    m.curve = std::make_shared<const MeniscusCurve>(best.profile, unit, best.z0, c.s);
-    for (int k = 0; k < in.points; ++k)
-        m.points.push_back(m.curve->at(m.curve->arc_length() * k / (in.points - 1)));
-    return m;
+    return held(shooter, best, m, in);
 }
 
 } // namespace slosh::mesh

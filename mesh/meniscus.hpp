@@ -110,6 +110,13 @@ struct Meniscus {
     double volume = 0;         // the liquid volume under the solved meniscus, m^3
     double angle_residual = 0; // contact angle reached minus asked, rad
     MeniscusContact contact;
+    /// Held at a corner of the wall (a vertex where the wall turns): the contact point is the
+    /// vertex (to 1e-9 of the tank), contact.contact_angle the angle to the wall piece before it
+    /// and corner_angle_beyond to the piece after it (rad, through the liquid); the angle asked
+    /// lies between the two, so the edge holds the line (Gibbs's condition) and a small motion
+    /// leaves it there: the line is pinned.
+    bool at_corner = false;
+    double corner_angle_beyond = 0;
     /// MeniscusInput::points points from the axis to the contact point.
     std::vector<MeniscusPoint> points;
     /// The curve itself (null unless converged).

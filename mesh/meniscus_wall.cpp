@@ -138,6 +138,25 @@ std::optional<std::size_t> MeniscusWall::nearest_segment(Point p, double radius)
     return best;
 }
 
+std::optional<Point> MeniscusWall::beyond_corner(std::size_t c, double t, double reach) const {
+    const std::size_t pos = m_position[c];
+    const Point here = point(c, t);
+    // A turn of the direction below this is a smooth joint, not a corner.
+    constexpr double least_turn = 1e-9;
+    auto across = [&](Point before, Point after) -> std::optional<Point> {
+        const double turn =
+            std::atan2(cross(before, after), before.r * after.r + before.z * after.z);
+        return std::abs(turn) > least_turn ? std::optional<Point>(after) : std::nullopt;
+    };
+    if (pos + 1 < m_order.size() && distance(here, point(c, 1.0)) <= reach)
+        if (auto d = across(derivative(c, 1.0), derivative(m_order[pos + 1], 0.0)))
+            return d;
+    if (pos > 0 && distance(here, point(c, 0.0)) <= reach)
+        if (across(derivative(m_order[pos - 1], 1.0), derivative(c, 0.0)))
+            return derivative(m_order[pos - 1], 1.0);
+    return std::nullopt;
+}
+
 double MeniscusWall::signed_distance(Point p, std::size_t& c, double& t) const {
     for (int it = 0; it < newton_iterations; ++it) {
         const Point w = point(c, t), d = derivative(c, t);

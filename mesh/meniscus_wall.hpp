@@ -40,6 +40,11 @@ class MeniscusWall {
     Point derivative(std::size_t loop_curve, double t) const;
     Point second_derivative(std::size_t loop_curve, double t) const;
 
+    /// Where (loop_curve, t) lies within `reach` (unit) of a vertex between two wall pieces whose
+    /// directions differ there: the direction (upward along the loop) of the piece on the
+    /// vertex's other side; else nothing.
+    std::optional<Point> beyond_corner(std::size_t loop_curve, double t, double reach) const;
+
     double axis_bottom() const { return m_axis_bottom; }
     double axis_top() const { return m_axis_top; }
     double max_radius() const { return m_max_radius; }

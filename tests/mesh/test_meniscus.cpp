@@ -130,6 +130,84 @@ TEST(Meniscus, ZeroGravityConeMovesTheContactAlongTheSlopedWall) {
     }
 }
 
+// A cylinder of radius R to z = 2 R whose wall then turns by 45 deg at a corner: outward (a
+// widening cone, the angle through the liquid falls by 45 deg past the corner) or inward (a
+// narrowing one, it rises by 45 deg), then a lid.
+BoundaryLoop cornered_cylinder(double R, bool widening) {
+    Contour c;
+    const Point corner{R, 2 * R}, beyond{widening ? 1.8 * R : 0.2 * R, 2.8 * R};
+    c.add(std::make_shared<LineSegment>(Point{0, 0}, Point{R, 0}));
+    c.add(std::make_shared<LineSegment>(Point{R, 0}, corner));
+    c.add(std::make_shared<LineSegment>(corner, beyond));
+    c.add(std::make_shared<LineSegment>(beyond, Point{0, beyond.z}));
+    return c.close();
+}
+
+// Zero gravity, contact angle 30 deg, the widening corner: a spherical cap through the corner
+// whose angle to the cylinder phi lies in [30, 75] deg has the angle asked between its angles to
+// the two walls (phi and phi - 45 deg), so the edge holds the line there (Gibbs's condition): the
+// solver reports the cap through the corner, its two angles and at_corner. Outside that range
+// the line leaves the corner: below it on the cylinder, or above it on the cone, at 30 deg.
+TEST(Meniscus, ZeroGravityMeniscusIsHeldAtACornerWithinGibbssRange) {
+    const double R = 1.0, theta = 30 * deg, turn = 45 * deg;
+    const auto loop = cornered_cylinder(R, true);
+    for (double phi_deg : {35.0, 50.0, 70.0, 25.0, 80.0}) {
+        const double psi = pi / 2 - phi_deg * deg; // on the vertical wall
+        const double rho = R / std::sin(psi), H = rho * (1 - std::cos(psi));
+        const double V = pi * R * R * 2 * R - cap_volume(rho, H);
+        const Meniscus m = solve(loop, V, 0.0, theta);
+        ASSERT_TRUE(m.converged()) << phi_deg << ": " << m.message;
+        const bool held = phi_deg * deg >= theta && phi_deg * deg <= theta + turn;
+        EXPECT_EQ(m.at_corner, held) << phi_deg;
+        if (!held) {
+            // The line left the corner: on the wall below (25 deg) or above (80 deg), at 30 deg.
+            EXPECT_NEAR(m.contact.contact_angle, theta, 1e-9) << phi_deg;
+            EXPECT_EQ(m.contact.p.z < 2 * R, phi_deg < 30) << phi_deg;
+            continue;
+        }
+        // The corner is approached along the branch to its least step, where the trials past it
+        // miss the volume by more than the apex's tolerance allows: the contact point ends
+        // within 1e-8 of the vertex (measured 3.4e-9 at 35 deg, below 1e-9 at the others).
+        constexpr double at_vertex = 1e-8;
+        EXPECT_NEAR(m.contact.p.r, R, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.contact.p.z, 2 * R, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.contact.contact_angle, phi_deg * deg, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.corner_angle_beyond, phi_deg * deg - turn, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.apex_height, 2 * R - H, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.apex_curvature, 1 / rho, at_vertex) << phi_deg;
+        for (const auto& p : m.points)
+            EXPECT_NEAR(std::hypot(p.r, p.z - (2 * R - H + rho)), rho, at_vertex) << phi_deg;
+        EXPECT_NEAR(m.volume, V, 1e-9 * V);
+    }
+}
+
+// Zero gravity, 30 deg, the narrowing corner: the cap that climbs the cylinder reaches the corner
+// at an angle above 30 deg and jumps by +45 deg past it, so the angle asked is not within the
+// jump: the line crosses the corner and meets the cone at 30 deg. The cone's wall runs at
+// 135 deg, so psi = 105 deg there: a sphere of radius rho = r_c / sin(105 deg) through the
+// contact (r_c, 3 R - r_c), the liquid the tank below z_c less the ball's cap below it.
+TEST(Meniscus, ZeroGravityMeniscusCrossesACornerOutsideGibbssRange) {
+    const double R = 1.0, theta = 30 * deg;
+    const auto loop = cornered_cylinder(R, false);
+    // (r_c = 0.85 would hold less liquid than the 30 deg cap of the cylinder whose contact is at
+    // the corner: that cap, below the corner, is then the meniscus.)
+    for (double rc : {0.7, 0.5}) {
+        const double zc = 3 * R - rc, psi = 135 * deg - theta, rho = rc / std::sin(psi);
+        const double H = rho * (1 - std::cos(psi));
+        const double tank = pi * R * R * 2 * R + pi / 3 * (zc - 2 * R) * (R * R + R * rc + rc * rc);
+        const double V = tank - cap_volume(rho, H);
+        const Meniscus m = solve(loop, V, 0.0, theta);
+        ASSERT_TRUE(m.converged()) << rc << ": " << m.message;
+        EXPECT_FALSE(m.at_corner);
+        EXPECT_NEAR(m.contact.p.r, rc, 1e-9) << rc;
+        EXPECT_NEAR(m.contact.p.z, zc, 1e-9) << rc;
+        EXPECT_NEAR(m.contact.contact_angle, theta, 1e-9) << rc;
+        EXPECT_NEAR(m.apex_height, zc - H, 1e-9) << rc;
+        for (const auto& p : m.points)
+            EXPECT_NEAR(std::hypot(p.r, p.z - (zc - H + rho)), rho, 1e-9) << rc;
+    }
+}
+
 // A large tank: the rise at a vertical wall tends to the plane wall's l_c sqrt(2 (1 - sin
 // theta)) (the classical first integral of the planar Young-Laplace equation). The azimuthal
 // curvature sin(psi) / R adds, to first order in l_c / R, h^2 = h0^2 + 2 I l_c / R (in l_c),

@@ -141,9 +141,9 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
                          " points: capillary-gravity modes take one contact line (an annular "
                          "surface is not yet supported)");
     const ContactPoint& c = contact.front();
-    const fem::CapillaryLiquid liquid{tank.density, axial_acceleration, tank.surface_tension,
-                                      tank.contact_line == "pinned" ? fem::ContactLine::pinned
-                                                                    : fem::ContactLine::free};
+    fem::CapillaryLiquid liquid{tank.density, axial_acceleration, tank.surface_tension,
+                                tank.contact_line == "pinned" ? fem::ContactLine::pinned
+                                                              : fem::ContactLine::free};
     CapillaryAnalysis out;
     out.bond_number = bond_number(tank.density, axial_acceleration,
                                   problem.region().surface_radius(), tank.surface_tension);
@@ -175,6 +175,13 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
         V = curved_space.get();
         geometry = surface_geometry(out.shape);
         out.triangles = curved_mesh.triangles.size();
+        if (out.shape.at_corner) {
+            // The wall's edge holds the line for every angle between its two sides' (Gibbs's
+            // condition), so a small motion leaves it there: pinned, whatever the case says.
+            liquid.contact_line = fem::ContactLine::pinned;
+            out.contact_line = "pinned";
+            out.held_at_corner = true;
+        }
     }
     out.unknowns = V->size();
     out.contact_angle = geometry.contact_angle;

@@ -65,6 +65,9 @@ struct CapillaryAnalysis {
     double bond_number = 0; // on the free-surface radius
     double contact_angle = 0, wall_curvature = 0;
     std::string contact_line; // "free" or "pinned"
+    /// The static meniscus meets the wall at a corner that holds it (mesh::Meniscus::at_corner):
+    /// the line is pinned there whatever the case's contact_line.
+    bool held_at_corner = false;
     /// "flat" (the flat surface is the equilibrium: the problem's own mesh) or "curved".
     std::string meniscus = "flat";
     /// The static meniscus (a flat one's points for "flat"): its apex height z0, the contact

@@ -61,7 +61,15 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
                             L.symbol.c_str(), L.from_si(sh.contact.s), L.symbol.c_str(),
                             L.from_si(sh.flat_height), L.symbol.c_str())
               << format_row("mesh under the meniscus: %zu triangles, %d unknowns\n", c.triangles,
-                            c.unknowns);
+                            c.unknowns)
+              << (c.held_at_corner
+                      ? format_row("the meniscus meets the wall at a corner: %.6g deg to the wall "
+                                   "below it, %.6g deg to the wall above; the case's angle "
+                                   "lies between, so the edge holds the line (Gibbs's condition) "
+                                   "and the modes take it pinned\n",
+                                   sh.contact.contact_angle * 180.0 / M_PI,
+                                   sh.corner_angle_beyond * 180.0 / M_PI)
+                      : std::string());
     for (const auto& z : c.neutral)
         table << format_row("m = %d: a zero-frequency mode, %s (exact at zero gravity; its "
                             "omega^2 on this mesh %.3g rad^2/s^2); the modes below are the "
@@ -72,6 +80,9 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
     jc["meniscus"] = c.meniscus;
     jc["contact_angle_deg"] = c.contact_angle * 180.0 / M_PI;
     jc["contact_line"] = c.contact_line;
+    jc["held_at_corner"] = c.held_at_corner;
+    if (c.held_at_corner)
+        jc["corner_angle_beyond_deg"] = sh.corner_angle_beyond * 180.0 / M_PI;
     jc["bond_number"] = c.bond_number;
     jc["apex_height" + Ls] = L.from_si(sh.apex_height);
     jc["contact_radius" + Ls] = L.from_si(sh.contact.p.r);

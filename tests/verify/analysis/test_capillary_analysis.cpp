@@ -264,3 +264,33 @@ TEST(CapillaryAnalysis, ZeroGravitySphereReportsTheRotationApart) {
         EXPECT_NE(w.find("no axisymmetric meniscus"), std::string::npos) << w;
     }
 }
+
+// A meniscus held at a corner of the wall (a cylinder of radius 1 m widening at 45 deg above
+// z = 2 m, zero gravity, 30 deg, the volume of the cap through the corner at 50 deg to the
+// cylinder, mesh::Meniscus::at_corner): the edge holds the line, so the modes take it pinned
+// although the case says free, and are those of the same case with a pinned line; the analysis
+// says so.
+TEST(CapillaryAnalysis, AMeniscusHeldAtACornerIsPinned) {
+    mesh::Contour c;
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{0, 0}, mesh::Point{1, 0}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{1, 0}, mesh::Point{1, 2}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{1, 2}, mesh::Point{1.8, 2.8}));
+    c.add(std::make_shared<mesh::LineSegment>(mesh::Point{1.8, 2.8}, mesh::Point{0, 2.8}));
+    const mesh::BoundaryLoop loop = c.close();
+    const double psi = 40 * deg, rho = 1 / std::sin(psi), H = rho * (1 - std::cos(psi));
+    const double V = std::numbers::pi * 2 - std::numbers::pi * H * H * (3 * rho - H) / 3;
+    // The flat surface of that volume, in the cylinder.
+    const double h = V / std::numbers::pi;
+    auto p = solved(loop, h, 1.0, {0, 1}, 2);
+    const auto free_ = verify::capillary_analysis(curved_case(30, 0).tank, p, 0.0);
+    const auto pinned = verify::capillary_analysis(curved_case(30, 0, "pinned").tank, p, 0.0);
+    ASSERT_EQ(free_.meniscus, "curved");
+    EXPECT_TRUE(free_.held_at_corner);
+    EXPECT_EQ(free_.contact_line, "pinned");
+    EXPECT_NEAR(free_.shape.contact.p.z, 2.0, 1e-8);
+    EXPECT_NEAR(free_.contact_angle, 50 * deg, 1e-8);
+    ASSERT_EQ(free_.modes.size(), pinned.modes.size());
+    for (std::size_t k = 0; k < free_.modes.size(); ++k)
+        EXPECT_EQ(free_.modes[k].omega, pinned.modes[k].omega) << k;
+    EXPECT_TRUE(free_.neutral.empty()); // no free rotation of a pinned line
+}
