@@ -2,9 +2,11 @@
 // arc length of a point near the curve, the wall's centre on the axis, and the exact symmetry
 // that fixes the signs of the curvature and wall-curvature terms between mesh/ and fem/: at zero
 // gravity liquid in a sphere may turn about the centre, so the normal component of that rotation
-// is a null vector of the m = 1 surface operator at any contact angle.
+// is a null vector of the m = 1 surface operator at any contact angle; and a rigid lateral
+// translation, neutral in the meniscus's interior at any Bond number.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -128,5 +130,147 @@ TEST(MeniscusGeometry, SphereRotationIsANullVectorOfTheSurfaceOperator) {
         // The sign flipped makes the wall term 2 sigma r_c k_w / sin(theta) eta(c)^2 wrong: of
         // the order of the energy itself.
         EXPECT_GT(q_flipped, 1.0) << theta;
+    }
+}
+
+namespace {
+
+// The interior residual of a rigid lateral translation on one mesh, as the dual norm
+// ||S eta||_(A^-1) / ||eta||_A over the interior surface dofs (off the axis and the contact
+// point), A(eta, chi) = sigma int_F (eta_s chi_s + eta chi / r^2 + eta chi / L^2) r ds the
+// surface's H1 form at m = 1: for S itself and for S with one of its terms changed.
+struct TranslationResidual {
+    double exact = 0;
+    double curvature_dropped = 0, curvature_flipped = 0; // the sigma (k1^2 + k2^2) term
+    double gravity_dropped = 0;                          // the rho a_x cos(psi) term
+    double azimuthal_dropped = 0;                        // the m^2 / r^2 term (S of m = 0)
+};
+
+TranslationResidual translation_residual(const mesh::LiquidRegion& region, const mesh::Meniscus& m,
+                                         const fem::CapillaryLiquid& liquid, double length,
+                                         double scale) {
+    fem::ProblemSettings s = fem::preset("coarse");
+    s.mesh.scale = scale;
+    const mesh::TriMesh mesh = mesh::triangulate(region, s.mesh);
+    const fem::FunctionSpace V(mesh, s.element_order);
+    const fem::SurfaceGeometry g = verify::surface_geometry(m);
+    fem::SurfaceGeometry no_curvature = g;
+    no_curvature.at = [g](double r, double z) {
+        fem::SurfacePoint p = g(r, z);
+        p.k1 = p.k2 = 0;
+        return p;
+    };
+    // eta = n . e_x = -sin(psi) per unit cos(theta): the translation's normal component.
+    Eigen::VectorXd eta = Eigen::VectorXd::Zero(V.size());
+    for (int i : V.surface_dofs()) {
+        const auto& x = V.nodes()[static_cast<std::size_t>(i)];
+        eta[i] = -std::sin(g(x[0], x[1]).psi);
+    }
+    const std::vector<int> contact = fem::contact_dofs(V);
+    std::vector<int> interior;
+    for (int i : V.surface_dofs())
+        if (V.nodes()[static_cast<std::size_t>(i)][0] > 0 &&
+            std::find(contact.begin(), contact.end(), i) == contact.end())
+            interior.push_back(i);
+    const double sigma = liquid.surface_tension;
+    // A: S of a flat surface at zero gravity (no contact-line term when pinned) plus sigma / L^2 M.
+    const fem::CapillaryLiquid plain{liquid.density, 0.0, sigma, fem::ContactLine::pinned};
+    const fem::SparseMatrix A = fem::surface_operator(V, 1, plain, fem::SurfaceGeometry{}) +
+                                sigma / (length * length) * fem::surface_mass(V);
+    const auto n = static_cast<Eigen::Index>(interior.size());
+    Eigen::MatrixXd Aii(n, n);
+    for (Eigen::Index a = 0; a < n; ++a)
+        for (Eigen::Index b = 0; b < n; ++b)
+            Aii(a, b) = A.coeff(interior[static_cast<std::size_t>(a)],
+                                interior[static_cast<std::size_t>(b)]);
+    const Eigen::LLT<Eigen::MatrixXd> llt(Aii);
+    const double energy = std::sqrt(eta.dot(A * eta));
+    auto dual = [&](const Eigen::VectorXd& r) {
+        Eigen::VectorXd ri(n);
+        for (Eigen::Index a = 0; a < n; ++a)
+            ri[a] = r[interior[static_cast<std::size_t>(a)]];
+        return std::sqrt(ri.dot(llt.solve(ri))) / energy;
+    };
+    fem::CapillaryLiquid zero_g = liquid;
+    zero_g.axial_acceleration = 0;
+    const Eigen::VectorXd r = fem::surface_operator(V, 1, liquid, g) * eta;
+    const Eigen::VectorXd r0 = fem::surface_operator(V, 1, liquid, no_curvature) * eta;
+    TranslationResidual out;
+    out.exact = dual(r);
+    out.curvature_dropped = dual(r0);
+    out.curvature_flipped = dual(2.0 * r0 - r);
+    out.gravity_dropped = dual(fem::surface_operator(V, 1, zero_g, g) * eta);
+    out.azimuthal_dropped = dual(fem::surface_operator(V, 0, liquid, g) * eta);
+    return out;
+}
+
+} // namespace
+
+// The design note's check that costs nothing, on curved menisci with and without gravity. A
+// rigid horizontal translation e of the static liquid changes neither its surface energy nor its
+// potential energy (z is unchanged), so the translated meniscus solves the same Young-Laplace
+// equation sigma (k1 + k2) = rho a_x (z - z0) + 2 sigma k0, and its normal component
+// eta = n . e_x = -sin(psi) (m = 1) solves J eta = 0 in the interior, at any Bond number; at the
+// contact line it does not, because the wall does not move (docs/theory.md, "Modes under a curved
+// meniscus", where J(sin psi) = 0 is verified term by term). So S(eta, chi) = 0 for every chi
+// vanishing at the contact point, and the discrete residual of the interpolated eta over the
+// interior dofs falls with the mesh: its dual norm like h^(p + 1) = h^3 for P2 (measured; one
+// order above the interpolant's H1 error, as the 1D P2 nodes are the Gauss-Lobatto points, whose
+// interpolant is superclose to the Ritz projection; the isoparametric edge's position error is
+// third order too). Four meshes halving (coarse preset
+// at scales 2 to 1/4): the fitted order asserted above 2.2 and below 4 (measured 2.46 to 3.09:
+// the meshes are made anew at each size, and pairwise orders scatter from 1.7 to 3.6), the
+// finest below 1e-5 (the worst, the cylinder at Bo = 10, 1.4e-6). With the sigma (k1^2 + k2^2)
+// term dropped or its sign turned, the rho a_x cos(psi) term dropped (Bo > 0), or the m^2 / r^2
+// term dropped, the residual on the finest mesh is 1.2e-2 to 0.54, 7.8e4 to 2.5e8 times the exact
+// operator's: asserted above 1e4 times it. A pointwise ratio |(S eta)_i| / (sigma / L^2
+// (M |eta|)_i) is not used: next to the axis eta = a r + b r^3 + ..., P2 cannot hold the r^3 part
+// on the first elements, and both the residual there and (M |eta|)_i scale like h^3, so the ratio
+// stays at about b / a (0.06 at Bo = 1 in the sphere, 0.6 at Bo = 10 in the cylinder) on every
+// mesh; at zero gravity eta = k0 r is exact in the isoparametric space and the ratio converges.
+TEST(MeniscusGeometry, LateralTranslationIsNeutralInTheInterior) {
+    const double sigma = 0.05, rho = 1000, L = 1.0; // Bo on L
+    const double sphere_40 = 0.4 * 4.0 / 3.0 * std::numbers::pi;
+    const struct {
+        const char* name;
+        mesh::BoundaryLoop loop;
+        double volume, theta_deg, bond;
+    } cases[] = {
+        {"sphere R 1 m, 40 %, 60 deg, zero g", test::sphere_loop(1.0), sphere_40, 60, 0},
+        {"sphere R 1 m, 40 %, 60 deg, Bo 1", test::sphere_loop(1.0), sphere_40, 60, 1},
+        {"sphere R 1 m, 40 %, 120 deg, Bo 1", test::sphere_loop(1.0), sphere_40, 120, 1},
+        {"cylinder R = h = 1 m, 45 deg, Bo 10", test::cylinder_loop(1.0, 2.0), std::numbers::pi, 45,
+         10},
+        {"45-deg cone, h 1 m, 60 deg, Bo 1", test::cone45_loop(2.0), std::numbers::pi / 3, 60, 1},
+    };
+    for (const auto& c : cases) {
+        const mesh::Meniscus m = solve(c.loop, c.volume, c.bond, c.theta_deg * deg, 1e-13);
+        ASSERT_TRUE(m.converged()) << c.name << ": " << m.message;
+        const mesh::LiquidRegion region = mesh::meniscus_region(c.loop, m);
+        const fem::CapillaryLiquid liquid{rho, c.bond * sigma / (rho * L * L), sigma,
+                                          fem::ContactLine::free};
+        std::vector<double> h, q;
+        TranslationResidual t;
+        for (double scale : {2.0, 1.0, 0.5, 0.25}) { // coarse preset
+            t = translation_residual(region, m, liquid, L, scale);
+            h.push_back(scale);
+            q.push_back(t.exact);
+        }
+        const double order = test::fitted_rate(h, q);
+        std::printf(
+            "%s: translation's interior residual %.2e %.2e %.2e %.2e, observed order %.2f; on "
+            "the finest mesh with k1^2 + k2^2 dropped %.2e, flipped %.2e, rho a_x cos psi "
+            "dropped %.2e, m^2 / r^2 dropped %.2e\n",
+            c.name, q[0], q[1], q[2], q[3], order, t.curvature_dropped, t.curvature_flipped,
+            t.gravity_dropped, t.azimuthal_dropped);
+        EXPECT_GT(order, 2.2) << c.name;
+        EXPECT_LT(order, 4.0) << c.name;
+        EXPECT_LT(q.back(), 1e-5) << c.name;
+        constexpr double wrong = 1e4;
+        EXPECT_GT(t.curvature_dropped, wrong * q.back()) << c.name;
+        EXPECT_GT(t.curvature_flipped, wrong * q.back()) << c.name;
+        EXPECT_GT(t.azimuthal_dropped, wrong * q.back()) << c.name;
+        if (c.bond > 0)
+            EXPECT_GT(t.gravity_dropped, wrong * q.back()) << c.name;
     }
 }
