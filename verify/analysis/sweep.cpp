@@ -149,10 +149,15 @@ std::vector<std::string> values_short_of(const FillResult& r, double tolerance) 
         check("lambda m=" + std::to_string(r.modes[k].m) + " n=" + std::to_string(r.modes[k].n),
               0.5 * r.kappa[k].error / std::abs(r.kappa[k].value));
     check("slosh mass 1", r.slosh_mass.at(0).error / std::abs(r.slosh_mass[0].value));
-    for (std::size_t k = 0; k < r.capillary.size(); ++k)
-        check("capillary omega m=" + std::to_string(r.capillary[k].m) +
-                  " n=" + std::to_string(r.capillary[k].n),
+    for (std::size_t k = 0; k < r.capillary.size(); ++k) {
+        const CapillaryModeRow& row = r.capillary[k];
+        check("capillary omega m=" + std::to_string(row.m) + " n=" + std::to_string(row.n),
               r.capillary_omega[k].error / std::abs(r.capillary_omega[k].value));
+        // The first m = 1 slosh mass, as at 1 g.
+        if (row.m == 1 && row.n == 1)
+            check("capillary slosh mass 1",
+                  r.capillary_mass[k].error / std::abs(r.capillary_mass[k].value));
+    }
     check("slosh depth 1", r.slosh_depth.at(0).error / std::abs(r.slosh_depth[0].value));
     return out;
 }

@@ -35,7 +35,9 @@ struct SweepSettings {
     /// A tolerance run's meshes are each finer by this factor in every size than the last.
     double coarsening = 1.5;
     /// Relative accuracy asked for (0: none, the preset is used as it is). Every lambda and the
-    /// first m = 1 slosh mass and depth are refined until their estimates are below it.
+    /// first m = 1 slosh mass and depth (with a surface tension also every capillary-gravity
+    /// omega and the first capillary m = 1 slosh mass) are refined until their estimates are
+    /// below it.
     double tolerance = 0;
     /// Cost limit of a tolerance run: no mesh with more unknowns than this is solved.
     int max_unknowns = 2000000;
