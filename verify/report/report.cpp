@@ -62,6 +62,7 @@ void Report::build() {
                          pdf_browser + "' is not on PATH; Debian package chromium)");
     stage("sweep", [&] { sweep(); });
     stage("bond sweep", [&] { bond_sweep(); });
+    stage("static meniscus", [&] { static_menisci(); });
     stage("geometry band", [&] { geometry_band(); });
     write_row_data();
     stage("convergence study", [&] { convergence(); });
@@ -133,6 +134,7 @@ void Report::plots() {
     plot_sweep_figures();
     plot_higher_mode_figures();
     plot_bond_figure();
+    plot_meniscus_figure();
     draw_figures();
 }
 
@@ -193,6 +195,7 @@ void Report::write_documents() {
       << (m_sec.has("damping") ? ", <code>data/damping.csv</code>" : "")
       << (m_bond_results.empty() ? "" : ", <code>data/bond_sweep.csv</code>")
       << (m_zero_gravity.empty() ? "" : ", <code>data/zero_gravity.csv</code>")
+      << (m_menisci.empty() ? "" : ", <code>data/meniscus.csv</code>")
       << "; the gnuplot scripts in <code>figures/</code>.</p>\n</body></html>\n";
     md << "See `data/` and `figures/` beside this file.\n";
     spit(m_stage / "report.html", h.str());

@@ -210,6 +210,8 @@ class Report {
     std::vector<SweepColumn> bond_columns() const;
     void bond_sweep();
     void plot_bond_figure();
+    void static_menisci();
+    void plot_meniscus_figure();
     void write_low_gravity(slosh::mesh::TextStream& h, slosh::mesh::TextStream& md) const;
 
     // ---- report_convergence.cpp: section 7, the convergence study ----
@@ -254,6 +256,11 @@ class Report {
     std::vector<ComparisonRow> m_rows;
     // With a surface tension: the representative fill over the accelerations, and at zero g.
     std::vector<FillResult> m_bond_results, m_zero_gravity;
+    // Its static meniscus at some of those accelerations (m_meniscus_accelerations, m/s^2), none
+    // where the flat surface is the equilibrium at the fill (m_flat_meniscus).
+    std::vector<mesh::Meniscus> m_menisci;
+    std::vector<double> m_meniscus_accelerations;
+    bool m_flat_meniscus = false;
     double m_rep = 0;
     std::size_t m_rep_triangles = 0;
     int m_rep_unknowns = 0;

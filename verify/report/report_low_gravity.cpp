@@ -9,11 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "fem/slosh_problem.hpp"
+#include "verify/analysis/capillary_analysis.hpp"
 #include "verify/analysis/mode_damping.hpp"
 #include "verify/cases/surface_tension.hpp"
 #include "verify/cases/units.hpp"
+#include "verify/output/number_text.hpp"
 #include "verify/output/quoting.hpp"
 #include "verify/report/html_page.hpp"
+#include "verify/tables/column_names.hpp"
 
 namespace slosh::verify::report_sections {
 
@@ -64,6 +68,80 @@ void Report::bond_sweep() {
     m_zero_gravity = run_sweep_at(m_tank, {m_rep}, m_settings, {0.0});
     spit(m_stage / "data" / "zero_gravity.csv",
          format_sweep(m_tank, m_settings, orders, m_zero_gravity, "csv", bond_columns()));
+}
+
+// The static meniscus at the representative fill at every other decade of the sweep's
+// accelerations and at zero gravity (when solved): its shape in data/meniscus.csv, columns
+// r_<k>_<L>, z_<k>_<L> for the k-th acceleration. None where the case's contact angle is the flat
+// surface's angle at the wall there: the meniscus is then flat at every Bond number.
+void Report::static_menisci() {
+    if (!has_low_gravity())
+        return;
+    fem::SloshProblem p(m_loop, m_rep, m_settings.problem);
+    p.setup();
+    const std::vector<ContactPoint> contact = contact_points(p.region());
+    if (contact.size() != 1 ||
+        std::abs(contact.front().angle - m_tank.contact_angle) <= flat_meniscus_angle_tolerance) {
+        m_flat_meniscus = true;
+        return;
+    }
+    const auto all = bond_accelerations();
+    for (std::size_t k = 0; k < all.size(); k += 2)
+        m_meniscus_accelerations.push_back(all[k]);
+    if (!m_zero_gravity.empty())
+        m_meniscus_accelerations.push_back(0.0);
+    for (double a : m_meniscus_accelerations)
+        m_menisci.push_back(static_meniscus(m_tank, p, a));
+    std::vector<std::string> names;
+    for (std::size_t k = 1; k <= m_menisci.size(); ++k)
+        for (const char* q : {"r_", "z_"})
+            names.push_back(q + std::to_string(k) + "_" + m_u.l);
+    slosh::mesh::TextStream t;
+    t << csv_header(names);
+    for (std::size_t i = 0; i < m_menisci.front().points.size(); ++i) {
+        for (std::size_t k = 0; k < m_menisci.size(); ++k) {
+            const auto& pt = m_menisci[k].points.at(i);
+            t << (k ? "," : "") << fixed(pt.r / m_u.L, "%.10g") << ','
+              << fixed(pt.z / m_u.L, "%.10g");
+        }
+        t << "\n";
+    }
+    spit(m_stage / "data" / "meniscus.csv", t.str());
+}
+
+// "1 g0, Bo = 336": a meniscus's acceleration and Bond number.
+static std::string meniscus_label(double a, double bond) {
+    return (a > 0 ? g(a / standard_gravity, 3) + " g0" : std::string("zero gravity")) +
+           ", Bo = " + g(bond, 3);
+}
+
+void Report::plot_meniscus_figure() {
+    if (m_menisci.empty())
+        return;
+    const std::string file = "meniscus.csv", data = gnuplot_string("data/" + file);
+    std::string curves, legend;
+    const double a = m_bond_results.front().surface_radius;
+    for (std::size_t k = 0; k < m_menisci.size(); ++k) {
+        const std::string n = std::to_string(k + 1);
+        const std::string label = meniscus_label(
+            m_meniscus_accelerations[k],
+            bond_number(m_tank.density, m_meniscus_accelerations[k], a, m_tank.surface_tension));
+        curves += (k ? ", " : "") + data + " using " + csv_ref(file, "r_" + n + "_" + m_u.l) + ":" +
+                  csv_ref(file, "z_" + n + "_" + m_u.l) + " with lines ls " + n + " title " +
+                  gnuplot_string(label);
+        legend += (k ? "; " : "") + label;
+    }
+    plot("meniscus",
+         "The static meniscus (Young-Laplace at the liquid's volume and the case's contact angle " +
+             g(m_tank.contact_angle * 180 / M_PI) +
+             " deg) at the representative fill h = " + quantity(m_rep / m_u.L, m_u.l, 6) +
+             " (the flat surface of the same volume), from the axis to the contact point on the "
+             "wall, at " +
+             legend + " (data/meniscus.csv, columns r_k, z_k in this order).",
+         six_styles() + "set xlabel " + gnuplot_string("r [" + m_u.l + "]") + "\nset ylabel " +
+             gnuplot_string("z [" + m_u.l + "]") +
+             "\nset offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\nplot " + curves,
+         static_cast<int>(m_menisci.size()));
 }
 
 void Report::plot_bond_figure() {
@@ -159,6 +237,20 @@ void Report::write_low_gravity(slosh::mesh::TextStream& h, slosh::mesh::TextStre
                   zero_gravity_note(m_zero_gravity) + ".";
     h << "<p>" << escape(zero) << "</p>\n";
     md << zero << "\n\n";
+    const std::string shape =
+        m_flat_meniscus
+            ? "At this fill the case's contact angle is the angle at which the flat surface meets "
+              "the wall, so the static meniscus is the flat surface at every Bond number (no "
+              "figure of it)."
+            : "The static meniscus at this fill, solved on the tank's wall at the liquid's volume "
+              "(docs/theory.md, \"The static meniscus\"): as Bo falls the wall layer of the "
+              "capillary length l_c = sqrt(sigma / (rho a_x)) widens into the curved surface "
+              "the contact angle sets, a spherical cap at zero gravity; the capillary-gravity "
+              "modes above are solved under it.";
+    h << "<p>" << escape(shape) << "</p>\n";
+    md << shape << "\n\n";
+    if (!m_menisci.empty())
+        figure(h, md, "meniscus");
 }
 
 } // namespace slosh::verify::report_sections

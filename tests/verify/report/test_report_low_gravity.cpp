@@ -118,6 +118,12 @@ TEST(ReportLowGravity, TheFigurePlotsTheSweepAndHidesNoPoint) {
     EXPECT_GT(z.at("capillary_omega_1_rad_per_s").at(0), 0.0);
     EXPECT_GT(z.at("capillary_slosh_mass_1_kg").at(0), 0.0);
     EXPECT_GT(z.at("capillary_slosh_depth_1_m").at(0), 0.0);
+    // At 90 deg on the cylinder's wall the meniscus is flat at every Bo: said, not drawn.
+    EXPECT_FALSE(fs::exists(dir / "data" / "meniscus.csv"));
+    EXPECT_FALSE(fs::exists(dir / "figures" / "meniscus.gp"));
+    EXPECT_NE(slurp((dir / "report.md").string())
+                  .find("the static meniscus is the flat surface at every Bond number"),
+              std::string::npos);
     for (const auto& e : fs::directory_iterator(dir / "data")) {
         EXPECT_FALSE(std::regex_search(slurp(e.path().string()), not_a_number)) << e.path();
     }
@@ -136,5 +142,63 @@ TEST(ReportLowGravity, NoSectionWithoutASurfaceTension) {
     EXPECT_FALSE(fs::exists(dir / "figures" / "bond_sweep.gp"));
     EXPECT_FALSE(fs::exists(dir / "data" / "bond_sweep.csv"));
     EXPECT_EQ(slurp((dir / "report.md").string()).find("Low gravity"), std::string::npos);
+    fs::remove_all(scratch);
+}
+
+// A curved meniscus (cases/cylinder-meniscus.toml: R = 5 cm, water, 30 deg) in the report's
+// low-gravity section: data/meniscus.csv holds the static meniscus at 1, 1e-2, 1e-4, 1e-6 g0 and
+// zero gravity, the figure draws exactly those points (replayed by gnuplot, none beyond its
+// axes), the zero-gravity shape is the spherical cap of radius R / cos(30 deg) centred on the
+// axis, and the 1 g0 wall rise is the capillary-length formula l_c sqrt(2 (1 - sin theta))
+// within l_c / R (docs/theory.md, "Checks" of the static meniscus).
+TEST(ReportLowGravity, TheStaticMeniscusIsDrawnAtTheSweepsAccelerations) {
+    const fs::path dir = scratch / "meniscus";
+    fs::remove_all(dir);
+    const auto r = slosh::test::run_slosh("report --case cases/cylinder-meniscus.toml --fills "
+                                          "'5 cm' -q -j 1" +
+                                          settings + " -o " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string csv = slurp((dir / "data" / "meniscus.csv").string());
+    const auto cols = csv_columns(csv);
+    ASSERT_EQ(cols.size(), 10u);
+    // The case file's numbers: R = 5 cm, 998 kg/m^3, 72.8 dyn/cm, 30 deg.
+    constexpr double R = 0.05, rho = 998, sigma = 0.0728, theta = M_PI / 6, g0 = 9.80665;
+    const auto &r0 = cols.at("r_5_m"), &z0 = cols.at("z_5_m");
+    const double cap = R / std::cos(theta), centre = z0.front() + cap;
+    for (std::size_t i = 0; i < r0.size(); ++i) // the CSV's 10 significant digits
+        EXPECT_NEAR(std::hypot(r0[i], z0[i] - centre), cap, 1e-9) << i;
+    EXPECT_NEAR(r0.back(), R, 1e-10);
+    const auto& z1 = cols.at("z_1_m");
+    const double lc = std::sqrt(sigma / (rho * g0));
+    const double rise = z1.back() - z1.front();
+    EXPECT_NEAR(rise / (lc * std::sqrt(2 * (1 - std::sin(theta)))), 1.0, lc / R);
+    // The rise grows as Bo falls, curve by curve.
+    for (int k = 1; k < 5; ++k) {
+        const auto& a = cols.at("z_" + std::to_string(k) + "_m");
+        const auto& b = cols.at("z_" + std::to_string(k + 1) + "_m");
+        EXPECT_LT(a.back() - a.front(), b.back() - b.front()) << k;
+    }
+    const std::string script = slurp((dir / "figures" / "meniscus.gp").string());
+    const auto plots = figures::replay(script, dir, scratch / "replay_meniscus");
+    ASSERT_EQ(plots.size(), 1u);
+    EXPECT_EQ(figures::points_beyond(plots[0]), 0);
+    ASSERT_EQ(plots[0].curves.size(), 5u);
+    for (std::size_t k = 0; k < 5; ++k) {
+        const auto& rk = cols.at("r_" + std::to_string(k + 1) + "_m");
+        const auto& zk = cols.at("z_" + std::to_string(k + 1) + "_m");
+        std::size_t i = 0;
+        for (const auto& row : plots[0].curves[k].rows) {
+            if (row.back() == "u")
+                continue; // the header line
+            ASSERT_LT(i, rk.size());
+            EXPECT_NEAR(std::stod(row[0]), rk[i], 1e-6 * R) << k;
+            EXPECT_NEAR(std::stod(row[1]), zk[i], 1e-6 * R) << k;
+            ++i;
+        }
+        EXPECT_EQ(i, rk.size()) << k;
+    }
+    for (double pt : figures::printed_font_points(script))
+        EXPECT_GE(pt, 7.0);
+    EXPECT_NE(slurp((dir / "report.html").string()).find("data/meniscus.csv"), std::string::npos);
     fs::remove_all(scratch);
 }
