@@ -346,15 +346,28 @@ CapillaryResult capillary_modes(const FunctionSpace& V, const SparseMatrix& K, i
     return res;
 }
 
-double capillary_slosh_mass(const FunctionSpace& V, const CapillaryMode& mode, double density) {
-    if (mode.m != 1)
-        throw std::invalid_argument("capillary_slosh_mass: an m = 1 mode");
-    const SparseMatrix M = surface_mass(V);
+namespace {
+
+// The lateral moment of the displaced volume, X = pi int_F r eta r ds, and M eta (M the surface
+// mass int_F N_i N_j r ds): r is in the isoparametric space, so r^T M eta is X / pi exactly.
+double lateral_moment(const FunctionSpace& V, const Eigen::VectorXd& eta, Eigen::VectorXd* Meta) {
     Eigen::VectorXd r(V.size());
     for (int i = 0; i < V.size(); ++i)
         r[i] = V.nodes()[static_cast<std::size_t>(i)][0];
-    const Eigen::VectorXd Meta = M * mode.eta;
-    const double X = std::numbers::pi * r.dot(Meta);
+    Eigen::VectorXd m = surface_mass(V) * eta;
+    const double X = std::numbers::pi * r.dot(m);
+    if (Meta)
+        *Meta = std::move(m);
+    return X;
+}
+
+} // namespace
+
+double capillary_slosh_mass(const FunctionSpace& V, const CapillaryMode& mode, double density) {
+    if (mode.m != 1)
+        throw std::invalid_argument("capillary_slosh_mass: an m = 1 mode");
+    Eigen::VectorXd Meta;
+    const double X = lateral_moment(V, mode.eta, &Meta);
     const double mu = density * std::numbers::pi * mode.phi.dot(Meta);
     if (!(mu > 0))
         throw std::runtime_error("capillary_slosh_mass: the mode's kinetic mass is not positive");
@@ -364,11 +377,7 @@ double capillary_slosh_mass(const FunctionSpace& V, const CapillaryMode& mode, d
 double capillary_slosh_mass_height(const FunctionSpace& V, const CapillaryMode& mode) {
     if (mode.m != 1)
         throw std::invalid_argument("capillary_slosh_mass_height: an m = 1 mode");
-    const SparseMatrix M = surface_mass(V);
-    Eigen::VectorXd r(V.size());
-    for (int i = 0; i < V.size(); ++i)
-        r[i] = V.nodes()[static_cast<std::size_t>(i)][0];
-    const double X = std::numbers::pi * r.dot(M * mode.eta);
+    const double X = lateral_moment(V, mode.eta, nullptr);
     // The angular momentum of the contents about the y axis per unit velocity,
     // pi oint phi (z n_r - r n_z) r ds; along the counter-clockwise boundary n_r ds = dz dt and
     // n_z ds = -dr dt, so the integrand is phi r (z dz + r dr) dt. On an isoparametric edge of
