@@ -32,6 +32,8 @@ constexpr double step_tolerance_ratio = 1e-3;
 // tolerance allows did not meet it; its contact point within corner_reach (unit) of a wall vertex
 // passes through that corner.
 constexpr double volume_slack = 1e3, corner_reach = 1e-6;
+// Samples of the apex height between the axis's ends where the ends do not bracket the volume.
+constexpr int apex_samples = 64;
 // Iterations of each bracketed root (TOMS 748 converges in tens; the cap only bounds a hang).
 constexpr std::uintmax_t max_root_iterations = 400;
 // A meniscus meeting the wall tangentially (contact angle 0 or 180 degrees where the curve would
@@ -133,9 +135,26 @@ class Shooter {
             return 0.0;
         };
         double lo = m_wall.axis_bottom() + apex_margin, hi = m_wall.axis_top() - apex_margin;
-        const double f_lo = excess(lo), f_hi = excess(hi);
+        double f_lo = excess(lo), f_hi = excess(hi);
         if (undefined)
             return t;
+        // The volume grows with z0 while the meniscus meets the wall, but an apex placed high in a
+        // widening tank may give a drop that closes on the axis short of the wall, holding less:
+        // the ends then show no change of sign though one lies between. The lowest change of
+        // sign is the meniscus that meets the wall.
+        if (f_lo <= 0 && f_hi < 0) {
+            double z = lo, f = f_lo;
+            for (int k = 1; k < apex_samples && !undefined; ++k) {
+                const double zk = lo + (hi - lo) * k / apex_samples, fk = excess(zk);
+                if (fk >= 0) {
+                    lo = z, f_lo = f, hi = zk, f_hi = fk;
+                    break;
+                }
+                z = zk, f = fk;
+            }
+            if (undefined)
+                return t;
+        }
         if (f_lo > 0) {
             t.status = MeniscusStatus::apex_below_bottom;
             return t;

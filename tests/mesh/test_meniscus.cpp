@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "../support.hpp"
 #include "mesh/meniscus.hpp"
@@ -205,6 +206,33 @@ TEST(Meniscus, ZeroGravityMeniscusCrossesACornerOutsideGibbssRange) {
         EXPECT_NEAR(m.apex_height, zc - H, 1e-9) << rc;
         for (const auto& p : m.points)
             EXPECT_NEAR(std::hypot(p.r, p.z - (zc - H + rho)), rho, 1e-9) << rc;
+    }
+}
+
+// A convex meniscus in the 45-deg cone (vertex down) at Bo from 5 to 120: the angle asked (60
+// and 120 deg) is above the flat surface's 45 deg, so the surface bends down at the wall. With
+// the apex placed high the convex profile closes on the axis as a drop short of the widening
+// wall and holds less than the target, so the volume is not monotone in the apex height between
+// the axis's ends; the solver found "no equilibrium" there (the apex above the top) until the
+// apex heights between were searched. The angle and the volume are met to the tolerance.
+TEST(Meniscus, ConvexMeniscusInAConeAtModerateBond) {
+    const auto loop = slosh::test::cone45_loop(2.0);
+    for (const auto& [theta_deg, bond, h] :
+         {std::tuple{60.0, 55.4, 1.06}, std::tuple{60.0, 123.5, 1.59},
+          std::tuple{120.0, 5.0, 1.06}}) {
+        const double V = pi * h * h * h / 3;
+        MeniscusInput in;
+        in.volume = V;
+        in.bond_number = bond;
+        in.reference_length = h;
+        in.contact_angle = theta_deg * deg;
+        const Meniscus m = solve_meniscus(loop, in);
+        ASSERT_TRUE(m.converged()) << theta_deg << " Bo " << bond << ": " << m.message;
+        EXPECT_NEAR(m.contact.contact_angle, theta_deg * deg, 1e-8) << theta_deg;
+        EXPECT_NEAR(m.volume, V, 1e-9 * V) << theta_deg;
+        EXPECT_NEAR(m.contact.p.r, m.contact.p.z, 1e-9) << "on the cone's wall";
+        EXPECT_LT(m.contact.p.z, h) << "bent down at the wall";
+        EXPECT_TRUE(finite(m));
     }
 }
 
