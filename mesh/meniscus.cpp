@@ -140,21 +140,23 @@ class Shooter {
             return t;
         // The volume grows with z0 while the meniscus meets the wall, but an apex placed high in a
         // widening tank may give a drop that closes on the axis short of the wall, holding less:
-        // the ends then show no change of sign though one lies between. The lowest change of
-        // sign is the meniscus that meets the wall.
-        if (f_lo <= 0 && f_hi < 0) {
+        // the ends then may show no change of sign though one lies between, or bracket a root
+        // among the drops. The lowest change of sign is the meniscus that meets the wall.
+        auto lowest_change = [&](double top) {
             double z = lo, f = f_lo;
-            for (int k = 1; k < apex_samples && !undefined; ++k) {
-                const double zk = lo + (hi - lo) * k / apex_samples, fk = excess(zk);
+            for (int k = 1; k <= apex_samples && !undefined; ++k) {
+                const double zk = lo + (top - lo) * k / apex_samples, fk = excess(zk);
                 if (fk >= 0) {
                     lo = z, f_lo = f, hi = zk, f_hi = fk;
-                    break;
+                    return;
                 }
                 z = zk, f = fk;
             }
-            if (undefined)
-                return t;
-        }
+        };
+        if (f_lo <= 0 && f_hi < 0)
+            lowest_change(hi);
+        if (undefined)
+            return t;
         if (f_lo > 0) {
             t.status = MeniscusStatus::apex_below_bottom;
             return t;
@@ -164,26 +166,45 @@ class Shooter {
             return t;
         }
         const double z_tol = step_tolerance_ratio * m_in.tolerance;
-        std::uintmax_t iterations = max_root_iterations;
-        const auto [a, b] = boost::math::tools::toms748_solve(
-            excess, lo, hi, f_lo, f_hi,
-            [z_tol](double x, double y) { return std::abs(y - x) <= z_tol; }, iterations);
-        if (undefined)
-            return t;
-        t.z0 = 0.5 * (a + b);
-        t.crossing = m_wall.first_crossing(*profile, t.z0);
-        if (!t.crossing) {
-            t.status = MeniscusStatus::no_contact;
-            return t;
-        }
-        const ProfileState x = profile->at(t.crossing->s);
-        t.volume = m_wall.volume_to(t.crossing->loop_curve, t.crossing->t) - pi * x.v;
-        const Point dw = m_wall.derivative(t.crossing->loop_curve, t.crossing->t);
-        t.residual = interior_angle(dw, x.psi) - m_in.contact_angle;
+        auto root = [&] {
+            std::uintmax_t iterations = max_root_iterations;
+            const auto [a, b] = boost::math::tools::toms748_solve(
+                excess, lo, hi, f_lo, f_hi,
+                [z_tol](double x, double y) { return std::abs(y - x) <= z_tol; }, iterations);
+            return 0.5 * (a + b);
+        };
         // The apex height's tolerance leaves at most the widest section times it in the volume:
         // a volume missed by far more jumps across z0 (toms748 closed on the jump).
         const double allowed =
             volume_slack * z_tol * pi * m_wall.max_radius() * m_wall.max_radius();
+        auto settle = [&] { // the crossing, the volume and the angle at t.z0
+            t.crossing = m_wall.first_crossing(*profile, t.z0);
+            if (!t.crossing)
+                return false;
+            const ProfileState x = profile->at(t.crossing->s);
+            t.volume = m_wall.volume_to(t.crossing->loop_curve, t.crossing->t) - pi * x.v;
+            const Point dw = m_wall.derivative(t.crossing->loop_curve, t.crossing->t);
+            t.residual = interior_angle(dw, x.psi) - m_in.contact_angle;
+            return std::abs(t.volume - m_target) <= allowed;
+        };
+        t.z0 = root();
+        if (undefined)
+            return t;
+        if (!settle() && t.z0 > lo) { // a drop's root or a jump: a lower root that meets the wall?
+            lowest_change(t.z0);
+            if (undefined)
+                return t;
+            if (f_lo <= 0 && f_hi >= 0) {
+                t.z0 = root();
+                if (undefined)
+                    return t;
+                settle();
+            }
+        }
+        if (!t.crossing) {
+            t.status = MeniscusStatus::no_contact;
+            return t;
+        }
         if (std::abs(t.volume - m_target) > allowed) {
             t.status = MeniscusStatus::no_equilibrium;
             t.volume_missed = true;
