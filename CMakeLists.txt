@@ -125,6 +125,7 @@ add_library(slosh_verify
   verify/cases/units.cpp
   verify/cases/surface_tension.cpp
   verify/legacy/capillary_cylinder.cpp
+  verify/legacy/capillary_annulus.cpp
   verify/cases/unit_system.cpp
   verify/cases/fill_level.cpp
   verify/cases/data_dir.cpp

@@ -32,6 +32,35 @@ std::string sci(double v) {
     return b;
 }
 
+// The contact data of each contact dof: SurfaceGeometry::contacts matched by nearness (each
+// entry to exactly one dof), or the single-line fields for all.
+std::vector<ContactPointData> contact_data(const FunctionSpace& V, const std::vector<int>& contact,
+                                           const SurfaceGeometry& g) {
+    if (g.contacts.empty())
+        return std::vector<ContactPointData>(contact.size(),
+                                             {0, 0, g.contact_angle, g.wall_curvature});
+    if (g.contacts.size() != contact.size())
+        throw std::invalid_argument("surface_operator: " + std::to_string(g.contacts.size()) +
+                                    " contact points' data for " + std::to_string(contact.size()) +
+                                    " contact points");
+    std::vector<ContactPointData> out;
+    std::vector<char> taken(g.contacts.size(), 0);
+    for (int c : contact) {
+        const auto& x = V.nodes()[static_cast<std::size_t>(c)];
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < g.contacts.size(); ++k)
+            if (std::hypot(g.contacts[k].r - x[0], g.contacts[k].z - x[1]) <
+                std::hypot(g.contacts[best].r - x[0], g.contacts[best].z - x[1]))
+                best = k;
+        if (taken[best]++)
+            throw std::invalid_argument(
+                "surface_operator: two contact points take the data at r = " +
+                sci(g.contacts[best].r) + " m");
+        out.push_back(g.contacts[best]);
+    }
+    return out;
+}
+
 } // namespace
 
 std::vector<int> contact_dofs(const FunctionSpace& V) {
@@ -86,12 +115,17 @@ SparseMatrix surface_operator(const FunctionSpace& V, int m, const CapillaryLiqu
         // The displaced contact line stays on the wall and keeps its angle:
         //     d(eta)/ds + (k1 cot(theta) - k_w / sin(theta)) eta = 0
         // (docs/theory.md), a natural condition whose boundary term joins the weak form.
-        const double theta = geometry.contact_angle;
-        for (int c : contact_dofs(V)) {
+        // The same term at an inner line, with that line's angle and wall curvature (the inner
+        // line's signs: docs/theory.md, "Annular free surfaces").
+        const std::vector<int> contact = contact_dofs(V);
+        const std::vector<ContactPointData> data = contact_data(V, contact, geometry);
+        for (std::size_t i = 0; i < contact.size(); ++i) {
+            const int c = contact[i];
             const auto& x = V.nodes()[static_cast<std::size_t>(c)];
             const SurfacePoint sp = geometry(x[0], x[1]);
+            const double theta = data[i].contact_angle;
             const double chi = sp.k1 * std::cos(theta) / std::sin(theta) -
-                               geometry.wall_curvature / std::sin(theta);
+                               data[i].wall_curvature / std::sin(theta);
             trip.emplace_back(c, c, sigma * x[0] * chi);
         }
     }

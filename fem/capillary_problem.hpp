@@ -28,14 +28,29 @@ struct SurfacePoint {
     double psi = 0, k1 = 0, k2 = 0;
 };
 
+/// One contact point of a surface that meets the wall more than once (an annulus): where it is
+/// (m), its contact angle through the liquid (rad) and the wall's meridian curvature there (1/m),
+/// in the conventions of SurfaceGeometry's single-line fields.
+struct ContactPointData {
+    double r = 0, z = 0;
+    double contact_angle = std::numbers::pi / 2;
+    double wall_curvature = 0;
+};
+
 struct SurfaceGeometry {
     /// The meniscus at a point (r, z) of the mesh's free-surface edges; empty: the flat one.
     std::function<SurfacePoint(double r, double z)> at;
     /// At the contact point: the contact angle through the liquid (rad) and the wall's meridian
     /// curvature (1/m) in the counter-clockwise orientation of the tank contour (liquid on the
-    /// left): positive where the wall bends round the liquid (a sphere: 1 / its radius).
+    /// left): positive where the wall bends round the liquid (a sphere: 1 / its radius; the
+    /// outside of a central sphere of radius b: -1 / b).
     double contact_angle = std::numbers::pi / 2;
     double wall_curvature = 0;
+    /// Per contact point, for a surface with several (an annulus: a central column, a torus):
+    /// each contact dof takes the entry nearest it, and each entry must be taken by exactly one
+    /// dof. Empty: every contact point takes contact_angle and wall_curvature above. The same
+    /// term holds at an inner line as at the outer (docs/theory.md, "Annular free surfaces").
+    std::vector<ContactPointData> contacts;
 
     SurfacePoint operator()(double r, double z) const { return at ? at(r, z) : SurfacePoint{}; }
 };
@@ -57,7 +72,9 @@ std::vector<int> contact_dofs(const FunctionSpace& V);
 ///   S(eta, chi) = int_F [ sigma (eta_s chi_s + m^2 eta chi / r^2)
 ///                         + (rho a_x cos psi - sigma (k1^2 + k2^2)) eta chi ] r ds
 ///                 + sigma r_c (k1 cot(theta) - k_w / sin(theta)) eta(c) chi(c)
-/// the last term at each contact point c for a free contact line only (k_w the wall curvature).
+/// the last term at each contact point c for a free contact line only (theta and k_w that
+/// point's: SurfaceGeometry::contacts, or its single-line fields). Throws std::invalid_argument
+/// when SurfaceGeometry::contacts does not name each contact point once.
 SparseMatrix surface_operator(const FunctionSpace& V, int m, const CapillaryLiquid& liquid,
                               const SurfaceGeometry& geometry);
 

@@ -39,6 +39,17 @@ inline mesh::BoundaryLoop torus_loop(double c, double b) {
     return k.close();
 }
 
+/// Flat-bottom annular cylinder: a central column of radius b inside the wall of radius a, from
+/// z = 0 to `height` (a closed contour that never touches the axis).
+inline mesh::BoundaryLoop annulus_loop(double b, double a, double height) {
+    mesh::Contour k;
+    k.add(std::make_shared<mesh::LineSegment>(mesh::Point{b, 0}, mesh::Point{a, 0}));
+    k.add(std::make_shared<mesh::LineSegment>(mesh::Point{a, 0}, mesh::Point{a, height}));
+    k.add(std::make_shared<mesh::LineSegment>(mesh::Point{a, height}, mesh::Point{b, height}));
+    k.add(std::make_shared<mesh::LineSegment>(mesh::Point{b, height}, mesh::Point{b, 0}));
+    return k.close();
+}
+
 /// Least-squares slope of log(y) against log(x): the observed order of y in x.
 inline double fitted_rate(const std::vector<double>& x, const std::vector<double>& y) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -11,7 +11,9 @@
 #include "../support.hpp"
 #include "fem/capillary_problem.hpp"
 #include "fem/slosh_problem.hpp"
+#include "mesh/mesher.hpp"
 #include "verify/legacy/bessel.hpp"
+#include "verify/legacy/capillary_annulus.hpp"
 #include "verify/legacy/capillary_cylinder.hpp"
 
 using namespace slosh;
@@ -387,4 +389,173 @@ TEST(CapillaryModes, SloshMassInAHalfSphereHangsFromTheCentre) {
         EXPECT_LT(order, 6.0) << "Bo=" << bond;
         EXPECT_LT(worst.back(), 1e-7) << "Bo=" << bond;
     }
+}
+
+// Annular free surfaces (docs/theory.md, "Annular free surfaces"): the flat-bottom annular
+// cylinder (a central column of radius b_in inside the wall R), both lines free or both pinned.
+namespace {
+
+constexpr double b_in = 0.5;
+
+fem::SloshProblem annulus_problem(const std::string& preset, double scale = 1.0) {
+    fem::ProblemSettings s = fem::preset(preset);
+    s.mesh.scale = scale;
+    s.orders = {0, 1, 2};
+    fem::SloshProblem p(test::annulus_loop(b_in, R, 2 * depth), depth, s);
+    p.setup();
+    return p;
+}
+
+verify::CapillaryAnnulus annulus_at(double bond) {
+    return {b_in, R, depth, rho, bond / (rho * R * R), 1.0};
+}
+
+// The liquid between concentric spheres (radii b < Rs, centre at the origin) below the equator:
+// its section touches the axis on two pieces, which the tank contour cannot describe, so the
+// region is built here: counter-clockwise, the outer sphere up to the surface, the surface inward,
+// the inner sphere down to the axis, the axis down.
+mesh::LiquidRegion shell_region(double b, double Rs) {
+    mesh::LiquidRegion g;
+    g.fill_height = 0;
+    g.free_surface = {{b, Rs}};
+    g.length_scale = 2 * Rs;
+    g.loops = {{
+        {mesh::EllipticalArc::through({0, 0}, Rs, Rs, {0, -Rs}, {Rs, 0}, true),
+         mesh::BoundaryTag::wall},
+        {std::make_shared<mesh::LineSegment>(mesh::Point{Rs, 0}, mesh::Point{b, 0}),
+         mesh::BoundaryTag::free_surface},
+        {mesh::EllipticalArc::through({0, 0}, b, b, {b, 0}, {0, -b}, false),
+         mesh::BoundaryTag::wall},
+        {std::make_shared<mesh::LineSegment>(mesh::Point{0, -b}, mesh::Point{0, -Rs}),
+         mesh::BoundaryTag::axis},
+    }};
+    return g;
+}
+
+} // namespace
+
+// Free lines on the annulus, 90 degrees at both walls: omega^2 = (a_x k + sigma k^3 / rho)
+// tanh(k h), k the roots of J_m'(k b) Y_m'(k R) - J_m'(k R) Y_m'(k b) (verify/legacy/
+// capillary_annulus), to 1e-8 from zero gravity to Bo = 1e4 at the fine preset; upper bounds.
+TEST(CapillaryModes, AnnulusFreeLinesMatchTheCrossProductRootsTo1e8) {
+    auto p = annulus_problem("fine", 0.5);
+    for (double bond : {0.0, 0.1, 1.0, 10.0, 100.0, 1e4}) {
+        const fem::CapillaryLiquid liquid = liquid_at(bond);
+        double worst = 0;
+        for (int m : {0, 1, 2}) {
+            const auto r = fem::capillary_modes(p.space(), p.stiffness_of(m), m, liquid, {}, 4);
+            ASSERT_EQ(r.status, fem::EigenStatus::converged) << r.message;
+            for (const auto& md : r.modes) {
+                const double rel =
+                    md.omega2 / verify::annulus_free_omega2(annulus_at(bond), m, md.n) - 1.0;
+                worst = std::max(worst, std::abs(rel));
+                EXPECT_LT(std::abs(rel), 1e-8) << "Bo=" << bond << " m=" << m << " n=" << md.n;
+                EXPECT_GT(rel, -1e-11) << "upper bound, Bo=" << bond << " m=" << m;
+            }
+        }
+        std::printf("annulus b/R = %g, free lines, Bo = %g: worst relative error in omega^2 %.2e "
+                    "(%d unknowns)\n",
+                    b_in / R, bond, worst, p.space().size());
+    }
+}
+
+// The observed order on the annulus, P2, three meshes halving: 2p = 4 (m = 0, 1, 2; n = 2).
+TEST(CapillaryModes, AnnulusFreeLinesConvergeAtOrder2p) {
+    for (double bond : {0.0, 100.0})
+        for (int m : {0, 1, 2}) {
+            std::vector<double> h, err;
+            for (double scale : {1.0, 0.5, 0.25}) {
+                auto p = annulus_problem("coarse", scale);
+                const auto r =
+                    fem::capillary_modes(p.space(), p.stiffness_of(m), m, liquid_at(bond), {}, 2);
+                ASSERT_EQ(r.status, fem::EigenStatus::converged) << r.message;
+                h.push_back(scale);
+                err.push_back(
+                    r.modes[1].omega2 / verify::annulus_free_omega2(annulus_at(bond), m, 2) - 1.0);
+            }
+            const double order = test::fitted_rate(h, err);
+            std::printf("annulus, free lines, Bo = %g, m = %d, n = 2, P2: errors %.2e %.2e %.2e, "
+                        "observed order %.2f\n",
+                        bond, m, err[0], err[1], err[2], order);
+            EXPECT_GT(order, 3.5) << "Bo=" << bond << " m=" << m;
+            EXPECT_LT(order, 4.6) << "Bo=" << bond << " m=" << m;
+        }
+}
+
+// Both lines pinned: the pinned problem is the free one restricted to eta(b) = eta(R) = 0, two
+// constraints, so by the min-max principle its n-th value lies between the free n-th and
+// (n+2)-th (one constraint would give the (n+1)-th): asserted against the exact free values. And
+// against the two-multiplier series in the free annular modes to 1e-6.
+TEST(CapillaryModes, AnnulusPinnedLinesMatchTheSeriesAndInterlaceByTwoRanks) {
+    auto p = annulus_problem("fine", 0.5);
+    for (double bond : {0.0, 1.0, 100.0}) {
+        double worst = 0;
+        for (int m : {0, 1, 2}) {
+            const auto pinned = fem::capillary_modes(
+                p.space(), p.stiffness_of(m), m, liquid_at(bond, fem::ContactLine::pinned), {}, 3);
+            ASSERT_EQ(pinned.status, fem::EigenStatus::converged) << pinned.message;
+            const auto c = annulus_at(bond);
+            for (const auto& md : pinned.modes) {
+                EXPECT_GT(md.omega2, verify::annulus_free_omega2(c, m, md.n));
+                EXPECT_LT(md.omega2, verify::annulus_free_omega2(c, m, md.n + 2));
+                const double rel = md.omega2 / verify::annulus_pinned_omega2(c, m, md.n) - 1.0;
+                worst = std::max(worst, std::abs(rel));
+                EXPECT_LT(std::abs(rel), 1e-6) << "Bo=" << bond << " m=" << m << " n=" << md.n;
+            }
+        }
+        std::printf("annulus, pinned lines, Bo = %g: worst relative difference from the "
+                    "two-multiplier series %.2e\n",
+                    bond, worst);
+    }
+}
+
+// The inner line's sign on a curved wall: liquid between concentric spheres (b < Rs) to the
+// equator at zero gravity may turn rigidly about the centre, so eta = r (m = 1) is an exact null
+// vector of S with both contact terms (k_w = +1/Rs outside, -1/b inside): sigma int (chi_r +
+// chi / r) r dr = sigma (Rs chi(Rs) - b chi(b)) is cancelled by -sigma Rs chi(Rs) + sigma b chi(b).
+// With the inner curvature's sign turned it fails by 2 sigma b at the inner contact dof.
+TEST(CapillarySurfaceOperator, RigidRotationBetweenConcentricSpheresCostsNothing) {
+    const double b = 0.4, Rs = 1.0, sigma = 0.03;
+    mesh::MeshOptions o;
+    o.surface_size = o.global_size = 0.1;
+    const mesh::TriMesh tri = mesh::triangulate(shell_region(b, Rs), o);
+    const fem::FunctionSpace V(tri, 2);
+    const auto contact = fem::contact_dofs(V);
+    ASSERT_EQ(contact.size(), 2u);
+    fem::SurfaceGeometry g;
+    g.contacts = {{Rs, 0, M_PI / 2, 1 / Rs}, {b, 0, M_PI / 2, -1 / b}};
+    const fem::CapillaryLiquid zero_g{rho, 0.0, sigma, fem::ContactLine::free};
+    Eigen::VectorXd r(V.size());
+    for (int i = 0; i < V.size(); ++i)
+        r[i] = V.nodes()[static_cast<std::size_t>(i)][0];
+    const fem::SparseMatrix S = fem::surface_operator(V, 1, zero_g, g);
+    const double scale = dense(S).cwiseAbs().maxCoeff() * Rs;
+    EXPECT_LT((S * r).cwiseAbs().maxCoeff(), 1e-12 * scale);
+
+    fem::SurfaceGeometry turned = g;
+    turned.contacts[1].wall_curvature = 1 / b;
+    const Eigen::VectorXd wrong = fem::surface_operator(V, 1, zero_g, turned) * r;
+    for (int i = 0; i < V.size(); ++i) {
+        const bool inner = std::abs(V.nodes()[static_cast<std::size_t>(i)][0] - b) < 1e-12 &&
+                           std::abs(V.nodes()[static_cast<std::size_t>(i)][1]) < 1e-12;
+        EXPECT_NEAR(wrong[i], inner ? -2 * sigma * b : 0.0, 1e-12 * scale) << i;
+    }
+    // Solved with the rotation as a known neutral mode, the others are positive and the
+    // rotation's omega^2 on the mesh is at rounding level of the lowest other one.
+    const auto res = fem::capillary_modes(V, fem::stiffness(V, 1, 1), 1, zero_g, g, 2, {r});
+    ASSERT_EQ(res.status, fem::EigenStatus::converged) << res.message;
+    ASSERT_EQ(res.neutral_omega2.size(), 1u);
+    EXPECT_LT(std::abs(res.neutral_omega2[0]), 1e-10 * res.modes[0].omega2);
+}
+
+// Per-contact data must name each contact point once.
+TEST(CapillarySurfaceOperator, RefusesContactDataThatDoesNotMatchTheContactPoints) {
+    auto p = annulus_problem("coarse");
+    fem::SurfaceGeometry g;
+    g.contacts = {{R, depth, M_PI / 2, 0}};
+    EXPECT_THROW(fem::surface_operator(p.space(), 1, liquid_at(1.0), g), std::invalid_argument);
+    g.contacts = {{R, depth, M_PI / 2, 0}, {R, depth, M_PI / 2, 0}};
+    EXPECT_THROW(fem::surface_operator(p.space(), 1, liquid_at(1.0), g), std::invalid_argument);
+    g.contacts = {{R, depth, M_PI / 2, 0}, {b_in, depth, M_PI / 2, 0}};
+    EXPECT_NO_THROW(fem::surface_operator(p.space(), 1, liquid_at(1.0), g));
 }
