@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mesh/contour.hpp"
+#include "mesh/liquid_region.hpp"
 
 namespace slosh::test {
 
@@ -48,6 +49,29 @@ inline mesh::BoundaryLoop annulus_loop(double b, double a, double height) {
     k.add(std::make_shared<mesh::LineSegment>(mesh::Point{a, height}, mesh::Point{b, height}));
     k.add(std::make_shared<mesh::LineSegment>(mesh::Point{b, height}, mesh::Point{b, 0}));
     return k.close();
+}
+
+/// The liquid between concentric spheres (radii b < R, centre at the origin) below the equator,
+/// its flat surface z = 0 meeting both: the section touches the axis on two pieces, which a tank
+/// contour cannot describe (it closes along the axis only at its ends), so the region is built
+/// here, counter-clockwise: the outer sphere up to the surface, the surface inward, the inner
+/// sphere down to the axis, the axis down.
+inline mesh::LiquidRegion concentric_shell_region(double b, double R) {
+    mesh::LiquidRegion g;
+    g.fill_height = 0;
+    g.free_surface = {{b, R}};
+    g.length_scale = 2 * R;
+    g.loops = {{
+        {mesh::EllipticalArc::through({0, 0}, R, R, {0, -R}, {R, 0}, true),
+         mesh::BoundaryTag::wall},
+        {std::make_shared<mesh::LineSegment>(mesh::Point{R, 0}, mesh::Point{b, 0}),
+         mesh::BoundaryTag::free_surface},
+        {mesh::EllipticalArc::through({0, 0}, b, b, {b, 0}, {0, -b}, false),
+         mesh::BoundaryTag::wall},
+        {std::make_shared<mesh::LineSegment>(mesh::Point{0, -b}, mesh::Point{0, -R}),
+         mesh::BoundaryTag::axis},
+    }};
+    return g;
 }
 
 /// Least-squares slope of log(y) against log(x): the observed order of y in x.

@@ -410,28 +410,6 @@ verify::CapillaryAnnulus annulus_at(double bond) {
     return {b_in, R, depth, rho, bond / (rho * R * R), 1.0};
 }
 
-// The liquid between concentric spheres (radii b < Rs, centre at the origin) below the equator:
-// its section touches the axis on two pieces, which the tank contour cannot describe, so the
-// region is built here: counter-clockwise, the outer sphere up to the surface, the surface inward,
-// the inner sphere down to the axis, the axis down.
-mesh::LiquidRegion shell_region(double b, double Rs) {
-    mesh::LiquidRegion g;
-    g.fill_height = 0;
-    g.free_surface = {{b, Rs}};
-    g.length_scale = 2 * Rs;
-    g.loops = {{
-        {mesh::EllipticalArc::through({0, 0}, Rs, Rs, {0, -Rs}, {Rs, 0}, true),
-         mesh::BoundaryTag::wall},
-        {std::make_shared<mesh::LineSegment>(mesh::Point{Rs, 0}, mesh::Point{b, 0}),
-         mesh::BoundaryTag::free_surface},
-        {mesh::EllipticalArc::through({0, 0}, b, b, {b, 0}, {0, -b}, false),
-         mesh::BoundaryTag::wall},
-        {std::make_shared<mesh::LineSegment>(mesh::Point{0, -b}, mesh::Point{0, -Rs}),
-         mesh::BoundaryTag::axis},
-    }};
-    return g;
-}
-
 } // namespace
 
 // Free lines on the annulus, 90 degrees at both walls: omega^2 = (a_x k + sigma k^3 / rho)
@@ -518,7 +496,7 @@ TEST(CapillarySurfaceOperator, RigidRotationBetweenConcentricSpheresCostsNothing
     const double b = 0.4, Rs = 1.0, sigma = 0.03;
     mesh::MeshOptions o;
     o.surface_size = o.global_size = 0.1;
-    const mesh::TriMesh tri = mesh::triangulate(shell_region(b, Rs), o);
+    const mesh::TriMesh tri = mesh::triangulate(test::concentric_shell_region(b, Rs), o);
     const fem::FunctionSpace V(tri, 2);
     const auto contact = fem::contact_dofs(V);
     ASSERT_EQ(contact.size(), 2u);

@@ -50,8 +50,12 @@ std::string metres(double v) {
 }
 
 // The flat meniscus z = h as a static shape (psi = k1 = k2 = 0), the points equally spaced
-// from the axis to the contact point, for the outputs that print or write the shape.
-mesh::Meniscus flat_shape(const ContactPoint& c, double h, double volume) {
+// over each free-surface interval (from the axis or, on an annulus, from the inner line, to the
+// outer one; s is the radius), for the outputs that print or write the shape. Its contact is the
+// outermost line's.
+mesh::Meniscus flat_shape(const ContactPoint& c,
+                          const std::vector<std::pair<double, double>>& intervals, double h,
+                          double volume) {
     const int points = mesh::MeniscusInput{}.points;
     mesh::Meniscus m;
     m.status = mesh::MeniscusStatus::converged;
@@ -62,10 +66,11 @@ mesh::Meniscus flat_shape(const ContactPoint& c, double h, double volume) {
     m.contact.contact_angle = c.angle;
     m.contact.wall_angle = c.angle; // the wall turns from the surface (psi = 0) by the angle
     m.contact.wall_curvature = c.wall_curvature;
-    for (int k = 0; k < points; ++k) {
-        const double s = c.r * k / (points - 1);
-        m.points.push_back({s, s, h, 0, 0, 0});
-    }
+    for (const auto& [r0, r1] : intervals)
+        for (int k = 0; k < points; ++k) {
+            const double s = r0 + (r1 - r0) * k / (points - 1);
+            m.points.push_back({s, s, h, 0, 0, 0});
+        }
     return m;
 }
 
@@ -134,12 +139,12 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
     if (!(tank.surface_tension > 0))
         throw std::logic_error("capillary_analysis: the case has no surface tension");
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<ContactPoint> contact = contact_points(problem.region());
-    if (contact.size() != 1)
-        throw InputError(tank.path + ": the free surface meets the wall at " +
-                         std::to_string(contact.size()) +
-                         " points: capillary-gravity modes take one contact line (an annular "
-                         "surface is not yet supported)");
+    std::vector<ContactPoint> contact = contact_points(problem.region());
+    if (contact.empty())
+        throw std::logic_error("capillary_analysis: the free surface meets no wall");
+    // The outermost line first: the one the single-line outputs name.
+    std::stable_sort(contact.begin(), contact.end(),
+                     [](const ContactPoint& p, const ContactPoint& q) { return p.r > q.r; });
     const ContactPoint& c = contact.front();
     fem::CapillaryLiquid liquid{tank.density, axial_acceleration, tank.surface_tension,
                                 tank.contact_line == "pinned" ? fem::ContactLine::pinned
@@ -151,7 +156,23 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
 
     // The space the modes live on: the problem's own under the flat meniscus, else a mesh of the
     // liquid under the curved one with the problem's settings (kept here through the solves).
-    const bool flat = std::abs(c.angle - tank.contact_angle) <= flat_meniscus_angle_tolerance;
+    const bool flat = std::all_of(contact.begin(), contact.end(), [&](const ContactPoint& p) {
+        return std::abs(p.angle - tank.contact_angle) <= flat_meniscus_angle_tolerance;
+    });
+    if (!flat && contact.size() > 1) {
+        std::string angles;
+        for (const auto& p : contact)
+            angles += (angles.empty() ? "" : ", ") + degrees(p.angle) + " at r = " + metres(p.r);
+        const std::string where = "the free surface meets the wall at " +
+                                  std::to_string(contact.size()) +
+                                  " points (an annular surface) and the flat surface's angles "
+                                  "there are " +
+                                  angles;
+        throw InputError(tank.path + ": liquid.contact_angle " + degrees(tank.contact_angle) +
+                         " at fill " + metres(problem.fill()) + ": " + where +
+                         ": the curved annular meniscus (a Young-Laplace boundary-value problem "
+                         "between two walls) is not built");
+    }
     fem::SurfaceGeometry geometry; // flat: psi = k1 = k2 = 0
     mesh::TriMesh curved_mesh;
     std::unique_ptr<fem::FunctionSpace> curved_space;
@@ -159,7 +180,12 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
     if (flat) {
         geometry.contact_angle = tank.contact_angle;
         geometry.wall_curvature = c.wall_curvature;
-        out.shape = flat_shape(c, problem.fill(), problem.region_integrals().volume);
+        if (contact.size() > 1) // an annulus: each line its own wall curvature
+            for (const auto& p : contact)
+                geometry.contacts.push_back({p.r, p.z, tank.contact_angle, p.wall_curvature});
+        out.contacts = contact;
+        out.shape = flat_shape(c, problem.region().free_surface, problem.fill(),
+                               problem.region_integrals().volume);
         out.triangles = problem.triangulation().triangles.size();
     } else {
         out.meniscus = "curved";
@@ -174,6 +200,8 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
             std::make_unique<fem::FunctionSpace>(curved_mesh, problem.settings().element_order);
         V = curved_space.get();
         geometry = surface_geometry(out.shape);
+        out.contacts = {{out.shape.contact.p.r, out.shape.contact.p.z, geometry.contact_angle,
+                         geometry.wall_curvature}};
         out.triangles = curved_mesh.triangles.size();
         if (out.shape.at_corner) {
             // The wall's edge holds the line for every angle between its two sides' (Gibbs's
@@ -187,11 +215,14 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
     out.contact_angle = geometry.contact_angle;
     out.wall_curvature = geometry.wall_curvature;
     // At zero gravity with a free line on a spherical wall the static liquid may turn about the
-    // sphere's centre: an exact zero-frequency m = 1 mode, solved apart (docs/theory.md).
-    const std::optional<double> centre =
-        axial_acceleration == 0 && liquid.contact_line == fem::ContactLine::free
-            ? rotation_centre(out.shape.contact)
-            : std::nullopt;
+    // sphere's centre: an exact zero-frequency m = 1 mode, solved apart (docs/theory.md). An
+    // annular surface would need every wall spherical about one centre, concentric spheres,
+    // whose section meets the axis twice: no tank contour describes it.
+    const std::optional<double> centre = axial_acceleration == 0 &&
+                                                 liquid.contact_line == fem::ContactLine::free &&
+                                                 contact.size() == 1
+                                             ? rotation_centre(out.shape.contact)
+                                             : std::nullopt;
 
     for (int m : distinct_orders(problem.settings().orders)) {
         fem::SparseMatrix K_curved;

@@ -63,7 +63,11 @@ struct NeutralModeRow {
 
 struct CapillaryAnalysis {
     double bond_number = 0; // on the free-surface radius
-    double contact_angle = 0, wall_curvature = 0;
+    double contact_angle = 0, wall_curvature = 0; // wall_curvature: at the outermost line
+    /// Every contact line, the outermost first (an annular surface has two): where it is, the
+    /// wall's angle to the flat surface (the case's contact angle under a curved meniscus) and
+    /// the wall's curvature there.
+    std::vector<ContactPoint> contacts;
     std::string contact_line; // "free" or "pinned"
     /// The static meniscus meets the wall at a corner that holds it (mesh::Meniscus::at_corner):
     /// the line is pinned there whatever the case's contact_line.
@@ -88,8 +92,11 @@ struct CapillaryAnalysis {
 /// (static_meniscus) on a mesh of the liquid under it with the problem's mesh settings and
 /// element order. At zero gravity with a free contact line on a spherical wall the rigid
 /// rotation about the sphere's centre is a zero-frequency m = 1 mode: reported in `neutral`, the
-/// rows solved on its complement. Throws InputError when no static meniscus exists or the surface
-/// meets the wall more than once, and fem::NumericalError when a solve fails.
+/// rows solved on its complement. A surface that meets the wall more than once (an annulus: a
+/// central column, a torus) is taken where the flat surface is the equilibrium at every line,
+/// each line with its own wall curvature. Throws InputError when no static meniscus exists or
+/// the case's angle would curve an annular meniscus (not built), and fem::NumericalError when a
+/// solve fails.
 CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& problem,
                                      double axial_acceleration);
 

@@ -47,10 +47,20 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
                       Ks = us ? "_lbf_per_in" : "_n_per_m";
     const bool curved = c.meniscus == "curved";
     const mesh::Meniscus& sh = c.shape;
+    // An annular surface names each of its lines (the outermost first).
+    std::string walls = format_row("wall curvature %.6g 1/%s at the line", c.wall_curvature * L.si,
+                                   L.symbol.c_str());
+    if (c.contacts.size() > 1) {
+        walls = "annular surface, wall curvature";
+        for (std::size_t k = 0; k < c.contacts.size(); ++k)
+            walls += format_row("%s %.6g 1/%s at r = %.6g %s", k ? "," : "",
+                                c.contacts[k].wall_curvature * L.si, L.symbol.c_str(),
+                                L.from_si(c.contacts[k].r), L.symbol.c_str());
+    }
     table << format_row("capillary-gravity modes: %s meniscus, contact angle %.6g deg, %s "
-                        "contact line, wall curvature %.6g 1/%s at the line\n",
+                        "contact %s, %s\n",
                         c.meniscus.c_str(), c.contact_angle * 180.0 / M_PI, c.contact_line.c_str(),
-                        c.wall_curvature * L.si, L.symbol.c_str());
+                        c.contacts.size() > 1 ? "lines" : "line", walls.c_str());
     if (curved)
         table << format_row("static meniscus (Young-Laplace at the fill's volume, Bond number Bo "
                             "= %.6g [-] on the flat surface's radius): apex height %.6g %s, "
@@ -91,6 +101,13 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
     jc["flat_surface_height" + Ls] = L.from_si(sh.flat_height);
     jc["wall_curvature" + (us ? std::string("_per_in") : std::string("_per_m"))] =
         c.wall_curvature * L.si;
+    if (c.contacts.size() > 1)
+        for (const auto& p : c.contacts)
+            json_append(jc, "contact_lines",
+                        {{"radius" + Ls, L.from_si(p.r)},
+                         {"height" + Ls, L.from_si(p.z)},
+                         {"wall_curvature" + (us ? std::string("_per_in") : std::string("_per_m")),
+                          p.wall_curvature * L.si}});
     jc["triangles"] = c.triangles;
     jc["unknowns"] = c.unknowns;
     for (const auto& z : c.neutral)

@@ -10,6 +10,7 @@
 #include "mesh/mesher.hpp"
 #include "verify/analysis/capillary_analysis.hpp"
 #include "verify/analysis/meniscus_geometry.hpp"
+#include "verify/legacy/capillary_annulus.hpp"
 #include "verify/legacy/capillary_cylinder.hpp"
 
 #include <cstdio>
@@ -293,4 +294,138 @@ TEST(CapillaryAnalysis, AMeniscusHeldAtACornerIsPinned) {
     for (std::size_t k = 0; k < free_.modes.size(); ++k)
         EXPECT_EQ(free_.modes[k].omega, pinned.modes[k].omega) << k;
     EXPECT_TRUE(free_.neutral.empty()); // no free rotation of a pinned line
+}
+
+// An annular free surface meets the wall twice. Its contact points carry the wall's curvature in
+// the counter-clockwise convention fem takes unchanged: inside a torus tube (radius bt) +1/bt at
+// both lines, the liquid inside the tube at each; between concentric spheres +1/R at the outer and
+// -1/b at the inner (the contour turns clockwise round the inner sphere, away from the liquid);
+// 0 on a central column. The angles are 90 deg at each: the flat surface is the equilibrium.
+TEST(CapillaryAnalysis, ContactPointsOfAnAnnularSurface) {
+    const double bt = 0.5, ct = 2.0;
+    auto torus = verify::contact_points(mesh::clip(test::torus_loop(ct, bt), 0.0));
+    ASSERT_EQ(torus.size(), 2u);
+    for (const auto& c : torus) {
+        EXPECT_NEAR(c.angle, 90 * deg, 1e-12);
+        EXPECT_NEAR(c.wall_curvature * bt, 1.0, 1e-8);
+        EXPECT_NEAR(std::abs(c.r - ct), bt, 1e-12);
+    }
+    const double b = 0.4, R = 1.0;
+    const auto shell = verify::contact_points(test::concentric_shell_region(b, R));
+    ASSERT_EQ(shell.size(), 2u);
+    for (const auto& c : shell) {
+        EXPECT_NEAR(c.angle, 90 * deg, 1e-12);
+        EXPECT_NEAR(c.wall_curvature, c.r > 0.5 * (b + R) ? 1 / R : -1 / b, 1e-7) << c.r;
+    }
+    const auto column = verify::contact_points(mesh::clip(test::annulus_loop(0.5, 1.0, 2.0), 1.0));
+    ASSERT_EQ(column.size(), 2u);
+    for (const auto& c : column) {
+        EXPECT_NEAR(c.angle, 90 * deg, 1e-14);
+        EXPECT_NEAR(c.wall_curvature, 0.0, 1e-12);
+    }
+}
+
+// The annular tank (central column b = 0.5 m, wall 1 m, depth 1 m) at 90 deg: the flat meniscus
+// on the problem's own mesh, both lines listed (outer first), the modes the cross-product roots'
+// (verify/legacy/capillary_annulus) to 2e-4 at the coarse preset at half size (P2; its error
+// there is 7e-5 for m = 0, n = 2 and 8e-6 for m = 1, 2, test
+// CapillaryModes.AnnulusFreeLinesConvergeAtOrder2p); pinned, the two-multiplier series' to 1e-3
+// (a pinned line converges more slowly, the potential singular where eta = 0 meets the
+// free-surface condition: measured 2.0e-4 here, 7.5e-8 at the fine preset in
+// CapillaryModes.AnnulusPinnedLines*). Far below the change a wrong line condition makes (the
+// free and pinned values differ by more than 10 %). The shape spans the annulus.
+TEST(CapillaryAnalysis, AnnularTankTakesTheFlatMeniscusAtBothLines) {
+    const double b = 0.5, R = 1.0, h = 1.0;
+    for (const std::string line : {"free", "pinned"}) {
+        auto c = curved_case(90, 10, line);
+        auto p = solved(test::annulus_loop(b, R, 2 * h), h, 0.5, {0, 1, 2}, 2);
+        const auto a = verify::capillary_analysis(c.tank, p, c.ax);
+        EXPECT_EQ(a.meniscus, "flat");
+        EXPECT_EQ(a.unknowns, p.space().size());
+        ASSERT_EQ(a.contacts.size(), 2u);
+        EXPECT_NEAR(a.contacts[0].r, R, 1e-14);
+        EXPECT_NEAR(a.contacts[1].r, b, 1e-14);
+        EXPECT_NEAR(a.shape.points.front().r, b, 1e-14);
+        EXPECT_NEAR(a.shape.points.back().r, R, 1e-14);
+        ASSERT_EQ(a.modes.size(), 6u);
+        const verify::CapillaryAnnulus exact{b, R, h, c.tank.density, c.ax, c.tank.surface_tension};
+        for (const auto& r : a.modes) {
+            const double w2 = line == "free" ? verify::annulus_free_omega2(exact, r.m, r.n)
+                                             : verify::annulus_pinned_omega2(exact, r.m, r.n);
+            EXPECT_NEAR(r.omega * r.omega / w2, 1.0, line == "free" ? 2e-4 : 1e-3)
+                << line << " m=" << r.m << " n=" << r.n;
+        }
+    }
+}
+
+// A torus filled to its tube's centre height has a flat equilibrium at 90 deg at both lines, each
+// with the tube's curvature +1/bt: its modes are solved (no closed form), and as Bo grows they tend
+// to the flat-surface model's like 1/Bo (the capillary terms, the contact lines' among them, are
+// sigma / (rho a_x) times the mode's curvatures): from Bo = 1e4 to 1e6 the relative difference
+// falls by a factor within [50, 200] of 100 (measured 105; the capillary omega lies below the
+// flat one, the contact terms being negative on this wall).
+TEST(CapillaryAnalysis, TorusAtItsCentreHeightTendsToTheFlatModelLikeOneOverBond) {
+    const double bt = 0.5, ct = 2.0;
+    auto p = solved(test::torus_loop(ct, bt), 0.0, 1.0, {0, 1}, 2);
+    std::vector<double> gap;
+    for (double bond : {1e4, 1e6}) {
+        auto c = curved_case(90, bond);
+        c.ax = bond * c.tank.surface_tension / (c.tank.density * (ct + bt) * (ct + bt));
+        const auto a = verify::capillary_analysis(c.tank, p, c.ax);
+        EXPECT_EQ(a.meniscus, "flat");
+        ASSERT_EQ(a.contacts.size(), 2u);
+        for (const auto& k : a.contacts)
+            EXPECT_NEAR(k.wall_curvature * bt, 1.0, 1e-8);
+        EXPECT_NEAR(a.bond_number, bond, 1e-9 * bond);
+        const auto& r = a.modes.at(2); // m = 1, n = 1
+        ASSERT_EQ(r.m, 1);
+        gap.push_back(std::abs(r.omega / r.omega_flat - 1));
+        std::printf("torus at its centre height, Bo = %g: m = 1, n = 1 omega %.8g rad/s, flat "
+                    "model %.8g rad/s (relative %.3e)\n",
+                    bond, r.omega, r.omega_flat, gap.back());
+    }
+    EXPECT_GT(gap[0] / gap[1], 50.0);
+    EXPECT_LT(gap[0] / gap[1], 200.0);
+
+    // At low Bo that flat surface is unstable: both walls bend round the liquid, and the contact
+    // terms -sigma r k_w eta^2 outweigh the rest for eta = 1 (m = 1, in the discrete space
+    // exactly): S(1, 1) = sigma ln((ct + bt) / (ct - bt)) - 2 sigma ct / bt + 2 rho a_x ct bt < 0
+    // for Bo = rho a_x (ct + bt)^2 / sigma below (2 ct / bt - ln 5/3) (ct + bt)^2 / (2 ct bt)
+    // = 23.4. At Bo = 20 the solve must refuse S as indefinite (measured: stable from about Bo =
+    // 30).
+    auto c = curved_case(90, 20);
+    c.ax = 20 * c.tank.surface_tension / (c.tank.density * (ct + bt) * (ct + bt));
+    try {
+        verify::capillary_analysis(c.tank, p, c.ax);
+        ADD_FAILURE() << "an unstable flat surface was solved";
+    } catch (const fem::NumericalError& e) {
+        EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos)
+            << e.what();
+    }
+}
+
+// Where the case's angle would curve an annular meniscus (60 deg on the column tank; 90 deg in a
+// torus above its centre height, where the flat surface meets the tube at another angle), one
+// line names the case file and liquid.contact_angle: the curved annular meniscus is not built.
+TEST(CapillaryAnalysis, CurvedAnnularMeniscusIsRefusedInOneLine) {
+    auto refusal = [](const mesh::BoundaryLoop& loop, double h, double theta_deg) {
+        auto c = curved_case(theta_deg, 10);
+        auto p = solved(loop, h, 1.0, {1}, 1);
+        try {
+            verify::capillary_analysis(c.tank, p, c.ax);
+        } catch (const verify::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("not refused");
+    };
+    for (const std::string& w : {refusal(test::annulus_loop(0.5, 1.0, 2.0), 1.0, 60),
+                                 refusal(test::torus_loop(2.0, 0.5), 0.2, 90)}) {
+        EXPECT_EQ(w.rfind("curved.toml: liquid.contact_angle", 0), 0u) << w;
+        EXPECT_NE(w.find("meets the wall at 2 points"), std::string::npos) << w;
+        EXPECT_NE(w.find("the curved annular meniscus (a Young-Laplace boundary-value problem "
+                         "between two walls) is not built"),
+                  std::string::npos)
+            << w;
+        EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    }
 }

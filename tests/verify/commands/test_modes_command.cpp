@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "../cli_support.hpp"
+#include "../numeric_csv.hpp"
 #include "verify/legacy/bessel.hpp"
+#include "verify/legacy/capillary_annulus.hpp"
 #include "verify/legacy/cylinder_damping.hpp"
 #include "verify/legacy/damping_correlations.hpp"
 
@@ -290,4 +292,47 @@ TEST(ModesCommand, CurvedMeniscusPrintsItsShapeAndWritesItsCsv) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--meniscus-csv"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(csv));
+}
+
+// cases/annulus-capillary.toml (a central column, r = 2.5 to 5 cm, 90 deg, 1e-3 g0) as its file
+// states it: `modes` prints the capillary rows of the annular surface with both lines, and the
+// cross-product roots' omega^2 (verify/legacy/capillary_annulus) to 1e-5 at the medium preset
+// (P3; measured at most 4.8e-6, at m = 0, n = 2, whose error is the largest of these at P2 too);
+// `sweep`'s capillary columns give the first m = 1 omega^2 to the same bound, with gravity and
+// at zero gravity.
+TEST(ModesCommand, AnnularCasePrintsItsCapillaryRowsAndBothLines) {
+    const verify::CapillaryAnnulus exact{0.025, 0.05, 0.05, 998, 9.80665e-3, 0.0728};
+    const std::string args = "modes --case cases/annulus-capillary.toml --fill '5 cm' --orders "
+                             "0,1 --modes 2 --preset medium";
+    auto r = test::run_slosh(args + " --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& c = j["fills"][0]["capillary"];
+    EXPECT_EQ(c["meniscus"], "flat");
+    ASSERT_EQ(c["contact_lines"].size(), 2u);
+    EXPECT_NEAR(c["contact_lines"][0]["radius_m"].get<double>(), 0.05, 1e-12);
+    EXPECT_NEAR(c["contact_lines"][1]["radius_m"].get<double>(), 0.025, 1e-12);
+    ASSERT_EQ(c["modes"].size(), 4u);
+    for (const auto& md : c["modes"]) {
+        const double w = md["omega_rad_per_s"].get<double>();
+        EXPECT_NEAR(w * w / verify::annulus_free_omega2(exact, md["m"], md["n"]), 1.0, 1e-5) << md;
+    }
+    r = test::run_slosh(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("flat meniscus, contact angle 90 deg, free contact lines, annular "
+                         "surface, wall curvature 0 1/m at r = 0.05 m, 0 1/m at r = 0.025 m"),
+              std::string::npos)
+        << r.out;
+    r = test::run_slosh("sweep --case cases/annulus-capillary.toml --fills '5 cm' --modes 1 -q -j "
+                        "1 --preset medium --accel '1e-3 g0,0 g0' --format csv");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = test::read_numeric_csv(r.out).rows;
+    ASSERT_EQ(rows.size(), 2u);
+    for (const auto& row : rows) {
+        const double ax = row.at("axial_acceleration_m_per_s2");
+        verify::CapillaryAnnulus at = exact;
+        at.axial_acceleration = ax;
+        const double w = row.at("capillary_omega_1_rad_per_s");
+        EXPECT_NEAR(w * w / verify::annulus_free_omega2(at, 1, 1), 1.0, 1e-5) << ax;
+    }
 }
