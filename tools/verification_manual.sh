@@ -104,5 +104,12 @@ run() { echo '```'; echo "\$ $*"; "$@" 2>&1; echo '```'; echo; }
   $slosh vehicle --model cases/vehicles/example.toml --liquid all --modes 24 --preset coarse | sed -n '/^differences/,$p'
   echo '```'
   echo
+  echo "## 11. Capillary-gravity modes on annular free surfaces"
+  echo
+  echo "A tank with a central column at 90 degrees against the Bessel cross-product roots (free lines) and"
+  echo "the two-multiplier series (pinned lines), with the observed order; the inner line's sign on"
+  echo "concentric spheres; the torus at its centre height (docs/theory.md, \"Annular free surfaces\"):"
+  echo
+  run $tests --gtest_brief=0 --gtest_filter='CapillaryModes.Annulus*:CapillarySurfaceOperator.RigidRotationBetweenConcentricSpheres*:CapillaryAnnulus.*:CapillaryAnalysis.Torus*'
 } > docs/verification.md
 echo "wrote docs/verification.md"
