@@ -391,8 +391,8 @@ TEST(CapillaryAnalysis, TorusAtItsCentreHeightTendsToTheFlatModelLikeOneOverBond
     // terms -sigma r k_w eta^2 outweigh the rest for eta = 1 (m = 1, in the discrete space
     // exactly): S(1, 1) = sigma ln((ct + bt) / (ct - bt)) - 2 sigma ct / bt + 2 rho a_x ct bt < 0
     // for Bo = rho a_x (ct + bt)^2 / sigma below (2 ct / bt - ln 5/3) (ct + bt)^2 / (2 ct bt)
-    // = 23.4. At Bo = 20 the solve must refuse S as indefinite (measured: stable from about Bo =
-    // 30).
+    // = 23.4. At Bo = 20 the solve must refuse S as indefinite (measured with slosh modes at its
+    // default preset: refused at Bo = 25.3, solved at 33.7).
     auto c = curved_case(90, 20);
     c.ax = 20 * c.tank.surface_tension / (c.tank.density * (ct + bt) * (ct + bt));
     try {
