@@ -36,6 +36,10 @@ sed 's/^density = /densty = /' cases/cylinder-flat.toml > "$tmp/densty.toml"
 printf 'name = "x"\nlength_unit = "m"\nliquid = "water"\n[[segment]]\ntype = "line"\nfrom = [0, 0]\nto = [1, 0]\n[[segment]]\ntype = "line"\nto = [1, 1]\n' > "$tmp/liquid-string.toml"
 sed 's/^length_unit = "m"/length_unit = "m"\ntable = "nonexistent.csv"/' cases/cylinder-flat.toml > "$tmp/no-table.toml"
 printf 'name = "x"\nlength_unit = "m"\n[[segment]]\ntype = "table"\nz = [0, 1, 2]\nr = [1, 1]\n' > "$tmp/unequal.toml"
+# issue 35: low gravity
+sed 's/^axial_acceleration = .*/axial_acceleration = "0 g0"/' cases/cylinder-flat.toml > "$tmp/zero-g.toml"
+sed 's/^axial_acceleration = .*/axial_acceleration = "0 g0"/' cases/cylinder-capillary.toml > "$tmp/zero-g-sigma.toml"
+sed 's/^contact_angle = .*/contact_angle = "60 deg"/' cases/annulus-capillary.toml > "$tmp/annulus-60.toml"
 cases=(
   "fill above the tank|modes --case cases/cylinder-flat.toml --fill '5 m'"
   "fill below the tank|modes --case cases/cylinder-flat.toml --fill '-1 m'"
@@ -90,6 +94,9 @@ cases=(
   "azimuthal order the mesh cannot resolve|modes --case cases/cylinder-flat.toml --fill '1 m' --orders 1000"
   "denormal fill|modes --case cases/cylinder-flat.toml --fill '1e-320 m'"
   "number out of range|modes --case cases/cylinder-flat.toml --fill '1e400 m'"
+  "zero gravity without a surface tension|modes --case $tmp/zero-g.toml --fill '1 m'"
+  "propellant matrices at zero gravity|lagrange --case $tmp/zero-g-sigma.toml --fill '5 cm' --shapes cases/shapes/rigid-body.toml"
+  "a contact angle that would curve an annular meniscus|modes --case $tmp/annulus-60.toml --fill '5 cm'"
 )
 # Outputs, exit codes and limits (issue 12): commands run whole, as written. (A worker thread
 # that cannot be created and memory running out exit with 6; they need an address-space limit,
