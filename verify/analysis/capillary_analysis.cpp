@@ -187,10 +187,12 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
         out.shape = flat_shape(c, problem.region().free_surface, problem.fill(),
                                problem.region_integrals().volume);
         out.triangles = problem.triangulation().triangles.size();
+        out.liquid = problem.region_integrals();
     } else {
         out.meniscus = "curved";
         out.shape = static_meniscus(tank, problem, axial_acceleration);
         const mesh::LiquidRegion region = mesh::meniscus_region(problem.tank(), out.shape);
+        out.liquid = region.integrals();
         try {
             curved_mesh = mesh::triangulate(region, problem.settings().mesh);
         } catch (const mesh::MeshError& e) {
@@ -274,6 +276,18 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
                                               " n=" + std::to_string(md.n) + " is not finite");
             out.modes.push_back(row);
         }
+    }
+    // The rest of the liquid's mass and its height, so that the analog keeps the liquid's mass
+    // and centre of mass (physics.md section 3's definitions with the capillary masses).
+    double sum_m = 0, sum_mz = 0;
+    for (const auto& r : out.modes)
+        if (r.m == 1)
+            sum_m += r.slosh_mass, sum_mz += r.slosh_mass * r.slosh_height;
+    if (sum_m > 0) {
+        const double M = tank.density * out.liquid.volume;
+        out.fixed_mass = M - sum_m;
+        out.fixed_height = (M * out.liquid.centroid_z - sum_mz) / out.fixed_mass;
+        out.has_fixed_mass = std::isfinite(out.fixed_height) && out.fixed_mass > 0;
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;

@@ -83,6 +83,13 @@ struct CapillaryAnalysis {
     std::vector<CapillaryModeRow> modes; // in the order of the problem's orders, n ascending
     std::vector<NeutralModeRow> neutral;
     double seconds = 0; // meniscus, mesh, factorization and eigen-solution
+    /// The liquid the modes were solved in (under the meniscus): volume (m^3), centroid z (m).
+    mesh::RegionIntegrals liquid;
+    /// With m = 1 rows: the fixed mass, the liquid mass less the slosh masses of the modes kept
+    /// (kg), at the height that keeps the liquid's centre of mass (m, the tank's z), as at 1 g
+    /// (physics.md section 3); has_fixed_mass false where it is not positive.
+    double fixed_mass = 0, fixed_height = 0;
+    bool has_fixed_mass = false;
 };
 
 /// The capillary-gravity modes of `problem` (set up and solved: its flat-surface kappa give the

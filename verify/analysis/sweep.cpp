@@ -31,6 +31,7 @@ struct Solved {
     std::vector<BesselSeriesMode> bessel;
     std::vector<ModeDamping> damping;
     std::vector<CapillaryModeRow> capillary;
+    double capillary_fixed_mass = 0, capillary_fixed_height = 0;
 };
 
 Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz) {
@@ -48,8 +49,12 @@ Solved solve_one(fem::SloshProblem& p, double h, const TankCase& tank, bool ritz
         s.bessel = bessel_series(p.space(), h, s.radius, tank.density).modes;
     if (damping_method(tank) != "none")
         s.damping = mode_damping(tank, p, h, 0.0);
-    if (tank.surface_tension > 0)
-        s.capillary = capillary_analysis(tank, p, tank.axial_acceleration).modes;
+    if (tank.surface_tension > 0) {
+        const CapillaryAnalysis c = capillary_analysis(tank, p, tank.axial_acceleration);
+        s.capillary = c.modes;
+        s.capillary_fixed_mass = c.fixed_mass;
+        s.capillary_fixed_height = c.fixed_height;
+    }
     for (auto& m : s.modes)
         m.psi.resize(0); // not needed past this point; keeps sweeps small
     return s;
@@ -133,6 +138,10 @@ FillResult estimate(const Hierarchy& hierarchy, int element_order) {
         r.capillary_depth.push_back(est(f.capillary[k].slosh_depth, m.capillary[k].slosh_depth,
                                         c.capillary[k].slosh_depth));
     }
+    r.capillary_fixed_mass =
+        est(f.capillary_fixed_mass, m.capillary_fixed_mass, c.capillary_fixed_mass);
+    r.capillary_fixed_height =
+        est(f.capillary_fixed_height, m.capillary_fixed_height, c.capillary_fixed_height);
     return r;
 }
 

@@ -84,6 +84,9 @@ struct FillResult {
     /// of the slosh mass (kg) and its depth below the surface (m; both 0 for other orders).
     std::vector<CapillaryModeRow> capillary;
     std::vector<Estimate> capillary_omega, capillary_mass, capillary_depth;
+    /// With a surface tension and m = 1 rows: the capillary analog's fixed mass (kg) and its
+    /// height (m, the tank's z; CapillaryAnalysis::fixed_mass), with their estimates.
+    Estimate capillary_fixed_mass, capillary_fixed_height;
 };
 
 /// The element order of a `--tol` run that names none: P4, the order whose error estimates the

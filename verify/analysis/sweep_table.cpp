@@ -164,6 +164,15 @@ void add_capillary_columns(std::vector<Column>& c, const TankCase& tank, const S
     const bool imperial = u.mass == "slug";
     const double spring_unit = imperial ? pound_kg * standard_gravity / foot_m : 1.0;
     const std::string spring_suffix = imperial ? "lbf_per_ft" : "n_per_m";
+    // The rest of the liquid's mass and its height (tank z), once per row.
+    c.push_back({"capillary_fixed_mass_" + u.mass,
+                 [=](const FillResult& r) { return r.capillary_fixed_mass.value / u.M; }});
+    c.push_back({"capillary_fixed_mass_error_" + u.mass,
+                 [=](const FillResult& r) { return r.capillary_fixed_mass.error / u.M; }});
+    c.push_back({"capillary_fixed_mass_height_" + u.length,
+                 [=](const FillResult& r) { return r.capillary_fixed_height.value / u.L; }});
+    c.push_back({"capillary_fixed_mass_height_error_" + u.length,
+                 [=](const FillResult& r) { return r.capillary_fixed_height.error / u.L; }});
     for (int n = 1; n <= s.problem.modes; ++n) {
         const std::string k = n == 1 ? "" : "_" + std::to_string(n);
         const std::string nk = n == 1 ? std::string("_1") : k;

@@ -166,6 +166,15 @@ void print_capillary(const CapillaryAnalysis& c, const UnitSystem& system, doubl
                                            L.from_si(r.hinge_depth))
                               : std::string())
                       << "\n";
+        if (c.has_fixed_mass) {
+            table << format_row("fixed mass %.8g %s at z = %.8g %s (the liquid's mass less the "
+                                "slosh masses above, at the height that keeps its centre of "
+                                "mass)\n",
+                                Mu.from_si(c.fixed_mass), Mu.symbol.c_str(),
+                                L.from_si(c.fixed_height), L.symbol.c_str());
+            jc["fixed_mass" + Ms] = Mu.from_si(c.fixed_mass);
+            jc["fixed_mass_height" + Ls] = L.from_si(c.fixed_height);
+        }
     }
     jf["capillary"] = jc;
 }

@@ -429,3 +429,36 @@ TEST(CapillaryAnalysis, CurvedAnnularMeniscusIsRefusedInOneLine) {
         EXPECT_EQ(w.find('\n'), std::string::npos) << w;
     }
 }
+
+// The capillary analog's fixed mass and its height on the flat cylinder with a free line: the
+// slosh masses and heights are the 1-g ones at every Bo in the continuous problem (the shapes do
+// not depend on it), so the fixed mass M - sum m_n and the height that keeps the centre of mass
+// are fem/analog's, at zero gravity too. On a mesh the capillary shapes (with sigma's
+// eta_s chi_s term) differ from the 1-g ones by the discretisation: the differences fall with
+// the mesh at about the Ritz order (three meshes halving, P2; measured 3.18 to 4.38, the
+// coarsest mesh before the asymptotic range), asserted above 2.8, and are below 1e-7 on the
+// finest (measured 1.1e-8 and 8.9e-10 m).
+TEST(CapillaryAnalysis, FixedMassOfTheFreeEdgeCylinderIsTheGravityOne) {
+    for (double bond : {0.0, 1.0, 1e4}) {
+        std::vector<double> h, dm, dz;
+        for (double scale : {1.0, 0.5, 0.25}) {
+            auto p = solved(test::cylinder_loop(1.0, 2.0), 1.0, scale, {0, 1}, 3);
+            const fem::MechanicalAnalog g = p.analog(1000, 9.80665);
+            const auto c = curved_case(90, bond);
+            const auto a = verify::capillary_analysis(c.tank, p, c.ax);
+            ASSERT_EQ(a.meniscus, "flat");
+            ASSERT_TRUE(a.has_fixed_mass);
+            h.push_back(scale);
+            dm.push_back(std::abs(a.fixed_mass / g.fixed_mass - 1.0));
+            dz.push_back(std::abs(a.fixed_height - g.fixed_height));
+        }
+        std::printf("Bo %g: fixed mass against 1 g, relative %.2e %.2e %.2e (order %.2f); "
+                    "height %.2e %.2e %.2e m (order %.2f)\n",
+                    bond, dm[0], dm[1], dm[2], test::fitted_rate(h, dm), dz[0], dz[1], dz[2],
+                    test::fitted_rate(h, dz));
+        EXPECT_GT(test::fitted_rate(h, dm), 2.8) << bond;
+        EXPECT_GT(test::fitted_rate(h, dz), 2.8) << bond;
+        EXPECT_LT(dm.back(), 1e-7) << bond;
+        EXPECT_LT(dz.back(), 1e-7) << bond;
+    }
+}
