@@ -113,6 +113,12 @@ std::vector<ContactPoint> contact_points(const mesh::LiquidRegion& region) {
     return out;
 }
 
+bool flat_is_equilibrium(const std::vector<ContactPoint>& contact, double contact_angle) {
+    return std::all_of(contact.begin(), contact.end(), [&](const ContactPoint& p) {
+        return std::abs(p.angle - contact_angle) <= flat_meniscus_angle_tolerance;
+    });
+}
+
 mesh::Meniscus static_meniscus(const TankCase& tank, const fem::SloshProblem& problem,
                                double axial_acceleration) {
     const double a = problem.region().surface_radius();
@@ -156,9 +162,7 @@ CapillaryAnalysis capillary_analysis(const TankCase& tank, fem::SloshProblem& pr
 
     // The space the modes live on: the problem's own under the flat meniscus, else a mesh of the
     // liquid under the curved one with the problem's settings (kept here through the solves).
-    const bool flat = std::all_of(contact.begin(), contact.end(), [&](const ContactPoint& p) {
-        return std::abs(p.angle - tank.contact_angle) <= flat_meniscus_angle_tolerance;
-    });
+    const bool flat = flat_is_equilibrium(contact, tank.contact_angle);
     if (!flat && contact.size() > 1) {
         std::string angles;
         for (const auto& p : contact)

@@ -28,6 +28,10 @@ std::vector<ContactPoint> contact_points(const mesh::LiquidRegion& region);
 /// the rounding of a tabulated wall's angle.
 inline constexpr double flat_meniscus_angle_tolerance = 1e-5;
 
+/// Whether the flat surface is the equilibrium at every one of its contact points for the
+/// contact angle `contact_angle` (rad): each point's angle within flat_meniscus_angle_tolerance.
+bool flat_is_equilibrium(const std::vector<ContactPoint>& contact, double contact_angle);
+
 /// The static meniscus of the case at the fill of `problem` (set up): the Young-Laplace surface
 /// on the problem's tank at the fill's volume, the case's contact angle, and the Bond number on
 /// the flat surface's radius at `axial_acceleration`. Throws InputError naming the case file and

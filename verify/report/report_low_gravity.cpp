@@ -79,9 +79,7 @@ void Report::static_menisci() {
         return;
     fem::SloshProblem p(m_loop, m_rep, m_settings.problem);
     p.setup();
-    const std::vector<ContactPoint> contact = contact_points(p.region());
-    if (contact.size() != 1 ||
-        std::abs(contact.front().angle - m_tank.contact_angle) <= flat_meniscus_angle_tolerance) {
+    if (flat_is_equilibrium(contact_points(p.region()), m_tank.contact_angle)) {
         m_flat_meniscus = true;
         return;
     }
